@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+project(hywave VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Release code targets x86-64-v3 (AVX2, FMA) by default; override with
+# -DHYWAVE_ARCH=x86-64 (or any -march value) on older or other machines.
+set(HYWAVE_ARCH "x86-64-v3" CACHE STRING "value passed to -march for Release builds ('' for none)")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(HYWAVE_ARCH)
+  add_compile_options("$<$<CONFIG:Release>:-march=${HYWAVE_ARCH}>")
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(CLI11 QUIET)
+
+file(GLOB HYWAVE_SOURCES CONFIGURE_DEPENDS
+  src/core/*.cpp src/waves/*.cpp src/fnpf/*.cpp src/sph/*.cpp src/coupling/*.cpp src/io/*.cpp)
+add_library(hywave_lib STATIC ${HYWAVE_SOURCES})
+target_include_directories(hywave_lib PUBLIC src)
+target_link_libraries(hywave_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_compile_definitions(hywave_lib PUBLIC HYWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(hywave src/app/main.cpp)
+target_link_libraries(hywave PRIVATE hywave_lib)
+set_target_properties(hywave PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+find_package(GTest REQUIRED)
+file(GLOB HYWAVE_TESTS CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(hywave_tests ${HYWAVE_TESTS})
+target_link_libraries(hywave_tests PRIVATE hywave_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(hywave_tests PRIVATE HYWAVE_EXE="$<TARGET_FILE:hywave>")
+add_dependencies(hywave_tests hywave)
+include(GoogleTest)
+gtest_discover_tests(hywave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+file(GLOB HYWAVE_BENCH CONFIGURE_DEPENDS bench/*.cpp)
+if(HYWAVE_BENCH)
+  add_executable(hywave_bench ${HYWAVE_BENCH})
+  target_link_libraries(hywave_bench PRIVATE hywave_lib)
+endif()
