@@ -1,0 +1,42 @@
+#pragma once
+// Errors as exceptions that carry what went wrong, where, and how to fix it.
+// main() maps them to exit codes: InputError -> 2, UnstableError -> 3.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hywave {
+
+// One located problem in a case file (or on the command line).
+struct Diagnostic {
+  std::string file;     // case file path, or "--set" for command-line overrides
+  int line = 0;         // 1-based; 0 when unknown
+  int column = 0;       // 1-based; 0 when unknown
+  std::string key;      // dotted key path, e.g. "fnpf.domains[0].nx"
+  std::string message;  // what is wrong and what was expected
+  std::string format() const;
+};
+
+// Invalid input: the run never starts. Holds every problem found in the file.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  InputError(const std::string& key, const std::string& message);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+// The simulation went unstable (NaN, solver divergence, dry cells...).
+class UnstableError : public std::runtime_error {
+ public:
+  UnstableError(const std::string& what, double time, const std::string& where,
+                const std::string& hint);
+  double time() const { return time_; }
+
+ private:
+  double time_;
+};
+
+}  // namespace hywave

@@ -1,0 +1,122 @@
+#pragma once
+// The case file as data (DESIGN §5). io::read_case fills it and validates it;
+// every later stage can rely on what is checked there.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "waves/wave_theory.hpp"
+
+namespace hywave::io {
+
+struct Bathymetry {
+  // Piecewise-linear bed: (x, z_bed) points, x strictly increasing, z_bed < 0.
+  std::vector<std::array<double, 2>> points;
+  double smoothing = 0.0;  // Gaussian smoothing length of the bed [m]; 0: two grid cells
+};
+
+struct FnpfDomain {
+  double x_min = 0.0, x_max = 0.0;
+  int nx = 0;  // grid points in x (including both ends)
+  int nz = 0;  // sigma levels (including bed and surface)
+  std::string sides = "walls";  // walls | periodic
+};
+
+struct RelaxationZone {
+  double x_min = 0.0, x_max = 0.0;
+  std::string kind;  // generate | absorb | coupling
+  double beta = 3.5;  // exponent of the relaxation function (P20)
+};
+
+struct FnpfSettings {
+  std::vector<FnpfDomain> domains;
+  int order = 6;                         // FD order (stencil width order + 1)
+  std::string sigma = "uniform";         // uniform | clustered
+  double sigma_stretch = 1.5;            // clustering strength (0 = uniform)
+  std::vector<RelaxationZone> relaxation_zones;
+  double tolerance = 1e-8;               // GMRES relative residual
+  int max_iterations = 50;
+  int restart = 20;
+  std::string time_step = "same";        // same | <seconds>
+  double courant = 1.0;                  // dt = courant * dx / c when time.dt is auto
+  // Savitzky-Golay smoothing of eta and phi_s
+  int filter_every = 0;                  // steps between filter passes (0: off)
+  int filter_half_width = 6;             // window 2m+1 points
+  int filter_order = 4;                  // polynomial order
+};
+
+struct SphSettings {  // read and validated now; the SPH model comes with issue 3
+  bool present = false;
+  double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
+  std::string kernel = "gaussian";
+  std::optional<double> c0;  // empty: auto
+  double delta = 0.1, alpha = 0.01;
+  std::vector<std::array<double, 2>> damping_zones;
+  bool wave_maker = false;
+};
+
+struct CouplingSettings {
+  bool present = false;
+  std::string source = "fnpf";
+  double current = 0.0;
+  std::vector<std::array<double, 2>> regions;
+  double beta = 3.5;
+};
+
+struct Gauge {
+  std::string name;
+  double x = 0.0;
+};
+
+struct Probe {
+  std::string name;
+  double x = 0.0, z = 0.0;
+};
+
+struct Case {
+  std::string file;  // path it was read from
+  std::string name;
+  double gravity = 9.81;
+  double rho0 = 1000.0;
+  // Bed: flat at -water_depth, or piecewise linear.
+  double water_depth = 0.0;  // still-water depth at the deepest point when bathymetry is given
+  std::optional<Bathymetry> bathymetry;
+  double tank_x_min = 0.0, tank_x_max = 0.0;
+  // time
+  double t_end = 0.0;
+  std::optional<double> dt;  // empty: auto
+  double cfl = 0.25;
+  // initial state
+  std::string initial = "still";  // still | waves | standing_wave
+  double standing_amplitude = 0.0, standing_wavelength = 0.0;
+  // waves
+  std::optional<waves::WaveParams> waves;
+  double ramp_time = 0.0;
+  std::optional<FnpfSettings> fnpf;
+  SphSettings sph;
+  CouplingSettings coupling;
+  std::vector<Gauge> gauges;
+  std::vector<Probe> probes;
+  double gauges_every = 0.01;
+  double fields_every = 0.0;  // 0: no field output
+  double progress_every = 2.0;  // wall seconds between progress lines
+
+  // Bed elevation z_bed(x) (negative below still water), from water_depth or bathymetry.
+  double bed(double x) const;
+};
+
+// One "--set key.path=value" override, applied to the YAML tree before reading.
+struct Override {
+  std::string path;   // dotted path; list elements by index: fnpf.domains.0.nx
+  std::string value;  // YAML scalar or flow collection
+};
+
+// Reads and validates a case file. Throws InputError listing every problem found
+// (file, line, column, key, what was expected, "did you mean").
+Case read_case(const std::string& path, const std::vector<Override>& overrides = {});
+// Same from YAML text (tests); `file` names it in messages.
+Case read_case_text(const std::string& text, const std::string& file,
+                    const std::vector<Override>& overrides = {});
+
+}  // namespace hywave::io
