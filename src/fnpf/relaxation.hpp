@@ -1,0 +1,29 @@
+#pragma once
+// Relaxation zones (Larsen & Dancy 1983) with the paper's weight (P20):
+//   gamma(chi) = 1 - (exp(chi^beta) - 1)/(e - 1),  chi in [0, 1] across the zone,
+// chi = 0 (gamma = 1, pure computed solution) on the side facing the computed interior and
+// chi = 1 (gamma = 0, pure target) at the outer end. After each step
+//   eta <- gamma eta + (1 - gamma) eta_target, and the same for phi_s.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hywave::fnpf {
+
+// Target state at a surface node: eta and phi_s of the wave to relax toward.
+using SurfaceTarget = std::function<void(double x, double t, double& eta, double& phi_s)>;
+
+struct RelaxationZone {
+  double x_min = 0.0, x_max = 0.0;
+  std::string kind;        // generate | absorb | coupling
+  double beta = 3.5;
+  bool interior_at_max;    // true: the computed interior lies beyond x_max
+  SurfaceTarget target;    // empty: still water (absorb)
+  // filled by the tank: node indices inside the zone and their weights gamma
+  std::vector<int> nodes;
+  std::vector<double> gamma;
+};
+
+double relaxation_weight(double chi, double beta);
+
+}  // namespace hywave::fnpf

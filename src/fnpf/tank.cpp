@@ -1,0 +1,302 @@
+#include "fnpf/tank.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "fnpf/stencils.hpp"
+
+namespace hywave::fnpf {
+
+namespace {
+// Savitzky-Golay smoothing weights: value at the centre of the least-squares polynomial
+// of degree p through 2m+1 equally spaced points.
+std::vector<double> savitzky_golay(int m, int p) {
+  const int n = 2 * m + 1;
+  Eigen::MatrixXd A(n, p + 1);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k <= p; ++k) A(i, k) = std::pow(static_cast<double>(i - m), k);
+  Eigen::MatrixXd P = (A.transpose() * A).ldlt().solve(A.transpose());
+  std::vector<double> w(n);
+  for (int i = 0; i < n; ++i) w[i] = P(0, i);
+  return w;
+}
+}  // namespace
+
+Tank::Tank(const TankConfig& cfg, const std::function<double(double)>& depth, double bed_smoothing)
+    : cfg_(cfg),
+      grid_(cfg.x_min, cfg.x_max, cfg.nx, cfg.nz, cfg.periodic, cfg.order, cfg.clustered,
+            cfg.stretch) {
+  const int nx = grid_.nx, a = grid_.a, cols = grid_.columns();
+  // Bed: sample, smooth (Gaussian of standard deviation bed_smoothing, mirrored at walls),
+  // then differentiate with the same stencils as the solution, so that h_x, h_xx are smooth.
+  std::vector<double> raw(nx);
+  for (int i = 0; i < nx; ++i) raw[i] = depth(grid_.x(i));
+  h_ = raw;
+  if (bed_smoothing > 0) {
+    const int half = static_cast<int>(std::ceil(3.0 * bed_smoothing / grid_.dx));
+    for (int i = 0; i < nx; ++i) {
+      double s = 0.0, ws = 0.0;
+      for (int k = -half; k <= half; ++k) {
+        int q = i + k;
+        if (cfg.periodic) q = ((q % nx) + nx) % nx;
+        else if (q < 0) q = -q;
+        else if (q > nx - 1) q = 2 * (nx - 1) - q;
+        q = std::clamp(q, 0, nx - 1);
+        const double d = k * grid_.dx / bed_smoothing;
+        const double wk = std::exp(-0.5 * d * d);
+        s += wk * raw[q];
+        ws += wk;
+      }
+      h_[i] = s / ws;
+    }
+  }
+  for (int i = 0; i < nx; ++i)
+    if (!(h_[i] > 0.0))
+      throw InputError("fnpf.domains",
+                       fmt::format("still-water depth is {} m at x = {} m; the FNPF needs a wet bed "
+                                   "(h > 0) everywhere in its domain",
+                                   h_[i], grid_.x(i)));
+  std::vector<double> hh(cols);
+  for (int i = 0; i < nx; ++i) hh[i + a] = h_[i];
+  grid_.fill_halo(hh.data(), 1);
+  hx_.resize(nx);
+  hxx_.resize(nx);
+  grid_.ddx(hh.data(), hx_.data(), grid_.wx1);
+  grid_.ddx(hh.data(), hxx_.data(), grid_.wx2);
+  solver_ = std::make_unique<LaplaceSolver>(grid_, h_, hx_, hxx_, cfg.solver);
+  eta_.assign(nx, 0.0);
+  phi_s_.assign(nx, 0.0);
+  Phi_.assign(cols * grid_.nz, 0.0);
+  for (auto& k : k_eta_) k.assign(nx, 0.0);
+  for (auto& k : k_phi_) k.assign(nx, 0.0);
+  e_tmp_.assign(nx, 0.0);
+  p_tmp_.assign(nx, 0.0);
+  w_s_.assign(nx, 0.0);
+  ex_.assign(nx, 0.0);
+  px_.assign(nx, 0.0);
+  halo_.assign(cols, 0.0);
+  if (cfg.filter_every > 0) sg_weights_ = savitzky_golay(cfg.filter_half_width, cfg.filter_order);
+}
+
+void Tank::add_zone(RelaxationZone z) {
+  z.nodes.clear();
+  z.gamma.clear();
+  const double width = z.x_max - z.x_min;
+  for (int i = 0; i < grid_.nx; ++i) {
+    const double x = grid_.x(i);
+    if (x < z.x_min - 1e-12 || x > z.x_max + 1e-12) continue;
+    const double chi = z.interior_at_max ? (z.x_max - x) / width : (x - z.x_min) / width;
+    z.nodes.push_back(i);
+    z.gamma.push_back(relaxation_weight(chi, z.beta));
+  }
+  zones_.push_back(std::move(z));
+}
+
+void Tank::set_state(const std::vector<double>& eta, const std::vector<double>& phi_s) {
+  eta_ = eta;
+  phi_s_ = phi_s;
+  solver_->set_surface(eta_.data());
+  if (!solver_->solve(phi_s_.data(), Phi_))
+    throw UnstableError("the Laplace solver did not converge on the initial state", 0.0,
+                        fmt::format("FNPF domain [{}, {}] m", cfg_.x_min, cfg_.x_max),
+                        "check the initial wave (steepness) or raise fnpf.solver.max_iterations");
+  kin_valid_ = false;
+}
+
+void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s, double t,
+               std::vector<double>& deta, std::vector<double>& dphi) {
+  const int nx = grid_.nx, a = grid_.a;
+  solver_->set_surface(eta.data());
+  if (!solver_->solve(phi_s.data(), Phi_)) {
+    double emax = 0.0;
+    int imax = 0;
+    for (int i = 0; i < nx; ++i)
+      if (std::abs(eta[i]) > emax) emax = std::abs(eta[i]), imax = i;
+    throw UnstableError("the Laplace solver (GMRES) did not converge", t,
+                        fmt::format("FNPF domain [{}, {}] m, largest |eta| = {:.4g} m at x = {:.3f} m",
+                                    cfg_.x_min, cfg_.x_max, emax, grid_.x(imax)),
+                        "a smaller time step, fnpf.filter (Savitzky-Golay), or a finer grid; the "
+                        "wave may be breaking, which the potential-flow model cannot represent");
+  }
+  solver_->surface_w(Phi_, w_s_.data());
+  ex_ = solver_->eta_x();
+  for (int i = 0; i < nx; ++i) halo_[i + a] = phi_s[i];
+  grid_.fill_halo(halo_.data(), 1);
+  grid_.ddx(halo_.data(), px_.data(), grid_.wx1);
+  const double g = cfg_.gravity;
+  for (int i = 0; i < nx; ++i) {
+    const double ex = ex_[i], w = w_s_[i], px = px_[i], s = 1.0 + ex * ex;
+    deta[i] = -ex * px + w * s;                              // (P6), 2D
+    dphi[i] = -g * eta[i] - 0.5 * px * px + 0.5 * w * w * s;  // (P7), 2D
+  }
+}
+
+void Tank::step(double t, double dt) {
+  const int nx = grid_.nx;
+  // classical RK4
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
+  for (int s = 0; s < 4; ++s) {
+    if (s == 0) {
+      rhs(eta_, phi_s_, t, k_eta_[0], k_phi_[0]);
+      continue;
+    }
+    const double f = c[s] * dt;
+    for (int i = 0; i < nx; ++i) {
+      e_tmp_[i] = eta_[i] + f * k_eta_[s - 1][i];
+      p_tmp_[i] = phi_s_[i] + f * k_phi_[s - 1][i];
+    }
+    rhs(e_tmp_, p_tmp_, t + f, k_eta_[s], k_phi_[s]);
+  }
+  for (int i = 0; i < nx; ++i) {
+    eta_[i] += dt / 6.0 * (k_eta_[0][i] + 2 * k_eta_[1][i] + 2 * k_eta_[2][i] + k_eta_[3][i]);
+    phi_s_[i] += dt / 6.0 * (k_phi_[0][i] + 2 * k_phi_[1][i] + 2 * k_phi_[2][i] + k_phi_[3][i]);
+  }
+  ++steps_;
+  if (cfg_.filter_every > 0 && steps_ % cfg_.filter_every == 0) filter();
+  relax(t + dt);
+  check_state(t + dt);
+  kin_valid_ = false;
+}
+
+void Tank::relax(double t) {
+  for (const RelaxationZone& z : zones_) {
+    for (std::size_t n = 0; n < z.nodes.size(); ++n) {
+      const int i = z.nodes[n];
+      double eta_t = 0.0, phi_t = 0.0;
+      if (z.target) z.target(grid_.x(i), t, eta_t, phi_t);
+      const double gm = z.gamma[n];
+      const double new_eta = gm * eta_[i] + (1.0 - gm) * eta_t;
+      // volume ledger: what the zone adds (trapezoid weights as in volume())
+      double wgt = grid_.dx;
+      if (!cfg_.periodic && (i == 0 || i == grid_.nx - 1)) wgt *= 0.5;
+      relax_inflow_ += (new_eta - eta_[i]) * wgt;
+      eta_[i] = new_eta;
+      phi_s_[i] = gm * phi_s_[i] + (1.0 - gm) * phi_t;
+    }
+  }
+}
+
+void Tank::filter() {
+  const int nx = grid_.nx, m = cfg_.filter_half_width;
+  for (std::vector<double>* f : {&eta_, &phi_s_}) {
+    std::vector<double> src = *f;
+    for (int i = 0; i < nx; ++i) {
+      double s = 0.0;
+      for (int k = -m; k <= m; ++k) {
+        int q = i + k;
+        if (cfg_.periodic) q = ((q % nx) + nx) % nx;
+        else if (q < 0) q = -q;                      // mirror: walls are symmetry lines
+        else if (q > nx - 1) q = 2 * (nx - 1) - q;
+        s += sg_weights_[k + m] * src[std::clamp(q, 0, nx - 1)];
+      }
+      (*f)[i] = s;
+    }
+  }
+}
+
+void Tank::check_state(double t) const {
+  for (int i = 0; i < grid_.nx; ++i) {
+    if (!std::isfinite(eta_[i]) || !std::isfinite(phi_s_[i]))
+      throw UnstableError("the free surface became NaN/inf", t,
+                          fmt::format("FNPF x = {:.3f} m", grid_.x(i)),
+                          "a smaller time step (time.dt or fnpf.courant), or fnpf.filter");
+    if (eta_[i] + h_[i] <= 0.05 * h_[i])
+      throw UnstableError("the water column ran dry", t,
+                          fmt::format("FNPF x = {:.3f} m (eta = {:.4g} m, h = {:.4g} m)",
+                                      grid_.x(i), eta_[i], h_[i]),
+                          "the wave is too high for this depth (it would break); lower the wave "
+                          "height or use SPH in that region");
+  }
+}
+
+void Tank::stencil5(double x, int& i0, std::vector<double>& w) const {
+  // nodes i0..i0+4 around x (indices may fall outside; the caller maps them)
+  const double s = (x - grid_.x_min) / grid_.dx;
+  const int ic = static_cast<int>(std::floor(s + 0.5));
+  i0 = ic - 2;
+  std::vector<double> nodes(5);
+  for (int k = 0; k < 5; ++k) nodes[k] = i0 + k;
+  w = lagrange_weights(s, nodes);
+}
+
+namespace {
+int map_index(int q, int nx, bool periodic) {
+  if (periodic) return ((q % nx) + nx) % nx;
+  if (q < 0) return -q;
+  if (q > nx - 1) return 2 * (nx - 1) - q;
+  return q;
+}
+}  // namespace
+
+double Tank::eta_at(double x) const {
+  int i0;
+  std::vector<double> w;
+  stencil5(x, i0, w);
+  double s = 0.0;
+  for (int k = 0; k < 5; ++k) s += w[k] * eta_[map_index(i0 + k, grid_.nx, cfg_.periodic)];
+  return s;
+}
+
+const std::vector<double>& Tank::nodal_u() const {
+  if (!kin_valid_) {
+    solver_->set_surface(eta_.data());  // geometry of the current (not the last stage's) state
+    solver_->velocities(Phi_, u_nodes_, w_nodes_);
+    kin_valid_ = true;
+  }
+  return u_nodes_;
+}
+
+const std::vector<double>& Tank::nodal_w() const {
+  nodal_u();
+  return w_nodes_;
+}
+
+void Tank::velocity_at(double x, double z, double& u, double& w) const {
+  const int nx = grid_.nx, nz = grid_.nz;
+  const auto& U = nodal_u();
+  const auto& Wn = nodal_w();
+  int i0;
+  std::vector<double> wxs;
+  stencil5(x, i0, wxs);
+  double eta_p = 0.0, h_p = 0.0;
+  int cols[5];
+  for (int k = 0; k < 5; ++k) {
+    cols[k] = map_index(i0 + k, nx, cfg_.periodic);
+    eta_p += wxs[k] * eta_[cols[k]];
+    h_p += wxs[k] * h_[cols[k]];
+  }
+  const double sig = std::clamp((z + h_p) / (eta_p + h_p), 0.0, 1.0);
+  const int r = std::min(5, nz);
+  int j0 = 0;
+  while (j0 + 1 < nz && grid_.sigma[j0 + 1] <= sig) ++j0;
+  j0 = std::clamp(j0 - (r - 1) / 2, 0, nz - r);
+  std::vector<double> nodes(grid_.sigma.begin() + j0, grid_.sigma.begin() + j0 + r);
+  std::vector<double> ws = lagrange_weights(sig, nodes);
+  // Mirror images across a wall change the sign of u (odd in x) but not of w.
+  u = 0.0;
+  w = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const int q = i0 + k;
+    const double usign = (!cfg_.periodic && (q < 0 || q > nx - 1)) ? -1.0 : 1.0;
+    for (int m = 0; m < r; ++m) {
+      const int idx = cols[k] * nz + j0 + m;
+      u += wxs[k] * ws[m] * usign * U[idx];
+      w += wxs[k] * ws[m] * Wn[idx];
+    }
+  }
+}
+
+double Tank::volume() const {
+  double v = 0.0;
+  for (int i = 0; i < grid_.nx; ++i) {
+    double wgt = grid_.dx;
+    if (!cfg_.periodic && (i == 0 || i == grid_.nx - 1)) wgt *= 0.5;
+    v += (eta_[i] + h_[i]) * wgt;
+  }
+  return v;
+}
+
+}  // namespace hywave::fnpf
