@@ -1,0 +1,83 @@
+// The hywave command: `hywave run CASE [--out DIR] [--set k.p=v]... [--threads N]`
+// and `hywave check CASE`. Exit codes: 0 ok, 1 internal error, 2 invalid input,
+// 3 the run went unstable.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "app/simulation.hpp"
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+namespace {
+
+std::vector<hywave::io::Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<hywave::io::Override> o;
+  std::vector<hywave::Diagnostic> bad;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      bad.push_back({"--set", 0, 0, s, "expected key.path=value, e.g. --set fnpf.domains.0.nx=900"});
+    else
+      o.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  if (!bad.empty()) throw hywave::InputError(bad);
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
+  app.require_subcommand(1);
+  std::string case_path, out_dir;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a case");
+  run->add_option("CASE", case_path, "case file (YAML)")->required();
+  run->add_option("--out", out_dir, "output directory (default out/<case name>)");
+  run->add_option("--set", sets, "override a case key, e.g. --set fnpf.domains.0.nx=900");
+  run->add_option("--threads", threads, "OpenMP threads (default: all)");
+  run->add_flag("--quiet", quiet, "no progress line");
+  auto* check = app.add_subcommand("check", "validate a case and print derived quantities");
+  check->add_option("CASE", case_path, "case file (YAML)")->required();
+  check->add_option("--set", sets, "override a case key");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(sets));
+    if (check->parsed()) {
+      const hywave::Derived d = hywave::derive(c);
+      std::cout << fmt::format("{}: valid case '{}'\n", case_path, c.name);
+      for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
+      return 0;
+    }
+    hywave::Simulation sim(std::move(c));
+    hywave::RunOptions opt;
+    opt.out_dir = out_dir;
+    opt.threads = threads;
+    opt.progress = !quiet;
+    sim.run(opt);
+    return 0;
+  } catch (const hywave::InputError& e) {
+    for (const auto& d : e.diagnostics()) {
+      hywave::Diagnostic dd = d;
+      if (dd.file.empty()) dd.file = case_path;
+      std::cerr << dd.format() << "\n";
+    }
+    std::cerr << fmt::format("{} error(s); nothing was run\n", e.diagnostics().size());
+    return 2;
+  } catch (const hywave::UnstableError& e) {
+    std::cerr << "hywave: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "hywave: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,386 @@
+#include "app/simulation.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "io/vtk.hpp"
+
+namespace hywave {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double ramp(double t, double t_ramp) {
+  if (t_ramp <= 0.0 || t >= t_ramp) return 1.0;
+  if (t <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(M_PI * t / t_ramp));
+}
+
+// Cost model of one FNPF time step, from `make bench` on the development machine
+// (docs/performance.md): seconds per node per step, by stencil order.
+double fnpf_seconds_per_node_step(int order) { return 0.12e-6 * (order + 1); }
+
+double deepest(const io::Case& c, double x0, double x1) {
+  double h = 0.0;
+  for (int k = 0; k <= 200; ++k) h = std::max(h, -c.bed(x0 + (x1 - x0) * k / 200.0));
+  return h;
+}
+
+}  // namespace
+
+std::vector<std::string> Derived::lines() const {
+  std::vector<std::string> s;
+  if (period > 0) {
+    s.push_back(fmt::format("wave period        T   = {:.4f} s", period));
+    s.push_back(fmt::format("wave length        L   = {:.4f} m", wavelength));
+    s.push_back(fmt::format("relative depth     kh  = {:.4f}", kh));
+    s.push_back(fmt::format("steepness          H/L = {:.4f}", steepness));
+    for (std::size_t d = 0; d < points_per_wavelength.size(); ++d)
+      s.push_back(fmt::format("FNPF domain {}: points per wavelength L/dx = {:.1f}", d,
+                              points_per_wavelength[d]));
+  }
+  s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
+  s.push_back(fmt::format("steps                  = {}", steps));
+  s.push_back(fmt::format("FNPF nodes             = {}", fnpf_nodes));
+  s.push_back(fmt::format("estimated run time     ~ {:.0f} s (one thread)", estimated_seconds));
+  return s;
+}
+
+Derived derive(const io::Case& c) {
+  Derived d;
+  std::unique_ptr<waves::WaveTheory> theory;
+  const double h_max = deepest(c, c.tank_x_min, c.tank_x_max);
+  if (c.waves) {
+    theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
+    d.period = theory->period();
+    d.wavelength = theory->wavelength();
+    d.kh = 2 * M_PI / d.wavelength * theory->depth();
+    d.steepness = theory->height() / d.wavelength;
+  }
+  const double c_wave = theory ? d.wavelength / d.period : std::sqrt(c.gravity * h_max);
+  double dt = c.dt ? *c.dt : 1e30;
+  if (c.fnpf) {
+    const auto& f = *c.fnpf;
+    for (const auto& dom : f.domains) {
+      const bool periodic = dom.sides == "periodic";
+      const double dx = (dom.x_max - dom.x_min) / (periodic ? dom.nx : dom.nx - 1);
+      if (!c.dt) dt = std::min(dt, f.courant * dx / c_wave);
+      if (theory) d.points_per_wavelength.push_back(d.wavelength / dx);
+      d.fnpf_nodes += static_cast<long>(dom.nx) * dom.nz;
+    }
+  }
+  if (dt >= 1e30) dt = 0.01;
+  d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-9));
+  d.dt = dt;
+  if (c.fnpf)
+    d.estimated_seconds = static_cast<double>(d.steps) * static_cast<double>(d.fnpf_nodes) *
+                          fnpf_seconds_per_node_step(c.fnpf->order);
+  return d;
+}
+
+struct Simulation::Impl {
+  io::Case c;
+  Derived derived;
+  std::unique_ptr<waves::WaveTheory> theory;
+  std::vector<std::unique_ptr<fnpf::Tank>> tanks;
+  Stopwatch t_fnpf, t_output;
+  std::ofstream log;
+
+  // index of the FNPF domain that samples x (the first that contains it)
+  int tank_of(double x) const {
+    for (std::size_t d = 0; d < tanks.size(); ++d)
+      if (tanks[d]->contains(x)) return static_cast<int>(d);
+    return -1;
+  }
+
+  void build() {
+    if (c.sph.present || c.coupling.present)
+      throw InputError("sph", "this build of hywave runs FNPF-only cases; the SPH model and the "
+                              "coupling are not in it yet: remove the sph: and coupling: sections");
+    if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
+    derived = derive(c);
+    const double h_max = deepest(c, c.tank_x_min, c.tank_x_max);
+    if (c.waves) theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
+    const auto& f = *c.fnpf;
+    for (const auto& dom : f.domains) {
+      fnpf::TankConfig tc;
+      tc.x_min = dom.x_min;
+      tc.x_max = dom.x_max;
+      tc.nx = dom.nx;
+      tc.nz = dom.nz;
+      tc.periodic = dom.sides == "periodic";
+      tc.order = f.order;
+      tc.clustered = f.sigma == "clustered";
+      tc.stretch = f.sigma_stretch;
+      tc.gravity = c.gravity;
+      tc.solver = {f.tolerance, f.max_iterations, f.restart};
+      tc.filter_every = f.filter_every;
+      tc.filter_half_width = f.filter_half_width;
+      tc.filter_order = f.filter_order;
+      const double dx = (dom.x_max - dom.x_min) / (tc.periodic ? dom.nx : dom.nx - 1);
+      double smoothing = 0.0;
+      if (c.bathymetry) smoothing = c.bathymetry->smoothing > 0 ? c.bathymetry->smoothing : 2 * dx;
+      const io::Case* cp = &c;
+      tanks.push_back(std::make_unique<fnpf::Tank>(
+          tc, [cp](double x) { return -cp->bed(x); }, smoothing));
+    }
+    for (const auto& z : f.relaxation_zones) {
+      const int d = tank_of(0.5 * (z.x_min + z.x_max));
+      fnpf::Tank& tank = *tanks[d];
+      fnpf::RelaxationZone rz;
+      rz.x_min = z.x_min;
+      rz.x_max = z.x_max;
+      rz.kind = z.kind;
+      rz.beta = z.beta;
+      // the interior is on the side away from the nearer end of the domain
+      rz.interior_at_max =
+          (z.x_min - tank.config().x_min) <= (tank.config().x_max - z.x_max);
+      if (z.kind == "generate") {
+        const waves::WaveTheory* th = theory.get();
+        const double tr = c.ramp_time;
+        rz.target = [th, tr](double x, double t, double& eta, double& phi) {
+          const double r = ramp(t, tr);
+          const double e = th->eta(x, t);
+          eta = r * e;
+          phi = r * th->potential(x, e, t);
+        };
+      } else if (z.kind == "coupling") {
+        throw InputError("fnpf.relaxation_zones",
+                         "kind 'coupling' needs the SPH model, which this build does not have yet");
+      }
+      tank.add_zone(std::move(rz));
+    }
+    for (auto& tank : tanks) {
+      const int nx = tank->grid().nx;
+      std::vector<double> eta(nx, 0.0), phi(nx, 0.0);
+      for (int i = 0; i < nx; ++i) {
+        const double x = tank->grid().x(i);
+        if (c.initial == "waves") {
+          eta[i] = theory->eta(x, 0.0);
+          phi[i] = theory->potential(x, eta[i], 0.0);
+        } else if (c.initial == "standing_wave") {
+          eta[i] = c.standing_amplitude * std::cos(2 * M_PI * x / c.standing_wavelength);
+        }
+      }
+      tank->set_state(eta, phi);
+    }
+  }
+
+  double eta_at(double x) const {
+    const int d = tank_of(x);
+    return d < 0 ? std::nan("") : tanks[d]->eta_at(x);
+  }
+
+  void write_fields(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
+    ScopedTimer st(t_output);
+    std::vector<io::VtuPiece> pieces;
+    for (const auto& tank : tanks) {
+      const auto& g = tank->grid();
+      const int nx = g.nx, nz = g.nz, a = g.a;
+      io::VtuPiece p;
+      std::vector<double> Phi(nx * nz), eta(nx * nz), phis(nx * nz);
+      const auto& u = tank->nodal_u();
+      const auto& w = tank->nodal_w();
+      for (int i = 0; i < nx; ++i) {
+        const double h = tank->depth()[i], D = tank->eta()[i] + h;
+        for (int j = 0; j < nz; ++j) {
+          p.x.push_back(g.x(i));
+          p.z.push_back(g.sigma[j] * D - h);
+          Phi[i * nz + j] = tank->Phi()[(i + a) * nz + j];
+          eta[i * nz + j] = tank->eta()[i];
+          phis[i * nz + j] = tank->phi_s()[i];
+        }
+      }
+      for (int i = 0; i + 1 < nx; ++i)
+        for (int j = 0; j + 1 < nz; ++j)
+          p.cells.push_back({i * nz + j, (i + 1) * nz + j, (i + 1) * nz + j + 1, i * nz + j + 1});
+      p.point_data = {{"Phi", Phi}, {"u", u}, {"w", w}, {"eta", eta}, {"phi_s", phis}};
+      pieces.push_back(std::move(p));
+    }
+    const std::string name = fmt::format("fnpf_{:06d}.vtu", index);
+    io::write_vtu(dir + "/fields/" + name, pieces);
+    pvd.add(t, name);
+  }
+};
+
+Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
+  impl_->c = std::move(c);
+  impl_->build();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::run(const RunOptions& opt) {
+  Impl& m = *impl_;
+  const io::Case& c = m.c;
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
+  fs::create_directories(dir + "/fields");
+  m.log.open(dir + "/log.txt");
+  if (!m.log) throw std::runtime_error("cannot write to output directory " + dir);
+  const Derived& d = m.derived;
+  m.log << "hywave run " << c.file << "\ncase " << c.name << "\n";
+  for (const auto& l : d.lines()) m.log << l << "\n";
+
+  const double dt = d.dt;
+  const long steps = d.steps;
+  const long gauge_stride = std::max(1L, std::lround(c.gauges_every / dt));
+  const long field_stride = c.fields_every > 0 ? std::max(1L, std::lround(c.fields_every / dt)) : 0;
+
+  std::ofstream gauges(dir + "/gauges.csv");
+  std::ofstream theory_csv;
+  std::ofstream probes;
+  gauges << "t";
+  for (const auto& g : c.gauges) gauges << "," << g.name;
+  gauges << "\n";
+  if (m.theory) {
+    theory_csv.open(dir + "/theory.csv");
+    theory_csv << "t";
+    for (const auto& g : c.gauges) theory_csv << "," << g.name;
+    theory_csv << "\n";
+  }
+  if (!c.probes.empty()) {
+    probes.open(dir + "/probes.csv");
+    probes << "t";
+    for (const auto& p : c.probes) probes << "," << p.name << ".p," << p.name << ".u," << p.name << ".w";
+    probes << "\n";
+  }
+  io::PvdCollection pvd(dir + "/fields/fnpf.pvd");
+  int field_index = 0;
+
+  auto sample = [&](double t) {
+    ScopedTimer st(m.t_output);
+    gauges << fmt::format("{:.6f}", t);
+    for (const auto& g : c.gauges) gauges << fmt::format(",{:.8e}", m.eta_at(g.x));
+    gauges << "\n";
+    if (m.theory) {
+      theory_csv << fmt::format("{:.6f}", t);
+      for (const auto& g : c.gauges) theory_csv << fmt::format(",{:.8e}", m.theory->eta(g.x, t));
+      theory_csv << "\n";
+    }
+    if (probes.is_open()) {
+      probes << fmt::format("{:.6f}", t);
+      for (const auto& p : c.probes) {
+        const int k = m.tank_of(p.x);
+        double u = std::nan(""), w = std::nan("");
+        if (k >= 0 && p.z <= m.tanks[k]->eta_at(p.x)) m.tanks[k]->velocity_at(p.x, p.z, u, w);
+        // pressure is an SPH quantity (FNPF probes give u, w only)
+        probes << fmt::format(",nan,{:.8e},{:.8e}", u, w);
+      }
+      probes << "\n";
+    }
+  };
+
+  const double V0 = [&] {
+    double v = 0;
+    for (auto& t : m.tanks) v += t->volume();
+    return v;
+  }();
+  const double wall0 = wall_now();
+  double last_progress = wall0;
+  long step = 0;
+  double t = 0.0;
+  std::string status = "completed";
+  std::string failure;
+  std::exception_ptr failure_ptr;
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> last_good(m.tanks.size());
+
+  sample(0.0);
+  if (field_stride) m.write_fields(dir, pvd, field_index++, 0.0);
+  try {
+    for (step = 0; step < steps;) {
+      for (std::size_t k = 0; k < m.tanks.size(); ++k)
+        last_good[k] = {m.tanks[k]->eta(), m.tanks[k]->phi_s()};
+      {
+        ScopedTimer st(m.t_fnpf);
+        for (auto& tank : m.tanks) tank->step(t, dt);
+      }
+      ++step;
+      t = step * dt;
+      if (step % gauge_stride == 0) sample(t);
+      if (field_stride && step % field_stride == 0) m.write_fields(dir, pvd, field_index++, t);
+      const double now = wall_now();
+      if (opt.progress && (now - last_progress > c.progress_every || step == steps)) {
+        const double rate = step / (now - wall0);
+        std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s ",
+                                 t, steps * dt, rate, (steps - step) / rate)
+                  << std::flush;
+        last_progress = now;
+      }
+    }
+    if (opt.progress) std::cerr << "\n";
+  } catch (const UnstableError& e) {
+    status = "unstable";
+    failure = e.what();
+    failure_ptr = std::current_exception();
+    for (std::size_t k = 0; k < m.tanks.size(); ++k)
+      m.tanks[k]->set_state(last_good[k].first, last_good[k].second);
+    if (opt.progress) std::cerr << "\n";
+  }
+  const double wall = wall_now() - wall0;
+  if (status != "completed") m.write_fields(dir, pvd, field_index++, t);  // the last good state
+  else if (field_stride && step % field_stride != 0) m.write_fields(dir, pvd, field_index++, t);
+  gauges.flush();
+
+  double V1 = 0, inflow = 0;
+  long solves = 0, iters = 0;
+  int max_it = 0, refac = 0;
+  for (auto& tank : m.tanks) {
+    V1 += tank->volume();
+    inflow += tank->relaxation_inflow();
+    solves += tank->solver_stats().solves;
+    iters += tank->solver_stats().iterations;
+    max_it = std::max(max_it, tank->solver_stats().max_iterations);
+    refac += tank->solver_stats().refactorisations;
+  }
+  nlohmann::json js;
+  js["case"] = c.name;
+  js["status"] = status;
+  if (!failure.empty()) js["failure"] = failure;
+  js["steps"] = step;
+  js["dt"] = dt;
+  js["simulated_time"] = t;
+  js["wall_seconds"] = wall;
+  js["particles"] = {{"initial", 0}, {"final", 0}, {"mean", 0}};
+  js["particle_steps_per_second"] = 0.0;
+  js["timers"] = {{"sph", 0.0}, {"fnpf", m.t_fnpf.seconds()}, {"coupling", 0.0},
+                  {"output", m.t_output.seconds()}};
+  // FNPF mass per unit width (rho * volume); net_inflow is what the relaxation zones added
+  const double rho = c.rho0;
+  js["mass"] = {{"initial", rho * V0},
+                {"final", rho * V1},
+                {"net_inflow", rho * inflow},
+                {"relative_error", (V1 - V0 - inflow) / V0}};
+  js["fnpf"] = {{"nodes", d.fnpf_nodes},
+                {"ms_per_step", step > 0 ? 1e3 * m.t_fnpf.seconds() / step : 0.0},
+                {"gmres_solves", solves},
+                {"gmres_iterations_per_solve", solves ? double(iters) / solves : 0.0},
+                {"gmres_max_iterations", max_it},
+                {"preconditioner_refactorisations", refac}};
+  nlohmann::json gj = nlohmann::json::array();
+  for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
+  js["gauges"] = gj;
+  if (m.theory)
+    js["waves"] = {{"type", m.theory->name()}, {"height", m.theory->height()},
+                   {"period", m.theory->period()}, {"wavelength", m.theory->wavelength()},
+                   {"depth", m.theory->depth()}};
+  std::ofstream(dir + "/summary.json") << js.dump(2) << "\n";
+  m.log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s ({:.3f} ms/step)\n",
+                       status, step, t, wall, step ? 1e3 * m.t_fnpf.seconds() / step : 0.0);
+  if (!failure.empty()) {
+    m.log << failure << "\n";
+    std::rethrow_exception(failure_ptr);
+  }
+}
+
+}  // namespace hywave

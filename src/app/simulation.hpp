@@ -1,0 +1,46 @@
+#pragma once
+// A run of one case: builds the models from the case, advances them, writes the outputs
+// (gauges.csv, theory.csv, probes.csv, summary.json, fields/*.vtu + .pvd, log.txt).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fnpf/tank.hpp"
+#include "io/case.hpp"
+#include "waves/wave_theory.hpp"
+
+namespace hywave {
+
+// Quantities derived from a case (printed by `hywave check`, logged by `run`).
+struct Derived {
+  double dt = 0.0;
+  long steps = 0;
+  double wavelength = 0.0, kh = 0.0, steepness = 0.0, period = 0.0;
+  std::vector<double> points_per_wavelength;  // per FNPF domain
+  long fnpf_nodes = 0;
+  double estimated_seconds = 0.0;
+  std::vector<std::string> lines() const;
+};
+
+Derived derive(const io::Case& c);
+
+struct RunOptions {
+  std::string out_dir;
+  int threads = 0;
+  bool progress = true;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(io::Case c);
+  ~Simulation();
+  // Runs to the end; returns normally, or throws UnstableError after writing the last
+  // good state and the summary.
+  void run(const RunOptions& opt);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hywave

@@ -1,0 +1,29 @@
+#pragma once
+// ParaView output: VTK XML unstructured grids (.vtu, ASCII) and a .pvd time collection.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hywave::io {
+
+struct VtuPiece {
+  std::vector<double> x, z;                 // point coordinates (y = 0)
+  std::vector<std::vector<int>> cells;      // point indices; 4 = quad, 1 = vertex
+  std::vector<std::pair<std::string, std::vector<double>>> point_data;
+};
+
+void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces);
+
+// Keeps the list of (time, file) and rewrites the .pvd after each addition, so a run
+// that stops early still leaves a readable collection.
+class PvdCollection {
+ public:
+  explicit PvdCollection(std::string path) : path_(std::move(path)) {}
+  void add(double time, const std::string& relative_file);
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace hywave::io
