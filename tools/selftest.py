@@ -1,0 +1,284 @@
+#!/usr/bin/python3
+"""Self-test of the post-processing tools on synthetic records.
+
+  selftest.py [--keep DIR]
+
+Builds records whose answers are known, writes them as fake run directories
+and checks that the library functions and the command-line scripts recover
+them:
+  * Stokes-2 wave, 3 % too high and 0.05 T late: MAE_a ~ 3 %, MAE_p ~ 5 %
+  * incident + 10 % reflected wave at four gauges: Kr ~ 0.10 (within 0.01);
+    the height envelope of a partial standing wave
+  * the measured bar records, shifted by a known time, as a fake run:
+    shift recovered within 5 ms and nRMS ~ 0
+  * plot_gauges.py writes a figure, and fails cleanly on missing/empty data
+Exits 1 when any check fails.
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+import bar_compare
+import wavemetrics
+
+TOOLS = os.path.dirname(os.path.abspath(__file__))
+FAILURES = []
+
+
+def check(label, value, expected, tol):
+    """Record |value - expected| <= tol, printing the measured value."""
+    ok = abs(value - expected) <= tol
+    print("%-4s %-48s %.5g (expected %.5g +- %.2g)"
+          % ("ok" if ok else "FAIL", label, value, expected, tol))
+    if not ok:
+        FAILURES.append(label)
+
+
+def check_true(label, condition, detail=""):
+    print("%-4s %-48s %s" % ("ok" if condition else "FAIL", label, detail))
+    if not condition:
+        FAILURES.append(label)
+
+
+def run_tool(script, *args):
+    """Run a tool script with this interpreter: (returncode, stdout, stderr)."""
+    proc = subprocess.run([sys.executable, os.path.join(TOOLS, script)]
+                          + [str(a) for a in args],
+                          capture_output=True, text=True)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def write_run(run_dir, t, columns, theory=None, summary=None):
+    """Write gauges.csv (and theory.csv, summary.json) like the solver."""
+    os.makedirs(run_dir, exist_ok=True)
+    names = list(columns)
+
+    def write_csv(path, cols):
+        data = np.column_stack([t] + [cols[n] for n in names])
+        np.savetxt(path, data, delimiter=",", fmt="%.9g",
+                   header="t," + ",".join(names), comments="")
+
+    write_csv(os.path.join(run_dir, "gauges.csv"), columns)
+    if theory is not None:
+        write_csv(os.path.join(run_dir, "theory.csv"), theory)
+    if summary is not None:
+        with open(os.path.join(run_dir, "summary.json"), "w") as f:
+            json.dump(summary, f)
+
+
+# ---------------------------------------------------------------------------
+
+def stokes2(t, x, height, period, depth):
+    """Second-order Stokes elevation (crest at x = 0, t = 0)."""
+    k = wavemetrics.dispersion_wavenumber(period, depth)
+    a = height / 2
+    kd = k * depth
+    a2 = (k * a * a / 4) * math.cosh(kd) * (2 + math.cosh(2 * kd)) \
+        / math.sinh(kd) ** 3
+    theta = k * x - 2 * math.pi / period * t
+    return a * np.cos(theta) + a2 * np.cos(2 * theta)
+
+
+def test_regular_wave_errors(work):
+    """3 % height and 0.05 T phase errors against a Stokes-2 theory."""
+    print("\n-- MAE_a / MAE_p (Stokes-2, H 0.1 m, T 2 s, d 0.66 m)")
+    period, height, depth = 2.0, 0.1, 0.66
+    lag = 0.05 * period
+    # a sampling interval that does not divide the lag, to test the
+    # parabolic crest refinement and the interpolated crossings
+    for dt in (0.01, 0.0137):
+        t = np.arange(0.0, 30.0 + 1e-9, dt)
+        ramp = np.clip(t / 4.0, 0.0, 1.0)          # like the solver's ramp
+        theory = {x: stokes2(t, x, height, period, depth) for x in (20, 25)}
+        num = {x: 1.03 * ramp * stokes2(t - lag, x, height, period, depth)
+               for x in (20, 25)}
+        res = wavemetrics.regular_wave_errors(t, num[25], t, theory[25],
+                                              period)
+        check("MAE_a, dt %g s" % dt, res["mae_a"], 0.03, 0.001)
+        check("MAE_p, dt %g s" % dt, res["mae_p"], 0.05, 0.001)
+        check("mean lag [s], dt %g s" % dt, res["mean_lag"], lag, 0.002)
+    # the last crest before t_end counts only when its wave is whole
+    check_true("4-5 whole waves in the last 5 periods",
+               res["n_waves"] in (4, 5), "%d waves" % res["n_waves"])
+
+    run_dir = os.path.join(work, "stokes")
+    write_run(run_dir, t, {"g20": num[20], "g25": num[25]},
+              theory={"g20": theory[20], "g25": theory[25]},
+              summary={"name": "synthetic_stokes2",
+                       "gauges": [{"name": "g20", "x": 20.0},
+                                  {"name": "g25", "x": 25.0}]})
+    rc, out, err = run_tool("wavemetrics.py", run_dir, "--gauge", "g25",
+                            "--period", period, "--window", 20, 30, "--json")
+    check_true("wavemetrics.py --json runs", rc == 0, err.strip())
+    if rc == 0:
+        res = json.loads(out)
+        check("CLI MAE_a (window 20-30 s)", res["mae_a"], 0.03, 0.001)
+        check("CLI MAE_p (window 20-30 s)", res["mae_p"], 0.05, 0.001)
+    exact = wavemetrics.regular_wave_errors(t, theory[25], t, theory[25],
+                                            period)
+    check("MAE_a + MAE_p of the theory itself", exact["mae_a"]
+          + exact["mae_p"], 0.0, 1e-9)
+    return run_dir
+
+
+def test_reflection(work):
+    """Incident + 10 % reflected wave, with a bound harmonic and noise."""
+    print("\n-- reflection (T 2 s, d 0.66 m, Kr 0.10)")
+    period, depth, a_inc, kr, phase = 2.0, 0.66, 0.05, 0.10, 1.1
+    k = wavemetrics.dispersion_wavenumber(period, depth)
+    omega = 2 * math.pi / period
+    t = np.arange(0.0, 30.0 + 1e-9, 0.01)
+    positions = [20.0, 20.37, 20.81, 21.5]
+    rng = np.random.default_rng(1980)
+    records = {}
+    for n, x in enumerate(positions):
+        records["r%d" % n] = (a_inc * np.cos(omega * t - k * x)
+                              + kr * a_inc * np.cos(omega * t + k * x + phase)
+                              + 0.004 * np.cos(2 * (omega * t - k * x))
+                              + 0.0005 * rng.standard_normal(len(t)))
+    window = (10.3, 29.9)       # not a whole number of periods on purpose
+    res = wavemetrics.reflection_coefficient(t, list(records.values()),
+                                             positions, period, k, window)
+    check("Kr", res["kr"], kr, 0.01)
+    check("incident amplitude [m]", res["incident_amplitude"], a_inc, 0.001)
+
+    run_dir = os.path.join(work, "flume")
+    write_run(run_dir, t, records, summary={
+        "gauges": [{"name": n, "x": x} for n, x in zip(records, positions)]})
+    rc, out, err = run_tool("wavemetrics.py", run_dir, "--reflection",
+                            "--gauges", ",".join(records), "--period", period,
+                            "--depth", depth, "--window", *window, "--json")
+    check_true("wavemetrics.py --reflection (x from summary)", rc == 0,
+               err.strip())
+    if rc == 0:
+        check("CLI Kr", json.loads(out)["kr"], kr, 0.01)
+
+    # envelope of a linear partial standing wave: H(x) = 2 |A(x)|
+    xs = np.linspace(20.0, 23.0, 13)
+    lin = [a_inc * np.cos(omega * t - k * x)
+           + kr * a_inc * np.cos(omega * t + k * x + phase) for x in xs]
+    env = wavemetrics.height_envelope(t, lin, xs, window)
+    expected = 2 * np.abs(a_inc * np.exp(-1j * k * xs)
+                          + kr * a_inc * np.exp(1j * (k * xs + phase)))
+    worst = np.max(np.abs(np.array(env["height"]) - expected) / expected)
+    check("envelope height, worst relative error", worst, 0.0, 0.005)
+
+
+def periodic_fit(t, eta, period, harmonics=5):
+    """Least-squares Fourier series of a record: callable eta(t)."""
+    omega = 2 * math.pi / period
+
+    def basis(tt):
+        cols = [np.ones_like(tt)]
+        for m in range(1, harmonics + 1):
+            cols += [np.cos(m * omega * tt), np.sin(m * omega * tt)]
+        return np.column_stack(cols)
+
+    coef, *_ = np.linalg.lstsq(basis(t), eta, rcond=None)
+    return lambda tt: basis(tt) @ coef
+
+
+def test_bar(work):
+    """The measured records shifted by a known time form a fake run."""
+    print("\n-- bar comparison (measured data as a fake run)")
+    data_dir = bar_compare.default_data_dir()
+    measured = bar_compare.read_measured(data_dir)
+    shift = -5.4321             # sim time = measured time + shift
+    t_end = max(tm[-1] for tm, _ in measured.values()) + shift \
+        + 0.4 * bar_compare.PERIOD
+    # digitised records have kinks at every sample; a fine sampling keeps the
+    # linear re-interpolation error at those kinks well below 0.1 %
+    dt = 0.001
+    t = np.arange(0.0, t_end, dt)
+    columns = {}
+    for k, (tm, em) in measured.items():
+        # the digitised samples inside their window (one sample more each
+        # side, so interpolating near the ends stays exact), a periodic
+        # extension elsewhere (so only the true shift matches exactly)
+        eta = periodic_fit(tm, em, bar_compare.PERIOD)(t - shift)
+        inside = (t - shift >= tm[0] - dt) & (t - shift <= tm[-1] + dt)
+        eta[inside] = np.interp(t[inside] - shift, tm, em)
+        columns["g%d" % k] = eta
+    run_dir = os.path.join(work, "bar")
+    write_run(run_dir, t, columns, summary={"name": "synthetic_bar"})
+    other_dir = os.path.join(work, "bar_other")
+    write_run(other_dir, t, {n: 1.1 * e for n, e in columns.items()})
+
+    res = bar_compare.compare_run(run_dir, measured)
+    check("fitted shift [s]", res["shift"], shift, 0.005)
+    worst = max(g["nrms"] for g in res["gauges"])
+    check("worst nRMS of the exact data", worst, 0.0, 0.002)
+
+    png = os.path.join(work, "bar.png")
+    rc, out, err = run_tool("bar_compare.py", run_dir, "--data", data_dir,
+                            "--png", png, "--label", "exact",
+                            "--other", other_dir, "--other-label", "x1.1")
+    check_true("bar_compare.py runs", rc == 0, err.strip())
+    if rc == 0:
+        with open(os.path.join(run_dir, "bar_compare.json")) as f:
+            report = json.load(f)
+        check("CLI shift [s]", report["shift"], shift, 0.005)
+        check_true("other run scored worse",
+                   report["other"]["mean_nrms"] > report["mean_nrms"],
+                   "%.2f %% vs %.2f %%" % (100 * report["other"]["mean_nrms"],
+                                           100 * report["mean_nrms"]))
+        check_true("bar figure written", os.path.getsize(png) > 10000, png)
+        print(out.rstrip())
+
+
+def test_plot_gauges(work, stokes_dir):
+    """Figure from a run; clean failures for missing and empty data."""
+    print("\n-- plot_gauges.py")
+    rc, out, err = run_tool("plot_gauges.py", stokes_dir)
+    png = os.path.join(stokes_dir, "gauges.png")
+    check_true("default DIR/gauges.png", rc == 0 and os.path.isfile(png),
+               err.strip() or png)
+    rc, out, err = run_tool("plot_gauges.py", stokes_dir, "--gauges", "g25",
+                            "--tmin", 10, "--tmax", 20, "--png",
+                            os.path.join(work, "g25.png"))
+    check_true("--gauges/--tmin/--tmax/--png", rc == 0, err.strip())
+    rc, out, err = run_tool("plot_gauges.py", os.path.join(work, "nowhere"))
+    check_true("missing gauges.csv -> non-zero exit",
+               rc != 0 and "gauges.csv" in err, err.strip())
+    empty = os.path.join(work, "empty")
+    os.makedirs(empty)
+    with open(os.path.join(empty, "gauges.csv"), "w") as f:
+        f.write("t,g1\n")
+    rc, out, err = run_tool("plot_gauges.py", empty)
+    check_true("header-only gauges.csv -> non-zero exit",
+               rc != 0 and "no samples" in err, err.strip())
+    rc, out, err = run_tool("plot_gauges.py", stokes_dir, "--gauges", "g99")
+    check_true("unknown gauge -> non-zero exit", rc != 0, err.strip())
+    for script in ("plot_gauges.py", "wavemetrics.py", "bar_compare.py"):
+        rc, out, err = run_tool(script, "--help")
+        check_true("%s --help" % script, rc == 0 and "usage" in out)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--keep", help="write the fake runs here and keep them")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        work = args.keep or tmp
+        os.makedirs(work, exist_ok=True)
+        stokes_dir = test_regular_wave_errors(work)
+        test_reflection(work)
+        test_bar(work)
+        test_plot_gauges(work, stokes_dir)
+    if FAILURES:
+        print("\nselftest: %d check(s) FAILED: %s"
+              % (len(FAILURES), "; ".join(FAILURES)))
+        return 1
+    print("\nselftest: all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
