@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "waves/wave_theory.hpp"
 
 namespace hywave::io {
@@ -39,6 +40,7 @@ struct FnpfSettings {
   int max_iterations = 50;
   int restart = 20;
   std::string time_step = "same";        // same | <seconds>
+  std::optional<double> time_step_seconds;  // time_step as a number; empty: same
   double courant = 1.0;                  // dt = courant * dx / c when time.dt is auto
   // Savitzky-Golay smoothing of eta and phi_s
   int filter_every = 0;                  // steps between filter passes (0: off)
@@ -54,6 +56,9 @@ struct SphSettings {  // read and validated now; the SPH model comes with issue 
   double delta = 0.1, alpha = 0.01;
   std::vector<std::array<double, 2>> damping_zones;
   bool wave_maker = false;
+  std::string wave_maker_type = "piston";  // piston
+  double wave_maker_x = 0.0;                // rest position of the paddle [m]
+  int wave_maker_order = 2;                 // 1: linear, 2: second order (Madsen 1971)
 };
 
 struct CouplingSettings {

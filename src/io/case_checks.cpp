@@ -1,0 +1,319 @@
+#include "io/case_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "waves/wave_theory.hpp"
+
+namespace hywave::io {
+
+namespace {
+
+struct Span {
+  double lo = 0.0, hi = 0.0;
+};
+
+std::string show(const Span& s) { return fmt::format("[{}, {}]", s.lo, s.hi); }
+
+std::string show_all(const std::vector<Span>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + show(x);
+  return s;
+}
+
+class Checker {
+ public:
+  Checker(Reader& rd, const Case& c) : rd_(rd), c_(c) {
+    const double len = std::max({1.0, std::abs(c.tank_x_min), std::abs(c.tank_x_max)});
+    eps_ = 1e-9 * len;
+  }
+
+  void run() {
+    tank();
+    bathymetry();
+    fnpf();
+    sph();
+    coupling();
+    points("gauges", "gauge", c_.gauges.size(), [&](std::size_t i) { return c_.gauges[i].name; },
+           [&](std::size_t i) { return c_.gauges[i].x; });
+    points("probes", "probe", c_.probes.size(), [&](std::size_t i) { return c_.probes[i].name; },
+           [&](std::size_t i) { return c_.probes[i].x; });
+    probe_depths();
+    needs();
+    wave_theory();
+  }
+
+ private:
+  bool present(const std::string& key) const { return rd_.find(key).IsDefined(); }
+  bool clean(const std::string& key) const { return rd_.clean(key); }
+  bool inside(const Span& in, const Span& out) const {
+    return in.lo >= out.lo - eps_ && in.hi <= out.hi + eps_;
+  }
+  bool contains(const Span& s, double x) const { return x >= s.lo - eps_ && x <= s.hi + eps_; }
+
+  // A span x_min < x_max read from `path`; false (and reported) when empty or reversed.
+  bool valid_span(const std::string& path, const Span& s, const std::string& what) {
+    if (!clean(path)) return false;
+    if (s.hi <= s.lo) {
+      rd_.error(path + ".x_max",
+                fmt::format("{} x_max must be > x_min = {}, got {}", what, s.lo, s.hi));
+      return false;
+    }
+    return true;
+  }
+
+  void tank() {
+    tank_ok_ = present("tank") &&
+               valid_span("tank", {c_.tank_x_min, c_.tank_x_max}, "the tank's");
+    tank_ = {c_.tank_x_min, c_.tank_x_max};
+  }
+
+  void bathymetry() {
+    if (!c_.bathymetry || !clean("bathymetry") || !tank_ok_) return;
+    const auto& p = c_.bathymetry->points;
+    if (p.size() < 2) return;
+    const Span cover{p.front()[0], p.back()[0]};
+    if (!inside(tank_, cover))
+      rd_.error("bathymetry.points",
+                fmt::format("the bathymetry covers x in {} but the tank spans {}; give bed "
+                            "points over the whole tank", show(cover), show(tank_)));
+  }
+
+  void fnpf() {
+    if (!c_.fnpf) return;
+    const auto& f = *c_.fnpf;
+    const bool order_ok = clean("fnpf.order");
+    domains_ok_ = clean("fnpf.domains");
+    for (std::size_t i = 0; i < f.domains.size(); ++i) {
+      const auto& d = f.domains[i];
+      const std::string p = index_path("fnpf.domains", i);
+      const Span s{d.x_min, d.x_max};
+      if (clean(p + ".x_min") && clean(p + ".x_max")) {
+        if (!valid_span(p, s, "an FNPF domain's")) {
+          domains_ok_ = false;
+        } else if (tank_ok_ && !inside(s, tank_)) {
+          rd_.error(p, fmt::format("FNPF domain {} lies outside the tank {}", show(s), show(tank_)));
+          domains_ok_ = false;
+        } else {
+          domains_.push_back(s);
+        }
+      } else {
+        domains_ok_ = false;
+      }
+      if (order_ok && clean(p + ".nx") && d.nx < f.order + 1)
+        rd_.error(p + ".nx", fmt::format("too few grid points for the order-{} stencil: need "
+                                         "nx ≥ {}, got {}", f.order, f.order + 1, d.nx));
+      if (clean(p + ".nz") && d.nz < 3)
+        rd_.error(p + ".nz", fmt::format("too few sigma levels: need nz ≥ 3, got {}", d.nz));
+    }
+    std::vector<std::pair<std::size_t, Span>> zones;
+    for (std::size_t j = 0; j < f.relaxation_zones.size(); ++j) {
+      const auto& z = f.relaxation_zones[j];
+      const std::string p = index_path("fnpf.relaxation_zones", j);
+      const Span s{z.x_min, z.x_max};
+      if (!valid_span(p, s, "a relaxation zone's")) continue;
+      if (domains_ok_) {
+        const bool in_one = std::any_of(domains_.begin(), domains_.end(),
+                                        [&](const Span& d) { return inside(s, d); });
+        if (!in_one)
+          rd_.error(p, fmt::format("relaxation zone {} does not lie inside an FNPF domain ({}); "
+                                   "a zone must lie inside one domain",
+                                   show(s), show_all(domains_)));
+      }
+      for (const auto& [k, o] : zones) {
+        if (std::min(s.hi, o.hi) - std::max(s.lo, o.lo) > eps_) {
+          rd_.error(p, fmt::format("relaxation zone {} overlaps fnpf.relaxation_zones[{}] {}",
+                                   show(s), k, show(o)));
+          break;
+        }
+      }
+      zones.emplace_back(j, s);
+      if (clean(p + ".kind") && z.kind == "generate" && !present("waves"))
+        rd_.error(p + ".kind", "a generate zone needs a waves: section (the incident wave)");
+      if (clean(p + ".kind") && z.kind == "coupling" && !present("coupling"))
+        rd_.error(p + ".kind", "a coupling zone needs a coupling: section (and sph:)");
+    }
+  }
+
+  void sph() {
+    if (!c_.sph.present) return;
+    const auto& s = c_.sph;
+    const Span d{s.x_min, s.x_max};
+    if (!clean("sph.x_min") || !clean("sph.x_max")) return;
+    if (!valid_span("sph", d, "the SPH domain's")) return;
+    if (tank_ok_ && !inside(d, tank_)) {
+      rd_.error("sph", fmt::format("the SPH domain {} lies outside the tank {}", show(d), show(tank_)));
+      return;
+    }
+    sph_ok_ = true;
+    sph_ = d;
+    for (std::size_t i = 0; i < s.damping_zones.size(); ++i) {
+      const std::string p = index_path("sph.damping_zones", i);
+      const Span z{s.damping_zones[i][0], s.damping_zones[i][1]};
+      if (valid_span(p, z, "a damping zone's") && !inside(z, d))
+        rd_.error(p, fmt::format("damping zone {} is not inside the SPH domain {}", show(z), show(d)));
+    }
+    if (s.wave_maker && clean("sph.wave_maker.x") && !contains(d, s.wave_maker_x))
+      rd_.error("sph.wave_maker.x", fmt::format("the wave maker at x = {} is outside the SPH "
+                                                "domain {}", s.wave_maker_x, show(d)));
+  }
+
+  void coupling() {
+    if (!c_.coupling.present) return;
+    const auto& k = c_.coupling;
+    if (!present("sph"))
+      rd_.error("coupling", "coupling needs an sph: section (the near field it couples)");
+    if (clean("coupling.source") && k.source == "fnpf" && !present("fnpf"))
+      rd_.error("coupling.source", "source 'fnpf' needs an fnpf: section; without one use "
+                                   "source: theory, still or current");
+    if (clean("coupling.source") && k.source == "theory" && !present("waves"))
+      rd_.error("coupling.source", "source 'theory' needs a waves: section");
+    for (std::size_t i = 0; i < k.regions.size(); ++i) {
+      const std::string p = index_path("coupling.regions", i);
+      const Span r{k.regions[i][0], k.regions[i][1]};
+      if (!valid_span(p, r, "a coupling region's")) continue;
+      if (sph_ok_ && !inside(r, sph_))
+        rd_.error(p, fmt::format("coupling region {} is not inside the SPH domain {}", show(r),
+                                 show(sph_)));
+      else if (k.source == "fnpf" && c_.fnpf && domains_ok_ &&
+               std::none_of(domains_.begin(), domains_.end(),
+                            [&](const Span& d) { return inside(r, d); }))
+        rd_.error(p, fmt::format("coupling region {} is not inside an FNPF domain ({})", show(r),
+                                 show_all(domains_)));
+    }
+  }
+
+  template <class Name, class X>
+  void points(const std::string& list, const std::string& what, std::size_t n, Name name, X xof) {
+    std::vector<std::pair<std::string, std::size_t>> seen;
+    const bool fnpf_only = c_.fnpf && !c_.sph.present;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string p = index_path(list, i);
+      const std::string nm = name(i);
+      if (clean(p + ".name")) {
+        const bool good = !nm.empty() && std::all_of(nm.begin(), nm.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
+        });
+        if (!good)
+          rd_.error(p + ".name", fmt::format("{} name '{}' is not allowed: use letters, digits, "
+                                             "'_', '.' and '-' (names become CSV headers)", what, nm));
+        const auto dup = std::find_if(seen.begin(), seen.end(),
+                                      [&](const auto& s) { return s.first == nm; });
+        if (dup != seen.end())
+          rd_.error(p + ".name", fmt::format("duplicate {} name '{}' (also {}[{}])", what, nm,
+                                             list, dup->second));
+        else
+          seen.emplace_back(nm, i);
+      }
+      if (!clean(p + ".x")) continue;
+      const double x = xof(i);
+      if (tank_ok_ && !contains(tank_, x)) {
+        rd_.error(p + ".x", fmt::format("{} '{}' at x = {} is outside the tank {}", what, nm, x,
+                                        show(tank_)));
+        continue;
+      }
+      const bool models_ok = (!c_.fnpf || domains_ok_) && (!c_.sph.present || sph_ok_);
+      if (!models_ok || (!c_.fnpf && !c_.sph.present)) continue;
+      const bool in_fnpf = std::any_of(domains_.begin(), domains_.end(),
+                                       [&](const Span& d) { return contains(d, x); });
+      const bool in_sph = c_.sph.present && contains(sph_, x);
+      if (in_fnpf || in_sph) continue;
+      if (fnpf_only)
+        rd_.error(p + ".x", fmt::format("{} '{}' at x = {} is outside every FNPF domain ({})",
+                                        what, nm, x, show_all(domains_)));
+      else
+        rd_.error(p + ".x", fmt::format("{} '{}' at x = {} is outside every model domain "
+                                        "(FNPF: {}; SPH: {})", what, nm, x,
+                                        domains_.empty() ? "none" : show_all(domains_),
+                                        c_.sph.present ? show(sph_) : "none"));
+    }
+  }
+
+  void probe_depths() {
+    if (!clean("water_depth") || !clean("bathymetry")) return;
+    for (std::size_t i = 0; i < c_.probes.size(); ++i) {
+      const std::string p = index_path("probes", i);
+      if (!clean(p + ".x") || !clean(p + ".z")) continue;
+      const auto& pr = c_.probes[i];
+      const double zb = c_.bed(pr.x);
+      if (pr.z < zb)
+        rd_.error(p + ".z", fmt::format("probe '{}' at z = {} is below the bed (z = {} at x = {})",
+                                        pr.name, pr.z, zb, pr.x));
+    }
+  }
+
+  void needs() {
+    if (!present("fnpf") && !present("sph"))
+      rd_.error("", "nothing to run: add an fnpf: or sph: section");
+    if (clean("initial.type") && c_.initial == "waves" && !present("waves"))
+      rd_.error("initial.type", "initial type 'waves' needs a waves: section");
+    if (c_.sph.wave_maker && !present("waves"))
+      rd_.error("sph.wave_maker", "a wave maker needs a waves: section (its height and period)");
+  }
+
+  // The only call into src/waves: a stand-alone build of the reader can stub it.
+  void wave_theory() {
+    if (!c_.waves || !clean("waves") || !clean("water_depth") || !clean("bathymetry") ||
+        !clean("gravity"))
+      return;
+    const double depth = generation_depth(c_);
+    if (!(depth > 0.0)) return;
+    const auto& w = *c_.waves;
+    const std::string what = fmt::format("cannot build the {} wave theory at depth {} m", w.type, depth);
+    try {
+      (void)waves::make_wave_theory(w, depth, c_.gravity);
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) {
+        const std::string key = case_key(d.key);
+        rd_.error(key, fmt::format("{}: {}", what, d.message));
+      }
+      if (e.diagnostics().empty()) rd_.error("waves", fmt::format("{}: {}", what, e.what()));
+    } catch (const std::exception& e) {
+      rd_.error("waves", fmt::format("{}: {}", what, e.what()));
+    } catch (...) {
+      rd_.error("waves", what);
+    }
+  }
+
+  // The key of the case file that a wave-theory diagnostic names (waves.height,
+  // waves.f_min_factor -> waves.f_min), when it is given in the file; else "waves".
+  std::string case_key(std::string key) const {
+    if (key == "waves.f_min_factor") key = "waves.f_min";
+    if (key == "waves.f_max_factor") key = "waves.f_max";
+    if (key.rfind("waves.", 0) == 0 && present(key)) return key;
+    return "waves";
+  }
+
+  Reader& rd_;
+  const Case& c_;
+  double eps_ = 1e-9;
+  bool tank_ok_ = false, domains_ok_ = false, sph_ok_ = false;
+  Span tank_, sph_;
+  std::vector<Span> domains_;
+};
+
+}  // namespace
+
+double generation_depth(const Case& c) {
+  if (c.fnpf) {
+    for (const auto& z : c.fnpf->relaxation_zones)
+      if (z.kind == "generate") return -c.bed(0.5 * (z.x_min + z.x_max));
+  }
+  if (c.coupling.present && c.coupling.source == "theory" && !c.coupling.regions.empty()) {
+    const auto& r = c.coupling.regions.front();
+    return -c.bed(0.5 * (r[0] + r[1]));
+  }
+  if (c.sph.present && c.sph.wave_maker) return -c.bed(c.sph.wave_maker_x);
+  return c.water_depth;
+}
+
+void check_case(Reader& reader, const Case& c) { Checker(reader, c).run(); }
+
+}  // namespace hywave::io

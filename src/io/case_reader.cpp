@@ -1,0 +1,342 @@
+// io::read_case: YAML case file -> Case (DESIGN §5). Reads every section with a
+// MapReader (which reports wrong types, bad choices, missing and unknown keys), then
+// runs the cross-section checks of case_checks.cpp, and throws one InputError that
+// lists every problem found.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <tuple>
+
+#include "io/case.hpp"
+#include "io/case_checks.hpp"
+#include "io/case_overrides.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace hywave::io {
+
+namespace {
+
+void read_depth_and_bed(MapReader& r, Case& c) {
+  Reader& rd = r.reader();
+  bool depth_given = false;
+  if (r.number("water_depth", c.water_depth)) {
+    if (c.water_depth <= 0.0) {
+      r.error("water_depth", fmt::format("must be > 0, got {} (a positive depth: the bed lies "
+                                         "at z = -water_depth)", c.water_depth));
+    } else {
+      depth_given = true;
+    }
+  }
+  auto b = r.map("bathymetry");
+  if (!b) {
+    if (!r.has("water_depth") && !r.has("bathymetry"))
+      r.error("water_depth", "missing required key 'water_depth' (the depth of a flat bed; or "
+                             "give bathymetry: {points: [[x, z], ...]})");
+    return;
+  }
+  Bathymetry bt;
+  b->number("smoothing", bt.smoothing, Bounds::ge(0));
+  const std::string pts = b->path("points");
+  if (b->pairs("points", bt.points, true)) {
+    bool ok = true;
+    if (bt.points.size() < 2) {
+      b->error("points", fmt::format("needs at least 2 points [x, z], got {}", bt.points.size()));
+      ok = false;
+    }
+    for (std::size_t i = 0; i < bt.points.size(); ++i) {
+      const auto& p = bt.points[i];
+      if (i > 0 && p[0] <= bt.points[i - 1][0]) {
+        rd.error(index_path(pts, i),
+                 fmt::format("bathymetry x must be strictly increasing: x = {} follows x = {}",
+                             p[0], bt.points[i - 1][0]));
+        ok = false;
+      }
+      if (p[1] >= 0.0) {
+        rd.error(index_path(pts, i),
+                 fmt::format("bed point at or above still water: z = {} at x = {}; the bed "
+                             "must lie below z = 0 (z is up, still water at 0)", p[1], p[0]));
+        ok = false;
+      }
+    }
+    if (ok) {
+      double deepest = 0.0;
+      for (const auto& p : bt.points) deepest = std::max(deepest, -p[1]);
+      if (!depth_given) {
+        if (rd.clean("water_depth")) c.water_depth = deepest;
+      } else if (std::abs(c.water_depth - deepest) > 1e-9 * deepest) {
+        r.error("water_depth",
+                fmt::format("water_depth {} differs from the deepest bathymetry point ({}); "
+                            "omit water_depth (it defaults to that depth) or make them agree",
+                            c.water_depth, deepest));
+      }
+    }
+  }
+  c.bathymetry = bt;
+}
+
+void read_time(MapReader& r, Case& c) {
+  auto t = r.map("time", true);
+  if (!t) return;
+  t->number("end", c.t_end, Bounds::gt(0), true);
+  t->number_or("dt", c.dt, "auto", Bounds::gt(0));
+  t->number("cfl", c.cfl, Bounds::in(0, 1, true, false));
+}
+
+void read_initial(MapReader& r, Case& c) {
+  auto i = r.map("initial");
+  if (!i) return;
+  i->choice("type", c.initial, {"still", "waves", "standing_wave"}, false, "initial type");
+  const bool standing = c.initial == "standing_wave";
+  i->number("amplitude", c.standing_amplitude, Bounds::gt(0), standing);
+  i->number("wavelength", c.standing_wavelength, Bounds::gt(0), standing);
+}
+
+void read_waves(MapReader& r, Case& c) {
+  auto w = r.map("waves");
+  if (!w) return;
+  waves::WaveParams p;
+  w->choice("type", p.type, {"linear", "stokes2", "stream_function", "jonswap"}, false,
+            "wave type");
+  const bool regular = p.type != "jonswap";
+  w->number("height", p.height, Bounds::gt(0), regular);
+  w->number("period", p.period, Bounds::gt(0), regular);
+  w->number("x_ref", p.x_ref);
+  w->number("ramp_time", c.ramp_time, Bounds::ge(0));
+  w->integer("order", p.order, Bounds::in(1, 64));
+  w->number("current", p.current);
+  w->number("hs", p.hs, Bounds::gt(0), !regular);
+  w->number("tp", p.tp, Bounds::gt(0), !regular);
+  w->number("gamma", p.gamma, Bounds::ge(1));
+  long long seed = static_cast<long long>(p.seed);
+  if (w->integer("seed", seed, Bounds::ge(0))) p.seed = static_cast<unsigned long long>(seed);
+  w->integer("components", p.components, Bounds::ge(1));
+  const bool fmin = w->number("f_min", p.f_min_factor, Bounds::gt(0));
+  const bool fmax = w->number("f_max", p.f_max_factor, Bounds::gt(0));
+  if ((fmin || fmax) && p.f_max_factor <= p.f_min_factor)
+    w->error(fmax ? "f_max" : "f_min",
+             fmt::format("the band needs f_min < f_max (multiples of 1/tp), got f_min = {}, "
+                         "f_max = {}", p.f_min_factor, p.f_max_factor));
+  c.waves = p;
+}
+
+void read_fnpf(MapReader& r, Case& c) {
+  auto fn = r.map("fnpf");
+  if (!fn) return;
+  FnpfSettings f;
+  for (auto& d : fn->maps("domains", "{x_min, x_max, nx, nz, sides}", true)) {
+    FnpfDomain dom;
+    d.number("x_min", dom.x_min, {}, true);
+    d.number("x_max", dom.x_max, {}, true);
+    d.integer("nx", dom.nx, {}, true);
+    d.integer("nz", dom.nz, {}, true);
+    d.choice("sides", dom.sides, {"walls", "periodic"}, false, "sides condition");
+    f.domains.push_back(dom);
+  }
+  const YAML::Node dn = fn->get("domains");
+  if (dn.IsDefined() && (dn.IsNull() || (dn.IsSequence() && dn.size() == 0)))
+    fn->error("domains", "needs at least one domain {x_min, x_max, nx, nz}");
+  if (fn->integer("order", f.order, Bounds::in(2, 10)) && f.order % 2 != 0)
+    fn->error("order", fmt::format("must be even (2, 4, 6, 8 or 10), got {}", f.order));
+  fn->choice("sigma", f.sigma, {"uniform", "clustered"}, false, "sigma spacing");
+  fn->number("sigma_stretch", f.sigma_stretch, Bounds::ge(0));
+  for (auto& z : fn->maps("relaxation_zones", "{x_min, x_max, kind}")) {
+    RelaxationZone zone;
+    z.number("x_min", zone.x_min, {}, true);
+    z.number("x_max", zone.x_max, {}, true);
+    z.choice("kind", zone.kind, {"generate", "absorb", "coupling"}, true, "kind");
+    z.number("beta", zone.beta, Bounds::gt(0));
+    f.relaxation_zones.push_back(zone);
+  }
+  if (auto s = fn->map("solver")) {
+    s->number("tolerance", f.tolerance, Bounds::gt(0));
+    s->integer("max_iterations", f.max_iterations, Bounds::ge(1));
+    s->integer("restart", f.restart, Bounds::ge(1));
+  }
+  if (fn->number_or("time_step", f.time_step_seconds, "same", Bounds::gt(0)))
+    f.time_step = f.time_step_seconds ? fmt::format("{}", *f.time_step_seconds) : "same";
+  fn->number("courant", f.courant, Bounds::gt(0));
+  if (auto flt = fn->map("filter")) {
+    flt->integer("every", f.filter_every, Bounds::ge(0));
+    const bool hw = flt->integer("half_width", f.filter_half_width, Bounds::ge(1));
+    const bool ord = flt->integer("order", f.filter_order, Bounds::ge(0));
+    const Reader& rd = fn->reader();
+    if ((hw || ord) && rd.clean(flt->path("half_width")) && rd.clean(flt->path("order")) &&
+        f.filter_order >= 2 * f.filter_half_width + 1)
+      flt->error(ord ? "order" : "half_width",
+                 fmt::format("the Savitzky-Golay order must be < 2 half_width + 1 = {} (the "
+                             "window), got order {}",
+                             2 * f.filter_half_width + 1, f.filter_order));
+  }
+  c.fnpf = f;
+}
+
+void read_interval(MapReader& m, std::array<double, 2>& out) {
+  m.number("x_min", out[0], {}, true);
+  m.number("x_max", out[1], {}, true);
+}
+
+void read_sph(MapReader& r, Case& c) {
+  auto s = r.map("sph");
+  if (!s) return;
+  SphSettings& p = c.sph;
+  p.present = true;
+  s->number("x_min", p.x_min, {}, true);
+  s->number("x_max", p.x_max, {}, true);
+  s->number("dx", p.dx, Bounds::gt(0), true);
+  s->number("h_over_dx", p.h_over_dx, Bounds::gt(0));
+  s->choice("kernel", p.kernel, {"gaussian", "wendland_c2"}, false, "kernel");
+  s->number_or("c0", p.c0, "auto", Bounds::gt(0));
+  s->number("delta", p.delta, Bounds::ge(0));
+  s->number("alpha", p.alpha, Bounds::ge(0));
+  for (auto& z : s->maps("damping_zones", "{x_min, x_max}")) {
+    std::array<double, 2> iv{0.0, 0.0};
+    read_interval(z, iv);
+    p.damping_zones.push_back(iv);
+  }
+  if (auto w = s->map("wave_maker")) {
+    p.wave_maker = true;
+    w->choice("type", p.wave_maker_type, {"piston"}, false, "wave maker type");
+    w->number("x", p.wave_maker_x);
+    w->integer("order", p.wave_maker_order, Bounds::in(1, 2));
+  }
+}
+
+void read_coupling(MapReader& r, Case& c) {
+  auto m = r.map("coupling");
+  if (!m) return;
+  CouplingSettings& p = c.coupling;
+  p.present = true;
+  m->choice("source", p.source, {"fnpf", "theory", "still", "current"}, false,
+            "coupling source");
+  m->number("current", p.current);
+  for (auto& z : m->maps("regions", "{x_min, x_max}", true)) {
+    std::array<double, 2> iv{0.0, 0.0};
+    read_interval(z, iv);
+    p.regions.push_back(iv);
+  }
+  const YAML::Node rn = m->get("regions");
+  if (rn.IsDefined() && (rn.IsNull() || (rn.IsSequence() && rn.size() == 0)))
+    m->error("regions", "needs at least one coupling region {x_min, x_max}");
+  m->number("beta", p.beta, Bounds::gt(0));
+}
+
+void read_points(MapReader& r, Case& c) {
+  for (auto& g : r.maps("gauges", "{name, x}")) {
+    Gauge gauge;
+    g.text("name", gauge.name, true);
+    g.number("x", gauge.x, {}, true);
+    c.gauges.push_back(gauge);
+  }
+  for (auto& p : r.maps("probes", "{name, x, z}")) {
+    Probe probe;
+    p.text("name", probe.name, true);
+    p.number("x", probe.x, {}, true);
+    p.number("z", probe.z, {}, true);
+    c.probes.push_back(probe);
+  }
+  if (auto o = r.map("output")) {
+    o->number("gauges_every", c.gauges_every, Bounds::gt(0));
+    o->number("fields_every", c.fields_every, Bounds::ge(0));
+    o->number("progress_every", c.progress_every, Bounds::gt(0));
+  }
+}
+
+void read_sections(Reader& rd, Case& c) {
+  MapReader r = rd.root();
+  if (r.text("name", c.name, true) && c.name.empty()) r.error("name", "must not be empty");
+  r.number("gravity", c.gravity, Bounds::gt(0));
+  r.number("density", c.rho0, Bounds::gt(0));
+  read_depth_and_bed(r, c);
+  if (auto t = r.map("tank", true)) {
+    t->number("x_min", c.tank_x_min, {}, true);
+    t->number("x_max", c.tank_x_max, {}, true);
+  }
+  read_time(r, c);
+  read_initial(r, c);
+  read_waves(r, c);
+  read_fnpf(r, c);
+  read_sph(r, c);
+  read_coupling(r, c);
+  read_points(r, c);
+}
+
+[[noreturn]] void fail(const std::string& file, int line, int column, const std::string& msg) {
+  throw InputError(std::vector<Diagnostic>{Diagnostic{file, line, column, "", msg}});
+}
+
+}  // namespace
+
+double Case::bed(double x) const {
+  if (!bathymetry || bathymetry->points.empty()) return -water_depth;
+  const auto& p = bathymetry->points;
+  if (x <= p.front()[0]) return p.front()[1];
+  if (x >= p.back()[0]) return p.back()[1];
+  const auto it = std::upper_bound(p.begin(), p.end(), x,
+                                   [](double v, const std::array<double, 2>& q) { return v < q[0]; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  const double s = (x - a[0]) / (b[0] - a[0]);
+  return a[1] + s * (b[1] - a[1]);
+}
+
+Case read_case_text(const std::string& text, const std::string& file,
+                    const std::vector<Override>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    const bool located = !e.mark.is_null();
+    fail(file, located ? e.mark.line + 1 : 0, located ? e.mark.column + 1 : 0,
+         "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) {
+    if (overrides.empty()) fail(file, 0, 0, "the case file is empty");
+    root = YAML::Node(YAML::NodeType::Map);
+  }
+  if (!root.IsMap())
+    fail(file, root.Mark().line + 1, root.Mark().column + 1,
+         fmt::format("the case file must be a map of keys (name:, tank:, time:, fnpf:, ...), "
+                     "got {}", describe(root)));
+
+  std::vector<Diagnostic> diags;
+  const auto set_paths = apply_overrides(root, overrides, diags);
+  Reader reader(file, root);
+  Case c;
+  c.file = file;
+  try {
+    read_sections(reader, c);
+    check_case(reader, c);
+    reader.report_unknown_keys();
+  } catch (const YAML::Exception& e) {  // not expected: the reader converts nothing by throwing
+    reader.error(e.mark, "", "cannot read the case: " + e.msg);
+  }
+  auto& found = reader.diagnostics();
+  attribute_to_overrides(found, set_paths);
+  diags.insert(diags.end(), found.begin(), found.end());
+  if (diags.empty()) return c;
+  // File order; command-line and unlocated problems last.
+  std::stable_sort(diags.begin(), diags.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    const auto rank = [](const Diagnostic& d) {
+      return std::make_tuple(d.file == "--set" ? 1 : 0, d.line > 0 ? 0 : 1, d.line, d.column);
+    };
+    return rank(a) < rank(b);
+  });
+  throw InputError(std::move(diags));
+}
+
+Case read_case(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, 0, 0, fmt::format("cannot open the case file: {}", std::strerror(errno)));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) fail(path, 0, 0, "cannot read the case file");
+  return read_case_text(ss.str(), path, overrides);
+}
+
+}  // namespace hywave::io

@@ -1,0 +1,529 @@
+// io::read_case: a full case reads with the right values and defaults; every broken
+// case in cases/invalid/ is reported with the right key, line and suggestion.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+namespace {
+
+using hywave::Diagnostic;
+using hywave::InputError;
+using hywave::io::Case;
+using hywave::io::Override;
+using hywave::io::read_case;
+using hywave::io::read_case_text;
+
+std::string invalid_case(const std::string& name) {
+  return std::string(HYWAVE_SOURCE_DIR) + "/cases/invalid/" + name;
+}
+
+std::string dump(const std::vector<Diagnostic>& ds) {
+  std::string s;
+  for (const auto& d : ds) s += d.format() + "\n";
+  return s;
+}
+
+// The diagnostics read_case throws for `path` (a test failure when it does not throw).
+std::vector<Diagnostic> problems_of_file(const std::string& path,
+                                         const std::vector<Override>& overrides = {}) {
+  try {
+    read_case(path, overrides);
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  ADD_FAILURE() << path << " was accepted; expected an InputError";
+  return {};
+}
+
+std::vector<Diagnostic> problems_of_text(const std::string& text,
+                                         const std::vector<Override>& overrides = {}) {
+  try {
+    read_case_text(text, "test.yaml", overrides);
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  ADD_FAILURE() << "the case was accepted; expected an InputError";
+  return {};
+}
+
+const Diagnostic* with_key(const std::vector<Diagnostic>& ds, const std::string& key) {
+  for (const auto& d : ds)
+    if (d.key == key) return &d;
+  return nullptr;
+}
+
+// One broken file, exactly one problem: at `key`, on `line`, message containing `text`.
+void expect_single(const std::string& file, const std::string& key, int line,
+                   const std::string& text) {
+  SCOPED_TRACE(file);
+  const auto ds = problems_of_file(invalid_case(file));
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, key) << dump(ds);
+  EXPECT_EQ(ds[0].line, line) << dump(ds);
+  EXPECT_GT(ds[0].column, 0) << dump(ds);
+  EXPECT_EQ(ds[0].file, invalid_case(file));
+  EXPECT_NE(ds[0].message.find(text), std::string::npos) << dump(ds);
+}
+
+// A coupled case with every section and most keys away from their defaults.
+const char* const kFullCase = R"(
+name: regular_wave_case1
+gravity: 9.80
+density: 1025.0
+bathymetry:
+  points: [[0, -0.66], [10, -0.66], [20, -0.33], [40, -0.33]]
+  smoothing: 0.2
+tank: {x_min: 0.0, x_max: 40.0}
+time: {end: 30.0, dt: 0.001, cfl: 0.2}
+initial: {type: still}
+waves:
+  type: stokes2
+  height: 0.1
+  period: 2.0
+  x_ref: 1.0
+  ramp_time: 4.0
+  order: 24
+  current: 0.05
+fnpf:
+  domains:
+    - {x_min: 0.0, x_max: 19.6, nx: 900, nz: 10, sides: walls}
+  order: 4
+  sigma: clustered
+  sigma_stretch: 2.0
+  relaxation_zones:
+    - {x_min: 0.0, x_max: 4.0, kind: generate}
+    - {x_min: 15.0, x_max: 19.6, kind: coupling, beta: 3.0}
+  solver: {tolerance: 1.0e-9, max_iterations: 40, restart: 15}
+  time_step: 0.004
+  courant: 0.8
+  filter: {every: 10, half_width: 5, order: 3}
+sph:
+  x_min: 15.0
+  x_max: 40.0
+  dx: 0.01
+  h_over_dx: 1.5
+  kernel: wendland_c2
+  c0: 30.0
+  delta: 0.12
+  alpha: 0.02
+  damping_zones: [{x_min: 35.0, x_max: 40.0}]
+  wave_maker: {type: piston, x: 15.5, order: 1}
+coupling:
+  source: fnpf
+  current: 0.0
+  regions: [{x_min: 15.0, x_max: 19.6}]
+  beta: 3.0
+gauges: [{name: g25, x: 25.0}, {name: g5, x: 5.0}]
+probes: [{name: p1, x: 25.0, z: -0.2}]
+output: {gauges_every: 0.02, fields_every: 0.5, progress_every: 5.0}
+)";
+
+// The smallest FNPF flume: only required keys.
+const char* const kMinimalCase = R"(
+name: minimal
+water_depth: 0.5
+tank: {x_min: 0, x_max: 10}
+time: {end: 5}
+fnpf:
+  domains: [{x_min: 0, x_max: 10, nx: 101, nz: 8}]
+)";
+
+TEST(CaseReader, FullCaseReadsEverySection) {
+  const Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_EQ(c.file, "full.yaml");
+  EXPECT_EQ(c.name, "regular_wave_case1");
+  EXPECT_DOUBLE_EQ(c.gravity, 9.80);
+  EXPECT_DOUBLE_EQ(c.rho0, 1025.0);
+  ASSERT_TRUE(c.bathymetry.has_value());
+  EXPECT_EQ(c.bathymetry->points.size(), 4u);
+  EXPECT_DOUBLE_EQ(c.bathymetry->smoothing, 0.2);
+  EXPECT_DOUBLE_EQ(c.water_depth, 0.66);  // the deepest bed point
+  EXPECT_DOUBLE_EQ(c.tank_x_min, 0.0);
+  EXPECT_DOUBLE_EQ(c.tank_x_max, 40.0);
+  EXPECT_DOUBLE_EQ(c.t_end, 30.0);
+  ASSERT_TRUE(c.dt.has_value());
+  EXPECT_DOUBLE_EQ(*c.dt, 0.001);
+  EXPECT_DOUBLE_EQ(c.cfl, 0.2);
+  EXPECT_EQ(c.initial, "still");
+
+  ASSERT_TRUE(c.waves.has_value());
+  EXPECT_EQ(c.waves->type, "stokes2");
+  EXPECT_DOUBLE_EQ(c.waves->height, 0.1);
+  EXPECT_DOUBLE_EQ(c.waves->period, 2.0);
+  EXPECT_DOUBLE_EQ(c.waves->x_ref, 1.0);
+  EXPECT_EQ(c.waves->order, 24);
+  EXPECT_DOUBLE_EQ(c.waves->current, 0.05);
+  EXPECT_DOUBLE_EQ(c.ramp_time, 4.0);
+
+  ASSERT_TRUE(c.fnpf.has_value());
+  const auto& f = *c.fnpf;
+  ASSERT_EQ(f.domains.size(), 1u);
+  EXPECT_DOUBLE_EQ(f.domains[0].x_max, 19.6);
+  EXPECT_EQ(f.domains[0].nx, 900);
+  EXPECT_EQ(f.domains[0].nz, 10);
+  EXPECT_EQ(f.domains[0].sides, "walls");
+  EXPECT_EQ(f.order, 4);
+  EXPECT_EQ(f.sigma, "clustered");
+  EXPECT_DOUBLE_EQ(f.sigma_stretch, 2.0);
+  ASSERT_EQ(f.relaxation_zones.size(), 2u);
+  EXPECT_EQ(f.relaxation_zones[0].kind, "generate");
+  EXPECT_DOUBLE_EQ(f.relaxation_zones[0].beta, 3.5);  // default
+  EXPECT_EQ(f.relaxation_zones[1].kind, "coupling");
+  EXPECT_DOUBLE_EQ(f.relaxation_zones[1].beta, 3.0);
+  EXPECT_DOUBLE_EQ(f.tolerance, 1e-9);
+  EXPECT_EQ(f.max_iterations, 40);
+  EXPECT_EQ(f.restart, 15);
+  EXPECT_EQ(f.time_step, "0.004");
+  ASSERT_TRUE(f.time_step_seconds.has_value());
+  EXPECT_DOUBLE_EQ(*f.time_step_seconds, 0.004);
+  EXPECT_DOUBLE_EQ(f.courant, 0.8);
+  EXPECT_EQ(f.filter_every, 10);
+  EXPECT_EQ(f.filter_half_width, 5);
+  EXPECT_EQ(f.filter_order, 3);
+
+  EXPECT_TRUE(c.sph.present);
+  EXPECT_DOUBLE_EQ(c.sph.x_min, 15.0);
+  EXPECT_DOUBLE_EQ(c.sph.dx, 0.01);
+  EXPECT_DOUBLE_EQ(c.sph.h_over_dx, 1.5);
+  EXPECT_EQ(c.sph.kernel, "wendland_c2");
+  ASSERT_TRUE(c.sph.c0.has_value());
+  EXPECT_DOUBLE_EQ(*c.sph.c0, 30.0);
+  EXPECT_DOUBLE_EQ(c.sph.delta, 0.12);
+  EXPECT_DOUBLE_EQ(c.sph.alpha, 0.02);
+  ASSERT_EQ(c.sph.damping_zones.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.sph.damping_zones[0][0], 35.0);
+  EXPECT_TRUE(c.sph.wave_maker);
+  EXPECT_EQ(c.sph.wave_maker_type, "piston");
+  EXPECT_DOUBLE_EQ(c.sph.wave_maker_x, 15.5);
+  EXPECT_EQ(c.sph.wave_maker_order, 1);
+
+  EXPECT_TRUE(c.coupling.present);
+  EXPECT_EQ(c.coupling.source, "fnpf");
+  ASSERT_EQ(c.coupling.regions.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.coupling.regions[0][1], 19.6);
+  EXPECT_DOUBLE_EQ(c.coupling.beta, 3.0);
+
+  ASSERT_EQ(c.gauges.size(), 2u);
+  EXPECT_EQ(c.gauges[1].name, "g5");
+  EXPECT_DOUBLE_EQ(c.gauges[1].x, 5.0);
+  ASSERT_EQ(c.probes.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.probes[0].z, -0.2);
+  EXPECT_DOUBLE_EQ(c.gauges_every, 0.02);
+  EXPECT_DOUBLE_EQ(c.fields_every, 0.5);
+  EXPECT_DOUBLE_EQ(c.progress_every, 5.0);
+}
+
+TEST(CaseReader, MinimalCaseGetsTheDefaults) {
+  const Case c = read_case_text(kMinimalCase, "min.yaml");
+  EXPECT_DOUBLE_EQ(c.gravity, 9.81);
+  EXPECT_DOUBLE_EQ(c.rho0, 1000.0);
+  EXPECT_DOUBLE_EQ(c.water_depth, 0.5);
+  EXPECT_FALSE(c.bathymetry.has_value());
+  EXPECT_FALSE(c.dt.has_value());
+  EXPECT_DOUBLE_EQ(c.cfl, 0.25);
+  EXPECT_EQ(c.initial, "still");
+  EXPECT_FALSE(c.waves.has_value());
+  ASSERT_TRUE(c.fnpf.has_value());
+  EXPECT_EQ(c.fnpf->order, 6);
+  EXPECT_EQ(c.fnpf->domains[0].sides, "walls");
+  EXPECT_EQ(c.fnpf->time_step, "same");
+  EXPECT_FALSE(c.fnpf->time_step_seconds.has_value());
+  EXPECT_EQ(c.fnpf->max_iterations, 50);
+  EXPECT_FALSE(c.sph.present);
+  EXPECT_FALSE(c.coupling.present);
+  EXPECT_TRUE(c.gauges.empty());
+  EXPECT_DOUBLE_EQ(c.gauges_every, 0.01);
+  EXPECT_DOUBLE_EQ(c.fields_every, 0.0);
+}
+
+TEST(CaseReader, IrregularAndStandingWaves) {
+  const Case j = read_case_text(kMinimalCase, "j.yaml",
+                                {{"waves", "{type: jonswap, hs: 0.15, tp: 2.0, gamma: 2.0, seed: 7, "
+                                           "components: 128, f_min: 0.6, f_max: 2.5}"}});
+  ASSERT_TRUE(j.waves.has_value());
+  EXPECT_EQ(j.waves->type, "jonswap");
+  EXPECT_DOUBLE_EQ(j.waves->hs, 0.15);
+  EXPECT_DOUBLE_EQ(j.waves->tp, 2.0);
+  EXPECT_DOUBLE_EQ(j.waves->gamma, 2.0);
+  EXPECT_EQ(j.waves->seed, 7u);
+  EXPECT_EQ(j.waves->components, 128);
+  EXPECT_DOUBLE_EQ(j.waves->f_min_factor, 0.6);
+  EXPECT_DOUBLE_EQ(j.waves->f_max_factor, 2.5);
+
+  const auto ds = problems_of_text(kMinimalCase, {{"waves", "{type: jonswap, hs: 0.15}"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "waves.tp");
+
+  const Case s = read_case_text(kMinimalCase, "s.yaml",
+                                {{"initial", "{type: standing_wave, amplitude: 0.01, wavelength: 2}"}});
+  EXPECT_EQ(s.initial, "standing_wave");
+  EXPECT_DOUBLE_EQ(s.standing_amplitude, 0.01);
+  EXPECT_DOUBLE_EQ(s.standing_wavelength, 2.0);
+  const auto ds2 = problems_of_text(kMinimalCase, {{"initial.type", "standing_wave"}});
+  EXPECT_NE(with_key(ds2, "initial.amplitude"), nullptr) << dump(ds2);
+  EXPECT_NE(with_key(ds2, "initial.wavelength"), nullptr) << dump(ds2);
+}
+
+TEST(CaseReader, BedIsFlatOrPiecewiseLinear) {
+  const Case flat = read_case_text(kMinimalCase, "min.yaml");
+  EXPECT_DOUBLE_EQ(flat.bed(3.0), -0.5);
+  const Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_DOUBLE_EQ(c.bed(5.0), -0.66);
+  EXPECT_NEAR(c.bed(15.0), -0.495, 1e-12);  // halfway down the slope 10..20
+  EXPECT_DOUBLE_EQ(c.bed(30.0), -0.33);
+  EXPECT_DOUBLE_EQ(c.bed(-1.0), -0.66);  // constant beyond the points
+  EXPECT_DOUBLE_EQ(c.bed(45.0), -0.33);
+}
+
+// ---------------------------------------------------------------- cases/invalid
+
+TEST(CaseReaderInvalid, UnknownKeySuggestsTheValidOne) {
+  expect_single("unknown_key.yaml", "fnpf.domains[0].side", 15, "did you mean 'sides'?");
+  const auto ds = problems_of_file(invalid_case("unknown_key.yaml"));
+  ASSERT_FALSE(ds.empty());
+  EXPECT_NE(ds[0].message.find("valid keys: x_min, x_max, nx, nz, sides"), std::string::npos)
+      << dump(ds);
+}
+
+TEST(CaseReaderInvalid, MisspelledKindSuggestsTheChoice) {
+  expect_single("misspelled_kind.yaml", "fnpf.relaxation_zones[1].kind", 19,
+                "did you mean 'absorb'?");
+  const auto ds = problems_of_file(invalid_case("misspelled_kind.yaml"));
+  ASSERT_FALSE(ds.empty());
+  EXPECT_NE(ds[0].message.find("choices: generate, absorb, coupling"), std::string::npos);
+}
+
+TEST(CaseReaderInvalid, WrongType) {
+  expect_single("wrong_type.yaml", "time.end", 7, "expected a number, got '30 s'");
+}
+
+TEST(CaseReaderInvalid, NegativeDepth) {
+  expect_single("negative_depth.yaml", "water_depth", 5, "must be > 0, got -0.66");
+}
+
+TEST(CaseReaderInvalid, ZoneOutsideTheDomain) {
+  expect_single("zone_outside_domain.yaml", "fnpf.relaxation_zones[1]", 19,
+                "does not lie inside an FNPF domain");
+}
+
+TEST(CaseReaderInvalid, DomainOutsideTheTank) {
+  expect_single("domain_outside_tank.yaml", "fnpf.domains[0]", 15, "outside the tank [0, 40]");
+}
+
+TEST(CaseReaderInvalid, TooFewGridPointsForTheStencil) {
+  expect_single("too_few_points.yaml", "fnpf.domains[0].nx", 15,
+                "too few grid points for the order-6 stencil: need nx ≥ 7");
+}
+
+TEST(CaseReaderInvalid, MissingRequiredKey) {
+  expect_single("missing_required.yaml", "fnpf.domains[0].nz", 15,
+                "missing required key 'nz' in fnpf.domains[0]");
+}
+
+TEST(CaseReaderInvalid, OverlappingZones) {
+  expect_single("overlapping_zones.yaml", "fnpf.relaxation_zones[1]", 19,
+                "overlaps fnpf.relaxation_zones[0]");
+}
+
+TEST(CaseReaderInvalid, NonMonotonicBathymetry) {
+  expect_single("nonmonotonic_bathymetry.yaml", "bathymetry.points[3]", 10,
+                "strictly increasing: x = 20 follows x = 25");
+}
+
+TEST(CaseReaderInvalid, GaugeOutsideTheDomain) {
+  expect_single("gauge_outside_domain.yaml", "gauges[1].x", 23,
+                "'g35' at x = 35 is outside every FNPF domain ([0, 30])");
+}
+
+TEST(CaseReaderInvalid, MultipleErrorsAreAllReported) {
+  const auto ds = problems_of_file(invalid_case("multiple_errors.yaml"));
+  ASSERT_EQ(ds.size(), 5u) << dump(ds);
+  struct Expect {
+    std::string key;
+    int line;
+    std::string text;
+  };
+  const std::vector<Expect> expected = {
+      {"gravty", 4, "did you mean 'gravity'?"},
+      {"time.cfl", 7, "must be in (0, 1], got 1.5"},
+      {"fnpf.domains[0].nz", 15, "need nz ≥ 3"},
+      {"fnpf.relaxation_zones[1].kind", 19, "did you mean 'absorb'?"},
+      {"gauges[1].name", 23, "duplicate gauge name 'g10'"},
+  };
+  for (std::size_t i = 0; i < expected.size(); ++i) {  // sorted by line
+    EXPECT_EQ(ds[i].key, expected[i].key) << dump(ds);
+    EXPECT_EQ(ds[i].line, expected[i].line) << dump(ds);
+    EXPECT_NE(ds[i].message.find(expected[i].text), std::string::npos) << dump(ds);
+  }
+}
+
+TEST(CaseReaderInvalid, EveryFileIsRejected) {
+  for (const char* f : {"unknown_key.yaml", "misspelled_kind.yaml", "wrong_type.yaml",
+                        "negative_depth.yaml", "zone_outside_domain.yaml",
+                        "domain_outside_tank.yaml", "too_few_points.yaml", "missing_required.yaml",
+                        "overlapping_zones.yaml", "nonmonotonic_bathymetry.yaml",
+                        "gauge_outside_domain.yaml", "breaking_wave.yaml", "multiple_errors.yaml"})
+    EXPECT_THROW(read_case(invalid_case(f)), InputError) << f;
+}
+
+// ---------------------------------------------------------------- other problems
+
+TEST(CaseReader, ChoiceSuggestion) {
+  const auto ds = problems_of_text(kFullCase, {{"sph.kernel", "wendland"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "sph.kernel");
+  EXPECT_NE(ds[0].message.find("'wendland' is not a valid kernel; did you mean 'wendland_c2'? "
+                               "choices: gaussian, wendland_c2"),
+            std::string::npos)
+      << dump(ds);
+}
+
+TEST(CaseReader, TypeMessages) {
+  const auto ds = problems_of_text(R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0, x_max: 10}
+time: {end: 5, dt: aut}
+fnpf:
+  domains: [{x_min: 0, x_max: 10, nx: 100.5, nz: 8}]
+bathymetry: {points: [0, 1]}
+)");
+  ASSERT_EQ(ds.size(), 4u) << dump(ds);
+  EXPECT_NE(with_key(ds, "time.dt"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "time.dt")->message.find("did you mean 'auto'"), std::string::npos);
+  EXPECT_EQ(with_key(ds, "time.dt")->line, 5);
+  ASSERT_NE(with_key(ds, "fnpf.domains[0].nx"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "fnpf.domains[0].nx")->message.find("expected an integer, got '100.5'"),
+            std::string::npos);
+  ASSERT_NE(with_key(ds, "bathymetry.points[0]"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "bathymetry.points[0]")->message.find("expected a list of [x, z] pairs"),
+            std::string::npos);
+}
+
+TEST(CaseReader, YamlSyntaxErrorIsLocated) {
+  const auto ds = problems_of_text("name: a\ntank: {x_min: 0, x_max: 10\ntime: {end: 1}\n");
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(ds[0].message.find("YAML syntax error"), std::string::npos);
+  EXPECT_GT(ds[0].line, 0);
+  EXPECT_EQ(ds[0].file, "test.yaml");
+}
+
+TEST(CaseReader, MissingFileAndEmptyFile) {
+  const auto ds = problems_of_file("/nonexistent/hywave/case.yaml");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].file, "/nonexistent/hywave/case.yaml");
+  EXPECT_NE(ds[0].message.find("cannot open"), std::string::npos);
+  const auto empty = problems_of_text("");
+  ASSERT_EQ(empty.size(), 1u);
+  EXPECT_NE(empty[0].message.find("empty"), std::string::npos);
+}
+
+TEST(CaseReader, CrossSectionChecks) {
+  const auto ds = problems_of_text(R"(name: x
+water_depth: 0.5
+tank: {x_min: 0, x_max: 10}
+time: {end: 5}
+initial: {type: waves}
+coupling: {source: fnpf, regions: [{x_min: 1, x_max: 2}]}
+gauges: [{name: "bad name", x: 1}]
+)");
+  EXPECT_NE(with_key(ds, ""), nullptr) << dump(ds);  // nothing to run
+  EXPECT_NE(with_key(ds, "initial.type"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling.source"), nullptr) << dump(ds);
+  ASSERT_NE(with_key(ds, "gauges[0].name"), nullptr) << dump(ds);
+  EXPECT_EQ(with_key(ds, "gauges[0].name")->line, 7);
+  EXPECT_EQ(ds.size(), 5u) << dump(ds);
+}
+
+TEST(CaseReader, BathymetryMustCoverTheTankAndStayBelowWater) {
+  const auto ds = problems_of_text(kMinimalCase, {{"bathymetry", "{points: [[1, -0.5], [10, -0.5]]}"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "bathymetry.points");  // starts at x = 1 > tank x_min = 0
+  EXPECT_NE(ds[0].message.find("covers x in [1, 10] but the tank spans [0, 10]"), std::string::npos);
+  const auto dry = problems_of_text(kMinimalCase,
+                                    {{"bathymetry", "{points: [[0, -0.5], [5, 0.1], [10, -0.5]]}"}});
+  ASSERT_EQ(dry.size(), 1u) << dump(dry);
+  EXPECT_EQ(dry[0].key, "bathymetry.points[1]");
+  EXPECT_NE(dry[0].message.find("at or above still water"), std::string::npos);
+}
+
+TEST(CaseReaderInvalid, WaveBeyondBreaking) {
+  // make_wave_theory rejects the wave; its message comes back located at waves.height.
+  expect_single("breaking_wave.yaml", "waves.height", 10, "cannot build the stokes2 wave theory");
+}
+
+// ---------------------------------------------------------------- --set
+
+TEST(CaseReaderOverrides, ValuesAndIndexPaths) {
+  const Case c = read_case_text(kFullCase, "full.yaml",
+                                {{"fnpf.domains.0.nx", "1200"},
+                                 {"time.dt", "auto"},
+                                 {"sph.kernel", "gaussian"},
+                                 {"gauges", "[{name: a, x: 1.5}]"},
+                                 {"fnpf.solver.tolerance", "1e-6"},
+                                 {"output.fields_every", "0"}});
+  EXPECT_EQ(c.fnpf->domains[0].nx, 1200);
+  EXPECT_FALSE(c.dt.has_value());
+  EXPECT_EQ(c.sph.kernel, "gaussian");
+  ASSERT_EQ(c.gauges.size(), 1u);
+  EXPECT_EQ(c.gauges[0].name, "a");
+  EXPECT_DOUBLE_EQ(c.fnpf->tolerance, 1e-6);
+  EXPECT_DOUBLE_EQ(c.fields_every, 0.0);
+}
+
+TEST(CaseReaderOverrides, NewKeysAndSections) {
+  const Case c = read_case_text(kMinimalCase, "min.yaml",
+                                {{"waves.height", "0.05"},
+                                 {"waves.period", "1.5"},
+                                 {"fnpf.relaxation_zones", "[{x_min: 0, x_max: 2, kind: generate}]"},
+                                 {"fnpf.domains.0.sides", "periodic"}});
+  ASSERT_TRUE(c.waves.has_value());
+  EXPECT_DOUBLE_EQ(c.waves->height, 0.05);
+  EXPECT_EQ(c.fnpf->relaxation_zones.size(), 1u);
+  EXPECT_EQ(c.fnpf->domains[0].sides, "periodic");
+}
+
+TEST(CaseReaderOverrides, FixesABrokenFile) {
+  const Case c = read_case(invalid_case("negative_depth.yaml"), {{"water_depth", "0.66"}});
+  EXPECT_DOUBLE_EQ(c.water_depth, 0.66);
+}
+
+TEST(CaseReaderOverrides, BadPathsAreReportedAsSet) {
+  const auto ds = problems_of_text(kFullCase, {{"fnpf.domains.3.nx", "900"},
+                                               {"name.first", "x"},
+                                               {"fnpf.domains.x.nx", "9"},
+                                               {"time.end", "[1, 2"}});
+  ASSERT_EQ(ds.size(), 4u) << dump(ds);
+  for (const auto& d : ds) {
+    EXPECT_EQ(d.file, "--set") << dump(ds);
+    EXPECT_EQ(d.line, 0);
+  }
+  ASSERT_NE(with_key(ds, "fnpf.domains.3.nx"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "fnpf.domains.3.nx")->message.find("past the end of fnpf.domains"),
+            std::string::npos);
+  EXPECT_NE(with_key(ds, "name.first"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "fnpf.domains.x.nx"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "time.end"), nullptr) << dump(ds);
+}
+
+TEST(CaseReaderOverrides, BadValuesAndUnknownKeysFromSetNameSet) {
+  const auto ds = problems_of_text(kFullCase, {{"fnpf.ordr", "4"},
+                                               {"fnpf.domains.0.nx", "3"},
+                                               {"sph.dx", "-1"}});
+  ASSERT_EQ(ds.size(), 3u) << dump(ds);
+  const Diagnostic* unknown = with_key(ds, "fnpf.ordr");
+  ASSERT_NE(unknown, nullptr) << dump(ds);
+  EXPECT_EQ(unknown->file, "--set");
+  EXPECT_NE(unknown->message.find("did you mean 'order'?"), std::string::npos);
+  ASSERT_NE(with_key(ds, "fnpf.domains[0].nx"), nullptr) << dump(ds);
+  EXPECT_EQ(with_key(ds, "fnpf.domains[0].nx")->file, "--set");
+  ASSERT_NE(with_key(ds, "sph.dx"), nullptr) << dump(ds);
+  EXPECT_EQ(with_key(ds, "sph.dx")->file, "--set");
+}
+
+}  // namespace
