@@ -156,6 +156,10 @@ void LaplaceSolver::factorise_preconditioner(bool linearised) {
   Eigen::SparseMatrix<double> M(n_, n_);
   M.setFromTriplets(t.begin(), t.end());
   M.makeCompressed();
+  // half-bandwidth nz + 1 with sigma-fastest ordering; periodic sides wrap around instead
+  use_band_ = band_lu_.factorise(M, nz + 2);
+  stats_.banded_preconditioner = use_band_;
+  if (use_band_) return;
   lu_.compute(M);
   if (lu_.info() != Eigen::Success)
     throw std::runtime_error("FNPF: factorisation of the preconditioner failed (singular operator)");
@@ -169,6 +173,7 @@ bool LaplaceSolver::solve(const double* phi_s, std::vector<double>& Phi) {
     for (int j = 0; j < nzu_; ++j) x_[i * nzu_ + j] = Phi[(i + a) * nz + j];
   auto A = [this](const double* in, double* out) { apply(in, zeros_top_.data(), out); };
   auto Minv = [this](const double* in, double* out) {
+    if (use_band_) return band_lu_.solve(in, out);
     Eigen::Map<const Eigen::VectorXd> v(in, n_);
     Eigen::Map<Eigen::VectorXd> z(out, n_);
     z = lu_.solve(v);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "fnpf/banded_lu.hpp"
 #include "fnpf/gmres.hpp"
 #include "fnpf/sigma_grid.hpp"
 
@@ -26,6 +27,7 @@ struct SolveStats {
   long iterations = 0;
   int max_iterations = 0;
   int refactorisations = 0;
+  bool banded_preconditioner = false;
 };
 
 class LaplaceSolver {
@@ -70,6 +72,9 @@ class LaplaceSolver {
   mutable std::vector<double> F_, Fs_;
   std::vector<double> zeros_top_, b_, x_;
   std::unique_ptr<Gmres> gmres_;
+  // preconditioner: banded LU when the operator is banded (walls), else pivoting sparse LU
+  BandedLU band_lu_;
+  bool use_band_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   SolveStats stats_;
 };
