@@ -319,6 +319,16 @@ TEST(CaseReaderInvalid, TooFewGridPointsForTheStencil) {
                 "too few grid points for the order-6 stencil: need nx ≥ 7");
 }
 
+TEST(CaseReaderInvalid, StencilNeedsOrderPlusOnePoints) {
+  const auto ds = problems_of_file(invalid_case("too_few_points.yaml"), {{"fnpf.domains.0.nx", "6"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].file, "--set");
+  EXPECT_NE(ds[0].message.find("need nx ≥ 7, got 6"), std::string::npos) << dump(ds);
+  EXPECT_EQ(read_case(invalid_case("too_few_points.yaml"), {{"fnpf.domains.0.nx", "7"}})
+                .fnpf->domains[0].nx, 7);
+  EXPECT_NO_THROW(read_case(invalid_case("too_few_points.yaml"), {{"fnpf.order", "4"}}));
+}
+
 TEST(CaseReaderInvalid, MissingRequiredKey) {
   expect_single("missing_required.yaml", "fnpf.domains[0].nz", 15,
                 "missing required key 'nz' in fnpf.domains[0]");
