@@ -34,6 +34,12 @@ class WaveTheory {
 // Linear dispersion: solves omega^2 = g k tanh(k d) for k (Newton, to round-off).
 double wavenumber(double omega, double depth, double g);
 
+// Height of the highest (breaking) steady wave of the given period in the given depth:
+// Fenton's (1990) rational fit of Williams' (1981) highest-wave solutions, H_max/d as a
+// function of L/d, evaluated with the LINEAR wavelength L of the period (see
+// breaking_height.cpp: conservative, since the actual highest wave is longer).
+double breaking_height(double period, double depth, double g);
+
 struct WaveParams {
   std::string type = "stokes2";  // linear | stokes2 | stream_function | jonswap
   double height = 0.0;           // H [m] (regular)
