@@ -24,6 +24,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
+	@mkdir -p out
 	$(BUILD)/hywave_bench | tee out/bench.txt
 
 validate: build

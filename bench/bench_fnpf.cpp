@@ -1,0 +1,63 @@
+// `make bench`: cost of one FNPF time step on the paper's 40 m flume (d = 0.66 m,
+// Stokes-2 H = 0.1 m, T = 2 s, generation 0-4 m, absorption 35-40 m, dt = 0.01 s), one
+// thread, for nx = 450 ... 3600 at nz = 10 and orders 4 and 6: ms per step and GMRES
+// iterations per solve. Not a test: the figures go to docs/performance.md.
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "fnpf/tank.hpp"
+#include "waves/wave_theory.hpp"
+
+using namespace hywave;
+
+int main(int argc, char** argv) {
+  omp_set_num_threads(1);
+  const double d = 0.66, g = 9.81, dt = 0.01;
+  const int warm = 400;                         // 4 s: the wave front is in the tank
+  const int measured = argc > 1 ? std::atoi(argv[1]) : 300;
+  waves::WaveParams wp;
+  wp.type = "stokes2";
+  wp.height = 0.1;
+  wp.period = 2.0;
+  auto th = waves::make_wave_theory(wp, d, g);
+  const waves::WaveTheory* theory = th.get();
+  std::printf("| nx x nz | order | ms/step | GMRES its/solve | us per node-step |\n|---|---|---|---|---|\n");
+  for (int order : {4, 6}) {
+    for (int nx : {450, 900, 1800, 2400, 3600}) {
+      fnpf::TankConfig c;
+      c.x_min = 0;
+      c.x_max = 40;
+      c.nx = nx;
+      c.nz = 10;
+      c.order = order;
+      c.gravity = g;
+      fnpf::Tank tank(c, [d](double) { return d; }, 0.0);
+      fnpf::RelaxationZone gen{0.0, 4.0, "generate", 3.5, true, {}, {}, {}};
+      gen.target = [theory](double x, double t, double& eta, double& phi) {
+        const double r = t < 4.0 ? 0.5 * (1 - std::cos(M_PI * t / 4.0)) : 1.0;
+        const double e = theory->eta(x, t);
+        eta = r * e;
+        phi = r * theory->potential(x, e, t);
+      };
+      tank.add_zone(gen);
+      tank.add_zone(fnpf::RelaxationZone{35.0, 40.0, "absorb", 3.5, false, {}, {}, {}});
+      tank.set_state(std::vector<double>(nx, 0.0), std::vector<double>(nx, 0.0));
+      double t = 0;
+      for (int n = 0; n < warm; ++n, t += dt) tank.step(t, dt);
+      const long s0 = tank.solver_stats().solves, i0 = tank.solver_stats().iterations;
+      const auto w0 = std::chrono::steady_clock::now();
+      for (int n = 0; n < measured; ++n, t += dt) tank.step(t, dt);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      const double its = double(tank.solver_stats().iterations - i0) / (tank.solver_stats().solves - s0);
+      const double ms = 1e3 * wall / measured;
+      std::printf("| %d x 10 | %d | %.2f | %.2f | %.3f |\n", nx, order, ms, its, 1e3 * ms / (nx * 10.0));
+      std::fflush(stdout);
+    }
+  }
+}

@@ -1,0 +1,90 @@
+// The hywave command end to end: exit codes (0, 2, 3), located messages, outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout + stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(HYWAVE_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string src(const std::string& rel) { return std::string(HYWAVE_SOURCE_DIR) + "/" + rel; }
+
+}  // namespace
+
+TEST(Cli, EveryInvalidCaseExitsTwoWithALocatedMessage) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(src("cases/invalid"))) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    for (const char* verb : {"check", "run --quiet --out /tmp/hywave_cli_invalid"}) {
+      const Result r = run(std::string(verb) + " " + e.path().string());
+      EXPECT_EQ(r.code, 2) << e.path() << "\n" << r.output;
+      // file:line:column: error: 'key': ...
+      EXPECT_NE(r.output.find(e.path().filename().string() + ":"), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find("error: '"), std::string::npos) << r.output;
+    }
+  }
+  EXPECT_GE(n, 10);
+}
+
+TEST(Cli, CheckPrintsDerivedQuantities) {
+  const Result r = run("check " + src("cases/paper/regular_case10_fnpf.yaml"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* s : {"wave length", "kh", "points per wavelength", "dt", "steps", "estimated run time"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+}
+
+TEST(Cli, BadSetOverrideExitsTwo) {
+  const Result r = run("check " + src("cases/demo.yaml") + " --set fnpf.domains.4.nx=3");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ShortRunWritesTheContractOutputs) {
+  const std::string out = "/tmp/hywave_cli_demo";
+  std::filesystem::remove_all(out);
+  const Result r = run("run --quiet " + src("cases/demo.yaml") + " --out " + out +
+                       " --set time.end=1.0 --set fnpf.domains.0.nx=151 --set output.fields_every=0.5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"gauges.csv", "theory.csv", "summary.json", "log.txt", "fields/fnpf.pvd",
+                        "fields/fnpf_000000.vtu"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  std::ifstream g(out + "/gauges.csv");
+  std::string header;
+  std::getline(g, header);
+  EXPECT_EQ(header, "t,g6,g12,g18,g24");
+  int rows = 0;
+  for (std::string line; std::getline(g, line);) ++rows;
+  EXPECT_EQ(rows, 51);  // t = 0 ... 1.0 every 0.02 s
+}
+
+TEST(Cli, UnstableRunExitsThreeAndKeepsOutputs) {
+  // a time step far beyond the RK4 stability limit of the surface equations
+  const std::string out = "/tmp/hywave_cli_unstable";
+  std::filesystem::remove_all(out);
+  const Result r = run("run --quiet " + src("cases/demo.yaml") + " --out " + out +
+                       " --set time.dt=0.5 --set time.end=200 --set fnpf.domains.0.nx=601");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("unstable at t ="), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/gauges.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/fields/fnpf.pvd"));
+}
