@@ -80,7 +80,7 @@ Derived derive(const io::Case& c) {
     }
   }
   if (dt >= 1e30) dt = 0.01;
-  d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-9));
+  d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-6));  // tolerate a rounded dt
   d.dt = dt;
   if (c.fnpf)
     d.estimated_seconds = static_cast<double>(d.steps) * static_cast<double>(d.fnpf_nodes) *

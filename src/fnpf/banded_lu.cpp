@@ -36,28 +36,33 @@ bool BandedLU::factorise(const Eigen::SparseMatrix<double>& A, int max_half_band
       for (int j = k + 1; j <= jend; ++j) at(i, j) -= lik * at(k, j);
     }
   }
+  lcol_.assign(static_cast<size_t>(n_) * kl_, 0.0);
+  ucol_.assign(static_cast<size_t>(n_) * ku_, 0.0);
+  for (int j = 0; j < n_; ++j) {
+    for (int k = 0; k < kl_ && j + 1 + k < n_; ++k) lcol_[static_cast<size_t>(j) * kl_ + k] = at(j + 1 + k, j);
+    for (int k = 0; k < ku_ && j - 1 - k >= 0; ++k) ucol_[static_cast<size_t>(j) * ku_ + k] = at(j - 1 - k, j);
+  }
   return true;
 }
 
 void BandedLU::solve(const double* b, double* x) const {
-  // forward: L y = b (unit lower), stored in x
-  for (int i = 0; i < n_; ++i) {
-    const int j0 = std::max(0, i - kl_);
-    const double* row = band_.data() + static_cast<size_t>(i) * w_ + (j0 - i + kl_);
-    // short dot products: let the compiler split the sum (latency, not flops, bounds it)
-    double s = 0.0;
-#pragma omp simd reduction(+ : s)
-    for (int j = j0; j < i; ++j) s += row[j - j0] * x[j];
-    x[i] = b[i] - s;
+  std::copy(b, b + n_, x);
+  // forward: L y = b (unit lower), by columns
+  for (int j = 0; j < n_; ++j) {
+    const double xj = x[j];
+    const int m = std::min(kl_, n_ - 1 - j);
+    const double* l = lcol_.data() + static_cast<size_t>(j) * kl_;
+    double* xs = x + j + 1;
+#pragma omp simd
+    for (int k = 0; k < m; ++k) xs[k] -= l[k] * xj;
   }
-  // backward: U x = y
-  for (int i = n_ - 1; i >= 0; --i) {
-    const int j1 = std::min(n_ - 1, i + ku_);
-    const double* row = band_.data() + static_cast<size_t>(i) * w_ + kl_;  // diagonal
-    double s = 0.0;
-#pragma omp simd reduction(+ : s)
-    for (int j = i + 1; j <= j1; ++j) s += row[j - i] * x[j];
-    x[i] = (x[i] - s) * inv_diag_[i];
+  // backward: U x = y, by columns
+  for (int j = n_ - 1; j >= 0; --j) {
+    x[j] *= inv_diag_[j];
+    const double xj = x[j];
+    const int m = std::min(ku_, j);
+    const double* u = ucol_.data() + static_cast<size_t>(j) * ku_;
+    for (int k = 0; k < m; ++k) x[j - 1 - k] -= u[k] * xj;
   }
 }
 

@@ -25,6 +25,11 @@ class BandedLU {
   double at(int i, int j) const { return band_[static_cast<size_t>(i) * w_ + (j - i + kl_)]; }
   int n_ = 0, kl_ = 0, ku_ = 0, w_ = 0;
   std::vector<double> band_, inv_diag_;
+  // The factors stored by column for the solves: column-oriented (axpy) substitution
+  // leaves one multiply-add of latency between consecutive unknowns instead of a whole
+  // dot product, which is what bounds a banded solve.
+  std::vector<double> lcol_;  // lcol_[j*kl + k] = L(j+1+k, j)
+  std::vector<double> ucol_;  // ucol_[j*ku + k] = U(j-1-k, j)
 };
 
 }  // namespace hywave::fnpf

@@ -97,6 +97,7 @@ void Tank::add_zone(RelaxationZone z) {
 
 void Tank::set_state(const std::vector<double>& eta, const std::vector<double>& phi_s) {
   eta_ = eta;
+  history_ = 0;  // a new state: no time history for the initial guesses
   phi_s_ = phi_s;
   solver_->set_surface(eta_.data());
   if (!solver_->solve(phi_s_.data(), Phi_))
@@ -107,9 +108,18 @@ void Tank::set_state(const std::vector<double>& eta, const std::vector<double>& 
 }
 
 void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s, double t,
-               std::vector<double>& deta, std::vector<double>& dphi) {
+               std::vector<double>& deta, std::vector<double>& dphi, int stage) {
   const int nx = grid_.nx, a = grid_.a;
   solver_->set_surface(eta.data());
+  if (stage >= 0 && history_ >= 1) {
+    const auto& p1 = phi_prev_[stage];
+    if (history_ >= 2) {
+      const auto& p2 = phi_prev2_[stage];
+      for (std::size_t q = 0; q < Phi_.size(); ++q) Phi_[q] = 2.0 * p1[q] - p2[q];
+    } else {
+      Phi_ = p1;
+    }
+  }
   if (!solver_->solve(phi_s.data(), Phi_)) {
     double emax = 0.0;
     int imax = 0;
@@ -120,6 +130,10 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
                                     cfg_.x_min, cfg_.x_max, emax, grid_.x(imax)),
                         "a smaller time step, fnpf.filter (Savitzky-Golay), or a finer grid; the "
                         "wave may be breaking, which the potential-flow model cannot represent");
+  }
+  if (stage >= 0) {
+    std::swap(phi_prev2_[stage], phi_prev_[stage]);
+    phi_prev_[stage] = Phi_;
   }
   solver_->surface_w(Phi_, w_s_.data());
   ex_ = solver_->eta_x();
@@ -140,7 +154,7 @@ void Tank::step(double t, double dt) {
   static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
   for (int s = 0; s < 4; ++s) {
     if (s == 0) {
-      rhs(eta_, phi_s_, t, k_eta_[0], k_phi_[0]);
+      rhs(eta_, phi_s_, t, k_eta_[0], k_phi_[0], 0);
       continue;
     }
     const double f = c[s] * dt;
@@ -148,13 +162,14 @@ void Tank::step(double t, double dt) {
       e_tmp_[i] = eta_[i] + f * k_eta_[s - 1][i];
       p_tmp_[i] = phi_s_[i] + f * k_phi_[s - 1][i];
     }
-    rhs(e_tmp_, p_tmp_, t + f, k_eta_[s], k_phi_[s]);
+    rhs(e_tmp_, p_tmp_, t + f, k_eta_[s], k_phi_[s], s);
   }
   for (int i = 0; i < nx; ++i) {
     eta_[i] += dt / 6.0 * (k_eta_[0][i] + 2 * k_eta_[1][i] + 2 * k_eta_[2][i] + k_eta_[3][i]);
     phi_s_[i] += dt / 6.0 * (k_phi_[0][i] + 2 * k_phi_[1][i] + 2 * k_phi_[2][i] + k_phi_[3][i]);
   }
   ++steps_;
+  history_ = std::min(history_ + 1, 2);
   if (cfg_.filter_every > 0 && steps_ % cfg_.filter_every == 0) filter();
   relax(t + dt);
   check_state(t + dt);

@@ -70,8 +70,9 @@ class Tank {
 
  private:
   // Right-hand side of (P6, P7) for the state (eta, phi_s); uses and updates Phi_.
+  // stage: RK4 stage 0..3 (selects the initial-guess history), or -1 (no history).
   void rhs(const std::vector<double>& eta, const std::vector<double>& phi_s, double t,
-           std::vector<double>& deta, std::vector<double>& dphi);
+           std::vector<double>& deta, std::vector<double>& dphi, int stage);
   void relax(double t);
   void filter();
   void check_state(double t) const;
@@ -86,6 +87,10 @@ class Tank {
   // RK4 work
   std::vector<double> k_eta_[4], k_phi_[4], e_tmp_, p_tmp_, w_s_, ex_, px_, halo_;
   std::vector<double> sg_weights_;
+  // Phi of each RK4 stage at the last two steps: the initial guess of a stage is their
+  // linear extrapolation in time, which roughly halves the GMRES iterations per solve.
+  std::vector<double> phi_prev_[4], phi_prev2_[4];
+  int history_ = 0;
   mutable std::vector<double> u_nodes_, w_nodes_;
   mutable bool kin_valid_ = false;
   double relax_inflow_ = 0.0;
