@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
       c.order = order;
       c.gravity = g;
       fnpf::Tank tank(c, [d](double) { return d; }, 0.0);
-      fnpf::RelaxationZone gen{0.0, 4.0, "generate", 3.5, true, {}, {}, {}};
+      fnpf::RelaxationZone gen{0.0, 4.0, "generate", 3.5, true, 0.0, {}, {}, {}};
       gen.target = [theory](double x, double t, double& eta, double& phi) {
         const double r = t < 4.0 ? 0.5 * (1 - std::cos(M_PI * t / 4.0)) : 1.0;
         const double e = theory->eta(x, t);
@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
         phi = r * theory->potential(x, e, t);
       };
       tank.add_zone(gen);
-      tank.add_zone(fnpf::RelaxationZone{35.0, 40.0, "absorb", 3.5, false, {}, {}, {}});
+      // the case defaults of an absorb zone: beta 2, relaxation time T/10
+      tank.add_zone(fnpf::RelaxationZone{35.0, 40.0, "absorb", 2.0, false, 0.2, {}, {}, {}});
       tank.set_state(std::vector<double>(nx, 0.0), std::vector<double>(nx, 0.0));
       double t = 0;
       for (int n = 0; n < warm; ++n, t += dt) tank.step(t, dt);

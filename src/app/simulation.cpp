@@ -141,7 +141,8 @@ struct Simulation::Impl {
       rz.x_min = z.x_min;
       rz.x_max = z.x_max;
       rz.kind = z.kind;
-      rz.beta = z.beta;
+      rz.beta = z.beta;                 // defaults resolved by the case reader
+      rz.tau = z.relaxation_time;
       // the interior is on the side away from the nearer end of the domain
       rz.interior_at_max =
           (z.x_min - tank.config().x_min) <= (tank.config().x_max - z.x_max);

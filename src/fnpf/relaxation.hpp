@@ -18,6 +18,11 @@ struct RelaxationZone {
   std::string kind;        // generate | absorb | coupling
   double beta = 3.5;
   bool interior_at_max;    // true: the computed interior lies beyond x_max
+  // Time scale of the blend. tau > 0: relaxation at the rate (1 - gamma)/tau, so each step
+  // blends with the weight exp(-(1 - gamma) dt / tau) and the zone's strength does not
+  // depend on dt. tau <= 0: gamma itself once per step (the classic Larsen-Dancy form,
+  // which grows stronger, and more reflective, as dt shrinks).
+  double tau = 0.0;
   SurfaceTarget target;    // empty: still water (absorb)
   // filled by the tank: node indices inside the zone and their weights gamma
   std::vector<int> nodes;

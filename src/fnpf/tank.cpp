@@ -171,18 +171,21 @@ void Tank::step(double t, double dt) {
   ++steps_;
   history_ = std::min(history_ + 1, 2);
   if (cfg_.filter_every > 0 && steps_ % cfg_.filter_every == 0) filter();
-  relax(t + dt);
+  relax(t + dt, dt);
   check_state(t + dt);
   kin_valid_ = false;
 }
 
-void Tank::relax(double t) {
+void Tank::relax(double t, double dt) {
   for (const RelaxationZone& z : zones_) {
+    // tau > 0: the zone is a relaxation at the rate (1 - gamma)/tau, integrated exactly over
+    // the step, so its effect does not depend on dt; tau = 0: gamma once per step.
+    const double rate_dt = z.tau > 0 ? dt / z.tau : 0.0;
     for (std::size_t n = 0; n < z.nodes.size(); ++n) {
       const int i = z.nodes[n];
       double eta_t = 0.0, phi_t = 0.0;
       if (z.target) z.target(grid_.x(i), t, eta_t, phi_t);
-      const double gm = z.gamma[n];
+      const double gm = z.tau > 0 ? std::exp(-(1.0 - z.gamma[n]) * rate_dt) : z.gamma[n];
       const double new_eta = gm * eta_[i] + (1.0 - gm) * eta_t;
       // volume ledger: what the zone adds (trapezoid weights as in volume())
       double wgt = grid_.dx;

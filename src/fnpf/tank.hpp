@@ -73,7 +73,7 @@ class Tank {
   // stage: RK4 stage 0..3 (selects the initial-guess history), or -1 (no history).
   void rhs(const std::vector<double>& eta, const std::vector<double>& phi_s, double t,
            std::vector<double>& deta, std::vector<double>& dphi, int stage);
-  void relax(double t);
+  void relax(double t, double dt);
   void filter();
   void check_state(double t) const;
   void stencil5(double x, int& i0, std::vector<double>& w) const;  // 5-point Lagrange in x

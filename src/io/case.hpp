@@ -27,7 +27,13 @@ struct FnpfDomain {
 struct RelaxationZone {
   double x_min = 0.0, x_max = 0.0;
   std::string kind;  // generate | absorb | coupling
-  double beta = 3.5;  // exponent of the relaxation function (P20)
+  // Exponent of the relaxation function (P20). 0 (not given): 3.5 (the paper) for
+  // generate and coupling zones, 2.0 for absorb zones (least reflection, docs/validation.md).
+  double beta = 0.0;
+  // Relaxation time tau [s]: > 0 relaxes at the rate (1 - gamma)/tau, independent of dt;
+  // 0 applies gamma once per step (Larsen & Dancy 1983, the paper). Negative (not given):
+  // 0 for generate and coupling zones, T/10 for absorb zones (0.2 s without waves).
+  double relaxation_time = -1.0;
 };
 
 struct FnpfSettings {

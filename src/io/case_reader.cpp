@@ -151,6 +151,7 @@ void read_fnpf(MapReader& r, Case& c) {
     z.number("x_max", zone.x_max, {}, true);
     z.choice("kind", zone.kind, {"generate", "absorb", "coupling"}, true, "kind");
     z.number("beta", zone.beta, Bounds::gt(0));
+    z.number("relaxation_time", zone.relaxation_time, Bounds::ge(0));
     f.relaxation_zones.push_back(zone);
   }
   if (auto s = fn->map("solver")) {
@@ -285,6 +286,19 @@ double Case::bed(double x) const {
   return a[1] + s * (b[1] - a[1]);
 }
 
+namespace {
+// Defaults that depend on other keys (documented in docs/case-format.md).
+void resolve_relaxation_defaults(Case& c) {
+  if (!c.fnpf) return;
+  const double T = c.waves ? (c.waves->type == "jonswap" ? c.waves->tp : c.waves->period) : 0.0;
+  for (auto& z : c.fnpf->relaxation_zones) {
+    const bool absorb = z.kind == "absorb";
+    if (z.beta <= 0) z.beta = absorb ? 2.0 : 3.5;
+    if (z.relaxation_time < 0) z.relaxation_time = absorb ? (T > 0 ? 0.1 * T : 0.2) : 0.0;
+  }
+}
+}  // namespace
+
 Case read_case_text(const std::string& text, const std::string& file,
                     const std::vector<Override>& overrides) {
   YAML::Node root;
@@ -319,7 +333,10 @@ Case read_case_text(const std::string& text, const std::string& file,
   auto& found = reader.diagnostics();
   attribute_to_overrides(found, set_paths);
   diags.insert(diags.end(), found.begin(), found.end());
-  if (diags.empty()) return c;
+  if (diags.empty()) {
+    resolve_relaxation_defaults(c);
+    return c;
+  }
   // File order; command-line and unlocated problems last.
   std::stable_sort(diags.begin(), diags.end(), [](const Diagnostic& a, const Diagnostic& b) {
     const auto rank = [](const Diagnostic& d) {
