@@ -25,7 +25,7 @@ test: build
 
 bench: build
 	@mkdir -p out
-	$(BUILD)/hywave_bench | tee out/bench.txt
+	$(BUILD)/hywave_bench_fnpf | tee out/bench_fnpf.txt
 
 validate: build
 	./tools/validate.sh

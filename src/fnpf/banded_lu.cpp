@@ -45,7 +45,10 @@ bool BandedLU::factorise(const Eigen::SparseMatrix<double>& A, int max_half_band
   return true;
 }
 
-void BandedLU::solve(const double* b, double* x) const {
+// Scalar on purpose: vector stores into x overlap the next column's loads and stall store
+// forwarding, which made the vectorised axpy form about 2x slower (perf annotate).
+__attribute__((optimize("no-tree-vectorize"))) void BandedLU::solve(const double* b,
+                                                                     double* x) const {
   std::copy(b, b + n_, x);
   // forward: L y = b (unit lower), by columns
   for (int j = 0; j < n_; ++j) {
@@ -53,7 +56,6 @@ void BandedLU::solve(const double* b, double* x) const {
     const int m = std::min(kl_, n_ - 1 - j);
     const double* l = lcol_.data() + static_cast<size_t>(j) * kl_;
     double* xs = x + j + 1;
-#pragma omp simd
     for (int k = 0; k < m; ++k) xs[k] -= l[k] * xj;
   }
   // backward: U x = y, by columns

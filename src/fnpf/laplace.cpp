@@ -18,9 +18,6 @@ LaplaceSolver::LaplaceSolver(const SigmaGrid& grid, std::vector<double> h, std::
   sig_xx_.assign(nodes, 0.0);
   F_.assign(g_.columns() * g_.nz, 0.0);
   Fs_.assign(g_.columns() * g_.nz, 0.0);
-  xx_.assign(g_.nz, 0.0);
-  xs_.assign(g_.nz, 0.0);
-  x1_.assign(g_.nz, 0.0);
   zeros_top_.assign(g_.nx, 0.0);
   b_.assign(n_, 0.0);
   x_.assign(n_, 0.0);
@@ -75,38 +72,27 @@ void LaplaceSolver::apply(const double* x, const double* top, double* y) const {
   }
   const double* wx1 = g_.wx1.data();
   const double* wx2 = g_.wx2.data();
-  double* pxx = xx_.data();  // Phi_xx at the levels of one column
-  double* pxs = xs_.data();  // Phi_x,sigma
-  double* px = x1_.data();   // Phi_x (only the bed level is used)
   for (int i = 0; i < nx; ++i) {
     const int c = i + a;
     const double inv_D = 1.0 / D_[i];
-    // x-derivatives of a whole column at once: contiguous in sigma, so they vectorise
-    for (int j = 0; j < nzu_; ++j) pxx[j] = pxs[j] = 0.0;
-    px[0] = 0.0;
-    for (int k = 0; k < w; ++k) {
-      const double* Fk = F + (i + k) * nz;
-      const double* Fsk = Fs + (i + k) * nz;
-      const double a2 = wx2[k], a1 = wx1[k];
-#pragma omp simd
-      for (int j = 0; j < nzu_; ++j) {
-        pxx[j] += a2 * Fk[j];
-        pxs[j] += a1 * Fsk[j];
-      }
-      px[0] += a1 * Fk[0];
-    }
     // bed row, (P12): (sigma_z + h_x sigma_x) Phi_s + h_x Phi_x = 0, sigma_x = h_x / D at sigma = 0
-    y[i * nzu_] = (1.0 + hx_[i] * hx_[i]) * inv_D * Fs[c * nz] + hx_[i] * px[0];
-    const double* col0 = F + c * nz;
+    {
+      double phi_x = 0.0;
+      for (int k = 0; k < w; ++k) phi_x += wx1[k] * F[(i + k) * nz];
+      y[i * nzu_] = (1.0 + hx_[i] * hx_[i]) * inv_D * Fs[c * nz] + hx_[i] * phi_x;
+    }
     for (int j = 1; j < nzu_; ++j) {
       const SigmaStencil& st = g_.sten[j];
       const int r = static_cast<int>(st.d2.size());
-      const double* col = col0 + st.start;
-      const double* d2 = st.d2.data();
-      double phi_ss = 0.0;
-      for (int k = 0; k < r; ++k) phi_ss += d2[k] * col[k];
+      double phi_xx = 0.0, phi_xs = 0.0, phi_ss = 0.0;
+      for (int k = 0; k < w; ++k) {
+        phi_xx += wx2[k] * F[(i + k) * nz + j];
+        phi_xs += wx1[k] * Fs[(i + k) * nz + j];
+      }
+      const double* col = F + c * nz + st.start;
+      for (int k = 0; k < r; ++k) phi_ss += st.d2[k] * col[k];
       const double sx = sig_x_[i * nz + j];
-      y[i * nzu_ + j] = pxx[j] + 2.0 * sx * pxs[j] + (sx * sx + inv_D * inv_D) * phi_ss +
+      y[i * nzu_ + j] = phi_xx + 2.0 * sx * phi_xs + (sx * sx + inv_D * inv_D) * phi_ss +
                         sig_xx_[i * nz + j] * Fs[c * nz + j];
     }
   }

@@ -69,7 +69,7 @@ class LaplaceSolver {
   // geometry of the current surface, per node i*nz + j
   std::vector<double> D_, eta_x_, sig_x_, sig_xx_;
   // work arrays
-  mutable std::vector<double> F_, Fs_, xx_, xs_, x1_;
+  mutable std::vector<double> F_, Fs_;
   std::vector<double> zeros_top_, b_, x_;
   std::unique_ptr<Gmres> gmres_;
   // preconditioner: banded LU when the operator is banded (walls), else pivoting sparse LU
