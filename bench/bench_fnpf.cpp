@@ -1,10 +1,11 @@
 // `make bench`: cost of one FNPF time step on the paper's 40 m flume (d = 0.66 m,
 // Stokes-2 H = 0.1 m, T = 2 s, generation 0-4 m, absorption 35-40 m, dt = 0.01 s), one
 // thread, for nx = 450 ... 3600 at nz = 10 and orders 4 and 6: ms per step and GMRES
-// iterations per solve. Not a test: the figures go to docs/performance.md.
+// iterations per solve (fastest of three chunks of steps). Not a test: the figures go to docs/performance.md.
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -51,12 +52,17 @@ int main(int argc, char** argv) {
       tank.set_state(std::vector<double>(nx, 0.0), std::vector<double>(nx, 0.0));
       double t = 0;
       for (int n = 0; n < warm; ++n, t += dt) tank.step(t, dt);
+      // the machine is shared (a VM): report the fastest of three equal chunks
       const long s0 = tank.solver_stats().solves, i0 = tank.solver_stats().iterations;
-      const auto w0 = std::chrono::steady_clock::now();
-      for (int n = 0; n < measured; ++n, t += dt) tank.step(t, dt);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      double best = 1e30;
+      for (int chunk = 0; chunk < 3; ++chunk) {
+        const auto w0 = std::chrono::steady_clock::now();
+        for (int n = 0; n < measured / 3; ++n, t += dt) tank.step(t, dt);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        best = std::min(best, wall / (measured / 3));
+      }
       const double its = double(tank.solver_stats().iterations - i0) / (tank.solver_stats().solves - s0);
-      const double ms = 1e3 * wall / measured;
+      const double ms = 1e3 * best;
       std::printf("| %d x 10 | %d | %.2f | %.2f | %.3f |\n", nx, order, ms, its, 1e3 * ms / (nx * 10.0));
       std::fflush(stdout);
     }

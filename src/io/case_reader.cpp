@@ -157,7 +157,7 @@ void read_fnpf(MapReader& r, Case& c) {
   if (auto s = fn->map("solver")) {
     s->number("tolerance", f.tolerance, Bounds::gt(0));
     s->integer("max_iterations", f.max_iterations, Bounds::ge(1));
-    s->integer("restart", f.restart, Bounds::ge(1));
+    s->integer("restart", f.restart, Bounds::in(1, 60));
   }
   if (fn->number_or("time_step", f.time_step_seconds, "same", Bounds::gt(0)))
     f.time_step = f.time_step_seconds ? fmt::format("{}", *f.time_step_seconds) : "same";
