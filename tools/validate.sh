@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# make validate: the long validation runs of docs/validation.md, each into its own
+# directory under runs/validate/ (kept; a case whose summary.json says "completed" is not
+# run again, so an interrupted validation resumes), then the metrics and the figures.
+# Run it in the background on a shared machine:  nohup make validate > validate.log &
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=build/hywave
+OUT=${OUT:-runs/validate}
+PY=/usr/bin/python3
+mkdir -p "$OUT" docs/figures
+
+run_case() {  # name case [--set ...]
+  local name=$1 case=$2; shift 2
+  if grep -q '"status": "completed"' "$OUT/$name/summary.json" 2>/dev/null; then
+    echo "validate: $name already done"; return
+  fi
+  echo "validate: running $name"
+  "$BIN" run "$case" --out "$OUT/$name" --quiet "$@"
+}
+
+[ -f "$OUT/convergence.txt" ] || build/hywave_convergence_standing_wave > "$OUT/convergence.txt"
+run_case sf cases/verification/stream_function_periodic.yaml
+run_case flume cases/verification/flume.yaml
+run_case case10 cases/paper/regular_case10_fnpf.yaml
+run_case case10_sf cases/paper/regular_case10_fnpf.yaml --set waves.type=stream_function --set output.fields_every=0
+run_case bar cases/paper/bar_T202_fnpf.yaml
+
+cat "$OUT/convergence.txt"
+G=$(seq -f 'r%02g' 0 40 | paste -sd,)
+$PY tools/wavemetrics.py "$OUT/flume" --reflection --gauges "$G" --period 2.0 --depth 0.66 --window 28 40
+for g in g8 g15 g25; do $PY tools/wavemetrics.py "$OUT/case10" --gauge $g --period 2.0; done
+$PY tools/wavemetrics.py "$OUT/case10_sf" --gauge g25 --period 2.0
+$PY tools/bar_compare.py "$OUT/bar" --png docs/figures/fnpf_bar_T202.png
+$PY tools/plot_gauges.py "$OUT/case10" --png docs/figures/fnpf_case10_gauges.png --gauges g8,g15,g25,g30
+$PY tools/validation_figures.py "$OUT" docs/figures
+echo "validate: done; update docs/validation.md with the figures above"
