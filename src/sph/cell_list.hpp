@@ -1,0 +1,48 @@
+#pragma once
+// Cell-linked list (cells of the kernel support size) over a set of points, built by a
+// counting sort. Particles are sorted by cell once per step (Particles::permute with
+// order()), so that neighbours are close in memory; queries then visit the 3 x 3 cells
+// around a point. Deterministic: the visiting order depends only on positions.
+#include <cstddef>
+#include <vector>
+
+namespace hywave::sph {
+
+class CellList {
+ public:
+  // cell: cell size (>= kernel support). The box grows to cover all points given.
+  explicit CellList(double cell) : cell_(cell) {}
+  // Bins n points (x[i], z[i]).
+  void build(const double* x, const double* z, std::size_t n);
+  // The permutation that sorts the points by cell (stable within a cell).
+  const std::vector<std::size_t>& order() const { return order_; }
+  // Calls f(j) for every point j (index into the arrays given to build) whose cell is one
+  // of the 3 x 3 around (px, pz); the caller tests the distance.
+  template <class F>
+  void for_each_near(double px, double pz, F&& f) const {
+    const int ci = cell_x(px), cj = cell_z(pz);
+    for (int dj = -1; dj <= 1; ++dj) {
+      const int j = cj + dj;
+      if (j < 0 || j >= nz_) continue;
+      for (int di = -1; di <= 1; ++di) {
+        const int i = ci + di;
+        if (i < 0 || i >= nx_) continue;
+        const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k]);
+      }
+    }
+  }
+  double cell() const { return cell_; }
+
+ private:
+  int cell_x(double x) const { return static_cast<int>((x - x0_) / cell_); }
+  int cell_z(double z) const { return static_cast<int>((z - z0_) / cell_); }
+  double cell_;
+  double x0_ = 0.0, z0_ = 0.0;
+  int nx_ = 0, nz_ = 0;
+  std::vector<std::size_t> start_;  // (nx*nz + 1) offsets into order_
+  std::vector<std::size_t> order_;  // point indices sorted by cell
+  std::vector<int> cell_of_;
+};
+
+}  // namespace hywave::sph

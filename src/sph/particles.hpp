@@ -1,0 +1,40 @@
+#pragma once
+// Particles in struct-of-arrays form (the hot loops read one field at a time).
+// Every particle carries a kind and a unique id; insertion appends, removal compacts
+// the arrays (order is not kept: the cell sort reorders every step anyway).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace hywave::sph {
+
+enum class Kind : std::uint8_t {
+  fluid = 0,       // ordinary fluid particle
+  ghost = 1,       // fixed ghost particle inside a solid wall (Marrone et al. 2011)
+  open = 2,        // open-boundary particle (coupling, issue 4)
+  relaxation = 3,  // relaxation-zone particle (coupling, issue 4)
+};
+
+struct Particles {
+  std::vector<double> x, z;     // position [m]
+  std::vector<double> u, w;     // velocity [m/s]
+  std::vector<double> rho;      // density [kg/m^3]
+  std::vector<double> p;        // pressure [Pa] (from the equation of state)
+  std::vector<double> m;        // mass [kg per m of width]
+  std::vector<Kind> kind;
+  std::vector<std::uint8_t> free_surface;  // 1 if detected as free surface
+  std::vector<std::int64_t> id;
+  std::int64_t next_id = 0;
+
+  std::size_t size() const { return x.size(); }
+  // Appends one particle and returns its index.
+  std::size_t add(double x, double z, double u, double w, double rho, double m, Kind k);
+  // Removes the particles at the given indices (any order, no duplicates), compacting.
+  void remove(std::vector<std::size_t> indices);
+  // Applies a permutation: new index n holds old particle perm[n].
+  void permute(const std::vector<std::size_t>& perm);
+  // Reserves capacity for n particles in every array.
+  void reserve(std::size_t n);
+};
+
+}  // namespace hywave::sph
