@@ -1,0 +1,59 @@
+#include "sph/gauge.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace hywave::sph {
+
+double fluid_fraction(const Particles& P, const CellList& cells, const Kernel& K, double x, double z) {
+  const double sup2 = K.support() * K.support();
+  double s = 0.0;
+  cells.for_each_near(x, z, [&](std::size_t j) {
+    if (P.kind[j] != Kind::fluid) return;
+    const double rx = P.x[j] - x, rz = P.z[j] - z, r2 = rx * rx + rz * rz;
+    if (r2 < sup2) s += K.W(r2) * P.m[j] / P.rho[j];
+  });
+  return s;
+}
+
+double surface_elevation(const Particles& P, const CellList& cells, const Kernel& K, double x,
+                         double dx, double z_bottom) {
+  // highest fluid particle within one support of x: the scan starts one support above it
+  const double sup = K.support();
+  double ztop = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < P.size(); ++j)
+    if (P.kind[j] == Kind::fluid && std::abs(P.x[j] - x) < sup) ztop = std::max(ztop, P.z[j]);
+  if (!std::isfinite(ztop)) return std::nan("");
+  const double step = 0.25 * dx;
+  double z_prev = ztop + sup, f_prev = fluid_fraction(P, cells, K, x, z_prev);
+  for (double z = z_prev - step; z >= z_bottom; z -= step) {
+    const double f = fluid_fraction(P, cells, K, x, z);
+    if (f >= 0.5) return z + (f - 0.5) / (f - f_prev) * step;  // f_prev < 0.5 <= f
+    z_prev = z;
+    f_prev = f;
+  }
+  return std::nan("");
+}
+
+bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, double x, double z,
+                  double& p, double& u, double& w) {
+  const double sup2 = K.support() * K.support();
+  double s = 0, sp = 0, su = 0, sw = 0;
+  cells.for_each_near(x, z, [&](std::size_t j) {
+    if (P.kind[j] != Kind::fluid) return;
+    const double rx = P.x[j] - x, rz = P.z[j] - z, r2 = rx * rx + rz * rz;
+    if (r2 >= sup2) return;
+    const double wv = K.W(r2) * P.m[j] / P.rho[j];
+    s += wv;
+    sp += wv * P.p[j];
+    su += wv * P.u[j];
+    sw += wv * P.w[j];
+  });
+  if (!(s > 0)) return false;
+  p = sp / s;
+  u = su / s;
+  w = sw / s;
+  return true;
+}
+
+}  // namespace hywave::sph

@@ -1,0 +1,202 @@
+#include "sph/ghost_boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace hywave::sph {
+
+double WallGeometry::bed_z(double x) const {
+  if (x <= bed.front()[0]) return bed.front()[1];
+  if (x >= bed.back()[0]) return bed.back()[1];
+  const auto it = std::upper_bound(bed.begin(), bed.end(), x,
+                                   [](double v, const std::array<double, 2>& p) { return v < p[0]; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+}
+
+GhostBoundary::GhostBoundary(WallGeometry geometry, GhostSettings settings)
+    : geo_(std::move(geometry)), s_(settings) {
+  if (geo_.bed.size() < 2) throw std::invalid_argument("GhostBoundary: the bed needs two points");
+  // The wall polyline, left to right. An end without a wall continues the bed well past
+  // the end, so that ghosts lie under an open end too.
+  const double far = 10.0 * s_.support;
+  if (geo_.wall_left) {
+    boundary_.push_back({geo_.x_left, geo_.z_top});
+    boundary_.push_back({geo_.x_left, geo_.bed_z(geo_.x_left)});
+  } else {
+    boundary_.push_back({geo_.x_left - far, geo_.bed_z(geo_.x_left)});
+  }
+  for (const auto& p : geo_.bed)
+    if (p[0] > geo_.x_left && p[0] < geo_.x_right) boundary_.push_back(p);
+  if (geo_.wall_right) {
+    boundary_.push_back({geo_.x_right, geo_.bed_z(geo_.x_right)});
+    boundary_.push_back({geo_.x_right, geo_.z_top});
+  } else {
+    boundary_.push_back({geo_.x_right + far, geo_.bed_z(geo_.x_right)});
+  }
+}
+
+std::array<double, 2> GhostBoundary::nearest_wall_point(double x, double z, bool& at_vertex) const {
+  double best = std::numeric_limits<double>::max();
+  std::array<double, 2> q{x, z};
+  at_vertex = false;
+  for (std::size_t k = 0; k + 1 < boundary_.size(); ++k) {
+    const auto& a = boundary_[k];
+    const auto& b = boundary_[k + 1];
+    const double ex = b[0] - a[0], ez = b[1] - a[1];
+    const double len2 = ex * ex + ez * ez;
+    double t = len2 > 0 ? ((x - a[0]) * ex + (z - a[1]) * ez) / len2 : 0.0;
+    const bool clamped = t <= 0.0 || t >= 1.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const double px = a[0] + t * ex, pz = a[1] + t * ez;
+    const double d2 = (x - px) * (x - px) + (z - pz) * (z - pz);
+    if (d2 < best - 1e-15) {
+      best = d2;
+      q = {px, pz};
+      at_vertex = clamped;
+    }
+  }
+  return q;
+}
+
+double GhostBoundary::signed_distance(double x, double z) const {
+  bool v;
+  const auto q = nearest_wall_point(x, z, v);
+  const double d = std::hypot(x - q[0], z - q[1]);
+  const bool solid = z < geo_.bed_z(x) || (geo_.wall_left && x < geo_.x_left) ||
+                     (geo_.wall_right && x > geo_.x_right);
+  return solid ? -d : d;
+}
+
+void GhostBoundary::create(Particles& P) {
+  const double dx = s_.dx, sup = s_.support;
+  double zmin = geo_.bed.front()[1];
+  for (const auto& p : geo_.bed) zmin = std::min(zmin, p[1]);
+  const double x0 = geo_.x_left - sup - dx, x1 = geo_.x_right + sup + dx;
+  const double z0 = zmin - sup - dx, z1 = geo_.z_top;
+  const long i0 = static_cast<long>(std::floor((x0 - s_.x_origin) / dx));
+  const long i1 = static_cast<long>(std::ceil((x1 - s_.x_origin) / dx));
+  const long j0 = static_cast<long>(std::floor((z0 - s_.z_origin) / dx));
+  const long j1 = static_cast<long>(std::ceil((z1 - s_.z_origin) / dx));
+  first_id_ = P.next_id;
+  const double m = s_.rho0 * dx * dx;
+  for (long i = i0; i <= i1; ++i) {
+    for (long j = j0; j <= j1; ++j) {
+      const double x = s_.x_origin + (i + 0.5) * dx, z = s_.z_origin + (j + 0.5) * dx;
+      const double sd = signed_distance(x, z);
+      if (sd >= 0.0 || sd < -sup) continue;  // fluid side, or beyond the kernel's reach
+      bool vertex;
+      const auto q = nearest_wall_point(x, z, vertex);
+      const double nxn = 2.0 * q[0] - x, nzn = 2.0 * q[1] - z;  // mirror image / point reflection
+      const double len = std::hypot(nxn - x, nzn - z);
+      node_x_.push_back(nxn);
+      node_z_.push_back(nzn);
+      nx_.push_back((nxn - x) / len);
+      nz_.push_back((nzn - z) / len);
+      on_left_wall_.push_back(geo_.wall_left && x < geo_.x_left && z > geo_.bed_z(geo_.x_left) - sup);
+      P.add(x, z, 0.0, 0.0, s_.rho0, m, Kind::ghost);
+    }
+  }
+}
+
+void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K) {
+  const std::size_t n = P.size();
+  const double sup2 = K.support() * K.support(), h = K.h();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::ghost) continue;
+    const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
+    const bool moving = on_left_wall_[g];
+    const double ux_wall = moving ? wall_u_ : 0.0, ax_wall = moving ? wall_a_ : 0.0;
+    const double xn = node_x_[g] + (moving ? left_shift_ : 0.0), zn = node_z_[g];
+    // linear MLS moments about the node, in units of h (Colagrossi & Landrini 2003)
+    double M[3][3] = {{0}}, b[4][3] = {{0}}, sw = 0.0, swf[4] = {0, 0, 0, 0};
+    cells.for_each_near(xn, zn, [&](std::size_t j) {
+      if (P.kind[j] != Kind::fluid) return;
+      const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
+      if (r2 >= sup2) return;
+      const double wv = K.W(r2) * P.m[j] / P.rho[j];
+      const double q[3] = {1.0, dxj / h, dzj / h};
+      const double f[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) M[a][c] += wv * q[a] * q[c];
+      for (int k = 0; k < 4; ++k) {
+        for (int a = 0; a < 3; ++a) b[k][a] += wv * f[k] * q[a];
+        swf[k] += wv * f[k];
+      }
+      sw += wv;
+    });
+    double val[4] = {0.0, 0.0, 0.0, s_.rho0};
+    if (sw > 0.0) {
+      // solve M c = b_k by Cramer's rule; value at the node = c[0]
+      const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                         M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+      // MLS only when the moment matrix is well conditioned (normalised by sw^3: a full
+      // isotropic neighbourhood gives det / sw^3 ~ 0.5 for the Gaussian kernel)
+      const bool mls = det > 1e-3 * sw * sw * sw;
+      for (int k = 0; k < 4; ++k) {
+        if (mls) {
+          const double* r = b[k];
+          val[k] = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                    M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
+                    M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
+        } else {
+          val[k] = swf[k] / sw;  // Shepard
+        }
+      }
+    }
+    const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
+    const double drx = P.x[i] - xn, drz = P.z[i] - zn;
+    const double p = val[0] + rho_n * ((s_.gx - ax_wall) * drx + s_.gz * drz);
+    const double un = val[1] - ux_wall, wn = val[2];
+    if (s_.no_slip) {
+      P.u[i] = 2.0 * ux_wall - val[1];
+      P.w[i] = -wn;
+    } else {
+      const double vn = un * nx_[g] + wn * nz_[g];
+      P.u[i] = ux_wall + un - 2.0 * vn * nx_[g];
+      P.w[i] = wn - 2.0 * vn * nz_[g];
+    }
+    P.p[i] = p;
+    P.rho[i] = s_.rho0 + p / (s_.c0 * s_.c0);
+  }
+}
+
+void GhostBoundary::move_left_wall(Particles& P, double displacement, double velocity,
+                                   double acceleration) {
+  const double shift = displacement - left_shift_;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::ghost) continue;
+    if (on_left_wall_[static_cast<std::size_t>(P.id[i] - first_id_)]) P.x[i] += shift;
+  }
+  left_shift_ = displacement;
+  wall_u_ = velocity;
+  wall_a_ = acceleration;
+}
+
+std::vector<std::array<double, 2>> GhostBoundary::fluid_lattice(double z_surface) const {
+  std::vector<std::array<double, 2>> pts;
+  const double dx = s_.dx;
+  double zmin = geo_.bed.front()[1];
+  for (const auto& p : geo_.bed) zmin = std::min(zmin, p[1]);
+  const long i0 = static_cast<long>(std::floor((geo_.x_left - s_.x_origin) / dx)) - 1;
+  const long i1 = static_cast<long>(std::ceil((geo_.x_right - s_.x_origin) / dx)) + 1;
+  const long j0 = static_cast<long>(std::floor((zmin - s_.z_origin) / dx)) - 1;
+  const long j1 = static_cast<long>(std::ceil((z_surface - s_.z_origin) / dx)) + 1;
+  for (long i = i0; i <= i1; ++i) {
+    const double x = s_.x_origin + (i + 0.5) * dx;
+    if (x < geo_.x_left || x > geo_.x_right) continue;
+    for (long j = j0; j <= j1; ++j) {
+      const double z = s_.z_origin + (j + 0.5) * dx;
+      if (z > z_surface) continue;
+      if (signed_distance(x, z) >= 0.5 * dx - 1e-9 * dx) pts.push_back({x, z});
+    }
+  }
+  return pts;
+}
+
+}  // namespace hywave::sph

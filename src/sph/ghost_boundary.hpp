@@ -1,0 +1,74 @@
+#pragma once
+// Fixed ghost particles for solid walls (Marrone et al. 2011; Bouscasse et al. 2013).
+// Ghosts sit on the fluid lattice inside the solid, within the kernel support of the wall.
+// Each ghost has an interpolation node, its mirror image across the nearest wall point
+// (point reflection through a corner). Before every right-hand side the fluid values at
+// the node are interpolated (linear MLS, Shepard where the MLS matrix is ill-conditioned)
+// and carried to the ghost:
+//   p_g = p_n + rho_n (g - a_wall) . (r_g - r_n)      (hydrostatic correction)
+//   u_g = u_n - 2 ((u_n - U_wall) . n) n             (free slip; no slip: 2 U_wall - u_n)
+//   rho_g from the equation of state p = c0^2 (rho - rho0).
+#include <array>
+#include <vector>
+
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+
+namespace hywave::sph {
+
+// The solid walls of a tank: the bed polyline (x increasing) and optional vertical walls
+// at x_left / x_right rising to z_top. The fluid lies above the bed, between the walls.
+struct WallGeometry {
+  std::vector<std::array<double, 2>> bed;  // (x, z) points, at least two
+  bool wall_left = true, wall_right = true;
+  double x_left = 0.0, x_right = 1.0;
+  double z_top = 1.0;                      // top of the side walls
+  double bed_z(double x) const;            // bed elevation (constant beyond the points)
+};
+
+struct GhostSettings {
+  double dx = 0.01;          // lattice spacing (the fluid's)
+  double support = 0.04;     // kernel support radius
+  double rho0 = 1000.0, c0 = 20.0;
+  double gx = 0.0, gz = -9.81;
+  bool no_slip = false;
+  double x_origin = 0.0, z_origin = 0.0;  // a lattice corner: nodes at origin + (k + 1/2) dx
+};
+
+class GhostBoundary {
+ public:
+  GhostBoundary(WallGeometry geometry, GhostSettings settings);
+
+  // Appends the ghost particles (kind ghost, mass rho0 dx^2) to P.
+  void create(Particles& P);
+  // Sets p, rho, u, w of every ghost from the fluid around its node. `cells` must have been
+  // built on P's current positions. Wall velocity/acceleration: moving walls (piston).
+  void update(Particles& P, const CellList& cells, const Kernel& K);
+  // Translates the left wall (piston) to x_left + dx_wall, with velocity and acceleration.
+  void move_left_wall(Particles& P, double displacement, double velocity, double acceleration);
+
+  // Signed distance to the solid boundary: > 0 in the fluid region, < 0 inside the solid.
+  double signed_distance(double x, double z) const;
+  bool in_solid(double x, double z) const { return signed_distance(x, z) < 0.0; }
+  std::size_t count() const { return node_x_.size(); }
+  const WallGeometry& geometry() const { return geo_; }
+
+  // Lattice points of the fluid region below the surface z_surface (one per dx^2 cell,
+  // at least dx/2 from the walls): where a fluid block of this tank starts.
+  std::vector<std::array<double, 2>> fluid_lattice(double z_surface) const;
+
+ private:
+  // Nearest boundary point of (x, z): returns it, and whether it is a corner (vertex).
+  std::array<double, 2> nearest_wall_point(double x, double z, bool& at_vertex) const;
+  std::vector<std::array<double, 2>> boundary_;  // the closed-side polyline of the walls
+  WallGeometry geo_;
+  GhostSettings s_;
+  std::int64_t first_id_ = -1;
+  // per ghost (by id - first_id_): interpolation node and the wall normal (into the fluid)
+  std::vector<double> node_x_, node_z_, nx_, nz_;
+  std::vector<std::uint8_t> on_left_wall_;  // moves with the piston
+  double wall_u_ = 0.0, wall_a_ = 0.0, left_shift_ = 0.0;
+};
+
+}  // namespace hywave::sph
