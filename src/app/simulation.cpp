@@ -28,7 +28,7 @@ double ramp(double t, double t_ramp) {
 
 // Cost model of one FNPF time step, from `make bench` on the development machine
 // (docs/performance.md): seconds per node per step, by stencil order.
-double fnpf_seconds_per_node_step(int order) { return 0.12e-6 * (order + 1); }
+double fnpf_seconds_per_node_step(int order) { return (0.2 + 0.075 * (order + 1)) * 1e-6; }
 
 double deepest(const io::Case& c, double x0, double x1) {
   double h = 0.0;
@@ -48,6 +48,13 @@ std::vector<std::string> Derived::lines() const {
     for (std::size_t d = 0; d < points_per_wavelength.size(); ++d)
       s.push_back(fmt::format("FNPF domain {}: points per wavelength L/dx = {:.1f}", d,
                               points_per_wavelength[d]));
+  }
+  if (particles > 0) {
+    s.push_back(fmt::format("SPH particles          ~ {} (fluid, still water)", particles));
+    s.push_back(fmt::format("SPH sound speed    c0  = {:.3f} m/s", c0));
+    s.push_back(fmt::format("SPH smoothing      h   = {:.5g} m", h));
+    if (height_over_dx > 0) s.push_back(fmt::format("SPH resolution     H/dx = {:.1f}", height_over_dx));
+    s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (CFL h / c0; adaptive when dt: auto)", sph_dt));
   }
   s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
   s.push_back(fmt::format("steps                  = {}", steps));
@@ -79,12 +86,30 @@ Derived derive(const io::Case& c) {
       d.fnpf_nodes += static_cast<long>(dom.nx) * dom.nz;
     }
   }
+  if (c.sph.present) {
+    const auto& sp = c.sph;
+    const double H = theory ? theory->height() : 0.0;
+    const double hs = deepest(c, sp.x_min, sp.x_max);
+    d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
+    d.h = sp.h_over_dx * sp.dx;
+    d.sph_dt = c.cfl * d.h / d.c0;
+    if (H > 0) d.height_over_dx = H / sp.dx;
+    double area = 0.0;  // still-water area of the SPH domain
+    for (int k = 0; k < 400; ++k) {
+      const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;
+      area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
+    }
+    d.particles = static_cast<long>(area / (sp.dx * sp.dx));
+    if (!c.dt) dt = std::min(dt, d.sph_dt);
+  }
   if (dt >= 1e30) dt = 0.01;
   d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-6));  // tolerate a rounded dt
   d.dt = dt;
   if (c.fnpf)
     d.estimated_seconds = static_cast<double>(d.steps) * static_cast<double>(d.fnpf_nodes) *
                           fnpf_seconds_per_node_step(c.fnpf->order);
+  // SPH: about 1e6 particle-steps per second on two threads (docs/performance.md)
+  if (d.particles > 0) d.estimated_seconds += static_cast<double>(d.steps) * d.particles / 1.0e6;
   return d;
 }
 

@@ -18,6 +18,9 @@ struct Derived {
   double wavelength = 0.0, kh = 0.0, steepness = 0.0, period = 0.0;
   std::vector<double> points_per_wavelength;  // per FNPF domain
   long fnpf_nodes = 0;
+  // SPH (when the case has an sph: section)
+  long particles = 0;        // fluid particles of the still-water state
+  double c0 = 0.0, h = 0.0, sph_dt = 0.0, height_over_dx = 0.0;
   double estimated_seconds = 0.0;
   std::vector<std::string> lines() const;
 };
