@@ -3,6 +3,7 @@
 // counting sort. Particles are sorted by cell once per step (Particles::permute with
 // order()), so that neighbours are close in memory; queries then visit the 3 x 3 cells
 // around a point. Deterministic: the visiting order depends only on positions.
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -11,7 +12,7 @@ namespace hywave::sph {
 class CellList {
  public:
   // cell: cell size (>= kernel support). The box grows to cover all points given.
-  explicit CellList(double cell) : cell_(cell) {}
+  explicit CellList(double cell) : cell_(cell), inv_cell_(1.0 / cell) {}
   // Bins n points (x[i], z[i]).
   void build(const double* x, const double* z, std::size_t n);
   // The permutation that sorts the points by cell (stable within a cell).
@@ -33,11 +34,14 @@ class CellList {
     }
   }
   double cell() const { return cell_; }
+  int nx() const { return nx_; }
+  int nz() const { return nz_; }
 
  private:
-  int cell_x(double x) const { return static_cast<int>((x - x0_) / cell_); }
-  int cell_z(double z) const { return static_cast<int>((z - z0_) / cell_); }
-  double cell_;
+  // floor, not truncation: points left of / below the box map to negative cells (skipped)
+  int cell_x(double x) const { return static_cast<int>(std::floor((x - x0_) * inv_cell_)); }
+  int cell_z(double z) const { return static_cast<int>(std::floor((z - z0_) * inv_cell_)); }
+  double cell_, inv_cell_;
   double x0_ = 0.0, z0_ = 0.0;
   int nx_ = 0, nz_ = 0;
   std::vector<std::size_t> start_;  // (nx*nz + 1) offsets into order_

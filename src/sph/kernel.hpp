@@ -4,6 +4,7 @@
 //                W = [exp(-q^2) - exp(-9)] / [pi h^2 (1 - 10 exp(-9))], q = r/h <= 3
 //   wendland_c2: Wendland C2, support 2h, W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1)
 // grad_i W_ij = F(r) (r_i - r_j) with F = W'(r)/r <= 0.
+#include <cmath>
 #include <string>
 
 namespace hywave::sph {
@@ -16,13 +17,52 @@ class Kernel {
   KernelType type() const { return type_; }
   double h() const { return h_; }
   double support() const { return support_; }   // radius beyond which W = 0
+  double support2() const { return support2_; }
   double W(double r2) const;                     // kernel value at |r|^2 = r2
   double F(double r2) const;                     // W'(r)/r at |r|^2 = r2
+  // The same functions with the kernel type fixed at compile time (hot loops hoist the
+  // switch out of the pair loop). Bitwise identical to W / F.
+  template <KernelType T> double W_of(double r2) const;
+  template <KernelType T> double F_of(double r2) const;
   static KernelType parse(const std::string& name);  // "gaussian" | "wendland_c2"
+  static const char* name(KernelType t);
 
  private:
   KernelType type_;
   double h_, support_, support2_, norm_, inv_h2_;
+  double fnorm_;   // F = fnorm_ * (shape factor), see kernel.cpp
+  double shift_;   // Gaussian: exp(-9), the value subtracted at the support
 };
+
+template <KernelType T>
+inline double Kernel::W_of(double r2) const {
+  if (!(r2 < support2_)) return 0.0;
+  if constexpr (T == KernelType::gaussian) {
+    return norm_ * (std::exp(-r2 * inv_h2_) - shift_);
+  } else {
+    const double q = std::sqrt(r2 * inv_h2_), a = 1.0 - 0.5 * q, a2 = a * a;
+    return norm_ * a2 * a2 * (2.0 * q + 1.0);
+  }
+}
+
+template <KernelType T>
+inline double Kernel::F_of(double r2) const {
+  if (!(r2 < support2_)) return 0.0;
+  if constexpr (T == KernelType::gaussian) {
+    return fnorm_ * std::exp(-r2 * inv_h2_);
+  } else {
+    const double q = std::sqrt(r2 * inv_h2_), a = 1.0 - 0.5 * q;
+    return fnorm_ * a * a * a;
+  }
+}
+
+inline double Kernel::W(double r2) const {
+  return type_ == KernelType::gaussian ? W_of<KernelType::gaussian>(r2)
+                                       : W_of<KernelType::wendland_c2>(r2);
+}
+inline double Kernel::F(double r2) const {
+  return type_ == KernelType::gaussian ? F_of<KernelType::gaussian>(r2)
+                                       : F_of<KernelType::wendland_c2>(r2);
+}
 
 }  // namespace hywave::sph

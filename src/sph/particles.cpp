@@ -1,0 +1,73 @@
+#include "sph/particles.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hywave::sph {
+
+namespace {
+
+// Applies f to every per-particle array (one place to list them: add a field here too).
+template <class P, class F>
+void for_each_field(P& s, F&& f) {
+  f(s.x);
+  f(s.z);
+  f(s.u);
+  f(s.w);
+  f(s.rho);
+  f(s.p);
+  f(s.m);
+  f(s.kind);
+  f(s.free_surface);
+  f(s.id);
+}
+
+}  // namespace
+
+std::size_t Particles::add(double x_, double z_, double u_, double w_, double rho_, double m_,
+                           Kind k) {
+  x.push_back(x_);
+  z.push_back(z_);
+  u.push_back(u_);
+  w.push_back(w_);
+  rho.push_back(rho_);
+  p.push_back(0.0);
+  m.push_back(m_);
+  kind.push_back(k);
+  free_surface.push_back(0);
+  id.push_back(next_id++);
+  return x.size() - 1;
+}
+
+void Particles::remove(std::vector<std::size_t> indices) {
+  if (indices.empty()) return;
+  const std::size_t n = size();
+  std::sort(indices.begin(), indices.end());
+  if (std::adjacent_find(indices.begin(), indices.end()) != indices.end())
+    throw std::invalid_argument("Particles::remove: duplicate index");
+  if (indices.back() >= n) throw std::out_of_range("Particles::remove: index out of range");
+  // Stable compaction: survivors keep their relative order.
+  std::vector<std::uint8_t> dead(n, 0);
+  for (std::size_t i : indices) dead[i] = 1;
+  for_each_field(*this, [&](auto& a) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!dead[i]) a[k++] = a[i];
+    a.resize(k);
+  });
+}
+
+void Particles::permute(const std::vector<std::size_t>& perm) {
+  if (perm.size() != size()) throw std::invalid_argument("Particles::permute: size mismatch");
+  for_each_field(*this, [&](auto& a) {
+    std::remove_reference_t<decltype(a)> b(a.size());
+    for (std::size_t k = 0; k < perm.size(); ++k) b[k] = a[perm[k]];
+    a.swap(b);
+  });
+}
+
+void Particles::reserve(std::size_t n) {
+  for_each_field(*this, [&](auto& a) { a.reserve(n); });
+}
+
+}  // namespace hywave::sph

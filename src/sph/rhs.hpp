@@ -1,0 +1,77 @@
+#pragma once
+// The delta-SPH right-hand side (DESIGN §3, paper eqs. 2-5), in gather form:
+//   drho_i/dt = -rho_i sum_j (u_j - u_i).gradW_ij V_j                    continuity
+//               + delta h c0 sum_j Psi_ij.gradW_ij V_j                    delta-term (P3)
+//   du_i/dt   = -(1/rho_i) sum_j (p_j + p_i) gradW_ij V_j                 pressure
+//               + alpha h c0 (rho0/rho_i) sum_j pi_ij gradW_ij V_j        viscosity (P4)
+//               + g
+// gradW_ij = grad_i W(r_i - r_j) = F(r) (r_i - r_j), V_j = m_j/rho_j.
+// Pass 1 (every particle, it is needed as j): the renormalisation matrix
+//   B_i = sum_j (r_j - r_i) (x) gradW_ij V_j   (symmetric: = -sum F V r_ji r_ji^T)
+// and <grad rho>_i^L = L_i sum_j (rho_j - rho_i) gradW_ij V_j with L_i = B_i^-1, or
+// L_i = I where B_i is ill-conditioned: smallest eigenvalue lambda_i < renorm_lambda_min
+// (0.2: Marrone et al. 2010's splash/free-surface threshold; lambda = 1 in the bulk,
+// ~0.5 on a flat free surface where the inverse is still well defined).
+// Pass 2 (integrated particles only): the sums above.
+// Every particle (fluid, ghost, open, ...) contributes as a neighbour j.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+
+namespace hywave::sph {
+
+// Which particles get their own derivatives computed and integrated in time. Ghosts are
+// set by the boundary modules; open/relaxation particles will be added here by the
+// coupling (issue 4) when their integration is decided.
+inline bool integrated(Kind k) { return k == Kind::fluid; }
+
+struct RhsParams {
+  double rho0 = 1000.0;   // reference density [kg/m^3]
+  double c0 = 20.0;       // numerical speed of sound [m/s]
+  double h = 0.0133;      // smoothing length [m]
+  double delta = 0.1;     // delta-SPH density diffusion coefficient
+  double alpha = 0.01;    // artificial viscosity coefficient
+  double gx = 0.0, gz = -9.81;
+  double renorm_lambda_min = 0.2;  // L_i = I below this smallest eigenvalue of B_i
+};
+
+// Time derivatives (zero for non-integrated particles) and pass-1 by-products.
+struct Derivatives {
+  std::vector<double> drho, du, dw;        // d rho/dt, du/dt, dw/dt
+  std::vector<double> grad_rho_x, grad_rho_z;  // <grad rho>^L (every particle)
+  std::vector<double> lambda;              // smallest eigenvalue of B_i (every particle)
+  void resize(std::size_t n);
+};
+
+// Reference: a straightforward double loop over cell neighbours recomputing every kernel
+// value in each pass; builds its own cell list. Kept for the tests.
+void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
+
+// Fast version (DESIGN §7): one neighbour list (radius support + skin) built per step and
+// reused by both passes of both stages; the pass-1 kernel values F_ij are stored and
+// reused in pass 2. Requires that no particle moved more than skin/2 since build().
+class FastRhs {
+ public:
+  // cells: built on P's current positions with cell size >= radius.
+  void build(const Particles& P, const CellList& cells, double radius);
+  void evaluate(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
+  std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
+  std::size_t pairs() const { return nbr_.size(); }
+  // mean number of neighbours within the kernel support at the last evaluate()
+  double mean_neighbours() const { return mean_neighbours_; }
+
+ private:
+  template <KernelType T>
+  void evaluate_t(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
+  std::vector<std::size_t> offset_;   // CSR offsets (n + 1)
+  std::vector<std::uint32_t> nbr_;    // neighbour indices, cell order, self excluded
+  std::vector<double> F_;             // F(r_ij) per pair, pass 1 -> pass 2
+  std::vector<double> vol_;           // V_j = m_j / rho_j
+  double mean_neighbours_ = 0.0;
+};
+
+}  // namespace hywave::sph

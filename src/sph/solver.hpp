@@ -1,0 +1,124 @@
+#pragma once
+// The SPH model: particles, kernel, neighbour search, the delta-SPH right-hand side and
+// Monaghan's (1989) predictor-corrector, with hooks for boundary modules.
+//
+// One step (Solver::step):
+//   1. sort the particles by cell (Particles::permute; on_permute hooks are told), build the
+//      cell list (cells support + skin wide) and one neighbour list (radius support + skin)
+//      used by both stages;
+//   2. p from the equation of state (integrated particles), before_rhs hooks (ghosts...),
+//      RHS at t^n; dt (fixed, or the adaptive bound below);
+//   3. predictor to t + dt/2, p, before_rhs hooks, RHS at t + dt/2;
+//   4. corrector and final update; NaN / escape checks; p; after_step hooks.
+// Boundary modules plug in as hooks: e.g. for the fixed ghosts
+//   solver.before_rhs.push_back([&](Particles& P, const CellList& c, const Kernel& K, double t)
+//                               { ghosts.update(P, c, K); });
+// The CellList given to hooks holds every particle; it stays valid for queries within the
+// kernel support during the whole step (cells are support + skin wide and no particle
+// moves more than skin/2 within a step). Hooks must not add or remove particles; only
+// after_step hooks may (the next step rebuilds everything).
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/timer.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+#include "sph/rhs.hpp"
+
+namespace hywave::sph {
+
+struct SolverConfig {
+  double dx = 0.01;            // initial particle spacing [m]
+  double h_over_dx = 1.33;     // smoothing length h = h_over_dx dx
+  KernelType kernel = KernelType::gaussian;
+  double rho0 = 1000.0;        // [kg/m^3]
+  double c0 = 20.0;            // numerical speed of sound [m/s]; DESIGN: 10 sqrt(g (d + H))
+  double gx = 0.0, gz = -9.81; // gravity [m/s^2]
+  double delta = 0.1;          // delta-SPH coefficient
+  double alpha = 0.01;         // artificial viscosity coefficient
+  double cfl = 0.25;           // dt <= cfl h / (c0 + max|u|)
+  double fixed_dt = 0.0;       // > 0: use this dt instead of the adaptive one
+  double skin_over_h = 0.1;    // neighbour-list skin (radius = support + skin)
+  double renorm_lambda_min = 0.2;
+  bool sort_by_cell = true;    // reorder particles by cell every step (memory locality)
+  // Domain box: a particle leaving it is an instability (UnstableError).
+  double x_min = -std::numeric_limits<double>::infinity();
+  double x_max = std::numeric_limits<double>::infinity();
+  double z_min = -std::numeric_limits<double>::infinity();
+  double z_max = std::numeric_limits<double>::infinity();
+  double h() const { return h_over_dx * dx; }
+};
+
+struct SolverStats {
+  Stopwatch neighbours;   // cell sort, cell list, neighbour list
+  Stopwatch rhs;          // both right-hand-side evaluations
+  Stopwatch integration;  // predictor, corrector, dt, checks, equation of state
+  Stopwatch hooks;        // before_rhs and after_step hooks
+  std::int64_t steps = 0;
+  std::int64_t particle_steps = 0;  // sum over steps of the integrated particles
+  double mean_neighbours = 0.0;     // at the last step (within the kernel support)
+};
+
+class Solver {
+ public:
+  using BeforeRhs = std::function<void(Particles&, const CellList&, const Kernel&, double t)>;
+  using AfterStep = std::function<void(Solver&, double dt)>;
+  using OnPermute = std::function<void(const std::vector<std::size_t>& perm)>;
+
+  Solver(const SolverConfig& config, Particles particles = {});
+
+  // Advances one step; returns the dt used. Throws UnstableError on NaN or escape.
+  double step();
+  double time() const { return t_; }
+  void set_time(double t) { t_ = t; }
+
+  Particles& particles() { return P_; }
+  const Particles& particles() const { return P_; }
+  const SolverConfig& config() const { return cfg_; }
+  const Kernel& kernel() const { return K_; }
+  const RhsParams& rhs_params() const { return prm_; }
+  const CellList& cells() const { return cells_; }
+  // Derivatives of the last RHS evaluation (t + dt/2 of the last step).
+  const Derivatives& derivatives() const { return D_; }
+  const SolverStats& stats() const { return stats_; }
+  // p = c0^2 (rho - rho0) for the integrated particles (P5)
+  void apply_equation_of_state();
+  // The dt the adaptive rule gives for the given derivatives (ignores fixed_dt).
+  double adaptive_dt(const Derivatives& D) const;
+
+  std::vector<BeforeRhs> before_rhs;  // called before every RHS evaluation
+  std::vector<AfterStep> after_step;  // called at the end of every step
+  std::vector<OnPermute> on_permute;  // told when particles are reordered
+
+ private:
+  void rebuild_neighbours();
+  void evaluate(double t);
+  void check(double dt) const;
+  SolverConfig cfg_;
+  Kernel K_;
+  RhsParams prm_;
+  Particles P_;
+  CellList cells_;
+  FastRhs fast_;
+  Derivatives D_;
+  std::vector<double> x0_, z0_, u0_, w0_, rho0_;  // state at t^n
+  double t_ = 0.0;
+  SolverStats stats_;
+};
+
+// Initial state: a rectangular block of fluid on the lattice dx, particle centres at
+// x0 + (i + 1/2) dx, z0 + (k + 1/2) dx, filling [x0, x1] x [z0, z1], at rest, with
+// the hydrostatic density below the surface eta0 = z1:
+//   rho(z) = rho0 exp(g (eta0 - z)/c0^2)
+// the exact solution of dp/dz = -rho g with p = c0^2 (rho - rho0) and p(eta0) = 0 (the
+// linear profile rho0 (1 + g (eta0 - z)/c0^2) is its first-order truncation and leaves a
+// residual O((g d/c0^2)^2) imbalance). Mass m = rho dx^2 (volume dx^2 per particle).
+// g: the magnitude of gravity (0 gives a uniform rho0). Returns the index of the first.
+std::size_t add_fluid_block(Particles& P, double x0, double x1, double z0, double z1,
+                            double dx, double rho0, double c0, double g);
+
+}  // namespace hywave::sph
