@@ -3,6 +3,7 @@
 // counting sort. Particles are sorted by cell once per step (Particles::permute with
 // order()), so that neighbours are close in memory; queries then visit the 3 x 3 cells
 // around a point. Deterministic: the visiting order depends only on positions.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -31,6 +32,19 @@ class CellList {
         const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
         for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k]);
       }
+    }
+  }
+  // The same 3 x 3 block as ranges: calls f(k0, k1) for each of its (up to) 3 rows, where
+  // order()[k], k0 <= k < k1, are the points of the row's (up to) 3 adjacent cells
+  // (contiguous in order(); after sorting the points by order() they are k itself).
+  template <class F>
+  void for_each_near_row(double px, double pz, F&& f) const {
+    const int ci = cell_x(px), cj = cell_z(pz);
+    const int i0 = std::max(ci - 1, 0), i1 = std::min(ci + 1, nx_ - 1);
+    if (i0 > i1) return;
+    for (int j = std::max(cj - 1, 0); j <= std::min(cj + 1, nz_ - 1); ++j) {
+      const std::size_t c = static_cast<std::size_t>(j) * nx_;
+      f(start_[c + i0], start_[c + i1 + 1]);
     }
   }
   double cell() const { return cell_; }

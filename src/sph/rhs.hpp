@@ -44,7 +44,7 @@ struct Derivatives {
   std::vector<double> drho, du, dw;        // d rho/dt, du/dt, dw/dt
   std::vector<double> grad_rho_x, grad_rho_z;  // <grad rho>^L (every particle)
   std::vector<double> lambda;              // smallest eigenvalue of B_i (every particle)
-  void resize(std::size_t n);
+  void resize(std::size_t n);  // the RHS overwrites every entry
 };
 
 // Reference: a straightforward double loop over cell neighbours recomputing every kernel
@@ -71,6 +71,7 @@ class FastRhs {
   std::vector<std::uint32_t> nbr_;    // neighbour indices, cell order, self excluded
   std::vector<double> F_;             // F(r_ij) per pair, pass 1 -> pass 2
   std::vector<double> vol_;           // V_j = m_j / rho_j
+  std::vector<std::vector<std::uint32_t>> local_;  // per-thread build buffers
   double mean_neighbours_ = 0.0;
 };
 

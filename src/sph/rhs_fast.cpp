@@ -7,6 +7,9 @@
 //   pressure     -(1/rho_i) sum (p_j + p_i) gradW V_j = (1/rho_i) sum fv (p_j + p_i) r_ji
 //   viscosity    sum pi_ij gradW V_j              = -sum fv (u_ji.r_ji)/r^2 r_ji
 // Pairs in the list but beyond the support (the skin) have F = 0 and add exactly zero.
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,28 +22,42 @@ void FastRhs::build(const Particles& P, const CellList& cells, double radius) {
   if (cells.cell() < radius) throw std::invalid_argument("FastRhs: cells narrower than radius");
   if (n >= (std::size_t(1) << 32)) throw std::invalid_argument("FastRhs: too many particles");
   const double R2 = radius * radius;
-  const double* x = P.x.data();
-  const double* z = P.z.data();
-  offset_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t count = 0;
-    cells.for_each_near(x[i], z[i], [&](std::size_t j) {
-      const double dx = x[j] - x[i], dz = z[j] - z[i];
-      count += (j != i && dx * dx + dz * dz < R2);
-    });
-    offset_[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-  nbr_.resize(offset_[n]);
-  F_.resize(offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = offset_[i];
-    cells.for_each_near(x[i], z[i], [&](std::size_t j) {
-      const double dx = x[j] - x[i], dz = z[j] - z[i];
-      if (j != i && dx * dx + dz * dz < R2) nbr_[k++] = static_cast<std::uint32_t>(j);
-    });
+  const double* __restrict x = P.x.data();
+  const double* __restrict z = P.z.data();
+  const std::size_t* __restrict ord = cells.order().data();
+  offset_.resize(n + 1);
+  offset_[0] = 0;
+  // One scan of the candidates: each thread fills its own buffer for a contiguous block of
+  // i, then copies it to its place (same list for any thread count).
+  local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    // per-thread buffers kept between builds (no reallocation in the steady state)
+    std::vector<std::uint32_t>& local = local_[static_cast<std::size_t>(omp_get_thread_num())];
+    local.clear();
+    std::size_t i_begin = n;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i_begin == n) i_begin = i;
+      const double xi = x[i], zi = z[i];
+      const std::size_t before = local.size();
+      cells.for_each_near_row(xi, zi, [&](std::size_t k0, std::size_t k1) {
+        for (std::size_t k = k0; k < k1; ++k) {
+          const std::size_t j = ord[k];
+          const double dx = x[j] - xi, dz = z[j] - zi;
+          if (dx * dx + dz * dz < R2 && j != i) local.push_back(static_cast<std::uint32_t>(j));
+        }
+      });
+      offset_[i + 1] = local.size() - before;
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+      nbr_.resize(offset_[n]);
+      F_.resize(offset_[n]);
+    }
+    if (i_begin < n) std::copy(local.begin(), local.end(), nbr_.begin() + offset_[i_begin]);
   }
 }
 
@@ -116,7 +133,10 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
   const double delta_hc = prm.delta * prm.h * prm.c0, alpha_hc = prm.alpha * prm.h * prm.c0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!integrated(P.kind[i])) continue;
+    if (!integrated(P.kind[i])) {
+      D.drho[i] = D.du[i] = D.dw[i] = 0.0;
+      continue;
+    }
     const double xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoi = rho[i], pi = p[i];
     const double gxi = gx[i], gzi = gz[i];
     double continuity = 0.0, diffusion = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;

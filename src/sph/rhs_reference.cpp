@@ -7,12 +7,8 @@
 namespace hywave::sph {
 
 void Derivatives::resize(std::size_t n) {
-  drho.assign(n, 0.0);
-  du.assign(n, 0.0);
-  dw.assign(n, 0.0);
-  grad_rho_x.assign(n, 0.0);
-  grad_rho_z.assign(n, 0.0);
-  lambda.assign(n, 0.0);
+  // no re-zeroing when the size is unchanged: the RHS writes every entry
+  for (auto* a : {&drho, &du, &dw, &grad_rho_x, &grad_rho_z, &lambda}) a->resize(n);
 }
 
 namespace {
@@ -68,7 +64,10 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
   const double delta_hc = prm.delta * prm.h * prm.c0, alpha_hc = prm.alpha * prm.h * prm.c0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!integrated(P.kind[i])) continue;
+    if (!integrated(P.kind[i])) {
+      D.drho[i] = D.du[i] = D.dw[i] = 0.0;
+      continue;
+    }
     double divergence = 0.0;   // sum_j (u_j - u_i).gradW_ij V_j
     double diffusion = 0.0;    // sum_j Psi_ij.gradW_ij V_j
     Vec2 pressure;             // sum_j (p_j + p_i) gradW_ij V_j

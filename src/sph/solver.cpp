@@ -54,7 +54,7 @@ void Solver::apply_equation_of_state() {
 void Solver::rebuild_neighbours() {
   const std::size_t n = P_.size();
   cells_.build(P_.x.data(), P_.z.data(), n);
-  if (cfg_.sort_by_cell) {
+  if (cfg_.sort_every > 0 && stats_.steps % cfg_.sort_every == 0) {
     const auto& perm = cells_.order();
     bool identity = true;
     for (std::size_t k = 0; k < n && identity; ++k) identity = perm[k] == k;
@@ -66,8 +66,8 @@ void Solver::rebuild_neighbours() {
     }
   }
   fast_.build(P_, cells_, cells_.cell());
-  x0_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
-  z0_.assign(P_.z.begin(), P_.z.end());
+  xb_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
+  zb_.assign(P_.z.begin(), P_.z.end());
 }
 
 void Solver::evaluate(double t) {
@@ -88,14 +88,14 @@ void Solver::evaluate(double t) {
     const std::size_t n = P_.size();
 #pragma omp parallel for schedule(static) reduction(max : moved2)
     for (std::size_t i = 0; i < n; ++i) {
-      const double dx = P_.x[i] - x0_[i], dz = P_.z[i] - z0_[i];
+      const double dx = P_.x[i] - xb_[i], dz = P_.z[i] - zb_[i];
       moved2 = std::max(moved2, dx * dx + dz * dz);
     }
     if (moved2 > half_skin * half_skin) {
       cells_.build(P_.x.data(), P_.z.data(), n);
       fast_.build(P_, cells_, cells_.cell());
-      x0_.assign(P_.x.begin(), P_.x.end());
-      z0_.assign(P_.z.begin(), P_.z.end());
+      xb_.assign(P_.x.begin(), P_.x.end());
+      zb_.assign(P_.z.begin(), P_.z.end());
     }
   }
   ScopedTimer T(stats_.rhs);
@@ -130,12 +130,13 @@ double Solver::step() {
     rebuild_neighbours();
   }
   const std::size_t n = P_.size();
-  std::vector<double> xn = x0_, zn = z0_;  // r^n (x0_/z0_ may be refreshed by a rebuild)
   evaluate(t_);
   double dt;
   {
     ScopedTimer T(stats_.integration);
     dt = cfg_.fixed_dt > 0.0 ? cfg_.fixed_dt : adaptive_dt(D_);
+    x0_.assign(P_.x.begin(), P_.x.end());
+    z0_.assign(P_.z.begin(), P_.z.end());
     u0_.assign(P_.u.begin(), P_.u.end());
     w0_.assign(P_.w.begin(), P_.w.end());
     rho0_.assign(P_.rho.begin(), P_.rho.end());
@@ -158,8 +159,8 @@ double Solver::step() {
     for (std::size_t i = 0; i < n; ++i) {
       if (!integrated(P_.kind[i])) continue;
       const double uh = u0_[i] + hdt * D_.du[i], wh = w0_[i] + hdt * D_.dw[i];  // corrector
-      P_.x[i] = xn[i] + dt * uh;  // final: 2 r^{n+1/2} - r^n
-      P_.z[i] = zn[i] + dt * wh;
+      P_.x[i] = x0_[i] + dt * uh;  // final: 2 r^{n+1/2} - r^n
+      P_.z[i] = z0_[i] + dt * wh;
       P_.u[i] = u0_[i] + dt * D_.du[i];
       P_.w[i] = w0_[i] + dt * D_.dw[i];
       P_.rho[i] = rho0_[i] + dt * D_.drho[i];

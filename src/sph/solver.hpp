@@ -44,7 +44,8 @@ struct SolverConfig {
   double fixed_dt = 0.0;       // > 0: use this dt instead of the adaptive one
   double skin_over_h = 0.1;    // neighbour-list skin (radius = support + skin)
   double renorm_lambda_min = 0.2;
-  bool sort_by_cell = true;    // reorder particles by cell every step (memory locality)
+  int sort_every = 10;         // reorder particles by cell every n steps (memory locality;
+                               // particles move < 0.1 h per step); 0: never
   // Domain box: a particle leaving it is an instability (UnstableError).
   double x_min = -std::numeric_limits<double>::infinity();
   double x_max = std::numeric_limits<double>::infinity();
@@ -105,6 +106,7 @@ class Solver {
   CellList cells_;
   FastRhs fast_;
   Derivatives D_;
+  std::vector<double> xb_, zb_;                   // positions at the neighbour-list build
   std::vector<double> x0_, z0_, u0_, w0_, rho0_;  // state at t^n
   double t_ = 0.0;
   SolverStats stats_;
