@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "io/vtk.hpp"
+#include "sph/flume.hpp"
 
 namespace hywave {
 
@@ -97,6 +98,7 @@ Derived derive(const io::Case& c) {
     double area = 0.0;  // still-water area of the SPH domain
     for (int k = 0; k < 400; ++k) {
       const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;
+      if (c.initial == "water_column" && x > c.column_x_max) continue;  // dry part
       area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
     }
     d.particles = static_cast<long>(area / (sp.dx * sp.dx));
@@ -118,7 +120,8 @@ struct Simulation::Impl {
   Derived derived;
   std::unique_ptr<waves::WaveTheory> theory;
   std::vector<std::unique_ptr<fnpf::Tank>> tanks;
-  Stopwatch t_fnpf, t_output;
+  std::unique_ptr<sph::Flume> flume;  // SPH-only runs
+  Stopwatch t_fnpf, t_sph, t_output;
   std::ofstream log;
 
   // index of the FNPF domain that samples x (the first that contains it)
@@ -129,11 +132,17 @@ struct Simulation::Impl {
   }
 
   void build() {
-    if (c.sph.present || c.coupling.present)
-      throw InputError("sph", "this build of hywave runs FNPF-only cases; the SPH model and the "
-                              "coupling are not in it yet: remove the sph: and coupling: sections");
-    if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
+    if (c.coupling.present || (c.sph.present && c.fnpf))
+      throw InputError("coupling", "this build of hywave runs FNPF-only and SPH-only cases; the "
+                                   "coupling of the two is not in it yet (issues 4-5): keep either "
+                                   "the fnpf: or the sph: section");
     derived = derive(c);
+    if (c.sph.present) {
+      if (c.waves) theory = waves::make_wave_theory(*c.waves, deepest(c, c.sph.x_min, c.sph.x_max), c.gravity);
+      flume = std::make_unique<sph::Flume>(c);
+      return;
+    }
+    if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
     const double h_max = deepest(c, c.tank_x_min, c.tank_x_max);
     if (c.waves) theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
     const auto& f = *c.fnpf;
@@ -203,8 +212,41 @@ struct Simulation::Impl {
   }
 
   double eta_at(double x) const {
+    if (flume) return flume->eta_at(x);
     const int d = tank_of(x);
     return d < 0 ? std::nan("") : tanks[d]->eta_at(x);
+  }
+
+  // p, u, w at a probe: SPH where it covers the point; FNPF gives u, w only
+  void probe(double x, double z, double& p, double& u, double& w) const {
+    p = u = w = std::nan("");
+    if (flume) {
+      if (!flume->probe(x, z, p, u, w)) p = u = w = std::nan("");
+      return;
+    }
+    const int k = tank_of(x);
+    if (k >= 0 && z <= tanks[k]->eta_at(x)) tanks[k]->velocity_at(x, z, u, w);
+  }
+
+  void write_particles(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
+    ScopedTimer st(t_output);
+    flume->detect_free_surface();
+    const sph::Particles& P = flume->particles();
+    io::VtuPiece piece;
+    piece.x = P.x;
+    piece.z = P.z;
+    std::vector<double> kind(P.size()), fs(P.size()), id(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      piece.cells.push_back({static_cast<int>(i)});
+      kind[i] = static_cast<double>(P.kind[i]);
+      fs[i] = P.free_surface[i];
+      id[i] = static_cast<double>(P.id[i]);
+    }
+    piece.point_data = {{"p", P.p}, {"rho", P.rho}, {"u", P.u}, {"w", P.w},
+                        {"kind", kind}, {"free_surface", fs}, {"id", id}};
+    const std::string name = fmt::format("sph_{:06d}.vtu", index);
+    io::write_vtu(dir + "/fields/" + name, {piece});
+    pvd.add(t, name);
   }
 
   void write_fields(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
@@ -257,11 +299,10 @@ void Simulation::run(const RunOptions& opt) {
   const Derived& d = m.derived;
   m.log << "hywave run " << c.file << "\ncase " << c.name << "\n";
   for (const auto& l : d.lines()) m.log << l << "\n";
+  m.log.flush();
 
-  const double dt = d.dt;
-  const long steps = d.steps;
-  const long gauge_stride = std::max(1L, std::lround(c.gauges_every / dt));
-  const long field_stride = c.fields_every > 0 ? std::max(1L, std::lround(c.fields_every / dt)) : 0;
+  const double dt_fnpf = d.dt;
+  const double t_end = m.flume ? c.t_end : d.steps * dt_fnpf;
 
   std::ofstream gauges(dir + "/gauges.csv");
   std::ofstream theory_csv;
@@ -281,8 +322,12 @@ void Simulation::run(const RunOptions& opt) {
     for (const auto& p : c.probes) probes << "," << p.name << ".p," << p.name << ".u," << p.name << ".w";
     probes << "\n";
   }
-  io::PvdCollection pvd(dir + "/fields/fnpf.pvd");
+  io::PvdCollection pvd(dir + (m.flume ? "/fields/sph.pvd" : "/fields/fnpf.pvd"));
   int field_index = 0;
+  auto write_fields = [&](double t) {
+    if (m.flume) m.write_particles(dir, pvd, field_index++, t);
+    else m.write_fields(dir, pvd, field_index++, t);
+  };
 
   auto sample = [&](double t) {
     ScopedTimer st(m.t_output);
@@ -297,21 +342,23 @@ void Simulation::run(const RunOptions& opt) {
     if (probes.is_open()) {
       probes << fmt::format("{:.6f}", t);
       for (const auto& p : c.probes) {
-        const int k = m.tank_of(p.x);
-        double u = std::nan(""), w = std::nan("");
-        if (k >= 0 && p.z <= m.tanks[k]->eta_at(p.x)) m.tanks[k]->velocity_at(p.x, p.z, u, w);
-        // pressure is an SPH quantity (FNPF probes give u, w only)
-        probes << fmt::format(",nan,{:.8e},{:.8e}", u, w);
+        double pp, u, w;
+        m.probe(p.x, p.z, pp, u, w);
+        probes << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
       }
       probes << "\n";
     }
   };
 
-  const double V0 = [&] {
+  auto mass_now = [&] {  // FNPF: rho * water volume; SPH: the fluid particles' mass
+    if (m.flume) return m.flume->fluid_mass();
     double v = 0;
     for (auto& t : m.tanks) v += t->volume();
-    return v;
-  }();
+    return c.rho0 * v;
+  };
+  const double M0 = mass_now();
+  const std::size_t particles0 = m.flume ? m.flume->fluid_count() : 0;
+  double particle_sum = 0.0;
   const double wall0 = wall_now();
   double last_progress = wall0;
   long step = 0;
@@ -320,26 +367,44 @@ void Simulation::run(const RunOptions& opt) {
   std::string failure;
   std::exception_ptr failure_ptr;
   std::vector<std::pair<std::vector<double>, std::vector<double>>> last_good(m.tanks.size());
+  // time-based sampling: the SPH step is adaptive
+  const double eps = 1e-9 * std::max(1.0, t_end);
+  double next_gauge = 0.0, next_field = 0.0;
 
   sample(0.0);
-  if (field_stride) m.write_fields(dir, pvd, field_index++, 0.0);
+  next_gauge = c.gauges_every;
+  if (c.fields_every > 0) {
+    write_fields(0.0);
+    next_field = c.fields_every;
+  }
   try {
-    for (step = 0; step < steps;) {
-      for (std::size_t k = 0; k < m.tanks.size(); ++k)
-        last_good[k] = {m.tanks[k]->eta(), m.tanks[k]->phi_s()};
-      {
+    while (t < t_end - eps) {
+      if (m.flume) {
+        ScopedTimer st(m.t_sph);
+        m.flume->step();
+        t = m.flume->time();
+        particle_sum += static_cast<double>(m.flume->fluid_count());
+      } else {
+        for (std::size_t k = 0; k < m.tanks.size(); ++k)
+          last_good[k] = {m.tanks[k]->eta(), m.tanks[k]->phi_s()};
         ScopedTimer st(m.t_fnpf);
-        for (auto& tank : m.tanks) tank->step(t, dt);
+        for (auto& tank : m.tanks) tank->step(t, dt_fnpf);
+        t = (step + 1) * dt_fnpf;
       }
       ++step;
-      t = step * dt;
-      if (step % gauge_stride == 0) sample(t);
-      if (field_stride && step % field_stride == 0) m.write_fields(dir, pvd, field_index++, t);
+      if (t >= next_gauge - eps) {
+        sample(t);
+        while (next_gauge <= t + eps) next_gauge += c.gauges_every;
+      }
+      if (c.fields_every > 0 && t >= next_field - eps) {
+        write_fields(t);
+        while (next_field <= t + eps) next_field += c.fields_every;
+      }
       const double now = wall_now();
-      if (opt.progress && (now - last_progress > c.progress_every || step == steps)) {
-        const double rate = step / (now - wall0);
+      if (opt.progress && now - last_progress > c.progress_every) {
+        const double rate = step / (now - wall0), sim_rate = t / (now - wall0);
         std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s ",
-                                 t, steps * dt, rate, (steps - step) / rate)
+                                 t, t_end, rate, (t_end - t) / sim_rate)
                   << std::flush;
         last_progress = now;
       }
@@ -354,16 +419,19 @@ void Simulation::run(const RunOptions& opt) {
     if (opt.progress) std::cerr << "\n";
   }
   const double wall = wall_now() - wall0;
-  if (status != "completed") m.write_fields(dir, pvd, field_index++, t);  // the last good state
-  else if (field_stride && step % field_stride != 0) m.write_fields(dir, pvd, field_index++, t);
+  if (status != "completed") {
+    write_fields(t);  // FNPF: the last good state; SPH: the state where it failed
+  } else if (c.fields_every > 0 && std::abs(t - (next_field - c.fields_every)) > eps) {
+    write_fields(t);  // the final state
+  }
   gauges.flush();
 
-  double V1 = 0, inflow = 0;
+  const double M1 = mass_now();
+  double inflow = 0;
   long solves = 0, iters = 0;
   int max_it = 0, refac = 0;
   for (auto& tank : m.tanks) {
-    V1 += tank->volume();
-    inflow += tank->relaxation_inflow();
+    inflow += c.rho0 * tank->relaxation_inflow();
     solves += tank->solver_stats().solves;
     iters += tank->solver_stats().iterations;
     max_it = std::max(max_it, tank->solver_stats().max_iterations);
@@ -374,25 +442,42 @@ void Simulation::run(const RunOptions& opt) {
   js["status"] = status;
   if (!failure.empty()) js["failure"] = failure;
   js["steps"] = step;
-  js["dt"] = dt;
   js["simulated_time"] = t;
   js["wall_seconds"] = wall;
-  js["particles"] = {{"initial", 0}, {"final", 0}, {"mean", 0}};
-  js["particle_steps_per_second"] = 0.0;
-  js["timers"] = {{"sph", 0.0}, {"fnpf", m.t_fnpf.seconds()}, {"coupling", 0.0},
+  const std::size_t particles1 = m.flume ? m.flume->fluid_count() : 0;
+  js["particles"] = {{"initial", particles0}, {"final", particles1},
+                     {"mean", step > 0 ? particle_sum / step : double(particles0)}};
+  js["particle_steps_per_second"] = m.t_sph.seconds() > 0 ? particle_sum / m.t_sph.seconds() : 0.0;
+  js["timers"] = {{"sph", m.t_sph.seconds()}, {"fnpf", m.t_fnpf.seconds()}, {"coupling", 0.0},
                   {"output", m.t_output.seconds()}};
-  // FNPF mass per unit width (rho * volume); net_inflow is what the relaxation zones added
-  const double rho = c.rho0;
-  js["mass"] = {{"initial", rho * V0},
-                {"final", rho * V1},
-                {"net_inflow", rho * inflow},
-                {"relative_error", (V1 - V0 - inflow) / V0}};
-  js["fnpf"] = {{"nodes", d.fnpf_nodes},
-                {"ms_per_step", step > 0 ? 1e3 * m.t_fnpf.seconds() / step : 0.0},
-                {"gmres_solves", solves},
-                {"gmres_iterations_per_solve", solves ? double(iters) / solves : 0.0},
-                {"gmres_max_iterations", max_it},
-                {"preconditioner_refactorisations", refac}};
+  // FNPF: net_inflow is what the relaxation zones added; SPH-only flumes are closed
+  js["mass"] = {{"initial", M0},
+                {"final", M1},
+                {"net_inflow", inflow},
+                {"relative_error", (M1 - M0 - inflow) / M0}};
+  if (m.flume) {
+    const auto& st = m.flume->solver().stats();
+    js["dt"] = step > 0 ? t / step : 0.0;
+    const sph::Particles& P = m.flume->particles();
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == sph::Kind::fluid) vmax = std::max(vmax, std::hypot(P.u[i], P.w[i]));
+    js["sph"] = {{"c0", m.flume->c0()},
+                 {"max_speed", vmax},
+                 {"mean_neighbours", st.mean_neighbours},
+                 {"timers", {{"neighbours", st.neighbours.seconds()},
+                             {"rhs", st.rhs.seconds()},
+                             {"integration", st.integration.seconds()},
+                             {"boundaries", st.hooks.seconds()}}}};
+  } else {
+    js["dt"] = dt_fnpf;
+    js["fnpf"] = {{"nodes", d.fnpf_nodes},
+                  {"ms_per_step", step > 0 ? 1e3 * m.t_fnpf.seconds() / step : 0.0},
+                  {"gmres_solves", solves},
+                  {"gmres_iterations_per_solve", solves ? double(iters) / solves : 0.0},
+                  {"gmres_max_iterations", max_it},
+                  {"preconditioner_refactorisations", refac}};
+  }
   nlohmann::json gj = nlohmann::json::array();
   for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
   js["gauges"] = gj;
@@ -401,8 +486,7 @@ void Simulation::run(const RunOptions& opt) {
                    {"period", m.theory->period()}, {"wavelength", m.theory->wavelength()},
                    {"depth", m.theory->depth()}};
   std::ofstream(dir + "/summary.json") << js.dump(2) << "\n";
-  m.log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s ({:.3f} ms/step)\n",
-                       status, step, t, wall, step ? 1e3 * m.t_fnpf.seconds() / step : 0.0);
+  m.log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
   if (!failure.empty()) {
     m.log << failure << "\n";
     std::rethrow_exception(failure_ptr);

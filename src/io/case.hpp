@@ -99,8 +99,9 @@ struct Case {
   std::optional<double> dt;  // empty: auto
   double cfl = 0.25;
   // initial state
-  std::string initial = "still";  // still | waves | standing_wave
+  std::string initial = "still";  // still | waves | standing_wave | water_column
   double standing_amplitude = 0.0, standing_wavelength = 0.0;
+  double column_x_max = 0.0;  // water_column: the column's right edge (dam break)
   // waves
   std::optional<waves::WaveParams> waves;
   double ramp_time = 0.0;

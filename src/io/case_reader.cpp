@@ -91,10 +91,13 @@ void read_time(MapReader& r, Case& c) {
 void read_initial(MapReader& r, Case& c) {
   auto i = r.map("initial");
   if (!i) return;
-  i->choice("type", c.initial, {"still", "waves", "standing_wave"}, false, "initial type");
+  i->choice("type", c.initial, {"still", "waves", "standing_wave", "water_column"}, false,
+            "initial type");
   const bool standing = c.initial == "standing_wave";
   i->number("amplitude", c.standing_amplitude, Bounds::gt(0), standing);
   i->number("wavelength", c.standing_wavelength, Bounds::gt(0), standing);
+  // water_column (dam break): still water up to z = 0 only for x <= x_max, dry beyond
+  i->number("x_max", c.column_x_max, {}, c.initial == "water_column");
 }
 
 void read_waves(MapReader& r, Case& c) {

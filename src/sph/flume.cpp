@@ -1,0 +1,146 @@
+#include "sph/flume.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "sph/free_surface.hpp"
+#include "sph/gauge.hpp"
+#include "waves/wave_theory.hpp"
+
+namespace hywave::sph {
+
+namespace {
+
+double deepest(const io::Case& c, double x0, double x1) {
+  double h = 0.0;
+  for (int k = 0; k <= 400; ++k) h = std::max(h, -c.bed(x0 + (x1 - x0) * k / 400.0));
+  return h;
+}
+
+}  // namespace
+
+Flume::Flume(const io::Case& c) : c_(c) {
+  const io::SphSettings& s = c.sph;
+  const double d = deepest(c, s.x_min, s.x_max);
+  double H = 0.0;
+  std::unique_ptr<waves::WaveTheory> theory;
+  if (c.waves) {
+    theory = waves::make_wave_theory(*c.waves, d, c.gravity);
+    H = theory->height();
+  }
+  SolverConfig cfg;
+  cfg.dx = s.dx;
+  cfg.h_over_dx = s.h_over_dx;
+  cfg.kernel = Kernel::parse(s.kernel);
+  cfg.rho0 = c.rho0;
+  cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + H));  // DESIGN §3
+  cfg.gz = -c.gravity;
+  cfg.delta = s.delta;
+  cfg.alpha = s.alpha;
+  cfg.cfl = c.cfl;
+  if (c.dt) cfg.fixed_dt = *c.dt;
+  // Geometry: the case's bed over the SPH domain, walls at both ends.
+  WallGeometry geo;
+  geo.x_left = s.x_min;
+  geo.x_right = s.x_max;
+  geo.bed.push_back({s.x_min, c.bed(s.x_min)});
+  if (c.bathymetry)
+    for (const auto& p : c.bathymetry->points)
+      if (p[0] > s.x_min && p[0] < s.x_max) geo.bed.push_back(p);
+  geo.bed.push_back({s.x_max, c.bed(s.x_max)});
+  z_bottom_ = -d;
+  const double amp = c.initial == "standing_wave" ? c.standing_amplitude : 0.0;
+  geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * s.h_over_dx * s.dx;
+  if (c.initial == "water_column") geo.z_top = 2.0 * d;  // the surge runs up the far wall
+  // the wave maker's stroke moves the left wall: keep it clear of the ghosts' reach
+  GhostSettings gs;
+  gs.dx = s.dx;
+  Kernel K(cfg.kernel, cfg.h());
+  gs.support = K.support();
+  gs.rho0 = c.rho0;
+  gs.c0 = cfg.c0;
+  gs.gz = -c.gravity;
+  gs.x_origin = s.x_min;
+  gs.z_origin = -d;
+  ghosts_ = std::make_unique<GhostBoundary>(geo, gs);
+  // Fluid: the lattice below the initial surface, hydrostatic density (exact for the
+  // equation of state, as sph::add_fluid_block).
+  Particles P;
+  auto surface = [&](double x) {
+    if (c.initial == "standing_wave")
+      return c.standing_amplitude * std::cos(2 * M_PI * x / c.standing_wavelength);
+    return 0.0;
+  };
+  const double top = amp;
+  for (const auto& q : ghosts_->fluid_lattice(top)) {
+    const double eta = surface(q[0]);
+    if (q[1] > eta) continue;
+    if (c.initial == "water_column" && q[0] > c.column_x_max) continue;
+    const double rho = c.rho0 * std::exp(c.gravity * (eta - q[1]) / (cfg.c0 * cfg.c0));
+    P.add(q[0], q[1], 0.0, 0.0, rho, rho * s.dx * s.dx, Kind::fluid);
+  }
+  ghosts_->create(P);
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - c.rho0);
+  const double margin = 2.0 * d + 1.0;
+  cfg.x_min = s.x_min - margin;
+  cfg.x_max = s.x_max + margin;
+  cfg.z_min = -d - margin;
+  cfg.z_max = geo.z_top + margin;
+  solver_ = std::make_unique<Solver>(cfg, std::move(P));
+  GhostBoundary* gh = ghosts_.get();
+  solver_->before_rhs.push_back(
+      [gh](Particles& Pp, const CellList& cells, const Kernel& Kk, double) { gh->update(Pp, cells, Kk); });
+  for (const auto& z : s.damping_zones) {
+    DampingZone dz;
+    dz.x_min = z[0];
+    dz.x_max = z[1];
+    dz.interior_at_max = (z[0] - s.x_min) <= (s.x_max - z[1]);
+    damping_.push_back(dz);
+  }
+  if (s.wave_maker) {
+    if (!theory)
+      throw InputError("sph.wave_maker", "a wave maker needs a waves: section (height, period)");
+    piston_ = std::make_unique<PistonWaveMaker>(theory->height(), theory->period(), d, c.gravity,
+                                                s.wave_maker_order, c.ramp_time);
+  }
+  std::vector<DampingZone>* dmp = &damping_;
+  PistonWaveMaker* pis = piston_.get();
+  solver_->after_step.push_back([dmp, pis, gh](Solver& sv, double dt) {
+    for (const auto& z : *dmp) z.apply(sv.particles(), dt);
+    if (pis) {
+      const double t = sv.time();
+      gh->move_left_wall(sv.particles(), pis->displacement(t), pis->velocity(t), pis->acceleration(t));
+    }
+  });
+}
+
+double Flume::step() { return solver_->step(); }
+
+double Flume::eta_at(double x) const {
+  return surface_elevation(solver_->particles(), solver_->cells(), solver_->kernel(), x,
+                           c_.sph.dx, z_bottom_);
+}
+
+bool Flume::probe(double x, double z, double& p, double& u, double& w) const {
+  return sample_point(solver_->particles(), solver_->cells(), solver_->kernel(), x, z, p, u, w);
+}
+
+double Flume::fluid_mass() const {
+  const Particles& P = solver_->particles();
+  double m = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::fluid) m += P.m[i];
+  return m;
+}
+
+std::size_t Flume::fluid_count() const {
+  const Particles& P = solver_->particles();
+  return static_cast<std::size_t>(std::count(P.kind.begin(), P.kind.end(), Kind::fluid));
+}
+
+void Flume::detect_free_surface() {
+  sph::detect_free_surface(solver_->particles(), solver_->cells(), solver_->kernel());
+}
+
+}  // namespace hywave::sph

@@ -1,0 +1,41 @@
+#pragma once
+// An SPH-only numerical flume built from a case: the delta-SPH solver, fixed ghost
+// particles for the bed and both end walls, damping zones, the piston wave maker, and
+// the gauges. The time loop calls step(); outputs read the particles.
+#include <memory>
+#include <vector>
+
+#include "io/case.hpp"
+#include "sph/damping.hpp"
+#include "sph/ghost_boundary.hpp"
+#include "sph/solver.hpp"
+#include "sph/wave_maker.hpp"
+
+namespace hywave::sph {
+
+class Flume {
+ public:
+  explicit Flume(const io::Case& c);
+  // Advances one SPH step; returns its dt.
+  double step();
+  double time() const { return solver_->time(); }
+  Solver& solver() { return *solver_; }
+  const Solver& solver() const { return *solver_; }
+  const Particles& particles() const { return solver_->particles(); }
+  double eta_at(double x) const;  // SPH gauge (NaN where dry)
+  bool probe(double x, double z, double& p, double& u, double& w) const;
+  double fluid_mass() const;
+  std::size_t fluid_count() const;
+  void detect_free_surface();
+  double c0() const { return solver_->config().c0; }
+
+ private:
+  io::Case c_;
+  std::unique_ptr<GhostBoundary> ghosts_;
+  std::unique_ptr<Solver> solver_;
+  std::vector<DampingZone> damping_;
+  std::unique_ptr<PistonWaveMaker> piston_;
+  double z_bottom_ = 0.0;
+};
+
+}  // namespace hywave::sph

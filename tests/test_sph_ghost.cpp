@@ -1,0 +1,129 @@
+// Fixed ghost particles: placement, interpolation at mirror nodes (linear MLS exact for
+// linear fields), hydrostatic correction, free slip, and full kernel support at walls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sph/cell_list.hpp"
+#include "sph/ghost_boundary.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+
+using namespace hywave::sph;
+
+namespace {
+
+struct Tank {
+  GhostBoundary ghosts;
+  Particles P;
+  Kernel K;
+};
+
+// A rectangular tank 1 m long, water 0.5 m deep (bed at z = -0.5), dx = 0.02.
+Tank make_tank(const std::vector<std::array<double, 2>>& bed = {{0.0, -0.5}, {1.0, -0.5}}) {
+  const double dx = 0.02;
+  Kernel K(KernelType::gaussian, 1.33 * dx);
+  WallGeometry geo;
+  geo.bed = bed;
+  geo.x_left = 0.0;
+  geo.x_right = 1.0;
+  geo.z_top = 0.3;
+  GhostSettings s;
+  s.dx = dx;
+  s.support = K.support();
+  s.c0 = 25.0;
+  s.x_origin = 0.0;
+  s.z_origin = -0.5;
+  Tank t{GhostBoundary(geo, s), Particles{}, K};
+  for (const auto& p : t.ghosts.fluid_lattice(0.0))
+    t.P.add(p[0], p[1], 0.0, 0.0, 1000.0, 1000.0 * dx * dx, Kind::fluid);
+  t.ghosts.create(t.P);
+  return t;
+}
+
+}  // namespace
+
+TEST(GhostBoundary, GhostsFillTheKernelSupportInsideTheSolid) {
+  Tank t = make_tank();
+  std::size_t fluid = 0, ghost = 0;
+  for (std::size_t i = 0; i < t.P.size(); ++i) {
+    const double sd = t.ghosts.signed_distance(t.P.x[i], t.P.z[i]);
+    if (t.P.kind[i] == Kind::ghost) {
+      ++ghost;
+      EXPECT_LT(sd, 0.0);
+      EXPECT_GE(sd, -t.K.support());
+    } else {
+      ++fluid;
+      EXPECT_GE(sd, 0.5 * 0.02 - 1e-12);
+    }
+  }
+  EXPECT_EQ(fluid, 50u * 25u);  // 1 m x 0.5 m at dx = 0.02
+  // Shepard sum of fluid + ghosts is complete next to the walls (no kernel truncation)
+  CellList cells(t.K.support());
+  cells.build(t.P.x.data(), t.P.z.data(), t.P.size());
+  for (std::size_t i = 0; i < t.P.size(); ++i) {
+    if (t.P.kind[i] != Kind::fluid || t.P.z[i] > -0.2) continue;  // away from the free surface
+    double s = 0.0;
+    cells.for_each_near(t.P.x[i], t.P.z[i], [&](std::size_t j) {
+      const double dx = t.P.x[j] - t.P.x[i], dz = t.P.z[j] - t.P.z[i];
+      s += t.K.W(dx * dx + dz * dz) * t.P.m[j] / t.P.rho[j];
+    });
+    EXPECT_NEAR(s, 1.0, 2e-3) << "at (" << t.P.x[i] << ", " << t.P.z[i] << ")";
+  }
+}
+
+TEST(GhostBoundary, LinearFieldsAreReproducedAtTheNodes) {
+  Tank t = make_tank();
+  auto p_of = [](double x, double z) { return 500.0 + 30.0 * x - 9810.0 * z; };
+  auto u_of = [](double x, double z) { return 0.3 + 0.2 * x - 0.1 * z; };
+  auto w_of = [](double x, double z) { return -0.05 + 0.4 * x + 0.2 * z; };
+  for (std::size_t i = 0; i < t.P.size(); ++i)
+    if (t.P.kind[i] == Kind::fluid) {
+      t.P.p[i] = p_of(t.P.x[i], t.P.z[i]);
+      t.P.u[i] = u_of(t.P.x[i], t.P.z[i]);
+      t.P.w[i] = w_of(t.P.x[i], t.P.z[i]);
+    }
+  CellList cells(t.K.support());
+  cells.build(t.P.x.data(), t.P.z.data(), t.P.size());
+  t.ghosts.update(t.P, cells, t.K);
+  int checked = 0;
+  for (std::size_t i = 0; i < t.P.size(); ++i) {
+    if (t.P.kind[i] != Kind::ghost) continue;
+    const double x = t.P.x[i], z = t.P.z[i];
+    // ghosts under the bed, away from the side walls: node = (x, -1 - z), normal (0, 1)
+    if (x < 0.1 || x > 0.9 || z > -0.5) continue;
+    const double zn = -1.0 - z;
+    const double p_expected = p_of(x, zn) + 1000.0 * (-9.81) * (z - zn);
+    EXPECT_NEAR(t.P.p[i], p_expected, 1e-6 * std::abs(p_expected) + 1e-6) << x << " " << z;
+    EXPECT_NEAR(t.P.u[i], u_of(x, zn), 1e-9);   // free slip: tangential kept
+    EXPECT_NEAR(t.P.w[i], -w_of(x, zn), 1e-9);  // normal mirrored
+    EXPECT_NEAR(t.P.rho[i], 1000.0 + t.P.p[i] / (25.0 * 25.0), 1e-9);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(GhostBoundary, SlopedBedAndBarGhostsMirrorIntoTheFluid) {
+  // the submerged-bar profile scaled into the tank: slopes, a crest and corners
+  Tank t = make_tank({{0.0, -0.5}, {0.3, -0.5}, {0.5, -0.3}, {0.6, -0.3}, {0.8, -0.5}, {1.0, -0.5}});
+  int n = 0;
+  for (std::size_t i = 0; i < t.P.size(); ++i) {
+    if (t.P.kind[i] != Kind::ghost) continue;
+    ++n;
+    EXPECT_TRUE(t.ghosts.in_solid(t.P.x[i], t.P.z[i]));
+  }
+  EXPECT_GT(n, 200);
+  // every node lies in the fluid: check through the free-slip reflection of a uniform flow
+  // along x: ghosts under the flat parts keep u, on the slopes u changes sign of its normal
+  // component only
+  for (std::size_t i = 0; i < t.P.size(); ++i)
+    if (t.P.kind[i] == Kind::fluid) t.P.u[i] = 1.0;
+  CellList cells(t.K.support());
+  cells.build(t.P.x.data(), t.P.z.data(), t.P.size());
+  t.ghosts.update(t.P, cells, t.K);
+  for (std::size_t i = 0; i < t.P.size(); ++i) {
+    if (t.P.kind[i] != Kind::ghost) continue;
+    const double speed = std::hypot(t.P.u[i], t.P.w[i]);
+    if (t.P.x[i] > 0.05 && t.P.x[i] < 0.95) EXPECT_NEAR(speed, 1.0, 0.05);  // |u| kept by the mirror
+  }
+}
