@@ -20,7 +20,8 @@ struct Tank {
 };
 
 // A rectangular tank 1 m long, water 0.5 m deep (bed at z = -0.5), dx = 0.02.
-Tank make_tank(const std::vector<std::array<double, 2>>& bed = {{0.0, -0.5}, {1.0, -0.5}}) {
+Tank make_tank(const std::vector<std::array<double, 2>>& bed = {{0.0, -0.5}, {1.0, -0.5}},
+               bool mls = false) {
   const double dx = 0.02;
   Kernel K(KernelType::gaussian, 1.33 * dx);
   WallGeometry geo;
@@ -32,6 +33,7 @@ Tank make_tank(const std::vector<std::array<double, 2>>& bed = {{0.0, -0.5}, {1.
   s.dx = dx;
   s.support = K.support();
   s.c0 = 25.0;
+  s.mls = mls;
   s.x_origin = 0.0;
   s.z_origin = -0.5;
   Tank t{GhostBoundary(geo, s), Particles{}, K};
@@ -72,8 +74,8 @@ TEST(GhostBoundary, GhostsFillTheKernelSupportInsideTheSolid) {
   }
 }
 
-TEST(GhostBoundary, LinearFieldsAreReproducedAtTheNodes) {
-  Tank t = make_tank();
+TEST(GhostBoundary, LinearFieldsAreReproducedAtTheNodesWithMls) {
+  Tank t = make_tank({{0.0, -0.5}, {1.0, -0.5}}, true);
   auto p_of = [](double x, double z) { return 500.0 + 30.0 * x - 9810.0 * z; };
   auto u_of = [](double x, double z) { return 0.3 + 0.2 * x - 0.1 * z; };
   auto w_of = [](double x, double z) { return -0.05 + 0.4 * x + 0.2 * z; };

@@ -61,6 +61,7 @@ Flume::Flume(const io::Case& c) : c_(c) {
   gs.rho0 = c.rho0;
   gs.c0 = cfg.c0;
   gs.gz = -c.gravity;
+  gs.mls = s.ghost_interpolation == "mls";
   gs.x_origin = s.x_min;
   gs.z_origin = -d;
   ghosts_ = std::make_unique<GhostBoundary>(geo, gs);

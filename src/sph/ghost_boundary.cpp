@@ -114,6 +114,8 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
     const double xn = node_x_[g] + (moving ? left_shift_ : 0.0), zn = node_z_[g];
     // linear MLS moments about the node, in units of h (Colagrossi & Landrini 2003)
     double M[3][3] = {{0}}, b[4][3] = {{0}}, sw = 0.0, swf[4] = {0, 0, 0, 0};
+    double fmin[4], fmax[4];
+    for (int k = 0; k < 4; ++k) fmin[k] = 1e300, fmax[k] = -1e300;
     cells.for_each_near(xn, zn, [&](std::size_t j) {
       if (P.kind[j] != Kind::fluid) return;
       const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
@@ -126,6 +128,8 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
       for (int k = 0; k < 4; ++k) {
         for (int a = 0; a < 3; ++a) b[k][a] += wv * f[k] * q[a];
         swf[k] += wv * f[k];
+        fmin[k] = std::min(fmin[k], f[k]);
+        fmax[k] = std::max(fmax[k], f[k]);
       }
       sw += wv;
     });
@@ -135,18 +139,20 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
       const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
                          M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
                          M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-      // MLS only when the moment matrix is well conditioned (normalised by sw^3: a full
-      // isotropic neighbourhood gives det / sw^3 ~ 0.5 for the Gaussian kernel)
-      const bool mls = det > 1e-3 * sw * sw * sw;
+      // MLS only when the moment matrix is well conditioned (normalised by sw^3: 0.25 for a
+      // full Gaussian neighbourhood, 0.11 for a node dx/2 from a flat wall), and only where
+      // its value stays within the neighbours' range: near splashes and jets the linear fit
+      // extrapolates wildly. Even so the dam break leaked through the bed corner with MLS
+      // (dx = 0.05, t = 3.4 s) and not with Shepard, hence Shepard by default.
+      const bool mls = s_.mls && det > 0.05 * sw * sw * sw;
       for (int k = 0; k < 4; ++k) {
-        if (mls) {
-          const double* r = b[k];
-          val[k] = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                    M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
-                    M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
-        } else {
-          val[k] = swf[k] / sw;  // Shepard
-        }
+        val[k] = swf[k] / sw;  // Shepard
+        if (!mls) continue;
+        const double* r = b[k];
+        const double v = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                          M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
+                          M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
+        if (v >= fmin[k] && v <= fmax[k]) val[k] = v;
       }
     }
     const double rho_n = sw > 0.0 ? val[3] : s_.rho0;

@@ -3,8 +3,9 @@
 // Ghosts sit on the fluid lattice inside the solid, within the kernel support of the wall.
 // Each ghost has an interpolation node, its mirror image across the nearest wall point
 // (point reflection through a corner). Before every right-hand side the fluid values at
-// the node are interpolated (linear MLS, Shepard where the MLS matrix is ill-conditioned)
-// and carried to the ghost:
+// the node are interpolated (Shepard by default; linear MLS as an option, used where the
+// MLS matrix is well conditioned and its value within the neighbours' range) and carried
+// to the ghost:
 //   p_g = p_n + rho_n (g - a_wall) . (r_g - r_n)      (hydrostatic correction)
 //   u_g = u_n - 2 ((u_n - U_wall) . n) n             (free slip; no slip: 2 U_wall - u_n)
 //   rho_g from the equation of state p = c0^2 (rho - rho0).
@@ -33,6 +34,7 @@ struct GhostSettings {
   double rho0 = 1000.0, c0 = 20.0;
   double gx = 0.0, gz = -9.81;
   bool no_slip = false;
+  bool mls = false;          // linear MLS at the nodes (else Shepard); see update()
   double x_origin = 0.0, z_origin = 0.0;  // a lattice corner: nodes at origin + (k + 1/2) dx
 };
 
