@@ -52,7 +52,8 @@ Flume::Flume(const io::Case& c) : c_(c) {
   z_bottom_ = -d;
   const double amp = c.initial == "standing_wave" ? c.standing_amplitude : 0.0;
   geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * s.h_over_dx * s.dx;
-  if (c.initial == "water_column") geo.z_top = 2.0 * d;  // the surge runs up the far wall
+  // dam break: a square tank (walls as high as the tank is long); the surge runs up the far wall
+  if (c.initial == "water_column") geo.z_top = (s.x_max - s.x_min) - d;
   // the wave maker's stroke moves the left wall: keep it clear of the ghosts' reach
   GhostSettings gs;
   gs.dx = s.dx;

@@ -125,9 +125,13 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
       const double f[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) M[a][c] += wv * q[a] * q[c];
+      // Shepard pressure with each neighbour's value carried hydrostatically to the node:
+      // exact for a hydrostatic field, where the plain average is biased next to a wall
+      // (its neighbours lie on one side: 3.6 % of rho g d in a 0.2 m tank)
+      const double p_at_node = P.p[j] + P.rho[j] * (s_.gx * (xn - P.x[j]) + s_.gz * (zn - P.z[j]));
       for (int k = 0; k < 4; ++k) {
         for (int a = 0; a < 3; ++a) b[k][a] += wv * f[k] * q[a];
-        swf[k] += wv * f[k];
+        swf[k] += wv * (k == 0 ? p_at_node : f[k]);
         fmin[k] = std::min(fmin[k], f[k]);
         fmax[k] = std::max(fmax[k], f[k]);
       }

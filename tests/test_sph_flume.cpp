@@ -1,0 +1,65 @@
+// SPH-only flumes built from a case file: a small hydrostatic tank with fixed ghost walls
+// (pressure against rho g depth, rest, walls tight, mass exact) and the piston's motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/case.hpp"
+#include "sph/flume.hpp"
+#include "sph/wave_maker.hpp"
+
+using namespace hywave;
+
+TEST(SphFlume, HydrostaticTankStaysAtRestWithHydrostaticPressure) {
+  const io::Case c = io::read_case_text(R"(
+name: small_hydrostatic
+water_depth: 0.2
+tank: {x_min: 0.0, x_max: 0.4}
+time: {end: 1.0}
+sph: {x_min: 0.0, x_max: 0.4, dx: 0.02}
+)", "small_hydrostatic.yaml");
+  sph::Flume flume(c);
+  const double m0 = flume.fluid_mass();
+  while (flume.time() < 0.6) flume.step();
+  const sph::Particles& P = flume.particles();
+  const double g = 9.81, d = 0.2, rho0 = 1000.0;
+  double vmax = 0.0, bed_error_sum = 0.0;
+  int bed_layer = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != sph::Kind::fluid) continue;
+    vmax = std::max(vmax, std::hypot(P.u[i], P.w[i]));
+    EXPECT_GT(P.z[i], -d) << "particle inside the bed";
+    EXPECT_GT(P.x[i], 0.0) << "particle inside the left wall";
+    EXPECT_LT(P.x[i], 0.4) << "particle inside the right wall";
+    if (P.z[i] < -d + 0.02) {
+      // the layer next to the bed, its pressure carried to the bed: against rho0 g d
+      const double p_bed = P.p[i] + P.rho[i] * g * (P.z[i] + d);
+      bed_error_sum += (p_bed - rho0 * g * d) / (rho0 * g * d);
+      ++bed_layer;
+    }
+  }
+  EXPECT_GT(bed_layer, 15);
+  // Mean bed pressure against rho0 g d. Part of the excess is physical: the hydrostatic
+  // density of the weakly compressible column carries 1 + g d/(2 c0^2) = 1.005 times the
+  // weight rho0 g d. Measured here (10 particle layers, t = 0.1-3 s): +0.9 % to +2.6 %,
+  // oscillating with the acoustic transient. The issue's 1 % criterion is checked by the
+  // validation run (1 m x 0.5 m, dx = 0.01, 10 s: docs/validation.md), not by this test.
+  EXPECT_LT(std::abs(bed_error_sum / bed_layer), 0.03);
+  EXPECT_LT(vmax, 0.02 * std::sqrt(g * d));     // at rest (the start-up transient: < 2 %)
+  EXPECT_NEAR(flume.fluid_mass(), m0, 1e-13 * m0);  // closed tank: mass exact (round-off)
+}
+
+TEST(PistonWaveMaker, MotionDerivativesAreConsistent) {
+  const sph::PistonWaveMaker pm(0.1, 2.0, 0.66, 9.81, 2, 4.0);
+  // linear transfer function at kh = 0.92 (Dean & Dalrymple): S = H / m1 with m1 ~ 1.2
+  EXPECT_GT(pm.stroke(), 0.05);
+  EXPECT_LT(pm.stroke(), 0.12);
+  for (double t : {1.3, 3.9, 5.5, 9.1}) {
+    const double e = 1e-5;
+    const double v = (pm.displacement(t + e) - pm.displacement(t - e)) / (2 * e);
+    const double a = (pm.velocity(t + e) - pm.velocity(t - e)) / (2 * e);
+    EXPECT_NEAR(pm.velocity(t), v, 1e-7);
+    EXPECT_NEAR(pm.acceleration(t), a, 1e-6);
+  }
+  EXPECT_DOUBLE_EQ(pm.displacement(0.0), 0.0);
+}
