@@ -464,6 +464,7 @@ void Simulation::run(const RunOptions& opt) {
       if (P.kind[i] == sph::Kind::fluid) vmax = std::max(vmax, std::hypot(P.u[i], P.w[i]));
     js["sph"] = {{"c0", m.flume->c0()},
                  {"max_speed", vmax},
+                 {"wall_reflections", m.flume->wall_reflections()},
                  {"mean_neighbours", st.mean_neighbours},
                  {"timers", {{"neighbours", st.neighbours.seconds()},
                              {"rhs", st.rhs.seconds()},

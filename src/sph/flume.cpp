@@ -108,12 +108,14 @@ Flume::Flume(const io::Case& c) : c_(c) {
   }
   std::vector<DampingZone>* dmp = &damping_;
   PistonWaveMaker* pis = piston_.get();
-  solver_->after_step.push_back([dmp, pis, gh](Solver& sv, double dt) {
+  std::size_t* refl = &reflections_;
+  solver_->after_step.push_back([dmp, pis, gh, refl](Solver& sv, double dt) {
     for (const auto& z : *dmp) z.apply(sv.particles(), dt);
     if (pis) {
       const double t = sv.time();
       gh->move_left_wall(sv.particles(), pis->displacement(t), pis->velocity(t), pis->acceleration(t));
     }
+    *refl += gh->reflect_penetrating(sv.particles());
   });
 }
 

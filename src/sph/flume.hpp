@@ -28,6 +28,7 @@ class Flume {
   std::size_t fluid_count() const;
   void detect_free_surface();
   double c0() const { return solver_->config().c0; }
+  std::size_t wall_reflections() const { return reflections_; }
 
  private:
   io::Case c_;
@@ -36,6 +37,7 @@ class Flume {
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;
   double z_bottom_ = 0.0;
+  std::size_t reflections_ = 0;  // particles put back out of the walls (safeguard)
 };
 
 }  // namespace hywave::sph

@@ -84,8 +84,16 @@ void GhostBoundary::create(Particles& P) {
   first_id_ = P.next_id;
   const double m = s_.rho0 * dx * dx;
   for (long i = i0; i <= i1; ++i) {
+    double x = s_.x_origin + (i + 0.5) * dx;
+    // beyond the right wall the lattice is aligned with that wall, so that the first ghost
+    // column lies dx/2 behind it whatever the tank length (else the fluid is held off the
+    // wall by a distance that depends on the length modulo dx)
+    if (geo_.wall_right && x > geo_.x_right) {
+      const long k = static_cast<long>(std::floor((x - geo_.x_right) / dx));
+      x = geo_.x_right + (k + 0.5) * dx;
+    }
     for (long j = j0; j <= j1; ++j) {
-      const double x = s_.x_origin + (i + 0.5) * dx, z = s_.z_origin + (j + 0.5) * dx;
+      const double z = s_.z_origin + (j + 0.5) * dx;
       const double sd = signed_distance(x, z);
       if (sd >= 0.0 || sd < -sup) continue;  // fluid side, or beyond the kernel's reach
       bool vertex;
@@ -186,6 +194,44 @@ void GhostBoundary::move_left_wall(Particles& P, double displacement, double vel
   left_shift_ = displacement;
   wall_u_ = velocity;
   wall_a_ = acceleration;
+}
+
+std::size_t GhostBoundary::reflect_penetrating(Particles& P) const {
+  std::size_t count = 0;
+  const std::size_t n = P.size();
+  const bool piston = geo_.wall_left && (left_shift_ != 0.0 || wall_u_ != 0.0);
+  const double x_paddle = geo_.x_left + left_shift_;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    if (piston && P.x[i] < x_paddle && P.z[i] > geo_.bed_z(geo_.x_left)) {
+      // behind the moving paddle: mirror about its plane, normal velocity relative to it
+      P.x[i] = 2.0 * x_paddle - P.x[i];
+      if (P.u[i] < wall_u_) P.u[i] = 2.0 * wall_u_ - P.u[i];
+      ++count;
+      continue;
+    }
+    if (piston && P.x[i] < geo_.x_left + 1e-12 && P.x[i] >= x_paddle) {
+      if (P.z[i] >= geo_.bed_z(geo_.x_left)) continue;  // in front of a retracted paddle
+    }
+    const double sd = signed_distance(P.x[i], P.z[i]);
+    if (sd >= 0.0) continue;
+    if (piston && P.x[i] < geo_.x_left && P.z[i] >= geo_.bed_z(geo_.x_left)) continue;
+    bool vertex;
+    const auto q = nearest_wall_point(P.x[i], P.z[i], vertex);
+    const double len = std::hypot(q[0] - P.x[i], q[1] - P.z[i]);
+    if (!(len > 0)) continue;
+    const double nx = (q[0] - P.x[i]) / len, nz = (q[1] - P.z[i]) / len;  // into the fluid
+    P.x[i] = 2.0 * q[0] - P.x[i];
+    P.z[i] = 2.0 * q[1] - P.z[i];
+    const double vn = P.u[i] * nx + P.w[i] * nz;
+    if (vn < 0.0) {  // moving into the wall: reverse the normal component
+      P.u[i] -= 2.0 * vn * nx;
+      P.w[i] -= 2.0 * vn * nz;
+    }
+    ++count;
+  }
+  return count;
 }
 
 std::vector<std::array<double, 2>> GhostBoundary::fluid_lattice(double z_surface) const {

@@ -50,6 +50,12 @@ class GhostBoundary {
   // Translates the left wall (piston) to x_left + dx_wall, with velocity and acceleration.
   void move_left_wall(Particles& P, double displacement, double velocity, double acceleration);
 
+  // Safeguard against penetration: a fluid particle found inside the solid is reflected
+  // back across the wall (specular: position mirrored, normal velocity reversed). Ghost
+  // pressure alone did not stop the dam-break surge squeezing particles through the
+  // ghost lattice. Returns how many were reflected (reported in summary.json).
+  std::size_t reflect_penetrating(Particles& P) const;
+
   // Signed distance to the solid boundary: > 0 in the fluid region, < 0 inside the solid.
   double signed_distance(double x, double z) const;
   bool in_solid(double x, double z) const { return signed_distance(x, z) < 0.0; }
