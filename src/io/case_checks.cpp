@@ -258,7 +258,7 @@ class Checker {
       rd_.error("sph.wave_maker", "a wave maker needs a waves: section (its height and period)");
   }
 
-  // The only call into src/waves: a stand-alone build of the reader can stub it.
+  // The only call into src/waves, kept in one place so the reader can be built without it.
   void wave_theory() {
     if (!c_.waves || !clean("waves") || !clean("water_depth") || !clean("bathymetry") ||
         !clean("gravity"))
