@@ -401,6 +401,12 @@ void Simulation::run(const RunOptions& opt) {
         while (next_field <= t + eps) next_field += c.fields_every;
       }
       const double now = wall_now();
+      if (now - last_progress > c.progress_every) {
+        // keep the files current for long runs (and for runs that are killed)
+        gauges.flush();
+        if (probes.is_open()) probes.flush();
+        if (theory_csv.is_open()) theory_csv.flush();
+      }
       if (opt.progress && now - last_progress > c.progress_every) {
         const double rate = step / (now - wall0), sim_rate = t / (now - wall0);
         std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s ",
@@ -408,6 +414,7 @@ void Simulation::run(const RunOptions& opt) {
                   << std::flush;
         last_progress = now;
       }
+      if (!opt.progress && now - last_progress > c.progress_every) last_progress = now;
     }
     if (opt.progress) std::cerr << "\n";
   } catch (const UnstableError& e) {
