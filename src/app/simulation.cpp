@@ -322,6 +322,11 @@ void Simulation::run(const RunOptions& opt) {
     for (const auto& p : c.probes) probes << "," << p.name << ".p," << p.name << ".u," << p.name << ".w";
     probes << "\n";
   }
+  std::ofstream energy_csv;  // SPH: energy budget (kinetic, potential, compressible)
+  if (m.flume) {
+    energy_csv.open(dir + "/energy.csv");
+    energy_csv << "t,kinetic,potential,compressible,total\n";
+  }
   io::PvdCollection pvd(dir + (m.flume ? "/fields/sph.pvd" : "/fields/fnpf.pvd"));
   int field_index = 0;
   auto write_fields = [&](double t) {
@@ -338,6 +343,11 @@ void Simulation::run(const RunOptions& opt) {
       theory_csv << fmt::format("{:.6f}", t);
       for (const auto& g : c.gauges) theory_csv << fmt::format(",{:.8e}", m.theory->eta(g.x, t));
       theory_csv << "\n";
+    }
+    if (energy_csv.is_open()) {
+      const auto e = m.flume->energy();
+      energy_csv << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e}\n", t, e.kinetic, e.potential,
+                                e.compressible, e.total());
     }
     if (probes.is_open()) {
       probes << fmt::format("{:.6f}", t);

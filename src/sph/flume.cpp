@@ -138,6 +138,20 @@ double Flume::fluid_mass() const {
   return m;
 }
 
+Flume::Energy Flume::energy() const {
+  const Particles& P = solver_->particles();
+  const double rho0 = c_.rho0, c2 = solver_->config().c0 * solver_->config().c0, g = c_.gravity;
+  Energy e;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    e.kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
+    e.potential += P.m[i] * g * P.z[i];
+    const double r = P.rho[i] / rho0;
+    e.compressible += P.m[i] * c2 * (std::log(r) + 1.0 / r - 1.0);
+  }
+  return e;
+}
+
 std::size_t Flume::fluid_count() const {
   const Particles& P = solver_->particles();
   return static_cast<std::size_t>(std::count(P.kind.begin(), P.kind.end(), Kind::fluid));

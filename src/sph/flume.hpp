@@ -25,6 +25,15 @@ class Flume {
   double eta_at(double x) const;  // SPH gauge (NaN where dry)
   bool probe(double x, double z, double& p, double& u, double& w) const;
   double fluid_mass() const;
+  // Energies of the fluid particles per unit width [J/m]: kinetic sum m |u|^2 / 2,
+  // potential sum m g z, and compressible (elastic) sum m c0^2 [ln(rho/rho0) + rho0/rho - 1],
+  // the work of p = c0^2 (rho - rho0) (Antuono et al. 2015). Without inflow their sum can
+  // only fall (viscosity and the delta-term dissipate).
+  struct Energy {
+    double kinetic = 0, potential = 0, compressible = 0;
+    double total() const { return kinetic + potential + compressible; }
+  };
+  Energy energy() const;
   std::size_t fluid_count() const;
   void detect_free_surface();
   double c0() const { return solver_->config().c0; }
