@@ -126,6 +126,8 @@ TEST(GhostBoundary, SlopedBedAndBarGhostsMirrorIntoTheFluid) {
   for (std::size_t i = 0; i < t.P.size(); ++i) {
     if (t.P.kind[i] != Kind::ghost) continue;
     const double speed = std::hypot(t.P.u[i], t.P.w[i]);
-    if (t.P.x[i] > 0.05 && t.P.x[i] < 0.95) EXPECT_NEAR(speed, 1.0, 0.05);  // |u| kept by the mirror
+    if (t.P.x[i] > 0.05 && t.P.x[i] < 0.95) {
+      EXPECT_NEAR(speed, 1.0, 0.05);  // |u| kept by the mirror
+    }
   }
 }

@@ -191,7 +191,7 @@ struct Simulation::Impl {
         };
       } else if (z.kind == "coupling") {
         throw InputError("fnpf.relaxation_zones",
-                         "kind 'coupling' needs the SPH model, which this build does not have yet");
+                         "kind 'coupling' needs the SPH-FNPF coupling, which this build does not have yet (issues 4-5)");
       }
       tank.add_zone(std::move(rz));
     }

@@ -54,7 +54,7 @@ struct FnpfSettings {
   int filter_order = 4;                  // polynomial order
 };
 
-struct SphSettings {  // read and validated now; the SPH model comes with issue 3
+struct SphSettings {  // the near field (DESIGN §3); coupled runs come with issues 4-5
   bool present = false;
   double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
   std::string kernel = "gaussian";
