@@ -169,7 +169,12 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
     }
     const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
     const double drx = P.x[i] - xn, drz = P.z[i] - zn;
-    const double p = val[0] + rho_n * ((s_.gx - ax_wall) * drx + s_.gz * drz);
+    // A node with a fluid fraction below 0.3 lies in a splash or above the surface: its
+    // ghost gets no pressure. Carrying the few neighbours' pressure (plus the hydrostatic
+    // term) there made the walls push splash particles away: the dam break's total energy
+    // rose by up to 103 J/m in one sample and particles flew out over the walls; with this
+    // rule the largest rise is 5 J/m and the run completes (docs/validation.md).
+    const double p = sw < 0.3 ? 0.0 : val[0] + rho_n * ((s_.gx - ax_wall) * drx + s_.gz * drz);
     const double un = val[1] - ux_wall, wn = val[2];
     if (s_.no_slip) {
       P.u[i] = 2.0 * ux_wall - val[1];
