@@ -31,12 +31,6 @@ double ramp(double t, double t_ramp) {
 // (docs/performance.md): seconds per node per step, by stencil order.
 double fnpf_seconds_per_node_step(int order) { return (0.2 + 0.075 * (order + 1)) * 1e-6; }
 
-double deepest(const io::Case& c, double x0, double x1) {
-  double h = 0.0;
-  for (int k = 0; k <= 200; ++k) h = std::max(h, -c.bed(x0 + (x1 - x0) * k / 200.0));
-  return h;
-}
-
 }  // namespace
 
 std::vector<std::string> Derived::lines() const {
@@ -67,7 +61,7 @@ std::vector<std::string> Derived::lines() const {
 Derived derive(const io::Case& c) {
   Derived d;
   std::unique_ptr<waves::WaveTheory> theory;
-  const double h_max = deepest(c, c.tank_x_min, c.tank_x_max);
+  const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
   if (c.waves) {
     theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
     d.period = theory->period();
@@ -90,7 +84,7 @@ Derived derive(const io::Case& c) {
   if (c.sph.present) {
     const auto& sp = c.sph;
     const double H = theory ? theory->height() : 0.0;
-    const double hs = deepest(c, sp.x_min, sp.x_max);
+    const double hs = c.max_depth(sp.x_min, sp.x_max);
     d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
     d.h = sp.h_over_dx * sp.dx;
     d.sph_dt = c.cfl * d.h / d.c0;
@@ -138,12 +132,12 @@ struct Simulation::Impl {
                                    "the fnpf: or the sph: section");
     derived = derive(c);
     if (c.sph.present) {
-      if (c.waves) theory = waves::make_wave_theory(*c.waves, deepest(c, c.sph.x_min, c.sph.x_max), c.gravity);
+      if (c.waves) theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
       flume = std::make_unique<sph::Flume>(c);
       return;
     }
     if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
-    const double h_max = deepest(c, c.tank_x_min, c.tank_x_max);
+    const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
     if (c.waves) theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
     const auto& f = *c.fnpf;
     for (const auto& dom : f.domains) {

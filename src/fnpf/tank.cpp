@@ -11,6 +11,15 @@
 namespace hywave::fnpf {
 
 namespace {
+// Node index of column q extended past the ends: wrap (periodic) or mirror about the
+// wall node (walls are symmetry lines), as SigmaGrid's halo.
+int map_index(int q, int nx, bool periodic) {
+  if (periodic) return ((q % nx) + nx) % nx;
+  if (q < 0) return -q;
+  if (q > nx - 1) return 2 * (nx - 1) - q;
+  return q;
+}
+
 // Savitzky-Golay smoothing weights: value at the centre of the least-squares polynomial
 // of degree p through 2m+1 equally spaced points.
 std::vector<double> savitzky_golay(int m, int p) {
@@ -40,11 +49,7 @@ Tank::Tank(const TankConfig& cfg, const std::function<double(double)>& depth, do
     for (int i = 0; i < nx; ++i) {
       double s = 0.0, ws = 0.0;
       for (int k = -half; k <= half; ++k) {
-        int q = i + k;
-        if (cfg.periodic) q = ((q % nx) + nx) % nx;
-        else if (q < 0) q = -q;
-        else if (q > nx - 1) q = 2 * (nx - 1) - q;
-        q = std::clamp(q, 0, nx - 1);
+        const int q = std::clamp(map_index(i + k, nx, cfg.periodic), 0, nx - 1);
         const double d = k * grid_.dx / bed_smoothing;
         const double wk = std::exp(-0.5 * d * d);
         s += wk * raw[q];
@@ -204,11 +209,7 @@ void Tank::filter() {
     for (int i = 0; i < nx; ++i) {
       double s = 0.0;
       for (int k = -m; k <= m; ++k) {
-        int q = i + k;
-        if (cfg_.periodic) q = ((q % nx) + nx) % nx;
-        else if (q < 0) q = -q;                      // mirror: walls are symmetry lines
-        else if (q > nx - 1) q = 2 * (nx - 1) - q;
-        s += sg_weights_[k + m] * src[std::clamp(q, 0, nx - 1)];
+        s += sg_weights_[k + m] * src[std::clamp(map_index(i + k, nx, cfg_.periodic), 0, nx - 1)];
       }
       (*f)[i] = s;
     }
@@ -239,15 +240,6 @@ void Tank::stencil5(double x, int& i0, std::vector<double>& w) const {
   for (int k = 0; k < 5; ++k) nodes[k] = i0 + k;
   w = lagrange_weights(s, nodes);
 }
-
-namespace {
-int map_index(int q, int nx, bool periodic) {
-  if (periodic) return ((q % nx) + nx) % nx;
-  if (q < 0) return -q;
-  if (q > nx - 1) return 2 * (nx - 1) - q;
-  return q;
-}
-}  // namespace
 
 double Tank::eta_at(double x) const {
   int i0;

@@ -117,6 +117,8 @@ struct Case {
 
   // Bed elevation z_bed(x) (negative below still water), from water_depth or bathymetry.
   double bed(double x) const;
+  // Largest still-water depth -bed(x) over [x0, x1] (exact: the bed is piecewise linear).
+  double max_depth(double x0, double x1) const;
 };
 
 // One "--set key.path=value" override, applied to the YAML tree before reading.

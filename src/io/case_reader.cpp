@@ -291,6 +291,14 @@ double Case::bed(double x) const {
   return a[1] + s * (b[1] - a[1]);
 }
 
+double Case::max_depth(double x0, double x1) const {
+  double h = std::max(-bed(x0), -bed(x1));
+  if (bathymetry)
+    for (const auto& p : bathymetry->points)
+      if (p[0] > x0 && p[0] < x1) h = std::max(h, -p[1]);
+  return h;
+}
+
 namespace {
 // Defaults that depend on other keys (documented in docs/case-format.md).
 void resolve_relaxation_defaults(Case& c) {

@@ -10,19 +10,9 @@
 
 namespace hywave::sph {
 
-namespace {
-
-double deepest(const io::Case& c, double x0, double x1) {
-  double h = 0.0;
-  for (int k = 0; k <= 400; ++k) h = std::max(h, -c.bed(x0 + (x1 - x0) * k / 400.0));
-  return h;
-}
-
-}  // namespace
-
 Flume::Flume(const io::Case& c) : c_(c) {
   const io::SphSettings& s = c.sph;
-  const double d = deepest(c, s.x_min, s.x_max);
+  const double d = c.max_depth(s.x_min, s.x_max);
   double H = 0.0;
   std::unique_ptr<waves::WaveTheory> theory;
   if (c.waves) {
