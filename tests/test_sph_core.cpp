@@ -368,3 +368,32 @@ TEST(SphSolver, BlowUpAndEscapeThrowUnstable) {
   Solver S2(c, P);
   EXPECT_THROW(S2.step(), hywave::UnstableError);
 }
+
+TEST(SphSolver, SkinRebuildsMatchRebuildingEveryStep) {
+  // The neighbour lists are rebuilt only when a particle has moved more than skin/2;
+  // with skin 0 they are rebuilt at every stage (the plain reference). The perturbed block
+  // moves at 0.1 m/s, so the skinned run rebuilds far less often, yet both must agree to
+  // round-off (pairs beyond the support add exactly zero; only summation order differs).
+  for (KernelType t : kKernels) {
+    SolverConfig c;
+    c.dx = 0.01;
+    c.kernel = t;
+    c.c0 = 20.0;
+    c.sort_every = 0;  // no reordering: particle i is the same particle in both runs
+    SolverConfig ref = c;
+    ref.skin_over_h = 0.0;
+    Solver A(c, perturbed_block(c.dx, 20, 12, 7u));
+    Solver B(ref, perturbed_block(c.dx, 20, 12, 7u));
+    for (int s = 0; s < 60; ++s) {
+      A.step();
+      B.step();
+    }
+    EXPECT_LT(A.stats().neighbour_builds, B.stats().neighbour_builds / 4);
+    const Particles &PA = A.particles(), &PB = B.particles();
+    for (std::size_t i = 0; i < PA.size(); ++i) {
+      ASSERT_NEAR(PA.x[i], PB.x[i], 1e-12) << i;
+      ASSERT_NEAR(PA.u[i], PB.u[i], 1e-10) << i;
+      ASSERT_NEAR(PA.rho[i], PB.rho[i], 1e-9) << i;
+    }
+  }
+}

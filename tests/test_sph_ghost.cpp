@@ -131,3 +131,53 @@ TEST(GhostBoundary, SlopedBedAndBarGhostsMirrorIntoTheFluid) {
     }
   }
 }
+
+TEST(GhostBoundary, CachedNodeListsMatchAFreshScanAfterSmallMotion) {
+  // The node neighbour lists are kept between cell-list builds (support + skin wide
+  // cells): after every fluid particle moved by less than skin/2 the ghosts must get the
+  // values that a freshly built cell list gives (the plain reference).
+  const double skin = 0.1 * 1.33 * 0.02;
+  auto fill = [](Tank& t) {
+    for (std::size_t i = 0; i < t.P.size(); ++i)
+      if (t.P.kind[i] == Kind::fluid) {
+        t.P.p[i] = 1000.0 * 9.81 * (-t.P.z[i]) + 40.0 * std::sin(7.0 * t.P.x[i]);
+        t.P.u[i] = 0.1 * std::cos(3.0 * t.P.x[i]);
+        t.P.w[i] = 0.05 * std::sin(5.0 * t.P.z[i]);
+        t.P.rho[i] = 1000.0 + t.P.p[i] / (25.0 * 25.0);
+      }
+  };
+  for (bool mls : {false, true}) {
+    Tank cached = make_tank({{0.0, -0.5}, {1.0, -0.5}}, mls);
+    // off the lattice (deterministic pseudo-random shifts up to 0.1 dx), so that distances
+    // to the nodes are spread and some particles cross the support during the motion
+    std::uint32_t seed = 12345u;
+    auto rnd = [&seed] { seed = seed * 1664525u + 1013904223u; return seed / 4294967296.0 - 0.5; };
+    for (std::size_t i = 0; i < cached.P.size(); ++i)
+      if (cached.P.kind[i] == Kind::fluid) {
+        cached.P.x[i] += 0.2 * 0.02 * rnd();
+        cached.P.z[i] += 0.2 * 0.02 * rnd();
+      }
+    fill(cached);
+    CellList cells(cached.K.support() + skin);
+    cells.build(cached.P.x.data(), cached.P.z.data(), cached.P.size());
+    cached.ghosts.update(cached.P, cells, cached.K);  // builds the node lists
+    // move the fluid by just under skin/2, alternating directions
+    for (std::size_t i = 0; i < cached.P.size(); ++i)
+      if (cached.P.kind[i] == Kind::fluid) {
+        const double a = 0.49 * skin * ((i % 3 == 0) ? 1.0 : -1.0);
+        cached.P.x[i] += a * 0.6;
+        cached.P.z[i] += a * 0.8;
+      }
+    Tank fresh = cached;  // same particles, same ghost boundary
+    cached.ghosts.update(cached.P, cells, cached.K);  // stale cells, cached lists
+    CellList cells2(fresh.K.support() + skin);
+    cells2.build(fresh.P.x.data(), fresh.P.z.data(), fresh.P.size());
+    fresh.ghosts.update(fresh.P, cells2, fresh.K);
+    for (std::size_t i = 0; i < cached.P.size(); ++i) {
+      if (cached.P.kind[i] != Kind::ghost) continue;
+      ASSERT_NEAR(cached.P.p[i], fresh.P.p[i], 1e-9 * (1.0 + std::abs(fresh.P.p[i]))) << i;
+      ASSERT_NEAR(cached.P.u[i], fresh.P.u[i], 1e-12) << i;
+      ASSERT_NEAR(cached.P.w[i], fresh.P.w[i], 1e-12) << i;
+    }
+  }
+}

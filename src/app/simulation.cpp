@@ -477,6 +477,7 @@ void Simulation::run(const RunOptions& opt) {
                  {"max_speed", vmax},
                  {"wall_reflections", m.flume->wall_reflections()},
                  {"mean_neighbours", st.mean_neighbours},
+                 {"neighbour_builds", st.neighbour_builds},
                  {"timers", {{"neighbours", st.neighbours.seconds()},
                              {"rhs", st.rhs.seconds()},
                              {"integration", st.integration.seconds()},

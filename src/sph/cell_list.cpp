@@ -1,6 +1,7 @@
 #include "sph/cell_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <stdexcept>
 
@@ -8,6 +9,9 @@ namespace hywave::sph {
 
 void CellList::build(const double* x, const double* z, std::size_t n) {
   if (!(cell_ > 0.0)) throw std::invalid_argument("CellList: cell size must be > 0");
+  // the only process-wide state of the SPH module: a counter that hands out build stamps
+  static std::atomic<std::uint64_t> next_stamp{1};
+  stamp_ = next_stamp.fetch_add(1, std::memory_order_relaxed);
   // The box covers all points; one cell row/column of slack is not needed because
   // for_each_near clips the 3 x 3 block to the box.
   double xmin = std::numeric_limits<double>::max(), xmax = -xmin;

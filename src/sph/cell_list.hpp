@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace hywave::sph {
@@ -48,6 +49,9 @@ class CellList {
     }
   }
   double cell() const { return cell_; }
+  // A stamp unique to each build (across all CellList objects of the process): users that
+  // cache neighbour data keep the stamp they built it from and rebuild when it differs.
+  std::uint64_t build_stamp() const { return stamp_; }
   int nx() const { return nx_; }
   int nz() const { return nz_; }
 
@@ -61,6 +65,7 @@ class CellList {
   std::vector<std::size_t> start_;  // (nx*nz + 1) offsets into order_
   std::vector<std::size_t> order_;  // point indices sorted by cell
   std::vector<int> cell_of_;
+  std::uint64_t stamp_ = 0;  // 0: never built
 };
 
 }  // namespace hywave::sph

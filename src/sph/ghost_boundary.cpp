@@ -20,6 +20,8 @@ double WallGeometry::bed_z(double x) const {
 GhostBoundary::GhostBoundary(WallGeometry geometry, GhostSettings settings)
     : geo_(std::move(geometry)), s_(settings) {
   if (geo_.bed.size() < 2) throw std::invalid_argument("GhostBoundary: the bed needs two points");
+  bed_top_ = geo_.bed.front()[1];
+  for (const auto& p : geo_.bed) bed_top_ = std::max(bed_top_, p[1]);
   // The wall polyline, left to right. An end without a wall continues the bed well past
   // the end, so that ghosts lie under an open end too.
   const double far = 10.0 * s_.support;
@@ -111,8 +113,66 @@ void GhostBoundary::create(Particles& P) {
 }
 
 void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K) {
+  // the kernel type and the interpolation fixed at compile time: the Shepard-only loop
+  // skips the MLS moments (it took a fifth of a flume's step when it did not)
+  if (K.type() == KernelType::gaussian)
+    s_.mls ? update_t<KernelType::gaussian, true>(P, cells, K)
+           : update_t<KernelType::gaussian, false>(P, cells, K);
+  else
+    s_.mls ? update_t<KernelType::wendland_c2, true>(P, cells, K)
+           : update_t<KernelType::wendland_c2, false>(P, cells, K);
+}
+
+// Candidate neighbours of every ghost's node: the non-ghost particles within one cell size
+// (support + skin) of it when the cell list was built. Like the solver's neighbour list it
+// stays complete while no particle moved more than skin/2 (nodes on the piston move with
+// their ghost, which the solver's staleness check sees), so it is rebuilt only with the
+// cell list: a 3 x 3 cell scan per node and stage cost a sixth of a flume's step.
+void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) {
+  const std::size_t n = P.size();
+  const double r2max = cells.cell() * cells.cell();
+  slot_.assign(n, -1);
+  std::vector<std::size_t> ghosts;
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::ghost) {
+      slot_[i] = static_cast<std::int64_t>(ghosts.size());
+      ghosts.push_back(i);
+    }
+  const std::size_t ng = ghosts.size();
+  nb_start_.assign(ng + 1, 0);
+  auto scan = [&](std::size_t s, auto&& emit) {
+    const std::size_t i = ghosts[s];
+    const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
+    const double xn = node_x_[g] + (on_left_wall_[g] ? left_shift_ : 0.0), zn = node_z_[g];
+    cells.for_each_near(xn, zn, [&](std::size_t j) {
+      if (P.kind[j] == Kind::ghost) return;
+      const double dxj = P.x[j] - xn, dzj = P.z[j] - zn;
+      if (dxj * dxj + dzj * dzj < r2max) emit(j);
+    });
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t s = 0; s < ng; ++s) {
+    std::uint32_t c = 0;
+    scan(s, [&](std::size_t) { ++c; });
+    nb_start_[s + 1] = c;
+  }
+  for (std::size_t s = 0; s < ng; ++s) nb_start_[s + 1] += nb_start_[s];
+  nb_.resize(nb_start_[ng]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t s = 0; s < ng; ++s) {
+    std::size_t k = nb_start_[s];
+    scan(s, [&](std::size_t j) { nb_[k++] = static_cast<std::uint32_t>(j); });
+  }
+  nb_build_ = cells.build_stamp();
+  nb_layout_ = P.layout;
+}
+
+template <KernelType T, bool MLS>
+void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& K) {
+  if (cells.build_stamp() != nb_build_ || P.layout != nb_layout_) build_node_lists(P, cells);
   const std::size_t n = P.size();
   const double sup2 = K.support() * K.support(), h = K.h();
+  const double gx = s_.gx, gz = s_.gz;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::ghost) continue;
@@ -120,51 +180,59 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
     const bool moving = on_left_wall_[g];
     const double ux_wall = moving ? wall_u_ : 0.0, ax_wall = moving ? wall_a_ : 0.0;
     const double xn = node_x_[g] + (moving ? left_shift_ : 0.0), zn = node_z_[g];
+    // Shepard sums (pressure carried hydrostatically from each neighbour to the node:
+    // exact for a hydrostatic field, where the plain average is biased next to a wall,
+    // whose neighbours all lie on one side: 3.6 % of rho g d in a 0.2 m tank)
+    double sw = 0.0, swf[4] = {0, 0, 0, 0};
     // linear MLS moments about the node, in units of h (Colagrossi & Landrini 2003)
-    double M[3][3] = {{0}}, b[4][3] = {{0}}, sw = 0.0, swf[4] = {0, 0, 0, 0};
+    double M[3][3] = {{0}}, b[4][3] = {{0}};
     double fmin[4], fmax[4];
     for (int k = 0; k < 4; ++k) fmin[k] = 1e300, fmax[k] = -1e300;
-    cells.for_each_near(xn, zn, [&](std::size_t j) {
-      if (P.kind[j] != Kind::fluid) return;
+    const std::size_t s = static_cast<std::size_t>(slot_[i]);
+    for (std::size_t k = nb_start_[s]; k < nb_start_[s + 1]; ++k) {
+      const std::size_t j = nb_[k];
+      if (P.kind[j] != Kind::fluid) continue;
       const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
-      if (r2 >= sup2) return;
-      const double wv = K.W(r2) * P.m[j] / P.rho[j];
-      const double q[3] = {1.0, dxj / h, dzj / h};
+      if (r2 >= sup2) continue;
+      const double wv = K.W_of<T>(r2) * P.m[j] / P.rho[j];
       const double f[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) M[a][c] += wv * q[a] * q[c];
-      // Shepard pressure with each neighbour's value carried hydrostatically to the node:
-      // exact for a hydrostatic field, where the plain average is biased next to a wall
-      // (its neighbours lie on one side: 3.6 % of rho g d in a 0.2 m tank)
-      const double p_at_node = P.p[j] + P.rho[j] * (s_.gx * (xn - P.x[j]) + s_.gz * (zn - P.z[j]));
-      for (int k = 0; k < 4; ++k) {
-        for (int a = 0; a < 3; ++a) b[k][a] += wv * f[k] * q[a];
-        swf[k] += wv * (k == 0 ? p_at_node : f[k]);
-        fmin[k] = std::min(fmin[k], f[k]);
-        fmax[k] = std::max(fmax[k], f[k]);
-      }
       sw += wv;
-    });
+      swf[0] += wv * (f[0] - P.rho[j] * (gx * dxj + gz * dzj));
+      for (int k = 1; k < 4; ++k) swf[k] += wv * f[k];
+      if constexpr (MLS) {
+        const double q[3] = {1.0, dxj / h, dzj / h};
+        for (int a = 0; a < 3; ++a)
+          for (int c = 0; c < 3; ++c) M[a][c] += wv * q[a] * q[c];
+        for (int k = 0; k < 4; ++k) {
+          for (int a = 0; a < 3; ++a) b[k][a] += wv * f[k] * q[a];
+          fmin[k] = std::min(fmin[k], f[k]);
+          fmax[k] = std::max(fmax[k], f[k]);
+        }
+      }
+    }
     double val[4] = {0.0, 0.0, 0.0, s_.rho0};
     if (sw > 0.0) {
-      // solve M c = b_k by Cramer's rule; value at the node = c[0]
-      const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                         M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-                         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-      // MLS only when the moment matrix is well conditioned (normalised by sw^3: 0.25 for a
-      // full Gaussian neighbourhood, 0.11 for a node dx/2 from a flat wall), and only where
-      // its value stays within the neighbours' range: near splashes and jets the linear fit
-      // extrapolates wildly. Even so the dam break leaked through the bed corner with MLS
-      // (dx = 0.05, t = 3.4 s) and not with Shepard, hence Shepard by default.
-      const bool mls = s_.mls && det > 0.05 * sw * sw * sw;
-      for (int k = 0; k < 4; ++k) {
-        val[k] = swf[k] / sw;  // Shepard
-        if (!mls) continue;
-        const double* r = b[k];
-        const double v = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                          M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
-                          M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
-        if (v >= fmin[k] && v <= fmax[k]) val[k] = v;
+      for (int k = 0; k < 4; ++k) val[k] = swf[k] / sw;  // Shepard
+      if constexpr (MLS) {
+        // solve M c = b_k by Cramer's rule; value at the node = c[0]
+        const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+        // MLS only when the moment matrix is well conditioned (normalised by sw^3: 0.25 for
+        // a full Gaussian neighbourhood, 0.11 for a node dx/2 from a flat wall), and only
+        // where its value stays within the neighbours' range: near splashes and jets the
+        // linear fit extrapolates wildly. Even so the dam break leaked through the bed
+        // corner with MLS (dx = 0.05, t = 3.4 s) and not with Shepard, hence Shepard by
+        // default.
+        if (det > 0.05 * sw * sw * sw) {
+          for (int k = 0; k < 4; ++k) {
+            const double* r = b[k];
+            const double v = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                              M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
+                              M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
+            if (v >= fmin[k] && v <= fmax[k]) val[k] = v;
+          }
+        }
       }
     }
     const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
@@ -174,7 +242,7 @@ void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K)
     // term) there made the walls push splash particles away: the dam break's total energy
     // rose by up to 103 J/m in one sample and particles flew out over the walls; with this
     // rule the largest rise is 5 J/m and the run completes (docs/validation.md).
-    const double p = sw < 0.3 ? 0.0 : val[0] + rho_n * ((s_.gx - ax_wall) * drx + s_.gz * drz);
+    const double p = sw < 0.3 ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
     const double un = val[1] - ux_wall, wn = val[2];
     if (s_.no_slip) {
       P.u[i] = 2.0 * ux_wall - val[1];
@@ -219,6 +287,8 @@ std::size_t GhostBoundary::reflect_penetrating(Particles& P) const {
     if (piston && P.x[i] < geo_.x_left + 1e-12 && P.x[i] >= x_paddle) {
       if (P.z[i] >= geo_.bed_z(geo_.x_left)) continue;  // in front of a retracted paddle
     }
+    // above the highest bed point and between the walls: never in the solid
+    if (P.z[i] >= bed_top_ && P.x[i] >= geo_.x_left && P.x[i] <= geo_.x_right) continue;
     const double sd = signed_distance(P.x[i], P.z[i]);
     if (sd >= 0.0) continue;
     if (piston && P.x[i] < geo_.x_left && P.z[i] >= geo_.bed_z(geo_.x_left)) continue;

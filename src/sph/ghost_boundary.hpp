@@ -67,6 +67,9 @@ class GhostBoundary {
   std::vector<std::array<double, 2>> fluid_lattice(double z_surface) const;
 
  private:
+  template <KernelType T, bool MLS>
+  void update_t(Particles& P, const CellList& cells, const Kernel& K);
+  void build_node_lists(const Particles& P, const CellList& cells);
   // Nearest boundary point of (x, z): returns it, and whether it is a corner (vertex).
   std::array<double, 2> nearest_wall_point(double x, double z, bool& at_vertex) const;
   std::vector<std::array<double, 2>> boundary_;  // the closed-side polyline of the walls
@@ -77,6 +80,11 @@ class GhostBoundary {
   std::vector<double> node_x_, node_z_, nx_, nz_;
   std::vector<std::uint8_t> on_left_wall_;  // moves with the piston
   double wall_u_ = 0.0, wall_a_ = 0.0, left_shift_ = 0.0;
+  double bed_top_ = 0.0;  // highest bed point
+  // candidate neighbours of each ghost's node (see build_node_lists), by particle index
+  std::vector<std::int64_t> slot_;           // particle index -> ghost slot (-1: not a ghost)
+  std::vector<std::uint32_t> nb_start_, nb_;  // CSR lists per slot
+  std::uint64_t nb_build_ = ~std::uint64_t{0}, nb_layout_ = ~std::uint64_t{0};
 };
 
 }  // namespace hywave::sph

@@ -36,6 +36,7 @@ std::size_t Particles::add(double x_, double z_, double u_, double w_, double rh
   kind.push_back(k);
   free_surface.push_back(0);
   id.push_back(next_id++);
+  ++layout;
   return x.size() - 1;
 }
 
@@ -47,6 +48,7 @@ void Particles::remove(std::vector<std::size_t> indices) {
     throw std::invalid_argument("Particles::remove: duplicate index");
   if (indices.back() >= n) throw std::out_of_range("Particles::remove: index out of range");
   // Stable compaction: survivors keep their relative order.
+  ++layout;
   std::vector<std::uint8_t> dead(n, 0);
   for (std::size_t i : indices) dead[i] = 1;
   for_each_field(*this, [&](auto& a) {
@@ -59,6 +61,7 @@ void Particles::remove(std::vector<std::size_t> indices) {
 
 void Particles::permute(const std::vector<std::size_t>& perm) {
   if (perm.size() != size()) throw std::invalid_argument("Particles::permute: size mismatch");
+  ++layout;
   for_each_field(*this, [&](auto& a) {
     std::remove_reference_t<decltype(a)> b(a.size());
     for (std::size_t k = 0; k < perm.size(); ++k) b[k] = a[perm[k]];

@@ -25,6 +25,9 @@ struct Particles {
   std::vector<std::uint8_t> free_surface;  // 1 if detected as free surface
   std::vector<std::int64_t> id;
   std::int64_t next_id = 0;
+  // Bumped by add, remove and permute: indices held elsewhere (neighbour lists, cell
+  // lists) are stale once it changes. The solver rebuilds its lists when it does.
+  std::uint64_t layout = 0;
 
   std::size_t size() const { return x.size(); }
   // Appends one particle and returns its index.

@@ -51,10 +51,10 @@ void Solver::apply_equation_of_state() {
     if (integrated(P_.kind[i])) P_.p[i] = c2 * (P_.rho[i] - rho0);  // (P5)
 }
 
-void Solver::rebuild_neighbours() {
+void Solver::rebuild_neighbours(bool sort) {
   const std::size_t n = P_.size();
   cells_.build(P_.x.data(), P_.z.data(), n);
-  if (cfg_.sort_every > 0 && stats_.steps % cfg_.sort_every == 0) {
+  if (sort) {
     const auto& perm = cells_.order();
     bool identity = true;
     for (std::size_t k = 0; k < n && identity; ++k) identity = perm[k] == k;
@@ -64,13 +64,37 @@ void Solver::rebuild_neighbours() {
       for (auto& f : on_permute) f(order);
       cells_.build(P_.x.data(), P_.z.data(), n);
     }
+    last_sort_step_ = stats_.steps;
   }
   fast_.build(P_, cells_, cells_.cell());
   xb_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
   zb_.assign(P_.z.begin(), P_.z.end());
+  layout_built_ = P_.layout;
+  ++stats_.neighbour_builds;
+}
+
+// The lists hold all pairs within support + skin at their build: still complete while no
+// particle (ghosts moved by hooks, reflected particles included) has moved more than
+// skin/2 since, and no particle was added, removed or reordered.
+bool Solver::neighbours_stale() const {
+  if (P_.layout != layout_built_ || xb_.size() != P_.size()) return true;
+  const double half_skin = 0.5 * cfg_.skin_over_h * cfg_.h();
+  double moved2 = 0.0;
+  const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = P_.x[i] - xb_[i], dz = P_.z[i] - zb_[i];
+    moved2 = std::max(moved2, dx * dx + dz * dz);
+  }
+  return moved2 > half_skin * half_skin;
 }
 
 void Solver::evaluate(double t) {
+  {
+    // first, so that the hooks' queries (ghost nodes) see complete lists too
+    ScopedTimer T(stats_.neighbours);
+    if (neighbours_stale()) rebuild_neighbours(false);  // no reordering within a step
+  }
   {
     ScopedTimer T(stats_.integration);
     apply_equation_of_state();
@@ -78,25 +102,6 @@ void Solver::evaluate(double t) {
   {
     ScopedTimer T(stats_.hooks);
     for (auto& f : before_rhs) f(P_, cells_, K_, t);
-  }
-  {
-    // The list holds all pairs within support + skin at build: still complete while no
-    // particle (ghosts moved by hooks included) has moved more than skin/2.
-    ScopedTimer T(stats_.neighbours);
-    const double half_skin = 0.5 * cfg_.skin_over_h * cfg_.h();
-    double moved2 = 0.0;
-    const std::size_t n = P_.size();
-#pragma omp parallel for schedule(static) reduction(max : moved2)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = P_.x[i] - xb_[i], dz = P_.z[i] - zb_[i];
-      moved2 = std::max(moved2, dx * dx + dz * dz);
-    }
-    if (moved2 > half_skin * half_skin) {
-      cells_.build(P_.x.data(), P_.z.data(), n);
-      fast_.build(P_, cells_, cells_.cell());
-      xb_.assign(P_.x.begin(), P_.x.end());
-      zb_.assign(P_.z.begin(), P_.z.end());
-    }
   }
   ScopedTimer T(stats_.rhs);
   fast_.evaluate(P_, K_, prm_, D_);
@@ -126,8 +131,11 @@ double Solver::adaptive_dt(const Derivatives& D) const {
 // i.e. the explicit midpoint rule: second order, two RHS evaluations per step.
 double Solver::step() {
   {
+    // Rebuilt only when stale (about every skin / (2 max|u| dt) steps); particles are
+    // reordered by cell at a rebuild at most every sort_every steps.
     ScopedTimer T(stats_.neighbours);
-    rebuild_neighbours();
+    if (neighbours_stale())
+      rebuild_neighbours(cfg_.sort_every > 0 && stats_.steps - last_sort_step_ >= cfg_.sort_every);
   }
   const std::size_t n = P_.size();
   evaluate(t_);

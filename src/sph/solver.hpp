@@ -3,9 +3,10 @@
 // Monaghan's (1989) predictor-corrector, with hooks for boundary modules.
 //
 // One step (Solver::step):
-//   1. sort the particles by cell (Particles::permute; on_permute hooks are told), build the
-//      cell list (cells support + skin wide) and one neighbour list (radius support + skin)
-//      used by both stages;
+//   1. if a particle moved more than skin/2 since the last build, or particles were added,
+//      removed or reordered: sort the particles by cell (at most every sort_every steps;
+//      Particles::permute, on_permute hooks are told), build the cell list (cells support +
+//      skin wide) and the neighbour list (radius support + skin); else keep both;
 //   2. p from the equation of state (integrated particles), before_rhs hooks (ghosts...),
 //      RHS at t^n; dt (fixed, or the adaptive bound below);
 //   3. predictor to t + dt/2, p, before_rhs hooks, RHS at t + dt/2;
@@ -15,8 +16,9 @@
 //                               { ghosts.update(P, c, K); });
 // The CellList given to hooks holds every particle; it stays valid for queries within the
 // kernel support during the whole step (cells are support + skin wide and no particle
-// moves more than skin/2 within a step). Hooks must not add or remove particles; only
-// after_step hooks may (the next step rebuilds everything).
+// moves more than skin/2 between builds: checked before every RHS). Hooks must not add or
+// remove particles; only after_step hooks may (Particles::layout changes, and the next step
+// rebuilds everything).
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -61,6 +63,7 @@ struct SolverStats {
   Stopwatch hooks;        // before_rhs and after_step hooks
   std::int64_t steps = 0;
   std::int64_t particle_steps = 0;  // sum over steps of the integrated particles
+  std::int64_t neighbour_builds = 0;  // cell + neighbour list builds (only when stale)
   double mean_neighbours = 0.0;     // at the last step (within the kernel support)
 };
 
@@ -96,7 +99,8 @@ class Solver {
   std::vector<OnPermute> on_permute;  // told when particles are reordered
 
  private:
-  void rebuild_neighbours();
+  void rebuild_neighbours(bool sort);
+  bool neighbours_stale() const;
   void evaluate(double t);
   void check(double dt) const;
   SolverConfig cfg_;
@@ -109,6 +113,8 @@ class Solver {
   std::vector<double> xb_, zb_;                   // positions at the neighbour-list build
   std::vector<double> x0_, z0_, u0_, w0_, rho0_;  // state at t^n
   double t_ = 0.0;
+  std::uint64_t layout_built_ = ~std::uint64_t{0};  // P_.layout at the last build
+  std::int64_t last_sort_step_ = std::numeric_limits<std::int64_t>::min() / 2;
   SolverStats stats_;
 };
 
