@@ -13,7 +13,11 @@
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "io/vtk.hpp"
+#include "coupling/far_field.hpp"
+#include "io/case_checks.hpp"
+#include "coupling/sph_open.hpp"
 #include "sph/flume.hpp"
+#include "waves/ramp.hpp"
 
 namespace hywave {
 
@@ -21,11 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double ramp(double t, double t_ramp) {
-  if (t_ramp <= 0.0 || t >= t_ramp) return 1.0;
-  if (t <= 0.0) return 0.0;
-  return 0.5 * (1.0 - std::cos(M_PI * t / t_ramp));
-}
+using waves::ramp;
 
 // Cost model of one FNPF time step, from `make bench` on the development machine
 // (docs/performance.md): seconds per node per step, by stencil order.
@@ -114,7 +114,8 @@ struct Simulation::Impl {
   Derived derived;
   std::unique_ptr<waves::WaveTheory> theory;
   std::vector<std::unique_ptr<fnpf::Tank>> tanks;
-  std::unique_ptr<sph::Flume> flume;  // SPH-only runs
+  std::unique_ptr<sph::Flume> flume;  // SPH runs
+  std::shared_ptr<coupling::OpenBoundaries> open;  // its open ends (coupling: section)
   Stopwatch t_fnpf, t_sph, t_output;
   std::ofstream log;
 
@@ -126,14 +127,22 @@ struct Simulation::Impl {
   }
 
   void build() {
-    if (c.coupling.present || (c.sph.present && c.fnpf))
-      throw InputError("coupling", "this build of hywave runs FNPF-only and SPH-only cases; the "
-                                   "coupling of the two is not in it yet (issues 4-5): keep either "
+    if ((c.coupling.present && c.coupling.source == "fnpf") || (c.sph.present && c.fnpf))
+      throw InputError("coupling", "this build of hywave couples SPH to an analytic far field "
+                                   "(coupling.source: theory, still or current); the two-way "
+                                   "coupling with the FNPF is not in it yet (issue 5): keep either "
                                    "the fnpf: or the sph: section");
     derived = derive(c);
     if (c.sph.present) {
       if (c.waves) theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
-      flume = std::make_unique<sph::Flume>(c);
+      if (c.coupling.present) {
+        const coupling::OpenLayout layout = coupling::open_layout(c);
+        flume = std::make_unique<sph::Flume>(c, layout.ends);
+        open = coupling::attach_open_boundaries(
+            c, *flume, layout, coupling::make_analytic_far_field(c, io::generation_depth(c)));
+      } else {
+        flume = std::make_unique<sph::Flume>(c);
+      }
       return;
     }
     if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
@@ -458,10 +467,16 @@ void Simulation::run(const RunOptions& opt) {
   const std::size_t particles1 = m.flume ? m.flume->fluid_count() : 0;
   js["particles"] = {{"initial", particles0}, {"final", particles1},
                      {"mean", step > 0 ? particle_sum / step : double(particles0)}};
+  // the open boundaries run inside the SPH step (after_step hooks): their time is moved
+  // from the SPH timer to the coupling timer
+  const double t_coupling = m.open ? m.open->timer().seconds() : 0.0;
+  const double t_sph = m.t_sph.seconds() - t_coupling;
   js["particle_steps_per_second"] = m.t_sph.seconds() > 0 ? particle_sum / m.t_sph.seconds() : 0.0;
-  js["timers"] = {{"sph", m.t_sph.seconds()}, {"fnpf", m.t_fnpf.seconds()}, {"coupling", 0.0},
+  js["timers"] = {{"sph", t_sph}, {"fnpf", m.t_fnpf.seconds()}, {"coupling", t_coupling},
                   {"output", m.t_output.seconds()}};
-  // FNPF: net_inflow is what the relaxation zones added; SPH-only flumes are closed
+  if (m.open) inflow += m.open->net_inflow();
+  // net_inflow: what the FNPF relaxation zones or the SPH open boundaries added (SPH
+  // flumes with walls are closed)
   js["mass"] = {{"initial", M0},
                 {"final", M1},
                 {"net_inflow", inflow},
@@ -472,7 +487,7 @@ void Simulation::run(const RunOptions& opt) {
     const sph::Particles& P = m.flume->particles();
     double vmax = 0.0;
     for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.kind[i] == sph::Kind::fluid) vmax = std::max(vmax, std::hypot(P.u[i], P.w[i]));
+      if (sph::is_water(P.kind[i])) vmax = std::max(vmax, std::hypot(P.u[i], P.w[i]));
     js["sph"] = {{"c0", m.flume->c0()},
                  {"max_speed", vmax},
                  {"wall_reflections", m.flume->wall_reflections()},
@@ -481,7 +496,18 @@ void Simulation::run(const RunOptions& opt) {
                  {"timers", {{"neighbours", st.neighbours.seconds()},
                              {"rhs", st.rhs.seconds()},
                              {"integration", st.integration.seconds()},
-                             {"boundaries", st.hooks.seconds()}}}};
+                             {"boundaries", st.hooks.seconds() - t_coupling}}}};
+    if (m.open) {
+      const auto& L = m.open->ledger();
+      js["sph"]["open_boundary"] = {{"mass_in", L.mass_in},
+                                    {"mass_out", L.mass_out},
+                                    {"injected", L.injected},
+                                    {"removed_segment", L.removed_segment},
+                                    {"removed_outside", L.removed_outside},
+                                    {"surface_added", L.surface_added},
+                                    {"surface_removed", L.surface_removed},
+                                    {"mls_fallbacks", L.mls_fallbacks}};
+    }
   } else {
     js["dt"] = dt_fnpf;
     js["fnpf"] = {{"nodes", d.fnpf_nodes},

@@ -165,6 +165,11 @@ class Checker {
                                                 "domain {}", s.wave_maker_x, show(d)));
   }
 
+  static bool touches_end(const Span& r, const Span& d) {
+    const double tol = 1e-9 * std::max(1.0, d.hi - d.lo);
+    return std::abs(r.lo - d.lo) <= tol || std::abs(r.hi - d.hi) <= tol;
+  }
+
   void coupling() {
     if (!c_.coupling.present) return;
     const auto& k = c_.coupling;
@@ -182,6 +187,10 @@ class Checker {
       if (sph_ok_ && !inside(r, sph_))
         rd_.error(p, fmt::format("coupling region {} is not inside the SPH domain {}", show(r),
                                  show(sph_)));
+      else if (sph_ok_ && !touches_end(r, sph_))
+        rd_.error(p, fmt::format("coupling region {} must start at the SPH domain's x_min or end "
+                                 "at its x_max {}: it is the relaxation zone of an open end",
+                                 show(r), show(sph_)));
       else if (k.source == "fnpf" && c_.fnpf && domains_ok_ &&
                std::none_of(domains_.begin(), domains_.end(),
                             [&](const Span& d) { return inside(r, d); }))

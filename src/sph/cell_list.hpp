@@ -35,6 +35,19 @@ class CellList {
       }
     }
   }
+  // Calls f(j) for every point j in the cells within `radius` of (px, pz) (a block of
+  // (2 ceil(radius / cell) + 1)^2 cells; the caller tests the distance). For queries wider
+  // than the cell size (a wider weight than the kernel's, e.g. an MLS reconstruction).
+  template <class F>
+  void for_each_within(double px, double pz, double radius, F&& f) const {
+    const int r = std::max(1, static_cast<int>(std::ceil(radius * inv_cell_)));
+    const int ci = cell_x(px), cj = cell_z(pz);
+    for (int j = std::max(cj - r, 0); j <= std::min(cj + r, nz_ - 1); ++j)
+      for (int i = std::max(ci - r, 0); i <= std::min(ci + r, nx_ - 1); ++i) {
+        const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(order_[k]);
+      }
+  }
   // The same 3 x 3 block as ranges: calls f(k0, k1) for each of its (up to) 3 rows, where
   // order()[k], k0 <= k < k1, are the points of the row's (up to) 3 adjacent cells
   // (contiguous in order(); after sorting the points by order() they are k itself).

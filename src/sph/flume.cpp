@@ -10,7 +10,7 @@
 
 namespace hywave::sph {
 
-Flume::Flume(const io::Case& c) : c_(c) {
+Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
   const io::SphSettings& s = c.sph;
   const double d = c.max_depth(s.x_min, s.x_max);
   double H = 0.0;
@@ -30,22 +30,37 @@ Flume::Flume(const io::Case& c) : c_(c) {
   cfg.alpha = s.alpha;
   cfg.cfl = c.cfl;
   if (c.dt) cfg.fixed_dt = *c.dt;
-  // Geometry: the case's bed over the SPH domain, walls at both ends.
+  // Geometry: the case's bed over the SPH domain, walls at the ends that are not open.
   WallGeometry geo;
-  geo.x_left = s.x_min;
-  geo.x_right = s.x_max;
-  geo.bed.push_back({s.x_min, c.bed(s.x_min)});
+  geo.wall_left = !ends.left_outer;
+  geo.wall_right = !ends.right_outer;
+  geo.x_left = ends.left_outer.value_or(s.x_min);
+  geo.x_right = ends.right_outer.value_or(s.x_max);
+  geo.bed.push_back({geo.x_left, c.bed(geo.x_left)});
   if (c.bathymetry)
     for (const auto& p : c.bathymetry->points)
-      if (p[0] > s.x_min && p[0] < s.x_max) geo.bed.push_back(p);
-  geo.bed.push_back({s.x_max, c.bed(s.x_max)});
+      if (p[0] > geo.x_left && p[0] < geo.x_right) geo.bed.push_back(p);
+  geo.bed.push_back({geo.x_right, c.bed(geo.x_right)});
   z_bottom_ = -d;
   const double amp = c.initial == "standing_wave" ? c.standing_amplitude : 0.0;
   geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * s.h_over_dx * s.dx;
   // dam break: a square tank (walls as high as the tank is long); the surge runs up the far wall
   if (c.initial == "water_column") geo.z_top = (s.x_max - s.x_min) - d;
   // the wave maker's stroke moves the left wall: keep it clear of the ghosts' reach
+  if (s.wave_maker) {
+    if (!theory)
+      throw InputError("sph.wave_maker", "a wave maker needs a waves: section (height, period)");
+    piston_ = std::make_unique<PistonWaveMaker>(theory->height(), theory->period(), d, c.gravity,
+                                                s.wave_maker_order, c.ramp_time);
+  }
   GhostSettings gs;
+  if (piston_) {
+    // the paddle's largest retraction behind x_left (sampled over a period, plus a layer)
+    double back = 0.0;
+    const double T = theory->period(), t0 = c.ramp_time + T;
+    for (int k = 0; k < 200; ++k) back = std::max(back, -piston_->displacement(t0 + k * T / 200));
+    gs.left_wall_travel = back + s.dx;
+  }
   gs.dx = s.dx;
   Kernel K(cfg.kernel, cfg.h());
   gs.support = K.support();
@@ -90,12 +105,6 @@ Flume::Flume(const io::Case& c) : c_(c) {
     dz.interior_at_max = (z[0] - s.x_min) <= (s.x_max - z[1]);
     damping_.push_back(dz);
   }
-  if (s.wave_maker) {
-    if (!theory)
-      throw InputError("sph.wave_maker", "a wave maker needs a waves: section (height, period)");
-    piston_ = std::make_unique<PistonWaveMaker>(theory->height(), theory->period(), d, c.gravity,
-                                                s.wave_maker_order, c.ramp_time);
-  }
   std::vector<DampingZone>* dmp = &damping_;
   PistonWaveMaker* pis = piston_.get();
   std::size_t* refl = &reflections_;
@@ -124,7 +133,7 @@ double Flume::fluid_mass() const {
   const Particles& P = solver_->particles();
   double m = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::fluid) m += P.m[i];
+    if (is_water(P.kind[i])) m += P.m[i];
   return m;
 }
 
@@ -133,7 +142,7 @@ Flume::Energy Flume::energy() const {
   const double rho0 = c_.rho0, c2 = solver_->config().c0 * solver_->config().c0, g = c_.gravity;
   Energy e;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
+    if (!is_water(P.kind[i])) continue;
     e.kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
     e.potential += P.m[i] * g * P.z[i];
     const double r = P.rho[i] / rho0;
@@ -144,7 +153,7 @@ Flume::Energy Flume::energy() const {
 
 std::size_t Flume::fluid_count() const {
   const Particles& P = solver_->particles();
-  return static_cast<std::size_t>(std::count(P.kind.begin(), P.kind.end(), Kind::fluid));
+  return static_cast<std::size_t>(std::count_if(P.kind.begin(), P.kind.end(), is_water));
 }
 
 void Flume::detect_free_surface() {

@@ -3,6 +3,7 @@
 // particles for the bed and both end walls, damping zones, the piston wave maker, and
 // the gauges. The time loop calls step(); outputs read the particles.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "io/case.hpp"
@@ -13,9 +14,16 @@
 
 namespace hywave::sph {
 
+// The ends of the SPH domain: walls at sph.x_min / sph.x_max by default; an open end
+// (coupling, issue 4) has no wall, and its water (the open zone included) reaches out to
+// the given outer boundary.
+struct FlumeEnds {
+  std::optional<double> left_outer, right_outer;
+};
+
 class Flume {
  public:
-  explicit Flume(const io::Case& c);
+  explicit Flume(const io::Case& c, const FlumeEnds& ends = {});
   // Advances one SPH step; returns its dt.
   double step();
   double time() const { return solver_->time(); }
@@ -37,6 +45,7 @@ class Flume {
   std::size_t fluid_count() const;
   void detect_free_surface();
   double c0() const { return solver_->config().c0; }
+  double z_top() const { return ghosts_->geometry().z_top; }  // top of the side walls
   std::size_t wall_reflections() const { return reflections_; }
 
  private:

@@ -12,7 +12,7 @@ FreeSurfaceStats detect_free_surface(Particles& P, const CellList& cells, const 
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
     P.free_surface[i] = 0;
-    if (P.kind[i] != Kind::fluid) continue;
+    if (!is_water(P.kind[i])) continue;
     const double xi = P.x[i], zi = P.z[i];
     double a11 = 0, a12 = 0, a21 = 0, a22 = 0, gx = 0, gz = 0;
     cells.for_each_near(xi, zi, [&](std::size_t j) {
@@ -50,7 +50,6 @@ FreeSurfaceStats detect_free_surface(Particles& P, const CellList& cells, const 
     bool covered = false;
     cells.for_each_near(xi, zi, [&](std::size_t j) {
       if (covered || j == i) return;
-      if (P.kind[j] != Kind::fluid && P.kind[j] != Kind::ghost) return;
       const double rx = P.x[j] - xi, rz = P.z[j] - zi, r = std::hypot(rx, rz);
       if (r * r >= sup2) return;
       const double qx = P.x[j] - Tx, qz = P.z[j] - Tz;

@@ -9,7 +9,7 @@ double fluid_fraction(const Particles& P, const CellList& cells, const Kernel& K
   const double sup2 = K.support() * K.support();
   double s = 0.0;
   cells.for_each_near(x, z, [&](std::size_t j) {
-    if (P.kind[j] != Kind::fluid) return;
+    if (!is_water(P.kind[j])) return;
     const double rx = P.x[j] - x, rz = P.z[j] - z, r2 = rx * rx + rz * rz;
     if (r2 < sup2) s += K.W(r2) * P.m[j] / P.rho[j];
   });
@@ -22,7 +22,7 @@ double surface_elevation(const Particles& P, const CellList& cells, const Kernel
   const double sup = K.support();
   double ztop = -std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < P.size(); ++j)
-    if (P.kind[j] == Kind::fluid && std::abs(P.x[j] - x) < sup) ztop = std::max(ztop, P.z[j]);
+    if (is_water(P.kind[j]) && std::abs(P.x[j] - x) < sup) ztop = std::max(ztop, P.z[j]);
   if (!std::isfinite(ztop)) return std::nan("");
   const double step = 0.25 * dx;
   double z_prev = ztop + sup, f_prev = fluid_fraction(P, cells, K, x, z_prev);
@@ -40,7 +40,7 @@ bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, do
   const double sup2 = K.support() * K.support();
   double s = 0, sp = 0, su = 0, sw = 0;
   cells.for_each_near(x, z, [&](std::size_t j) {
-    if (P.kind[j] != Kind::fluid) return;
+    if (!is_water(P.kind[j])) return;
     const double rx = P.x[j] - x, rz = P.z[j] - z, r2 = rx * rx + rz * rz;
     if (r2 >= sup2) return;
     const double wv = K.W(r2) * P.m[j] / P.rho[j];

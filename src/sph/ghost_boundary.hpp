@@ -8,7 +8,11 @@
 // to the ghost:
 //   p_g = p_n + rho_n (g - a_wall) . (r_g - r_n)      (hydrostatic correction)
 //   u_g = u_n - 2 ((u_n - U_wall) . n) n             (free slip; no slip: 2 U_wall - u_n)
-//   rho_g from the equation of state p = c0^2 (rho - rho0).
+//   rho_g from the equation of state p = c0^2 (rho - rho0),
+// where the normal velocity at the node is carried linearly from zero at the wall (each
+// neighbour's (u_j - U_wall).n scaled by d_node/d_j, d the distance to the wall), and a
+// node in a splash (fluid fraction < 0.3) gives p_g = 0 and no normal velocity. Both keep
+// the wall's work on the fluid from feeding energy in (ghost_boundary.cpp, update_t).
 #include <array>
 #include <vector>
 
@@ -36,6 +40,9 @@ struct GhostSettings {
   bool no_slip = false;
   bool mls = false;          // linear MLS at the nodes (else Shepard); see update()
   double x_origin = 0.0, z_origin = 0.0;  // a lattice corner: nodes at origin + (k + 1/2) dx
+  // largest distance a moving left wall (piston) retracts behind x_left; > 0 gives it its
+  // own ghosts, separate from the bed's (see create())
+  double left_wall_travel = 0.0;
 };
 
 class GhostBoundary {

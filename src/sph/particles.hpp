@@ -15,6 +15,10 @@ enum class Kind : std::uint8_t {
   relaxation = 3,  // relaxation-zone particle (coupling, issue 4)
 };
 
+// Water of any kind (everything but the ghosts inside the walls): what gauges, probes,
+// the ghosts' interpolation, mass and energy count.
+inline bool is_water(Kind k) { return k != Kind::ghost; }
+
 struct Particles {
   std::vector<double> x, z;     // position [m]
   std::vector<double> u, w;     // velocity [m/s]

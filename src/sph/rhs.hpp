@@ -24,10 +24,10 @@
 
 namespace hywave::sph {
 
-// Which particles get their own derivatives computed and integrated in time. Ghosts are
-// set by the boundary modules; open/relaxation particles will be added here by the
-// coupling (issue 4) when their integration is decided.
-inline bool integrated(Kind k) { return k == Kind::fluid; }
+// Which particles get their own derivatives computed and integrated in time: fluid and
+// relaxation particles (the coupling blends the latter after each step, paper §4.2.2).
+// Ghosts and open particles are set by the boundary modules (§4.2.3).
+inline bool integrated(Kind k) { return k == Kind::fluid || k == Kind::relaxation; }
 
 struct RhsParams {
   double rho0 = 1000.0;   // reference density [kg/m^3]

@@ -1,0 +1,65 @@
+#pragma once
+// The far field seen by the SPH near field (DESIGN §1, §4): surface elevation eta(x, t)
+// and velocity (u, w)(x, z, t). Two uses, one code path: an analytic wave theory (one-way:
+// SPH flumes that generate and absorb waves through open relaxation boundaries, no paddle)
+// and, later, the FNPF tank (two-way: it also receives the SPH free surface as feedback).
+#include <memory>
+
+#include "waves/wave_theory.hpp"
+
+namespace hywave::io {
+struct Case;
+}
+
+namespace hywave::coupling {
+
+class FarField {
+ public:
+  virtual ~FarField() = default;
+  virtual double eta(double x, double t) const = 0;
+  // Velocity at (x, z); z above eta(x, t) is evaluated as given (wave theories extend
+  // smoothly a little above the surface; the SPH asks there only within dx of it).
+  virtual waves::Velocity velocity(double x, double z, double t) const = 0;
+  // SPH -> far field feedback (paper §4.2.4: eta^S and w~^S over the coupling zone).
+  // One-way far fields ignore it.
+  virtual void feedback(double /*x*/, double /*eta_sph*/, double /*w_sph*/, double /*t*/) {}
+};
+
+// Still water: eta = 0, u = w = 0.
+class StillWater final : public FarField {
+ public:
+  double eta(double, double) const override { return 0.0; }
+  waves::Velocity velocity(double, double, double) const override { return {}; }
+};
+
+// A uniform current U over a flat still surface: eta = 0, (u, w) = (U, 0).
+class UniformCurrent final : public FarField {
+ public:
+  explicit UniformCurrent(double U) : U_(U) {}
+  double eta(double, double) const override { return 0.0; }
+  waves::Velocity velocity(double, double, double) const override { return {U_, 0.0}; }
+
+ private:
+  double U_;
+};
+
+// A wave theory, multiplied by the start-up ramp r(t) (waves/ramp.hpp) like the FNPF's
+// generation zones and the piston, so that coupled and FNPF-only runs start alike.
+class TheoryFarField final : public FarField {
+ public:
+  TheoryFarField(std::unique_ptr<waves::WaveTheory> theory, double ramp_time);
+  double eta(double x, double t) const override;
+  waves::Velocity velocity(double x, double z, double t) const override;
+  const waves::WaveTheory& theory() const { return *theory_; }
+
+ private:
+  std::unique_ptr<waves::WaveTheory> theory_;
+  double ramp_time_;
+};
+
+// The analytic far field of a case's coupling: section (source theory | still | current);
+// depth: the still-water depth at the coupling regions. Throws InputError for source fnpf
+// (that far field is the FNPF tank, built by the simulation).
+std::unique_ptr<FarField> make_analytic_far_field(const io::Case& c, double depth);
+
+}  // namespace hywave::coupling

@@ -1,0 +1,126 @@
+// The open relaxation boundary: zones, kinds by position (§4.2.1), and the step that runs
+// the four mechanisms of every end in the paper's order (Fig. 2). The mechanisms are in
+// mass_flux.cpp (P14-P19), relaxation_zone.cpp (P20-P21, Fig. 4), open_particles.cpp
+// (P22-P31).
+#include "coupling/open_boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hywave::coupling {
+
+using sph::Kind;
+
+OpenEndGeometry::Where OpenEndGeometry::where(double x) const {
+  const double s = xi(x);
+  if (s < 0.0) return Where::outside;
+  if (s < open_width()) return Where::open;
+  if (s < open_width() + relaxation_length()) return Where::relaxation;
+  return Where::fluid;
+}
+
+double OpenEndGeometry::alpha(double x) const {
+  const double s = xi(x) - open_width();  // distance into the relaxation zone
+  const double L = relaxation_length();
+  if (s <= 0.0) return 0.0;
+  if (s >= L) return 1.0;
+  const double chi = (L - s) / L;  // |x - x_fluid| / L_r
+  return 1.0 - (std::exp(std::pow(chi, beta)) - 1.0) / (std::exp(1.0) - 1.0);  // (P20)
+}
+
+OpenEnd::OpenEnd(OpenEndGeometry geo, const OpenBoundarySettings& s,
+                 std::function<double(double)> bed, const FarField& far)
+    : geo_(geo), s_(s), bed_(std::move(bed)), far_(far) {
+  if (geo_.side != 1 && geo_.side != -1) throw std::invalid_argument("OpenEnd: side must be +-1");
+  if (!(geo_.open_width() > 0.0) || !(geo_.relaxation_length() > 0.0))
+    throw std::invalid_argument("OpenEnd: the open zone and the relaxation zone need positive widths");
+  z_bed_outer_ = bed_(geo_.x_outer);
+  z_bed_open_ = bed_(geo_.x_open);
+  const long n = std::max(1L, static_cast<long>(std::ceil((s_.z_top - z_bed_outer_) / s_.dx)));
+  m_s_.assign(static_cast<std::size_t>(n), 0.0);
+}
+
+double OpenEnd::rho_at(double z, double eta) const {
+  return s_.rho0 * std::exp(s_.g * std::max(0.0, eta - z) / (s_.c0 * s_.c0));
+}
+
+// Open particles move horizontally only, with u_x^F (paper §4.2.3: "the position of the
+// open particle is obtained with the horizontal velocity; the vertical position is not
+// updated"). Moving them with the reconstructed w as well made the still-water case unstable:
+// w extrapolated from the relaxation side lifted and lowered the open columns, which fed
+// back into the relaxation particles' continuity (max speed 0.09 m/s after 3 s, growing,
+// against 0.003 m/s without; docs/theory.md). The surface of the open zone follows the far
+// field through the segments' injections and removals instead.
+void OpenEnd::advect_open(sph::Particles& P, double dt) const {
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::open || !claims(P.x[i])) continue;
+    P.x[i] += dt * P.u[i];
+  }
+}
+
+void OpenEnd::classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L) {
+  using W = OpenEndGeometry::Where;
+  const double reach = geo_.open_width() + geo_.relaxation_length() + 4.0 * s_.dx;
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] == Kind::ghost) continue;
+    switch (geo_.where(P.x[i])) {
+      case W::outside:
+        if (!ch.marked[i]) {
+          give_to_segments(P.z[i], P.m[i]);  // (P16-P19)
+          ch.mark(i);
+          ++L.removed_outside;
+        }
+        break;
+      case W::open: P.kind[i] = Kind::open; break;
+      case W::relaxation: P.kind[i] = Kind::relaxation; break;
+      case W::fluid:
+        // back to fluid once past x_fluid (only near this end: another end has its own zones)
+        if (P.kind[i] != Kind::fluid && geo_.xi(P.x[i]) < reach) P.kind[i] = Kind::fluid;
+        break;
+    }
+  }
+}
+
+OpenBoundaries::OpenBoundaries(const OpenBoundarySettings& s, std::function<double(double)> bed,
+                               std::shared_ptr<const FarField> far)
+    : s_(s), bed_(std::move(bed)), far_(std::move(far)) {
+  if (!far_) throw std::invalid_argument("OpenBoundaries: no far field");
+}
+
+void OpenBoundaries::add_end(const OpenEndGeometry& geo) {
+  ends_.push_back(std::make_unique<OpenEnd>(geo, s_, bed_, *far_));
+}
+
+void OpenBoundaries::classify_initial(sph::Particles& P) {
+  OpenEnd::Changes ch;
+  ch.marked.assign(P.size(), 0);
+  OpenBoundaryLedger scratch;
+  for (auto& e : ends_) e->classify(P, ch, scratch);
+  if (!ch.remove.empty())
+    throw std::logic_error("OpenBoundaries: initial particles outside the open boundary");
+}
+
+void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K,
+                           double t, double dt) {
+  ScopedTimer T(timer_);
+  OpenEnd::Changes ch;
+  ch.marked.assign(P.size(), 0);
+  for (auto& e : ends_) e->advect_open(P, dt);                      // 0.
+  for (auto& e : ends_) e->classify(P, ch, ledger_);                // 1.
+  for (auto& e : ends_) e->relax(P, t, ch, ledger_);                // 2.
+  for (auto& e : ends_) e->set_open(P, cells, K, t, ledger_);       // 3.
+  for (auto& e : ends_) e->mass_flux(P, t, dt, ch, ledger_);        // 4.
+  // apply: removals first (indices refer to the arrays as they are), then additions
+  for (std::size_t i : ch.remove) ledger_.mass_out += P.m[i];
+  P.remove(std::move(ch.remove));
+  for (const auto& a : ch.add) {
+    P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
+    P.p.back() = s_.c0 * s_.c0 * (a.rho - s_.rho0);
+    ledger_.mass_in += a.m;
+  }
+}
+
+}  // namespace hywave::coupling

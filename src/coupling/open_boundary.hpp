@@ -1,0 +1,162 @@
+#pragma once
+// The open relaxation boundary of an SPH domain (paper §4.2, DESIGN §4 steps 1-4): at an
+// open end the SPH domain takes eta, u and w from a FarField through
+//
+//   outer boundary | open zone (w_open) | relaxation zone (L_r) | fluid zone ...
+//        x_outer       open particles      relaxation particles     fluid particles
+//                   x_open = L_a (left end)            x_fluid = L_b (left end)
+//
+// (mirrored at a right end). w_open covers the kernel support in whole particle layers.
+// After every SPH step, in the order of the paper's Fig. 2:
+//   1. kinds by position (§4.2.1): open -> relaxation -> fluid and back; particles that
+//      left through the outer boundary are removed, their mass given to the two nearest
+//      segments (P16-P19);
+//   2. relaxation particles (§4.2.2): u_x <- alpha_r u_x + (1 - alpha_r) u_x^F (P20-P21);
+//      free-surface particles removed / added where they stand more than dx above / below
+//      the blended surface alpha_r eta^S + (1 - alpha_r) eta^F (Fig. 4);
+//   3. open particles (§4.2.3): u_x = u_x^F; w and p from a quadratic MLS reconstruction
+//      (P22-P30) over the relaxation particles at interpolation nodes on x = x_open, carried
+//      to each open particle with the reconstructed gradient (P31); rho from p;
+//   4. mass flux through the outer boundary (P14-P15): segments of height dx up to the
+//      far-field surface accumulate rho_s dz_s (u^F . n) dt; a particle is injected at a
+//      segment's centre when its mass exceeds a reference particle's, the nearest open
+//      particle removed when it falls below minus one.
+// Open particles are not integrated by the solver: they move horizontally with u_x^F
+// (their vertical position is not updated, as in the paper; docs/theory.md).
+// All queries of a step are made before any particle is added or removed (the solver's
+// cell list indexes the particles as they were): OpenBoundaries::apply collects the
+// changes of every end and applies them at the end.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/timer.hpp"
+#include "coupling/far_field.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+
+namespace hywave::coupling {
+
+// Where the zones of one open end lie. side = +1: the end is at the left (x_outer <
+// x_open < x_fluid, inflow is +x); side = -1: at the right.
+struct OpenEndGeometry {
+  int side = +1;
+  double x_outer = 0.0, x_open = 0.0, x_fluid = 0.0;
+  double beta = 3.5;  // (P20)
+  // inward distance from the outer boundary
+  double xi(double x) const { return side * (x - x_outer); }
+  double open_width() const { return side * (x_open - x_outer); }
+  double relaxation_length() const { return side * (x_fluid - x_open); }
+  enum class Where { outside, open, relaxation, fluid };
+  Where where(double x) const;
+  // (P20): 1 at x_fluid (pure SPH), 0 at x_open (pure far field); 0 in the open zone,
+  // 1 in the fluid zone.
+  double alpha(double x) const;
+};
+
+struct OpenBoundarySettings {
+  double dx = 0.01;
+  double rho0 = 1000.0, c0 = 20.0, g = 9.81;
+  // the SPH kernel and h (the MLS weight is the Gaussian with this h, as the paper's)
+  sph::KernelType kernel = sph::KernelType::gaussian;
+  double h = 0.0133;
+  double z_top = 1.0;  // highest segment centre considered (the top of the SPH domain)
+};
+
+// What an open boundary did (summary.json: sph.open_boundary).
+struct OpenBoundaryLedger {
+  double mass_in = 0.0, mass_out = 0.0;  // by injection/addition, by removal [kg/m]
+  std::int64_t injected = 0;             // at segment centres (P14-P15)
+  std::int64_t removed_segment = 0;      // nearest open particle of a segment below -m_ref
+  std::int64_t removed_outside = 0;      // left through the outer boundary
+  std::int64_t surface_added = 0, surface_removed = 0;  // relaxation zone (Fig. 4)
+  std::int64_t mls_fallbacks = 0;        // nodes where the quadratic MLS was singular
+};
+
+// One open end. Made by OpenBoundaries; its phases are called by OpenBoundaries::apply.
+class OpenEnd {
+ public:
+  OpenEnd(OpenEndGeometry geo, const OpenBoundarySettings& s, std::function<double(double)> bed,
+          const FarField& far);
+  const OpenEndGeometry& geometry() const { return geo_; }
+
+  // Changes collected over all ends before they are applied.
+  struct Changes {
+    std::vector<std::size_t> remove;  // particle indices (unique)
+    std::vector<std::uint8_t> marked; // per particle: already in `remove`
+    struct New {
+      double x, z, u, w, rho, m;
+      sph::Kind kind;
+    };
+    std::vector<New> add;
+    void mark(std::size_t i) {
+      if (!marked[i]) {
+        marked[i] = 1;
+        remove.push_back(i);
+      }
+    }
+  };
+
+  // 0. open particles move with u_x^F over dt (not integrated; horizontally only)
+  void advect_open(sph::Particles& P, double dt) const;
+  // 1. kinds by position; particles outside are marked for removal, their mass to segments
+  void classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L);
+  // 2. relaxation particles: (P21) on u_x, free-surface particles to the blended surface
+  void relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger& L) const;
+  // 3. open particles: u_x from the far field, w and p by MLS at the interface nodes
+  void set_open(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K, double t,
+                OpenBoundaryLedger& L) const;
+  // 4. segment mass flux over dt, injections and removals
+  void mass_flux(const sph::Particles& P, double t, double dt, Changes& ch, OpenBoundaryLedger& L);
+
+  // Segment bookkeeping (tests): accumulated mass per segment and their centres.
+  const std::vector<double>& segment_mass() const { return m_s_; }
+  double segment_z(std::size_t k) const { return z_bed_outer_ + (k + 0.5) * s_.dx; }
+
+ private:
+  // which particles belong to this end: every non-ghost particle within the open and
+  // relaxation zones, or outside
+  bool claims(double x) const { return geo_.where(x) != OpenEndGeometry::Where::fluid; }
+  // the mass of a removed particle at height z goes to the two nearest segments (P16-P19)
+  void give_to_segments(double z, double m);
+  // hydrostatic SPH density at depth below the surface eta (as the initial lattice)
+  double rho_at(double z, double eta) const;
+
+  OpenEndGeometry geo_;
+  OpenBoundarySettings s_;
+  std::function<double(double)> bed_;
+  const FarField& far_;
+  double z_bed_outer_, z_bed_open_;
+  std::vector<double> m_s_;  // segment masses (P15), bottom up
+};
+
+// All open ends of one SPH domain.
+class OpenBoundaries {
+ public:
+  OpenBoundaries(const OpenBoundarySettings& s, std::function<double(double)> bed,
+                 std::shared_ptr<const FarField> far);
+  void add_end(const OpenEndGeometry& geo);
+  bool empty() const { return ends_.empty(); }
+  const std::vector<std::unique_ptr<OpenEnd>>& ends() const { return ends_; }
+  // Kinds of a freshly built particle set (all fluid) set by position: call once at start.
+  void classify_initial(sph::Particles& P);
+  // The whole boundary update after an SPH step that ended at time t (steps 0-4 above).
+  void apply(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K, double t,
+             double dt);
+  const OpenBoundaryLedger& ledger() const { return ledger_; }
+  double net_inflow() const { return ledger_.mass_in - ledger_.mass_out; }
+  const FarField& far_field() const { return *far_; }
+  const Stopwatch& timer() const { return timer_; }  // wall time in apply()
+
+ private:
+  Stopwatch timer_;
+  OpenBoundarySettings s_;
+  std::function<double(double)> bed_;
+  std::shared_ptr<const FarField> far_;
+  std::vector<std::unique_ptr<OpenEnd>> ends_;
+  OpenBoundaryLedger ledger_;
+};
+
+}  // namespace hywave::coupling

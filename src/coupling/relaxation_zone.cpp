@@ -1,0 +1,52 @@
+// Relaxation particles (paper §4.2.2): the blend (P21) of the horizontal velocity with the
+// far field, weighted by alpha_r (P20), and the free surface brought to the blended level
+// by removing and adding free-surface particles (Fig. 4).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "coupling/open_boundary.hpp"
+
+namespace hywave::coupling {
+
+using sph::Kind;
+
+void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger& L) const {
+  const double dx = s_.dx;
+  // columns of width dx over the relaxation zone, from its open-side edge
+  const double lo = std::min(geo_.x_open, geo_.x_fluid);
+  const std::size_t ncol = static_cast<std::size_t>(std::ceil(geo_.relaxation_length() / dx));
+  std::vector<std::size_t> top(ncol, P.size());
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
+    const double a = geo_.alpha(P.x[i]);
+    const waves::Velocity v = far_.velocity(P.x[i], P.z[i], t);
+    P.u[i] = a * P.u[i] + (1.0 - a) * v.u;  // (P21) on u_x
+    const long c = static_cast<long>(std::floor((P.x[i] - lo) / dx));
+    if (c < 0 || c >= static_cast<long>(ncol)) continue;
+    std::size_t& tc = top[static_cast<std::size_t>(c)];
+    if (tc == P.size() || P.z[i] > P.z[tc]) tc = i;
+  }
+  // The free surface (Fig. 4). A column's highest particle is its free-surface particle
+  // (a relaxation zone lies where the surface is single-valued; Marrone et al.'s detection
+  // finds the same particles there at the cost of a neighbour pass: docs/theory.md). Its
+  // surface is dx/2 above its centre (the lattice's top row sits dx/2 below eta).
+  for (std::size_t c = 0; c < ncol; ++c) {
+    const std::size_t i = top[c];
+    if (i == P.size()) continue;
+    const double eta_s = P.z[i] + 0.5 * dx;
+    const double a = geo_.alpha(P.x[i]);
+    const double eta_t = a * eta_s + (1.0 - a) * far_.eta(P.x[i], t);  // (P21) on eta
+    if (eta_s - eta_t > dx) {
+      ch.mark(i);  // stands more than dx above the blended surface
+      ++L.surface_removed;
+    } else if (eta_t - eta_s > dx) {
+      // more than dx below: a new particle one dx above it, with its state
+      ch.add.push_back({P.x[i], P.z[i] + dx, P.u[i], P.w[i], P.rho[i], P.m[i], Kind::relaxation});
+      ++L.surface_added;
+    }
+  }
+}
+
+}  // namespace hywave::coupling

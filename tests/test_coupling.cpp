@@ -1,0 +1,255 @@
+// The open relaxation boundary (paper §4.2): zones and the relaxation function (P20), kinds
+// by position, the segment mass flux (P14-P19), the relaxation blend (P21) and the
+// free-surface particles (Fig. 4), the MLS reconstruction for open particles (P22-P31),
+// and the analytic far fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "coupling/far_field.hpp"
+#include "coupling/open_boundary.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+#include "waves/ramp.hpp"
+
+using namespace hywave;
+using namespace hywave::coupling;
+using sph::Kind;
+
+namespace {
+
+constexpr double kDx = 0.02, kDepth = 0.5;
+
+OpenEndGeometry left_end() {  // open zone [0.94, 1.0], relaxation [1.0, 2.0]
+  OpenEndGeometry g;
+  g.side = +1;
+  g.x_outer = 0.94;
+  g.x_open = 1.0;
+  g.x_fluid = 2.0;
+  return g;
+}
+
+OpenBoundarySettings settings() {
+  OpenBoundarySettings s;
+  s.dx = kDx;
+  s.c0 = 22.0;
+  s.h = 1.33 * kDx;
+  s.z_top = 0.2;
+  return s;
+}
+
+double flat_bed(double) { return -kDepth; }
+
+// A lattice of water from x0 to x1 (all kind fluid), surface at z = 0.
+sph::Particles lattice(double x0, double x1) {
+  sph::Particles P;
+  const int nx = static_cast<int>(std::lround((x1 - x0) / kDx));
+  const int nz = static_cast<int>(std::lround(kDepth / kDx));
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k < nz; ++k)
+      P.add(x0 + (i + 0.5) * kDx, -kDepth + (k + 0.5) * kDx, 0.0, 0.0, 1000.0, 1000.0 * kDx * kDx,
+            Kind::fluid);
+  return P;
+}
+
+OpenEnd::Changes changes_for(const sph::Particles& P) {
+  OpenEnd::Changes ch;
+  ch.marked.assign(P.size(), 0);
+  return ch;
+}
+
+}  // namespace
+
+TEST(OpenBoundary, RelaxationFunctionIsOneAtTheFluidAndZeroAtTheOpenInterface) {
+  for (int side : {+1, -1}) {
+    OpenEndGeometry g = left_end();
+    if (side < 0) g = {-1, 5.06, 5.0, 4.0, 3.5};  // the mirror image at a right end
+    EXPECT_NEAR(g.alpha(g.x_open), 0.0, 1e-15);
+    EXPECT_NEAR(g.alpha(g.x_fluid), 1.0, 1e-15);
+    // (P20) at mid-zone: chi = 1/2
+    const double mid = 0.5 * (g.x_open + g.x_fluid);
+    EXPECT_NEAR(g.alpha(mid), 1.0 - (std::exp(std::pow(0.5, 3.5)) - 1.0) / (std::exp(1.0) - 1.0),
+                1e-14);
+    double prev = -1.0;  // monotone from the open side to the fluid side
+    for (int k = 0; k <= 100; ++k) {
+      const double x = g.x_open + (g.x_fluid - g.x_open) * k / 100.0;
+      EXPECT_GE(g.alpha(x), prev - 1e-15);
+      prev = g.alpha(x);
+    }
+    using W = OpenEndGeometry::Where;
+    EXPECT_EQ(g.where(g.x_outer - side * 0.001), W::outside);
+    EXPECT_EQ(g.where(g.x_outer + side * 0.001), W::open);
+    EXPECT_EQ(g.where(g.x_open + side * 0.001), W::relaxation);
+    EXPECT_EQ(g.where(g.x_fluid + side * 0.001), W::fluid);
+  }
+}
+
+TEST(OpenBoundary, ParticlesChangeKindByPositionAndLeaveThroughTheOuterBoundary) {
+  StillWater far;
+  OpenEnd end(left_end(), settings(), flat_bed, far);
+  sph::Particles P = lattice(0.94, 2.5);
+  P.add(0.93, -0.24, -0.1, 0.0, 1000.0, 0.4, Kind::open);  // outside: removed
+  auto ch = changes_for(P);
+  OpenBoundaryLedger L;
+  end.classify(P, ch, L);
+  for (std::size_t i = 0; i + 1 < P.size(); ++i) {
+    const Kind expect = P.x[i] < 1.0 ? Kind::open : P.x[i] < 2.0 ? Kind::relaxation : Kind::fluid;
+    ASSERT_EQ(P.kind[i], expect) << P.x[i];
+  }
+  ASSERT_EQ(ch.remove.size(), 1u);
+  EXPECT_EQ(ch.remove[0], P.size() - 1);
+  EXPECT_EQ(L.removed_outside, 1);
+  // its mass went to the two segments around z = -0.24 (centres -0.25, -0.23), half each
+  const auto& m = end.segment_mass();
+  double total = 0.0;
+  for (double v : m) total += v;
+  EXPECT_NEAR(total, 0.4, 1e-15);
+  EXPECT_NEAR(m[12], 0.2, 1e-12);  // centre -0.5 + 12.5 dx = -0.25
+  EXPECT_NEAR(m[13], 0.2, 1e-12);
+}
+
+TEST(OpenBoundary, SegmentFluxInjectsOneParticleMassPerInflowOfOneParticleMass) {
+  // A uniform current U through the outer boundary for time T: each wet segment takes in
+  // rho dx U T (P14); it injects a particle at its centre whenever its budget passes one
+  // particle mass (P15), so injected + kept = inflow exactly.
+  const double U = 0.1, dt = 1e-3;
+  UniformCurrent far(U);
+  OpenEnd end(left_end(), settings(), flat_bed, far);
+  sph::Particles P;  // no particles needed for inflow
+  OpenBoundaryLedger L;
+  double injected_mass = 0.0;
+  const int steps = 1010;
+  for (int s = 0; s < steps; ++s) {
+    auto ch = changes_for(P);
+    end.mass_flux(P, s * dt, dt, ch, L);
+    for (const auto& a : ch.add) {
+      injected_mass += a.m;
+      EXPECT_EQ(a.kind, Kind::open);
+      EXPECT_DOUBLE_EQ(a.x, 0.94);
+      EXPECT_NEAR(std::fmod(a.z + kDepth, kDx), 0.5 * kDx, 1e-12);  // a segment centre
+      EXPECT_DOUBLE_EQ(a.u, U);
+    }
+  }
+  double kept = 0.0;
+  for (double v : end.segment_mass()) kept += v;
+  double inflow = 0.0;  // rho_s is hydrostatic at each segment centre
+  for (int k = 0; k < 25; ++k) {
+    const double z = -kDepth + (k + 0.5) * kDx;
+    inflow += 1000.0 * std::exp(9.81 * (0.0 - z) / (22.0 * 22.0)) * kDx * U * dt * steps;
+  }
+  EXPECT_NEAR(injected_mass + kept, inflow, 1e-9 * inflow);
+  // 1.01 s at 0.1 m/s carries 5.05 particle masses: five particles per segment
+  EXPECT_EQ(L.injected, 25 * 5);
+}
+
+TEST(OpenBoundary, SegmentBelowMinusOneParticleRemovesTheNearestOpenParticle) {
+  UniformCurrent far(-0.1);  // outflow
+  OpenEnd end(left_end(), settings(), flat_bed, far);
+  sph::Particles P = lattice(0.94, 1.2);
+  auto ch0 = changes_for(P);
+  OpenBoundaryLedger L;
+  end.classify(P, ch0, L);
+  std::int64_t removed = 0;
+  for (int s = 0; s < 250 && removed == 0; ++s) {  // 0.25 s: -1.25 particle masses
+    auto ch = changes_for(P);
+    end.mass_flux(P, s * 1e-3, 1e-3, ch, L);
+    for (std::size_t i : ch.remove) {
+      EXPECT_EQ(P.kind[i], Kind::open);
+      EXPECT_NEAR(P.x[i], 0.95, 1e-12);  // the outermost column is the nearest
+      ++removed;
+    }
+  }
+  EXPECT_GT(removed, 0);
+  EXPECT_EQ(L.removed_segment, removed);
+}
+
+TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
+  UniformCurrent far(0.2);
+  OpenEnd end(left_end(), settings(), flat_bed, far);
+  sph::Particles P = lattice(0.94, 2.5);
+  auto ch = changes_for(P);
+  OpenBoundaryLedger L;
+  end.classify(P, ch, L);
+  // lower one column near the open interface by two layers, raise another by two
+  std::size_t low = P.size(), high = P.size();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (std::abs(P.x[i] - 1.05) < 1e-9 && P.z[i] > -0.05) low = low == P.size() || P.z[i] > P.z[low] ? i : low;
+    if (std::abs(P.x[i] - 1.15) < 1e-9 && P.z[i] > -0.02) high = i;
+  }
+  ASSERT_LT(low, P.size());
+  ASSERT_LT(high, P.size());
+  std::vector<std::size_t> drop;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (std::abs(P.x[i] - 1.05) < 1e-9 && P.z[i] > -0.05) drop.push_back(i);  // top two rows
+  P.z[high] += 2.5 * kDx;
+  for (std::size_t i = 0; i < P.size(); ++i) P.u[i] = 0.05;
+  sph::Particles before = P;
+  P.remove(drop);
+  ch = changes_for(P);
+  end.relax(P, 0.0, ch, L);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::relaxation) continue;
+    const double a = left_end().alpha(P.x[i]);
+    ASSERT_NEAR(P.u[i], a * 0.05 + (1.0 - a) * 0.2, 1e-14);  // (P21)
+  }
+  // the raised particle is removed; the lowered column gets one particle dx above its top
+  EXPECT_EQ(L.surface_removed, 1);
+  EXPECT_EQ(L.surface_added, 1);
+  ASSERT_EQ(ch.add.size(), 1u);
+  EXPECT_NEAR(ch.add[0].x, 1.05, 1e-12);
+  EXPECT_NEAR(ch.add[0].z, -0.05, 1e-12);  // top left at -0.07, plus dx
+  EXPECT_EQ(ch.add[0].kind, Kind::relaxation);
+}
+
+TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
+  // Relaxation particles carry linear p and w: the quadratic MLS (P22-P30) reproduces them
+  // and the gradient carry (P31) is exact for them, so every open particle gets the field
+  // at its own position; u comes from the far field.
+  UniformCurrent far(0.3);
+  OpenEnd end(left_end(), settings(), flat_bed, far);
+  sph::Particles P = lattice(0.94, 1.3);
+  auto ch = changes_for(P);
+  OpenBoundaryLedger L;
+  end.classify(P, ch, L);
+  auto p_of = [](double x, double z) { return 200.0 + 50.0 * x - 9810.0 * z; };
+  auto w_of = [](double x, double z) { return 0.02 - 0.03 * x + 0.1 * z; };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.p[i] = p_of(P.x[i], P.z[i]);
+    P.w[i] = w_of(P.x[i], P.z[i]);
+  }
+  const sph::Kernel K(sph::KernelType::wendland_c2, 1.33 * kDx);
+  sph::CellList cells(K.support() + 0.1 * K.h());
+  cells.build(P.x.data(), P.z.data(), P.size());
+  end.set_open(P, cells, K, 0.0, L);
+  int checked = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::open) continue;
+    // away from the surface (the top node's fit is one-sided but still exact for linear
+    // data) and the bed (no ghosts here: the lower nodes are one-sided too)
+    EXPECT_NEAR(P.p[i], p_of(P.x[i], P.z[i]), 1e-6) << P.x[i] << " " << P.z[i];
+    EXPECT_NEAR(P.w[i], w_of(P.x[i], P.z[i]), 1e-9);
+    EXPECT_DOUBLE_EQ(P.u[i], 0.3);
+    EXPECT_NEAR(P.rho[i], 1000.0 + P.p[i] / (22.0 * 22.0), 1e-9);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3 * 25);
+  EXPECT_EQ(L.mls_fallbacks, 0);
+}
+
+TEST(FarField, TheoryFarFieldIsTheRampedTheory) {
+  waves::WaveParams wp;
+  wp.type = "linear";
+  wp.height = 0.1;
+  wp.period = 2.0;
+  TheoryFarField far(waves::make_wave_theory(wp, 0.66, 9.81), 4.0);
+  const auto th = waves::make_wave_theory(wp, 0.66, 9.81);
+  for (double t : {0.0, 1.0, 3.0, 5.0}) {
+    const double r = waves::ramp(t, 4.0);
+    EXPECT_NEAR(far.eta(2.0, t), r * th->eta(2.0, t), 1e-15);
+    EXPECT_NEAR(far.velocity(2.0, -0.3, t).u, r * th->velocity(2.0, -0.3, t).u, 1e-15);
+    EXPECT_NEAR(far.velocity(2.0, -0.3, t).w, r * th->velocity(2.0, -0.3, t).w, 1e-15);
+  }
+  EXPECT_EQ(far.eta(2.0, 0.0), 0.0);
+}
