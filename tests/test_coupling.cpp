@@ -205,8 +205,9 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
 
 TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
   // Relaxation particles carry linear p and w: the quadratic MLS (P22-P30) reproduces them
-  // and the gradient carry (P31) is exact for them, so every open particle gets the field
-  // at its own position; u comes from the far field.
+  // and the gradient carry (P31) is exact for p, so every open particle gets p at its own
+  // position; w is interpolated between the nodes without the carry (docs/theory.md), exact
+  // for a w linear in z; u comes from the far field.
   UniformCurrent far(0.3);
   OpenEnd end(left_end(), settings(), flat_bed, far);
   sph::Particles P = lattice(0.94, 1.3);
@@ -214,7 +215,7 @@ TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
   OpenBoundaryLedger L;
   end.classify(P, ch, L);
   auto p_of = [](double x, double z) { return 200.0 + 50.0 * x - 9810.0 * z; };
-  auto w_of = [](double x, double z) { return 0.02 - 0.03 * x + 0.1 * z; };
+  auto w_of = [](double, double z) { return 0.02 + 0.1 * z; };
   for (std::size_t i = 0; i < P.size(); ++i) {
     P.p[i] = p_of(P.x[i], P.z[i]);
     P.w[i] = w_of(P.x[i], P.z[i]);

@@ -1,5 +1,6 @@
 // SPH-only flumes built from a case file: a small hydrostatic tank with fixed ghost walls
-// (pressure against rho g depth, rest, walls tight, mass exact) and the piston's motion.
+// (pressure against rho g depth, rest, walls tight, mass exact), the energy of a dam break's
+// collapse (never rising with fixed walls) and the piston's motion.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,6 +48,43 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02}
   EXPECT_LT(std::abs(bed_error_sum / bed_layer), 0.03);
   EXPECT_LT(vmax, 0.02 * std::sqrt(g * d));     // at rest (the start-up transient: < 2 %)
   EXPECT_NEAR(flume.fluid_mass(), m0, 1e-13 * m0);  // closed tank: mass exact (round-off)
+}
+
+// The dam break's collapse and run-out (cases/verification/sph_dam_break.yaml at dx = 0.05,
+// to t = 0.6 s, before the front reaches the far wall at about 0.76 s): with fixed walls the
+// fluid's total energy (kinetic + potential + compressible) can only fall, viscosity and
+// the delta-term dissipating; sampled every step it must never rise. Tolerance 1e-10 |E|
+// (1e-6 J/m for |E| = 9843 J/m): the sums' round-off is about n eps |E| = 800 x 2e-16 x
+// 1e4 = 2e-9 J/m, and the midpoint rule's own error is far below the dissipation here
+// (the steps fall by at least 4.5e-3 J/m). Before the wall fixes of GhostBoundary::update
+// (normal velocity carried from zero at the wall, splash ghosts without normal velocity)
+// 551 of the 1274 steps rose, by up to 0.04 J/m: the ghosts' Shepard-averaged normal
+// velocity compressed the near-wall fluid more than their pressure decelerated it.
+TEST(SphFlume, DamBreakCollapseNeverGainsEnergy) {
+  const io::Case c = io::read_case_text(R"(
+name: small_dam_break
+water_depth: 1.0
+tank: {x_min: 0.0, x_max: 5.366}
+time: {end: 0.6, dt: auto, cfl: 0.25}
+initial: {type: water_column, x_max: 2.0}
+sph: {x_min: 0.0, x_max: 5.366, dx: 0.05, kernel: wendland_c2, c0: 31.3}
+)", "small_dam_break.yaml");
+  sph::Flume flume(c);
+  double e_prev = flume.energy().total();
+  const double e0 = e_prev, tol = 1e-10 * std::abs(e0);
+  double worst = -1e300, t_worst = 0.0;
+  int steps = 0, rises = 0;
+  while (flume.time() < 0.6) {
+    flume.step();
+    const double e = flume.energy().total();
+    if (e - e_prev > tol) ++rises;
+    if (e - e_prev > worst) worst = e - e_prev, t_worst = flume.time();
+    e_prev = e;
+    ++steps;
+  }
+  EXPECT_GT(steps, 1000);
+  EXPECT_EQ(rises, 0) << "largest rise " << worst << " J/m at t = " << t_worst << " s";
+  EXPECT_LT(e_prev, e0 - 10.0);  // it did dissipate (about 60 J/m by 0.6 s)
 }
 
 TEST(PistonWaveMaker, MotionDerivativesAreConsistent) {

@@ -116,8 +116,10 @@ TEST(GhostBoundary, SlopedBedAndBarGhostsMirrorIntoTheFluid) {
   }
   EXPECT_GT(n, 200);
   // every node lies in the fluid: check through the free-slip reflection of a uniform flow
-  // along x: ghosts under the flat parts keep u, on the slopes u changes sign of its normal
-  // component only
+  // along x: each ghost keeps the component tangential to its wall and reverses the normal
+  // one (whose size is carried linearly from zero at the wall, so not compared; the normal
+  // n, into the fluid, from the gradient of the signed distance: at a corner it points
+  // from the corner, like the point reflection)
   for (std::size_t i = 0; i < t.P.size(); ++i)
     if (t.P.kind[i] == Kind::fluid) t.P.u[i] = 1.0;
   CellList cells(t.K.support());
@@ -125,10 +127,20 @@ TEST(GhostBoundary, SlopedBedAndBarGhostsMirrorIntoTheFluid) {
   t.ghosts.update(t.P, cells, t.K);
   for (std::size_t i = 0; i < t.P.size(); ++i) {
     if (t.P.kind[i] != Kind::ghost) continue;
-    const double speed = std::hypot(t.P.u[i], t.P.w[i]);
-    if (t.P.x[i] > 0.05 && t.P.x[i] < 0.95) {
-      EXPECT_NEAR(speed, 1.0, 0.05);  // |u| kept by the mirror
-    }
+    const double x = t.P.x[i], z = t.P.z[i], e = 1e-6;
+    if (x <= 0.05 || x >= 0.95) continue;
+    // a ghost on the wall itself (here (0.73, -0.43), on the 45-degree slope up to
+    // round-off) is its own node: its normal comes from round-off and its normal velocity
+    // is zero (distance 0), so it has no mirror to check
+    if (t.ghosts.signed_distance(x, z) > -1e-9) continue;
+    double nx = (t.ghosts.signed_distance(x + e, z) - t.ghosts.signed_distance(x - e, z)) / (2 * e);
+    double nz = (t.ghosts.signed_distance(x, z + e) - t.ghosts.signed_distance(x, z - e)) / (2 * e);
+    const double len = std::hypot(nx, nz);
+    nx /= len, nz /= len;
+    const double vn_fluid = nx, vn_ghost = t.P.u[i] * nx + t.P.w[i] * nz;  // fluid: (1, 0)
+    EXPECT_NEAR(t.P.u[i] - vn_ghost * nx, 1.0 - vn_fluid * nx, 0.05) << x << " " << z;
+    EXPECT_NEAR(t.P.w[i] - vn_ghost * nz, -vn_fluid * nz, 0.05) << x << " " << z;
+    EXPECT_LE(vn_ghost * vn_fluid, 1e-12) << x << " " << z;  // normal component reversed
   }
 }
 

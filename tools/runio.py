@@ -119,3 +119,22 @@ def gauge_positions(summary):
 def parse_list(text, kind=str):
     """Split a comma-separated command-line value: 'g1,g2' -> ['g1', 'g2']."""
     return [kind(item.strip()) for item in text.split(",") if item.strip()]
+
+
+def read_vtu(path):
+    """An ASCII particle .vtu written by hywave (fields/sph_*.vtu): dict of 1-D arrays,
+    every point-data array by name plus ``x`` and ``z`` (the points are (x, 0, z))."""
+    import re
+    try:
+        s = open(path).read()
+    except OSError as e:
+        raise RunDataError("%s: cannot read (%s)" % (path, e))
+    out = {}
+    for m in re.finditer(r'<DataArray[^>]*Name="([^"]+)"[^>]*>(.*?)</DataArray>', s, re.S):
+        out[m.group(1)] = np.array(m.group(2).split(), dtype=float)
+    m = re.search(r"<Points>\s*<DataArray[^>]*>(.*?)</DataArray>", s, re.S)
+    if not m:
+        raise RunDataError("%s: no <Points>" % path)
+    xyz = np.array(m.group(1).split(), dtype=float).reshape(-1, 3)
+    out["x"], out["z"] = xyz[:, 0], xyz[:, 2]
+    return out

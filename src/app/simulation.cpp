@@ -328,7 +328,7 @@ void Simulation::run(const RunOptions& opt) {
   std::ofstream energy_csv;  // SPH: energy budget (kinetic, potential, compressible)
   if (m.flume) {
     energy_csv.open(dir + "/energy.csv");
-    energy_csv << "t,kinetic,potential,compressible,total\n";
+    energy_csv << "t,kinetic,potential,compressible,total,particles,mass\n";
   }
   io::PvdCollection pvd(dir + (m.flume ? "/fields/sph.pvd" : "/fields/fnpf.pvd"));
   int field_index = 0;
@@ -349,8 +349,9 @@ void Simulation::run(const RunOptions& opt) {
     }
     if (energy_csv.is_open()) {
       const auto e = m.flume->energy();
-      energy_csv << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e}\n", t, e.kinetic, e.potential,
-                                e.compressible, e.total());
+      energy_csv << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
+                                e.potential, e.compressible, e.total(), m.flume->fluid_count(),
+                                m.flume->fluid_mass());
     }
     if (probes.is_open()) {
       probes << fmt::format("{:.6f}", t);

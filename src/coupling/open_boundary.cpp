@@ -45,18 +45,22 @@ double OpenEnd::rho_at(double z, double eta) const {
   return s_.rho0 * std::exp(s_.g * std::max(0.0, eta - z) / (s_.c0 * s_.c0));
 }
 
-// Open particles move horizontally only, with u_x^F (paper §4.2.3: "the position of the
-// open particle is obtained with the horizontal velocity; the vertical position is not
-// updated"). Moving them with the reconstructed w as well made the still-water case unstable:
-// w extrapolated from the relaxation side lifted and lowered the open columns, which fed
-// back into the relaxation particles' continuity (max speed 0.09 m/s after 3 s, growing,
-// against 0.003 m/s without; docs/theory.md). The surface of the open zone follows the far
-// field through the segments' injections and removals instead.
-void OpenEnd::advect_open(sph::Particles& P, double dt) const {
+// Open particles move with the far field's velocity, (u^F, w^F) at mid-step (docs/theory.md).
+// Horizontally that is the paper's u_x^F. Vertically the paper is ambiguous; two choices
+// failed: with the MLS-reconstructed w (their w value) the open columns rose and sank with
+// the relaxation side's noise and fed it back (still water: 0.09 m/s after 3 s, growing);
+// without vertical motion the open zone could not follow the waves' surface, particles
+// piled up in it and the regular-wave case blew up at its top (dx = 0.04, t = 6.2 s). The
+// far field's w is smooth, zero in still water, and carries the open particles with the
+// wave's orbital motion.
+void OpenEnd::advect_open(sph::Particles& P, double t, double dt) const {
   const std::size_t n = P.size();
+  const double tm = t - 0.5 * dt;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::open || !claims(P.x[i])) continue;
-    P.x[i] += dt * P.u[i];
+    const waves::Velocity v = far_.velocity(P.x[i], P.z[i], tm);
+    P.x[i] += dt * v.u;
+    P.z[i] += dt * v.w;
   }
 }
 
@@ -108,7 +112,7 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   ScopedTimer T(timer_);
   OpenEnd::Changes ch;
   ch.marked.assign(P.size(), 0);
-  for (auto& e : ends_) e->advect_open(P, dt);                      // 0.
+  for (auto& e : ends_) e->advect_open(P, t, dt);                   // 0.
   for (auto& e : ends_) e->classify(P, ch, ledger_);                // 1.
   for (auto& e : ends_) e->relax(P, t, ch, ledger_);                // 2.
   for (auto& e : ends_) e->set_open(P, cells, K, t, ledger_);       // 3.

@@ -21,8 +21,8 @@
 //      far-field surface accumulate rho_s dz_s (u^F . n) dt; a particle is injected at a
 //      segment's centre when its mass exceeds a reference particle's, the nearest open
 //      particle removed when it falls below minus one.
-// Open particles are not integrated by the solver: they move horizontally with u_x^F
-// (their vertical position is not updated, as in the paper; docs/theory.md).
+// Open particles are not integrated by the solver: they move with the far field's velocity
+// (docs/theory.md: the choice for their vertical motion).
 // All queries of a step are made before any particle is added or removed (the solver's
 // cell list indexes the particles as they were): OpenBoundaries::apply collects the
 // changes of every end and applies them at the end.
@@ -99,8 +99,9 @@ class OpenEnd {
     }
   };
 
-  // 0. open particles move with u_x^F over dt (not integrated; horizontally only)
-  void advect_open(sph::Particles& P, double dt) const;
+  // 0. open particles move with the far-field velocity over the step [t - dt, t]
+  //    (they are not integrated by the solver)
+  void advect_open(sph::Particles& P, double t, double dt) const;
   // 1. kinds by position; particles outside are marked for removal, their mass to segments
   void classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L);
   // 2. relaxation particles: (P21) on u_x, free-surface particles to the blended surface

@@ -28,8 +28,25 @@ struct NodeFit {
 // derivative to the linear coefficients (the "diffuse" derivative, exact for quadratic
 // fields like (P30) itself). Falls back to the linear basis, then to a Shepard value with
 // zero gradient, where G is singular (few or collinear neighbours: next to the surface).
+// A fit is accepted only where it is plausible: its values within the neighbours' range
+// and |grad p| <= 2 rho0 g (a pressure gradient balances gravity plus an acceleration below
+// g in waves that do not break). One-sided fits next to the surface passed the condition
+// test yet extrapolated wildly (open particles at 74 kPa, 0.14 m deep, in the regular-wave
+// case at dx = 0.04, which then blew up).
+struct Plausible {
+  double pmin, pmax, wmin, wmax, grad_p_max;
+  bool operator()(const NodeFit& f) const {
+    // the range widened by a tenth of itself: a node level with its lowest neighbours has
+    // the range's end as its exact value, which round-off may put just outside
+    const double ep = 0.1 * (pmax - pmin), ew = 0.1 * (wmax - wmin);
+    return f.p >= pmin - ep && f.p <= pmax + ep && f.w >= wmin - ew && f.w <= wmax + ew &&
+           std::hypot(f.dpdx, f.dpdz) <= grad_p_max;
+  }
+};
+
 template <int N>
-bool solve_fit(const std::vector<std::array<double, 5>>& nb, double h, NodeFit& f) {
+bool solve_fit(const std::vector<std::array<double, 5>>& nb, double h, const Plausible& ok,
+               NodeFit& f) {
   Eigen::Matrix<double, N, N> G = Eigen::Matrix<double, N, N>::Zero();
   Eigen::Matrix<double, N, 2> B = Eigen::Matrix<double, N, 2>::Zero();
   for (const auto& e : nb) {  // e = {X, Z, weight, p, w}
@@ -51,7 +68,7 @@ bool solve_fit(const std::vector<std::array<double, 5>>& nb, double h, NodeFit& 
   const Eigen::Matrix<double, N, 2> c = ldlt.solve(B);
   if (!c.allFinite()) return false;
   f = {true, c(0, 0), c(1, 0) / h, c(2, 0) / h, c(0, 1), c(1, 1) / h, c(2, 1) / h};
-  return true;
+  return ok(f);
 }
 
 }  // namespace
@@ -76,6 +93,7 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
     const double zn = z_bed_open_ + (k + 0.5) * dx;
     nb.clear();
     double sw = 0.0, swp = 0.0, sww = 0.0;
+    Plausible ok{1e300, -1e300, 1e300, -1e300, 2.0 * s_.rho0 * s_.g};
     // relaxation particles, and the bed's ghosts (their mirrored values give the fit its
     // lower half next to the bed; paper: relaxation particles only)
     cells.for_each_within(xn, zn, Wq.support() + (cells.cell() - K.support()), [&](std::size_t j) {
@@ -85,15 +103,22 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
       const double wq = Wq.W(r2) * P.m[j] / P.rho[j];  // W_q V_j
       nb.push_back({dxj / h, dzj / h, wq, P.p[j], P.w[j]});
       sw += wq;
-      swp += wq * P.p[j];
+      swp += wq * (P.p[j] - P.rho[j] * s_.g * dzj);  // carried hydrostatically to the node
       sww += wq * P.w[j];
+      ok.pmin = std::min(ok.pmin, P.p[j]);
+      ok.pmax = std::max(ok.pmax, P.p[j]);
+      ok.wmin = std::min(ok.wmin, P.w[j]);
+      ok.wmax = std::max(ok.wmax, P.w[j]);
     });
     NodeFit& f = fit[static_cast<std::size_t>(k)];
-    if (sw <= 0.0) continue;  // no water around the node (above the SPH surface)
-    if (nb.size() >= 10 && solve_fit<6>(nb, h, f)) continue;
+    // a node in or above the surface layer (fluid fraction below 0.3, as the ghosts') gets
+    // no reconstruction: the open particles there take the highest node below
+    if (sw < 0.3) continue;
+    if (nb.size() >= 10 && solve_fit<6>(nb, h, ok, f)) continue;
     ++L.mls_fallbacks;
-    if (nb.size() >= 4 && solve_fit<3>(nb, h, f)) continue;
-    f = {true, swp / sw, 0.0, 0.0, sww / sw, 0.0, 0.0};
+    if (nb.size() >= 4 && solve_fit<3>(nb, h, ok, f)) continue;
+    // Shepard value, hydrostatic gradient
+    f = {true, swp / sw, 0.0, -s_.rho0 * s_.g, sww / sw, 0.0, 0.0};
   }
   int top = -1;
   for (long k = 0; k < nnodes; ++k)

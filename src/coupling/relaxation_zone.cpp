@@ -42,8 +42,17 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
       ch.mark(i);  // stands more than dx above the blended surface
       ++L.surface_removed;
     } else if (eta_t - eta_s > dx) {
-      // more than dx below: a new particle one dx above it, with its state
-      ch.add.push_back({P.x[i], P.z[i] + dx, P.u[i], P.w[i], P.rho[i], P.m[i], Kind::relaxation});
+      // more than dx below: a new particle one dx above it, with its state, unless the
+      // top particle of a neighbouring column is already within dx/2 of that place
+      const double xa = P.x[i], za = P.z[i] + dx;
+      bool crowded = false;
+      for (std::size_t cn : {c - 1, c + 1}) {
+        if (cn >= ncol || top[cn] == P.size()) continue;  // (c - 1 wraps for c = 0)
+        const std::size_t j = top[cn];
+        crowded |= (P.x[j] - xa) * (P.x[j] - xa) + (P.z[j] - za) * (P.z[j] - za) < 0.25 * dx * dx;
+      }
+      if (crowded) continue;
+      ch.add.push_back({xa, za, P.u[i], P.w[i], P.rho[i], P.m[i], Kind::relaxation});
       ++L.surface_added;
     }
   }

@@ -77,7 +77,9 @@ void GhostBoundary::create(Particles& P) {
   const double dx = s_.dx, sup = s_.support;
   double zmin = geo_.bed.front()[1];
   for (const auto& p : geo_.bed) zmin = std::min(zmin, p[1]);
-  const double x0 = geo_.x_left - sup - dx, x1 = geo_.x_right + sup + dx;
+  // a piston's retracted stroke uncovers bed left of x_left: ghosts reach under it too
+  const double travel = geo_.wall_left ? s_.left_wall_travel : 0.0;
+  const double x0 = geo_.x_left - sup - dx - travel, x1 = geo_.x_right + sup + dx;
   const double z0 = zmin - sup - dx, z1 = geo_.z_top;
   const long i0 = static_cast<long>(std::floor((x0 - s_.x_origin) / dx));
   const long i1 = static_cast<long>(std::ceil((x1 - s_.x_origin) / dx));
@@ -96,6 +98,24 @@ void GhostBoundary::create(Particles& P) {
     }
     for (long j = j0; j <= j1; ++j) {
       const double z = s_.z_origin + (j + 0.5) * dx;
+      if (travel > 0.0 && x < geo_.x_left) {
+        // A piston (moving left wall): its ghosts (x < x_left, above the bed level) move with
+        // it and mirror across its plane; the bed's ghosts beneath it stay and mirror across
+        // the bed, so that neither overlaps nor uncovers the other as the paddle moves (with
+        // one corner set moving, a retracting paddle left the fluid above an uncovered bed:
+        // particles leaked there and the flume blew up at dx = 0.02, t = 3.45 s).
+        const double zb = geo_.bed_z(geo_.x_left);
+        const bool wall = z >= zb;
+        if (wall ? x < geo_.x_left - sup : z < zb - sup) continue;
+        const double nxn = wall ? 2.0 * geo_.x_left - x : x, nzn = wall ? z : 2.0 * zb - z;
+        node_x_.push_back(nxn);
+        node_z_.push_back(nzn);
+        nx_.push_back(wall ? 1.0 : 0.0);
+        nz_.push_back(wall ? 0.0 : 1.0);
+        on_left_wall_.push_back(wall);
+        P.add(x, z, 0.0, 0.0, s_.rho0, m, Kind::ghost);
+        continue;
+      }
       const double sd = signed_distance(x, z);
       if (sd >= 0.0 || sd < -sup) continue;  // fluid side, or beyond the kernel's reach
       bool vertex;
@@ -180,6 +200,10 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     const bool moving = on_left_wall_[g];
     const double ux_wall = moving ? wall_u_ : 0.0, ax_wall = moving ? wall_a_ : 0.0;
     const double xn = node_x_[g] + (moving ? left_shift_ : 0.0), zn = node_z_[g];
+    // the node's distance to the wall (half the ghost-node distance; to the corner for a
+    // point reflection) and the wall normal, for the velocity carry below
+    const double d_node = 0.5 * std::hypot(P.x[i] - xn, P.z[i] - zn);
+    const double nxg = nx_[g], nzg = nz_[g];
     // Shepard sums (pressure carried hydrostatically from each neighbour to the node:
     // exact for a hydrostatic field, where the plain average is biased next to a wall,
     // whose neighbours all lie on one side: 3.6 % of rho g d in a 0.2 m tank)
@@ -191,14 +215,30 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     const std::size_t s = static_cast<std::size_t>(slot_[i]);
     for (std::size_t k = nb_start_[s]; k < nb_start_[s + 1]; ++k) {
       const std::size_t j = nb_[k];
-      if (P.kind[j] != Kind::fluid) continue;
+      if (!is_water(P.kind[j])) continue;
       const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
       if (r2 >= sup2) continue;
       const double wv = K.W_of<T>(r2) * P.m[j] / P.rho[j];
+      // Normal velocity (relative to the wall) carried linearly from zero at the wall:
+      // impermeability gives v_n(d) = d dv_n/dd + O(d^2) near it, so neighbour j, at
+      // distance d_j from the wall, contributes v_n,j d_node/d_j. The plain average of the
+      // one-sided neighbourhood sits farther from the wall than the node and overestimated
+      // |v_n| there (as it did p before the hydrostatic carry): the mirrored ghost then
+      // approached the fluid faster than its image, and the continuity term
+      // -rho_i (u_g - u_i).gradW V_g compressed the near-wall fluid more than the ghost
+      // pressure decelerated it. That pair work, V_i V_g F [p_g u_i + p_i u_g].r_gi, summed
+      // to +28 J/m over the dam break's collapse (t = 0.1-0.3 s, dx = 0.05): the energy
+      // rose there. d_j is kept >= dx/4 (a particle touching the wall would amplify).
+      const double d_j = std::max(d_node + dxj * nxg + dzj * nzg, 0.25 * s_.dx);
+      const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
+      const double lose = vn_j * (1.0 - d_node / d_j);
+      // (the Shepard sums only: linear MLS has no such bias and keeps the raw values)
       const double f[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
       sw += wv;
       swf[0] += wv * (f[0] - P.rho[j] * (gx * dxj + gz * dzj));
-      for (int k = 1; k < 4; ++k) swf[k] += wv * f[k];
+      swf[1] += wv * (f[1] - lose * nxg);
+      swf[2] += wv * (f[2] - lose * nzg);
+      swf[3] += wv * f[3];
       if constexpr (MLS) {
         const double q[3] = {1.0, dxj / h, dzj / h};
         for (int a = 0; a < 3; ++a)
@@ -241,11 +281,28 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     // ghost gets no pressure. Carrying the few neighbours' pressure (plus the hydrostatic
     // term) there made the walls push splash particles away: the dam break's total energy
     // rose by up to 103 J/m in one sample and particles flew out over the walls; with this
-    // rule the largest rise is 5 J/m and the run completes (docs/validation.md).
-    const double p = sw < 0.3 ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
-    const double un = val[1] - ux_wall, wn = val[2];
+    // rule (and the two velocity rules here) the run completes (docs/validation.md).
+    const bool splash = sw < 0.3;
+    const double p = splash ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
+    double un = val[1] - ux_wall, wn = val[2];
+    if (splash) {
+      // ... and no normal velocity relative to the wall (the tangential one is kept: free
+      // slip), consistently with its zero pressure. The wall's power on fluid particle i,
+      // sum_g V_i V_g F [p_g u_i + p_i (u_g - u_wall)].r_gi (pressure force plus the ghost
+      // part of continuity, times p_i/rho_i^2), loses then the normal compression that no
+      // ghost pressure balanced: with the mirrored normal velocity kept, the ghosts of a
+      // splash squeezed the impinging front (its compressible energy rose) while nothing
+      // took its kinetic energy back: +42 J/m in t = 0.74-0.78 s of the dam break
+      // (dx = 0.05), the largest energy rise, 17 J/m in one sample. Setting the whole
+      // velocity to the wall's (at rest) cancels that power exactly but drags the thin
+      // front sliding over those ghosts through the viscous term: at dx = 0.025 the
+      // dissipation and the wall work both grew and a 15 J/m rise appeared.
+      const double vn = un * nxg + wn * nzg;
+      un -= vn * nxg;
+      wn -= vn * nzg;
+    }
     if (s_.no_slip) {
-      P.u[i] = 2.0 * ux_wall - val[1];
+      P.u[i] = ux_wall - un;
       P.w[i] = -wn;
     } else {
       const double vn = un * nx_[g] + wn * nz_[g];
@@ -276,7 +333,7 @@ std::size_t GhostBoundary::reflect_penetrating(Particles& P) const {
   const double x_paddle = geo_.x_left + left_shift_;
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
+    if (!is_water(P.kind[i])) continue;
     if (piston && P.x[i] < x_paddle && P.z[i] > geo_.bed_z(geo_.x_left)) {
       // behind the moving paddle: mirror about its plane, normal velocity relative to it
       P.x[i] = 2.0 * x_paddle - P.x[i];
@@ -284,8 +341,14 @@ std::size_t GhostBoundary::reflect_penetrating(Particles& P) const {
       ++count;
       continue;
     }
-    if (piston && P.x[i] < geo_.x_left + 1e-12 && P.x[i] >= x_paddle) {
-      if (P.z[i] >= geo_.bed_z(geo_.x_left)) continue;  // in front of a retracted paddle
+    if (piston && P.x[i] < geo_.x_left) {
+      const double zb = geo_.bed_z(geo_.x_left);
+      if (P.z[i] >= zb) continue;  // in front of a retracted paddle
+      // under the bed in front of a retracted paddle: mirror across the bed
+      P.z[i] = 2.0 * zb - P.z[i];
+      if (P.w[i] < 0.0) P.w[i] = -P.w[i];
+      ++count;
+      continue;
     }
     // above the highest bed point and between the walls: never in the solid
     if (P.z[i] >= bed_top_ && P.x[i] >= geo_.x_left && P.x[i] <= geo_.x_right) continue;

@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""Smoothness at the open boundary's interfaces (issue 4; the paper's Figs. 9-10).
+
+  open_interfaces.py RUN_DIR --interfaces X1,X2[,...] --interior X --h H [--depth D]
+                     [--time T] [--png FILE] [--json]
+
+Pressure noise of a particle: p_i minus its kernel average with the hydrostatic carry,
+  <p>_i = sum_j W_ij V_j (p_j + rho_j g (z_j - z_i)) / sum_j W_ij V_j    (j != i, water),
+with the Gaussian kernel of the run's h (support 3h): zero for a smooth (locally linear)
+field, so it measures the particle-to-particle disorder. The noise of a band is the RMS over
+the water particles with |x - X| < 3h and more than 3h from the bed and the surface.
+The script prints each interface band's noise and its ratio to the interior band at
+--interior, from the snapshot nearest to --time (default: the last), and with --png draws
+p - p_hydrostatic, u and w around each interface (kind boundaries marked).
+"""
+import argparse
+import glob
+import json
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import runio  # noqa: E402
+
+G = 9.81
+
+
+def snapshot(run, time):
+    files = sorted(glob.glob(os.path.join(run, "fields", "sph_*.vtu")))
+    if not files:
+        raise runio.RunDataError("%s: no fields/sph_*.vtu" % run)
+    pvd = os.path.join(run, "fields", "sph.pvd")
+    times = None
+    if os.path.exists(pvd):
+        times = [float(t) for t in re.findall(r'timestep="([^"]+)"', open(pvd).read())]
+    if time is None or not times or len(times) != len(files):
+        return files[-1], (times[-1] if times else float("nan"))
+    k = int(np.argmin(np.abs(np.array(times) - time)))
+    return files[k], times[k]
+
+
+def band_noise(d, x0, h, depth):
+    water = d["kind"] != 1
+    x, z, p, rho = d["x"][water], d["z"][water], d["p"][water], d["rho"][water]
+    vol = np.ones_like(rho)  # V_j = m_j / rho_j: dx^2 within the 1 % compression
+    sup = 3.0 * h
+    top = np.max(z[np.abs(x - x0) < sup]) if np.any(np.abs(x - x0) < sup) else 0.0
+    band = np.nonzero((np.abs(x - x0) < sup) & (z > -depth + sup) & (z < top - sup))[0]
+    near = np.nonzero(np.abs(x - x0) < 2 * sup)[0]
+    noise = []
+    for i in band:
+        j = near[near != i]
+        r2 = (x[j] - x[i]) ** 2 + (z[j] - z[i]) ** 2
+        k = r2 < sup * sup
+        w = (np.exp(-r2[k] / (h * h)) - np.exp(-9.0)) * vol[j][k]
+        avg = np.sum(w * (p[j][k] + rho[j][k] * G * (z[j][k] - z[i]))) / np.sum(w)
+        noise.append(p[i] - avg)
+    noise = np.array(noise)
+    return float(np.sqrt(np.mean(noise ** 2))) if noise.size else float("nan"), int(noise.size)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--interfaces", required=True)
+    ap.add_argument("--interior", type=float, required=True)
+    ap.add_argument("--h", type=float, required=True)
+    ap.add_argument("--depth", type=float, default=0.66)
+    ap.add_argument("--time", type=float)
+    ap.add_argument("--png")
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    try:
+        path, t = snapshot(a.run, a.time)
+        d = runio.read_vtu(path)
+        xs = runio.parse_list(a.interfaces, float)
+        ref, nref = band_noise(d, a.interior, a.h, a.depth)
+        res = {"snapshot": path, "time": t, "interior": {"x": a.interior, "rms_Pa": ref, "n": nref},
+               "interfaces": []}
+        for x0 in xs:
+            v, n = band_noise(d, x0, a.h, a.depth)
+            res["interfaces"].append({"x": x0, "rms_Pa": v, "n": n, "ratio": v / ref})
+    except (OSError, KeyError, ValueError, runio.RunDataError) as err:
+        sys.exit("open_interfaces: error: %s" % err)
+    if a.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print("%s (t = %.2f s): interior band at x = %g: pressure noise %.2f Pa (%d particles)"
+              % (path, t, a.interior, ref, nref))
+        for r in res["interfaces"]:
+            print("  interface x = %g: %.2f Pa (%d particles), %.2f x the interior"
+                  % (r["x"], r["rms_Pa"], r["n"], r["ratio"]))
+    if a.png:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        water = d["kind"] != 1
+        fig, axes = plt.subplots(3, len(xs), figsize=(5.5 * len(xs), 7.5), squeeze=False)
+        fields = [("p - p_hyd [Pa]", d["p"] - 1000.0 * G * (-d["z"])), ("u [m/s]", d["u"]), ("w [m/s]", d["w"])]
+        for c, x0 in enumerate(xs):
+            sel = water & (np.abs(d["x"] - x0) < 0.6)
+            for r, (label, f) in enumerate(fields):
+                ax = axes[r][c]
+                sc = ax.scatter(d["x"][sel], d["z"][sel], c=f[sel], s=4, cmap="coolwarm")
+                ax.axvline(x0, color="k", lw=0.8)
+                fig.colorbar(sc, ax=ax, label=label)
+                ax.set_aspect("equal")
+                if r == 0:
+                    ax.set_title("interface x = %g m, t = %.2f s" % (x0, t))
+                if r == 2:
+                    ax.set_xlabel("x [m]")
+                ax.set_ylabel("z [m]")
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=110)
+        print("wrote %s" % a.png)
+
+
+if __name__ == "__main__":
+    main()
