@@ -205,9 +205,10 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
 
 TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
   // Relaxation particles carry linear p and w: the quadratic MLS (P22-P30) reproduces them
-  // and the gradient carry (P31) is exact for p, so every open particle gets p at its own
-  // position; w is interpolated between the nodes without the carry (docs/theory.md), exact
-  // for a w linear in z; u comes from the far field.
+  // at the interface nodes (x = 1.0), and (P31) with the Neumann condition carries p from
+  // the nodes vertically with dp/dz: every open particle gets p(x_open, z_o), its own depth
+  // at the interface; w is interpolated between the nodes (docs/theory.md); u comes from
+  // the far field.
   UniformCurrent far(0.3);
   OpenEnd end(left_end(), settings(), flat_bed, far);
   sph::Particles P = lattice(0.94, 1.3);
@@ -229,7 +230,7 @@ TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
     if (P.kind[i] != Kind::open) continue;
     // away from the surface (the top node's fit is one-sided but still exact for linear
     // data) and the bed (no ghosts here: the lower nodes are one-sided too)
-    EXPECT_NEAR(P.p[i], p_of(P.x[i], P.z[i]), 1e-6) << P.x[i] << " " << P.z[i];
+    EXPECT_NEAR(P.p[i], p_of(1.0, P.z[i]), 1e-6) << P.x[i] << " " << P.z[i];
     EXPECT_NEAR(P.w[i], w_of(P.x[i], P.z[i]), 1e-9);
     EXPECT_DOUBLE_EQ(P.u[i], 0.3);
     EXPECT_NEAR(P.rho[i], 1000.0 + P.p[i] / (22.0 * 22.0), 1e-9);

@@ -139,8 +139,13 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
     double p = 0.0, w = 0.0;
     for (const auto& [k, wk] : {std::pair{k1, 1.0 - w2}, std::pair{k2, w2}}) {
       const NodeFit& f = fit[static_cast<std::size_t>(k)];
-      const double ddx = P.x[i] - xn, ddz = P.z[i] - (z_bed_open_ + (k + 0.5) * dx);
-      p += wk * (f.p + ddx * f.dpdx + ddz * f.dpdz);  // (P31)
+      const double ddz = P.z[i] - (z_bed_open_ + (k + 0.5) * dx);
+      // (P31) with the Neumann condition the paper states for the open boundary's pressure
+      // (dp/dn = 0 across it): the node's value carried vertically with its dp/dz, not
+      // horizontally. Carried along x too, the one-sided fit's dp/dx (poorly determined at
+      // the edge of its data) put the open particles 2-3 kPa off hydrostatic 0.1 m from the
+      // nodes (dx = 0.04), and the relaxation side with them.
+      p += wk * (f.p + ddz * f.dpdz);
       // w: the nodes' values without the gradient carry. Carried with it, the noise of
       // dw/dx (w is small in the relaxation zone, its gradient dominated by particle
       // disorder) was amplified over the open zone's width and fed back: still water
