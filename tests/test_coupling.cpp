@@ -9,6 +9,9 @@
 
 #include "coupling/far_field.hpp"
 #include "coupling/open_boundary.hpp"
+#include "coupling/sph_open.hpp"
+#include "io/case.hpp"
+#include "sph/flume.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
@@ -254,4 +257,51 @@ TEST(FarField, TheoryFarFieldIsTheRampedTheory) {
     EXPECT_NEAR(far.velocity(2.0, -0.3, t).w, r * th->velocity(2.0, -0.3, t).w, 1e-15);
   }
   EXPECT_EQ(far.eta(2.0, 0.0), 0.0);
+}
+
+TEST(OpenBoundary, UniformCurrentFlowsThroughAnSphDomainWithTwoOpenEnds) {
+  // End to end (case file -> flume with two open ends -> 3 s): a 0.1 m/s current, ramped
+  // up over 0.5 s, enters at the left and leaves at the right. The particles' mass changes
+  // only through the boundary (ledger exact) and returns to its start in the mean (the
+  // surface slope that accelerates the water through the 2 m domain during the ramp
+  // relaxes over L / sqrt(g d) = 1 s); mid-domain the water moves with the current.
+  const io::Case c = io::read_case_text(R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 3.0}
+time: {end: 3.0}
+sph: {x_min: 0.5, x_max: 2.5, dx: 0.05, kernel: gaussian}
+coupling: {source: current, current: 0.1, ramp_time: 0.5,
+           regions: [{x_min: 0.5, x_max: 1.0}, {x_min: 2.0, x_max: 2.5}]}
+)", "inline");
+  const OpenLayout layout = open_layout(c);
+  ASSERT_TRUE(layout.ends.left_outer && layout.ends.right_outer);
+  EXPECT_NEAR(*layout.ends.left_outer, 0.5 - 0.2, 1e-12);  // 3h = 0.1995: four layers
+  sph::Flume flume(c, layout.ends);
+  auto ob = attach_open_boundaries(c, flume, layout, make_analytic_far_field(c, 0.5));
+  const double m0 = flume.fluid_mass();
+  double worst = 0.0, sum = 0.0;
+  int n = 0;
+  while (flume.time() < 3.0) {
+    flume.step();
+    worst = std::max(worst, std::abs(flume.fluid_mass() - m0) / m0);
+    if (flume.time() > 2.0) sum += flume.fluid_mass(), ++n;
+  }
+  const auto& L = ob->ledger();
+  EXPECT_GT(L.injected, 0);
+  EXPECT_GT(L.removed_outside, 0);
+  EXPECT_NEAR(flume.fluid_mass(), m0 + ob->net_inflow(), 1e-10 * m0);  // ledger exact
+  // Columns enter and leave whole: the mass steps by one column (1/44 = 2.3 % at dx = 0.05).
+  // A column leaves when its centres cross the outer boundary, half a spacing before the
+  // next enters at the other end, so the domain holds half a column less on average
+  // (1.1 %); more than that would be a leak or a gain.
+  EXPECT_LT(worst, 0.03);
+  EXPECT_NEAR(sum / n, m0 * (1.0 - 0.5 / 44.0), 0.004 * m0);
+  EXPECT_EQ(L.surface_added + L.surface_removed, 0);  // a flat surface stays flat
+  // mid-domain, mid-depth: the current, within the seiche left by the start-up (the 20 s
+  // run of cases/verification/open_uniform_current.yaml measures the settled profile)
+  double p, u, w;
+  ASSERT_TRUE(flume.probe(1.5, -0.25, p, u, w));
+  EXPECT_NEAR(u, 0.1, 0.02);
+  EXPECT_NEAR(w, 0.0, 0.01);
 }

@@ -25,6 +25,16 @@ run_case flume cases/verification/flume.yaml
 run_case case10 cases/paper/regular_case10_fnpf.yaml
 run_case case10_sf cases/paper/regular_case10_fnpf.yaml --set waves.type=stream_function --set output.fields_every=0
 run_case bar cases/paper/bar_T202_fnpf.yaml
+# SPH near field (issue 3) and the open relaxation boundary (issue 4); the two flumes at
+# dx = 0.02 take about an hour each on one core
+run_case sph_hydrostatic cases/verification/sph_hydrostatic.yaml
+run_case sph_standing_wave cases/verification/sph_standing_wave.yaml
+run_case dam05 cases/verification/sph_dam_break.yaml --set sph.dx=0.05
+run_case dam025 cases/verification/sph_dam_break.yaml
+run_case open_still cases/verification/open_still_water.yaml
+run_case open_current cases/verification/open_uniform_current.yaml
+run_case c11_dx02 cases/paper/regular_case11_sph.yaml --set sph.dx=0.02 --set sph.kernel=wendland_c2 --set time.end=26 --set output.fields_every=2
+run_case open_dx02 cases/paper/regular_sph_open.yaml --set time.end=26
 
 cat "$OUT/convergence.txt"
 G=$(seq -f 'r%02g' 0 40 | paste -sd,)
@@ -34,4 +44,11 @@ $PY tools/wavemetrics.py "$OUT/case10_sf" --gauge g25 --period 2.0
 $PY tools/bar_compare.py "$OUT/bar" --png docs/figures/fnpf_bar_T202.png
 $PY tools/plot_gauges.py "$OUT/case10" --png docs/figures/fnpf_case10_gauges.png --gauges g8,g15,g25,g30
 $PY tools/validation_figures.py "$OUT" docs/figures
+$PY tools/sph_dam_break.py "$OUT/dam05" "$OUT/dam025" --png docs/figures/sph_dam_break.png
+$PY tools/open_metrics.py "$OUT/open_still" --depth 0.5 --dx 0.025
+$PY tools/open_metrics.py "$OUT/open_current" --depth 0.5 --dx 0.025 --current 0.1
+for g in g_1L g25; do $PY tools/wavemetrics.py "$OUT/c11_dx02" --gauge $g --period 2.0 --window 18 26; done
+for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/open_dx02" --gauge $g --period 2.0 --window 18 26; done
+$PY tools/open_interfaces.py "$OUT/open_dx02" --interfaces 15.0,19.6 --interior 25.0 --h 0.0266 \
+    --depth 0.66 --png docs/figures/open_interfaces.png
 echo "validate: done; update docs/validation.md with the figures above"

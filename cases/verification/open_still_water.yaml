@@ -7,7 +7,7 @@ name: open_still_water
 water_depth: 0.5
 tank: {x_min: 0.0, x_max: 6.0}
 time: {end: 20.0, dt: auto, cfl: 0.25}
-sph: {x_min: 1.0, x_max: 5.0, dx: 0.02, kernel: gaussian}
+sph: {x_min: 1.0, x_max: 5.0, dx: 0.025, kernel: gaussian}
 coupling:
   source: still
   regions: [{x_min: 1.0, x_max: 2.0}, {x_min: 4.0, x_max: 5.0}]

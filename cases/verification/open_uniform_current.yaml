@@ -6,10 +6,11 @@ name: open_uniform_current
 water_depth: 0.5
 tank: {x_min: 0.0, x_max: 6.0}
 time: {end: 20.0, dt: auto, cfl: 0.25}
-sph: {x_min: 1.0, x_max: 5.0, dx: 0.02, kernel: gaussian}
+sph: {x_min: 1.0, x_max: 5.0, dx: 0.025, kernel: gaussian}
 coupling:
   source: current
   current: 0.1
+  ramp_time: 2.0
   regions: [{x_min: 1.0, x_max: 2.0}, {x_min: 4.0, x_max: 5.0}]
 gauges: [{name: g_in, x: 1.5}, {name: g_mid, x: 3.0}, {name: g_out, x: 4.5}]
 probes:

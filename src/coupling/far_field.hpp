@@ -32,15 +32,18 @@ class StillWater final : public FarField {
   waves::Velocity velocity(double, double, double) const override { return {}; }
 };
 
-// A uniform current U over a flat still surface: eta = 0, (u, w) = (U, 0).
+// A uniform current U over a flat still surface: eta = 0, (u, w) = (r(t) U, 0), with the
+// start-up ramp r (waves/ramp.hpp; none for ramp_time 0). Started impulsively, the current
+// must first set up the surface slope that accelerates the water between the two open ends
+// (a shallow-water adjustment over L / sqrt(g d)); the ramp lets it do so gradually.
 class UniformCurrent final : public FarField {
  public:
-  explicit UniformCurrent(double U) : U_(U) {}
+  explicit UniformCurrent(double U, double ramp_time = 0.0) : U_(U), ramp_time_(ramp_time) {}
   double eta(double, double) const override { return 0.0; }
-  waves::Velocity velocity(double, double, double) const override { return {U_, 0.0}; }
+  waves::Velocity velocity(double, double, double t) const override;
 
  private:
-  double U_;
+  double U_, ramp_time_;
 };
 
 // A wave theory, multiplied by the start-up ramp r(t) (waves/ramp.hpp) like the FNPF's

@@ -38,10 +38,19 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
     const double eta_s = P.z[i] + 0.5 * dx;
     const double a = geo_.alpha(P.x[i]);
     const double eta_t = a * eta_s + (1.0 - a) * far_.eta(P.x[i], t);  // (P21) on eta
+    // For an addition the surface is the highest of this and the two neighbouring columns:
+    // particles drifting through the fixed columns leave a column without its top-row
+    // particle for a while, and judged alone such a column looked a layer low; additions
+    // there (never balanced by removals, which need a particle a layer too high) filled
+    // the current case's domain by 10 % in 3 s.
+    double eta_w = eta_s;
+    for (std::size_t cn : {c - 1, c + 1})
+      if (cn < ncol && top[cn] != P.size()) eta_w = std::max(eta_w, P.z[top[cn]] + 0.5 * dx);
+    const double eta_tw = a * eta_w + (1.0 - a) * far_.eta(P.x[i], t);
     if (eta_s - eta_t > dx) {
       ch.mark(i);  // stands more than dx above the blended surface
       ++L.surface_removed;
-    } else if (eta_t - eta_s > dx) {
+    } else if (eta_tw - eta_w > dx) {
       // more than dx below: a new particle one dx above it, with its state, unless the
       // top particle of a neighbouring column is already within dx/2 of that place
       const double xa = P.x[i], za = P.z[i] + dx;

@@ -74,6 +74,9 @@ struct CouplingSettings {
   double current = 0.0;
   std::vector<std::array<double, 2>> regions;
   double beta = 3.5;
+  // start-up ramp of the analytic far field (s); < 0: the waves' ramp_time (theory), none
+  // for still water and the current
+  double ramp_time = -1.0;
 };
 
 struct Gauge {

@@ -230,6 +230,7 @@ void read_coupling(MapReader& r, Case& c) {
   if (rn.IsDefined() && (rn.IsNull() || (rn.IsSequence() && rn.size() == 0)))
     m->error("regions", "needs at least one coupling region {x_min, x_max}");
   m->number("beta", p.beta, Bounds::gt(0));
+  m->number("ramp_time", p.ramp_time, Bounds::ge(0));
 }
 
 void read_points(MapReader& r, Case& c) {
