@@ -175,20 +175,20 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   auto ch = changes_for(P);
   OpenBoundaryLedger L;
   end.classify(P, ch, L);
-  // lower one column near the open interface by two layers, raise another by two
-  std::size_t low = P.size(), high = P.size();
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (std::abs(P.x[i] - 1.05) < 1e-9 && P.z[i] > -0.05) low = low == P.size() || P.z[i] > P.z[low] ? i : low;
+  // lower three adjacent columns near the open interface by three layers (an addition needs
+  // the surface low over a column and its two neighbours: the middle one qualifies, the
+  // outer two each have a neighbour at the normal level), raise one particle by 2.5 layers
+  std::size_t high = P.size();
+  for (std::size_t i = 0; i < P.size(); ++i)
     if (std::abs(P.x[i] - 1.15) < 1e-9 && P.z[i] > -0.02) high = i;
-  }
-  ASSERT_LT(low, P.size());
   ASSERT_LT(high, P.size());
   std::vector<std::size_t> drop;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (std::abs(P.x[i] - 1.05) < 1e-9 && P.z[i] > -0.05) drop.push_back(i);  // top two rows
+    for (double xc : {1.03, 1.05, 1.07})
+      if (std::abs(P.x[i] - xc) < 1e-9 && P.z[i] > -0.055) drop.push_back(i);  // top 3 rows
+  ASSERT_EQ(drop.size(), 9u);
   P.z[high] += 2.5 * kDx;
   for (std::size_t i = 0; i < P.size(); ++i) P.u[i] = 0.05;
-  sph::Particles before = P;
   P.remove(drop);
   ch = changes_for(P);
   end.relax(P, 0.0, ch, L);
