@@ -38,7 +38,6 @@ OpenBoundarySettings settings() {
   OpenBoundarySettings s;
   s.dx = kDx;
   s.c0 = 22.0;
-  s.h = 1.33 * kDx;
   s.z_top = 0.2;
   return s;
 }

@@ -59,9 +59,6 @@ struct OpenEndGeometry {
 struct OpenBoundarySettings {
   double dx = 0.01;
   double rho0 = 1000.0, c0 = 20.0, g = 9.81;
-  // the SPH kernel and h (the MLS weight is the Gaussian with this h, as the paper's)
-  sph::KernelType kernel = sph::KernelType::gaussian;
-  double h = 0.0133;
   double z_top = 1.0;  // highest segment centre considered (the top of the SPH domain)
 };
 
@@ -112,9 +109,8 @@ class OpenEnd {
   // 4. segment mass flux over dt, injections and removals
   void mass_flux(const sph::Particles& P, double t, double dt, Changes& ch, OpenBoundaryLedger& L);
 
-  // Segment bookkeeping (tests): accumulated mass per segment and their centres.
+  // Segment bookkeeping (tests): accumulated mass per segment, bottom up.
   const std::vector<double>& segment_mass() const { return m_s_; }
-  double segment_z(std::size_t k) const { return z_bed_outer_ + (k + 0.5) * s_.dx; }
 
  private:
   // which particles belong to this end: every non-ghost particle within the open and

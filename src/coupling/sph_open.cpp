@@ -61,8 +61,6 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const io::Case& c, sph::F
   s.rho0 = c.rho0;
   s.c0 = S.config().c0;
   s.g = c.gravity;
-  s.kernel = S.config().kernel;
-  s.h = S.config().h();
   s.z_top = flume.z_top();
   auto ob = std::make_shared<OpenBoundaries>(s, [&c](double x) { return c.bed(x); }, std::move(far));
   for (const auto& g : layout.zones) ob->add_end(g);
