@@ -281,14 +281,20 @@ coupling: {source: current, current: 0.1, ramp_time: 0.5,
   const double m0 = flume.fluid_mass();
   double worst = 0.0, sum = 0.0;
   int n = 0;
+  std::size_t layout_steps = 0;
   while (flume.time() < 3.0) {
+    const auto layout0 = flume.particles().layout;
     flume.step();
+    // between steps the cell list indexes the particles as they are (gauges query it)
+    layout_steps += flume.particles().layout != layout0;
+    ASSERT_EQ(flume.solver().cells().order().size(), flume.particles().size());
     worst = std::max(worst, std::abs(flume.fluid_mass() - m0) / m0);
     if (flume.time() > 2.0) sum += flume.fluid_mass(), ++n;
   }
   const auto& L = ob->ledger();
   EXPECT_GT(L.injected, 0);
   EXPECT_GT(L.removed_outside, 0);
+  EXPECT_GT(layout_steps, 0u);
   EXPECT_NEAR(flume.fluid_mass(), m0 + ob->net_inflow(), 1e-10 * m0);  // ledger exact
   // Columns enter and leave whole: the mass steps by one column (1/44 = 2.3 % at dx = 0.05).
   // A column leaves when its centres cross the outer boundary, half a spacing before the

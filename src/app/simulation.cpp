@@ -16,6 +16,7 @@
 #include "coupling/far_field.hpp"
 #include "io/case_checks.hpp"
 #include "coupling/sph_open.hpp"
+#include "coupling/two_way.hpp"
 #include "sph/flume.hpp"
 #include "waves/ramp.hpp"
 
@@ -101,9 +102,14 @@ Derived derive(const io::Case& c) {
   if (dt >= 1e30) dt = 0.01;
   d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-6));  // tolerate a rounded dt
   d.dt = dt;
-  if (c.fnpf)
-    d.estimated_seconds = static_cast<double>(d.steps) * static_cast<double>(d.fnpf_nodes) *
+  if (c.fnpf) {
+    // coupled multi-rate: the FNPF at its own dt; else at the run's
+    const bool own = c.sph.present && c.fnpf->time_step_seconds;
+    const double fnpf_steps = own ? std::ceil(c.t_end / *c.fnpf->time_step_seconds)
+                                  : static_cast<double>(d.steps);
+    d.estimated_seconds = fnpf_steps * static_cast<double>(d.fnpf_nodes) *
                           fnpf_seconds_per_node_step(c.fnpf->order);
+  }
   // SPH: about 1e6 particle-steps per second on two threads (docs/performance.md)
   if (d.particles > 0) d.estimated_seconds += static_cast<double>(d.steps) * d.particles / 1.0e6;
   return d;
@@ -116,6 +122,7 @@ struct Simulation::Impl {
   std::vector<std::unique_ptr<fnpf::Tank>> tanks;
   std::unique_ptr<sph::Flume> flume;  // SPH runs
   std::shared_ptr<coupling::OpenBoundaries> open;  // its open ends (coupling: section)
+  std::unique_ptr<coupling::TwoWayCoupling> two_way;  // SPH + FNPF (coupling.source fnpf)
   Stopwatch t_fnpf, t_sph, t_output;
   std::ofstream log;
 
@@ -127,25 +134,59 @@ struct Simulation::Impl {
   }
 
   void build() {
-    if ((c.coupling.present && c.coupling.source == "fnpf") || (c.sph.present && c.fnpf))
-      throw InputError("coupling", "this build of hywave couples SPH to an analytic far field "
-                                   "(coupling.source: theory, still or current); the two-way "
-                                   "coupling with the FNPF is not in it yet (issue 5): keep either "
-                                   "the fnpf: or the sph: section");
     derived = derive(c);
-    if (c.sph.present) {
-      if (c.waves) theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
-      if (c.coupling.present) {
-        const coupling::OpenLayout layout = coupling::open_layout(c);
-        flume = std::make_unique<sph::Flume>(c, layout.ends);
-        open = coupling::attach_open_boundaries(
-            c, *flume, layout, coupling::make_analytic_far_field(c, io::generation_depth(c)));
-      } else {
-        flume = std::make_unique<sph::Flume>(c);
-      }
+    const bool coupled = c.sph.present && c.fnpf;
+    if (c.sph.present && c.fnpf && !(c.coupling.present && c.coupling.source == "fnpf"))
+      throw InputError("coupling.source", "a case with both fnpf: and sph: sections couples them: "
+                                          "add coupling: {source: fnpf, regions: [...]}");
+    if (c.fnpf) build_tanks();
+    if (!c.sph.present) {
+      if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
       return;
     }
-    if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
+    if (c.waves && !theory)
+      theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
+    if (!c.coupling.present) {
+      flume = std::make_unique<sph::Flume>(c);
+      return;
+    }
+    const coupling::OpenLayout layout = coupling::open_layout(c);
+    flume = std::make_unique<sph::Flume>(c, layout.ends);
+    if (!coupled) {
+      open = coupling::attach_open_boundaries(
+          c, *flume, layout, coupling::make_analytic_far_field(c, io::generation_depth(c)));
+      return;
+    }
+    std::vector<const fnpf::Tank*> ctanks;
+    std::vector<fnpf::Tank*> mtanks;
+    for (auto& k : tanks) ctanks.push_back(k.get()), mtanks.push_back(k.get());
+    if (c.initial != "still")
+      throw InputError("initial.type", "a coupled run starts from still water (initial: {type: "
+                                       "still}); the waves come in through the generation zone");
+    auto far = std::make_shared<coupling::FnpfFarField>(ctanks);
+    const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
+    two_way = std::make_unique<coupling::TwoWayCoupling>(*flume, mtanks, far, fnpf_dt);  // records t = 0
+    open = coupling::attach_open_boundaries(c, *flume, layout, far);
+    for (auto& k : tanks)
+      for (std::size_t z = 0; z < k->zones().size(); ++z)
+        if (k->zones()[z].kind == "coupling") two_way->feedback().add_zone(*k, z, *flume);
+  }
+
+  // The FNPF coupling zone of an open end: the region [L_a, L_b] itself, weighted
+  // gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (DESIGN §4).
+  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau) {
+    fnpf::RelaxationZone rz;
+    rz.x_min = std::min(g.x_open, g.x_fluid);
+    rz.x_max = std::max(g.x_open, g.x_fluid);
+    rz.kind = "coupling";
+    rz.beta = beta;
+    rz.tau = tau;
+    rz.interior_at_max = g.side < 0;  // the FNPF's own side: L_a
+    rz.weight = [g](double x) { return 1.0 - g.alpha(x); };
+    return rz;
+  }
+
+  void build_tanks() {
     const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
     if (c.waves) theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
     const auto& f = *c.fnpf;
@@ -171,9 +212,36 @@ struct Simulation::Impl {
       tanks.push_back(std::make_unique<fnpf::Tank>(
           tc, [cp](double x) { return -cp->bed(x); }, smoothing));
     }
-    for (const auto& z : f.relaxation_zones) {
+    // coupled: the open ends' geometry gives the coupling zones
+    std::vector<coupling::OpenEndGeometry> ends;
+    if (c.sph.present && c.coupling.present && c.coupling.source == "fnpf")
+      ends = coupling::open_layout(c).zones;
+    std::vector<bool> end_has_zone(ends.size(), false);
+    auto end_of = [&](double x0, double x1) {
+      for (std::size_t e = 0; e < ends.size(); ++e) {
+        const double lo = std::min(ends[e].x_open, ends[e].x_fluid);
+        const double hi = std::max(ends[e].x_open, ends[e].x_fluid);
+        if (std::abs(lo - x0) < 1e-9 * (1 + std::abs(lo)) && std::abs(hi - x1) < 1e-9 * (1 + std::abs(hi)))
+          return static_cast<int>(e);
+      }
+      return -1;
+    };
+    for (std::size_t zi = 0; zi < f.relaxation_zones.size(); ++zi) {
+      const auto& z = f.relaxation_zones[zi];
       const int d = tank_of(0.5 * (z.x_min + z.x_max));
       fnpf::Tank& tank = *tanks[d];
+      if (z.kind == "coupling") {
+        const int e = end_of(z.x_min, z.x_max);
+        if (e < 0)
+          throw InputError(fmt::format("fnpf.relaxation_zones[{}]", zi),
+                           fmt::format("coupling zone [{}, {}] is not one of coupling.regions: a "
+                                       "coupling zone is a coupling region (and may be left out: "
+                                       "each region makes its own)",
+                                       z.x_min, z.x_max));
+        end_has_zone[e] = true;
+        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time));
+        continue;
+      }
       fnpf::RelaxationZone rz;
       rz.x_min = z.x_min;
       rz.x_max = z.x_max;
@@ -192,11 +260,17 @@ struct Simulation::Impl {
           eta = r * e;
           phi = r * th->potential(x, e, t);
         };
-      } else if (z.kind == "coupling") {
-        throw InputError("fnpf.relaxation_zones",
-                         "kind 'coupling' needs the SPH-FNPF coupling, which this build does not have yet (issues 4-5)");
       }
       tank.add_zone(std::move(rz));
+    }
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      if (end_has_zone[e]) continue;
+      const double xm = 0.5 * (ends[e].x_open + ends[e].x_fluid);
+      const int d = tank_of(xm);
+      if (d < 0)
+        throw InputError("coupling.regions",
+                         fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
+      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, 0.0));
     }
     for (auto& tank : tanks) {
       const int nx = tank->grid().nx;
@@ -214,8 +288,13 @@ struct Simulation::Impl {
     }
   }
 
+  bool in_sph(double x) const {
+    return flume && x >= c.sph.x_min - 1e-12 && x <= c.sph.x_max + 1e-12;
+  }
+
+  // SPH where it covers x, else the FNPF
   double eta_at(double x) const {
-    if (flume) return flume->eta_at(x);
+    if (in_sph(x) || (flume && tanks.empty())) return flume->eta_at(x);
     const int d = tank_of(x);
     return d < 0 ? std::nan("") : tanks[d]->eta_at(x);
   }
@@ -223,7 +302,7 @@ struct Simulation::Impl {
   // p, u, w at a probe: SPH where it covers the point; FNPF gives u, w only
   void probe(double x, double z, double& p, double& u, double& w) const {
     p = u = w = std::nan("");
-    if (flume) {
+    if (in_sph(x) || (flume && tanks.empty())) {
       if (!flume->probe(x, z, p, u, w)) p = u = w = std::nan("");
       return;
     }
@@ -330,11 +409,15 @@ void Simulation::run(const RunOptions& opt) {
     energy_csv.open(dir + "/energy.csv");
     energy_csv << "t,kinetic,potential,compressible,total,particles,mass\n";
   }
-  io::PvdCollection pvd(dir + (m.flume ? "/fields/sph.pvd" : "/fields/fnpf.pvd"));
+  // ParaView collections: the particles (sph.pvd) and the FNPF grids (fnpf.pvd)
+  std::unique_ptr<io::PvdCollection> pvd_sph, pvd_fnpf;
+  if (m.flume) pvd_sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
+  if (!m.tanks.empty()) pvd_fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
   int field_index = 0;
   auto write_fields = [&](double t) {
-    if (m.flume) m.write_particles(dir, pvd, field_index++, t);
-    else m.write_fields(dir, pvd, field_index++, t);
+    if (pvd_sph) m.write_particles(dir, *pvd_sph, field_index, t);
+    if (pvd_fnpf) m.write_fields(dir, *pvd_fnpf, field_index, t);
+    ++field_index;
   };
 
   auto sample = [&](double t) {
@@ -364,13 +447,16 @@ void Simulation::run(const RunOptions& opt) {
     }
   };
 
-  auto mass_now = [&] {  // FNPF: rho * water volume; SPH: the fluid particles' mass
-    if (m.flume) return m.flume->fluid_mass();
+  // FNPF: rho * water volume; SPH: the fluid particles' mass; coupled: both (the ledger
+  // holds for their sum, and summary.json gives each)
+  auto fnpf_mass = [&] {
     double v = 0;
     for (auto& t : m.tanks) v += t->volume();
     return c.rho0 * v;
   };
-  const double M0 = mass_now();
+  auto sph_mass = [&] { return m.flume ? m.flume->fluid_mass() : 0.0; };
+  auto mass_now = [&] { return fnpf_mass() + sph_mass(); };
+  const double M0 = mass_now(), M0_sph = sph_mass(), M0_fnpf = fnpf_mass();
   const std::size_t particles0 = m.flume ? m.flume->fluid_count() : 0;
   double particle_sum = 0.0;
   const double wall0 = wall_now();
@@ -393,7 +479,11 @@ void Simulation::run(const RunOptions& opt) {
   }
   try {
     while (t < t_end - eps) {
-      if (m.flume) {
+      if (m.two_way) {
+        m.two_way->step();  // Fig. 2; timed by the coupler per model
+        t = m.two_way->time();
+        particle_sum += static_cast<double>(m.flume->fluid_count());
+      } else if (m.flume) {
         ScopedTimer st(m.t_sph);
         m.flume->step();
         t = m.flume->time();
@@ -423,8 +513,15 @@ void Simulation::run(const RunOptions& opt) {
       }
       if (opt.progress && now - last_progress > c.progress_every) {
         const double rate = step / (now - wall0), sim_rate = t / (now - wall0);
-        std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s ",
-                                 t, t_end, rate, (t_end - t) / sim_rate)
+        std::string split;  // coupled: the wall time per model (the paper's Table 2)
+        if (m.two_way) {
+          const double el = now - wall0, tc = m.open->timer().seconds() + m.two_way->exchange_timer().seconds();
+          split = fmt::format(" SPH {:.0f}% FNPF {:.0f}% coupling {:.0f}%",
+                              100 * (m.two_way->sph_timer().seconds() - m.open->timer().seconds()) / el,
+                              100 * m.two_way->fnpf_timer().seconds() / el, 100 * tc / el);
+        }
+        std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ",
+                                 t, t_end, rate, (t_end - t) / sim_rate, split)
                   << std::flush;
         last_progress = now;
       }
@@ -435,8 +532,9 @@ void Simulation::run(const RunOptions& opt) {
     status = "unstable";
     failure = e.what();
     failure_ptr = std::current_exception();
-    for (std::size_t k = 0; k < m.tanks.size(); ++k)
-      m.tanks[k]->set_state(last_good[k].first, last_good[k].second);
+    if (!m.flume)  // FNPF-only: back to the last good state (coupled: where it failed)
+      for (std::size_t k = 0; k < m.tanks.size(); ++k)
+        m.tanks[k]->set_state(last_good[k].first, last_good[k].second);
     if (opt.progress) std::cerr << "\n";
   }
   const double wall = wall_now() - wall0;
@@ -470,11 +568,14 @@ void Simulation::run(const RunOptions& opt) {
                      {"mean", step > 0 ? particle_sum / step : double(particles0)}};
   // the open boundaries run inside the SPH step (after_step hooks): their time is moved
   // from the SPH timer to the coupling timer
-  const double t_coupling = m.open ? m.open->timer().seconds() : 0.0;
-  const double t_sph = m.t_sph.seconds() - t_coupling;
-  js["particle_steps_per_second"] = m.t_sph.seconds() > 0 ? particle_sum / m.t_sph.seconds() : 0.0;
-  js["timers"] = {{"sph", t_sph}, {"fnpf", m.t_fnpf.seconds()}, {"coupling", t_coupling},
+  const double t_open = m.open ? m.open->timer().seconds() : 0.0;
+  const double t_sph_all = m.two_way ? m.two_way->sph_timer().seconds() : m.t_sph.seconds();
+  const double t_coupling = t_open + (m.two_way ? m.two_way->exchange_timer().seconds() : 0.0);
+  const double t_fnpf_all = m.two_way ? m.two_way->fnpf_timer().seconds() : m.t_fnpf.seconds();
+  js["particle_steps_per_second"] = t_sph_all > 0 ? particle_sum / t_sph_all : 0.0;
+  js["timers"] = {{"sph", t_sph_all - t_open}, {"fnpf", t_fnpf_all}, {"coupling", t_coupling},
                   {"output", m.t_output.seconds()}};
+  const double inflow_fnpf = inflow;
   if (m.open) inflow += m.open->net_inflow();
   // net_inflow: what the FNPF relaxation zones or the SPH open boundaries added (SPH
   // flumes with walls are closed)
@@ -482,6 +583,14 @@ void Simulation::run(const RunOptions& opt) {
                 {"final", M1},
                 {"net_inflow", inflow},
                 {"relative_error", (M1 - M0 - inflow) / M0}};
+  if (m.two_way) {
+    const double M1_sph = sph_mass(), M1_fnpf = fnpf_mass(), in_sph = m.open->net_inflow();
+    js["mass_by_model"] = {
+        {"sph", {{"initial", M0_sph}, {"final", M1_sph}, {"net_inflow", in_sph},
+                 {"relative_error", (M1_sph - M0_sph - in_sph) / M0_sph}}},
+        {"fnpf", {{"initial", M0_fnpf}, {"final", M1_fnpf}, {"net_inflow", inflow_fnpf},
+                  {"relative_error", (M1_fnpf - M0_fnpf - inflow_fnpf) / M0_fnpf}}}};
+  }
   if (m.flume) {
     const auto& st = m.flume->solver().stats();
     js["dt"] = step > 0 ? t / step : 0.0;
@@ -497,7 +606,7 @@ void Simulation::run(const RunOptions& opt) {
                  {"timers", {{"neighbours", st.neighbours.seconds()},
                              {"rhs", st.rhs.seconds()},
                              {"integration", st.integration.seconds()},
-                             {"boundaries", st.hooks.seconds() - t_coupling}}}};
+                             {"boundaries", st.hooks.seconds() - t_open}}}};
     if (m.open) {
       const auto& L = m.open->ledger();
       js["sph"]["open_boundary"] = {{"mass_in", L.mass_in},
@@ -511,8 +620,12 @@ void Simulation::run(const RunOptions& opt) {
     }
   } else {
     js["dt"] = dt_fnpf;
+  }
+  if (!m.tanks.empty()) {
+    const long fsteps = m.two_way ? m.two_way->fnpf_steps() : step;
     js["fnpf"] = {{"nodes", d.fnpf_nodes},
-                  {"ms_per_step", step > 0 ? 1e3 * m.t_fnpf.seconds() / step : 0.0},
+                  {"steps", fsteps},
+                  {"ms_per_step", fsteps > 0 ? 1e3 * t_fnpf_all / fsteps : 0.0},
                   {"gmres_solves", solves},
                   {"gmres_iterations_per_solve", solves ? double(iters) / solves : 0.0},
                   {"gmres_max_iterations", max_it},

@@ -24,6 +24,15 @@ struct RelaxationZone {
   // which grows stronger, and more reflective, as dt shrinks).
   double tau = 0.0;
   SurfaceTarget target;    // empty: still water (absorb)
+  // Optional weight gamma(x) replacing the chi-based one (coupling zones use 1 - alpha_r of
+  // the SPH relaxation zone, so that both sides of the exchange blend alike, DESIGN §4).
+  std::function<double(double)> weight;
+  // Coupling zones (kind "coupling", paper §4.2.4): the SPH surface eta^S and vertical
+  // surface velocity w~^S (P32) at the zone's nodes, set by the coupler before each step.
+  // eta is relaxed toward eta^S after the step and w~ is blended with w~^S in the
+  // kinematic condition (P6), both with gamma (P21); phi_s follows through (P7).
+  std::vector<double> eta_feedback, w_feedback;
+  bool has_feedback = false;
   // filled by the tank: node indices inside the zone and their weights gamma
   std::vector<int> nodes;
   std::vector<double> gamma;

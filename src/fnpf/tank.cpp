@@ -95,9 +95,20 @@ void Tank::add_zone(RelaxationZone z) {
     if (x < z.x_min - 1e-12 || x > z.x_max + 1e-12) continue;
     const double chi = z.interior_at_max ? (z.x_max - x) / width : (x - z.x_min) / width;
     z.nodes.push_back(i);
-    z.gamma.push_back(relaxation_weight(chi, z.beta));
+    z.gamma.push_back(z.weight ? z.weight(x) : relaxation_weight(chi, z.beta));
   }
+  z.has_feedback = false;
   zones_.push_back(std::move(z));
+}
+
+void Tank::set_feedback(std::size_t zone, const std::vector<double>& eta_s,
+                        const std::vector<double>& w_s) {
+  RelaxationZone& z = zones_.at(zone);
+  if (z.kind != "coupling" || eta_s.size() != z.nodes.size() || w_s.size() != z.nodes.size())
+    throw std::invalid_argument("Tank::set_feedback: not a coupling zone, or wrong node count");
+  z.eta_feedback = eta_s;
+  z.w_feedback = w_s;
+  z.has_feedback = true;
 }
 
 void Tank::set_state(const std::vector<double>& eta, const std::vector<double>& phi_s) {
@@ -109,14 +120,27 @@ void Tank::set_state(const std::vector<double>& eta, const std::vector<double>& 
     throw UnstableError("the Laplace solver did not converge on the initial state", 0.0,
                         fmt::format("FNPF domain [{}, {}] m", cfg_.x_min, cfg_.x_max),
                         "check the initial wave (steepness) or raise fnpf.solver.max_iterations");
+  phi_present_ = true;
   kin_valid_ = false;
+}
+
+void Tank::solve_present() const {
+  if (phi_present_) return;
+  solver_->set_surface(eta_.data());
+  if (!solver_->solve(phi_s_.data(), Phi_))  // from the last stage's Phi: a close guess
+    throw UnstableError("the Laplace solver (GMRES) did not converge on the updated state", 0.0,
+                        fmt::format("FNPF domain [{}, {}] m", cfg_.x_min, cfg_.x_max),
+                        "a smaller time step, fnpf.filter (Savitzky-Golay), or a finer grid");
+  phi_present_ = true;
 }
 
 void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s, double t,
                std::vector<double>& deta, std::vector<double>& dphi, int stage) {
   const int nx = grid_.nx, a = grid_.a;
   solver_->set_surface(eta.data());
-  if (stage >= 0 && history_ >= 1) {
+  // the first stage's state is the present one: its Phi may be solved already
+  const bool solved = stage == 0 && phi_present_;
+  if (!solved && stage >= 0 && history_ >= 1) {
     const auto& p1 = phi_prev_[stage];
     if (history_ >= 2) {
       const auto& p2 = phi_prev2_[stage];
@@ -125,7 +149,7 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
       Phi_ = p1;
     }
   }
-  if (!solver_->solve(phi_s.data(), Phi_)) {
+  if (!solved && !solver_->solve(phi_s.data(), Phi_)) {
     double emax = 0.0;
     int imax = 0;
     for (int i = 0; i < nx; ++i)
@@ -145,6 +169,20 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
   for (int i = 0; i < nx; ++i) halo_[i + a] = phi_s[i];
   grid_.fill_halo(halo_.data(), 1);
   grid_.ddx(halo_.data(), px_.data(), grid_.wx1);
+  // coupling zones: w~ <- gamma w~ + (1 - gamma) w~^S (P21, P32); the volume flux this
+  // adds through (P6) goes on the ledger (step())
+  blend_flux_ = 0.0;
+  for (const RelaxationZone& z : zones_) {
+    if (z.kind != "coupling" || !z.has_feedback) continue;
+    for (std::size_t n = 0; n < z.nodes.size(); ++n) {
+      const int i = z.nodes[n];
+      const double w_new = z.gamma[n] * w_s_[i] + (1.0 - z.gamma[n]) * z.w_feedback[n];
+      double wgt = grid_.dx;
+      if (!cfg_.periodic && (i == 0 || i == nx - 1)) wgt *= 0.5;
+      blend_flux_ += wgt * (w_new - w_s_[i]) * (1.0 + ex_[i] * ex_[i]);
+      w_s_[i] = w_new;
+    }
+  }
   const double g = cfg_.gravity;
   for (int i = 0; i < nx; ++i) {
     const double ex = ex_[i], w = w_s_[i], px = px_[i], s = 1.0 + ex * ex;
@@ -156,10 +194,11 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
 void Tank::step(double t, double dt) {
   const int nx = grid_.nx;
   // classical RK4
-  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0}, b[4] = {1.0, 2.0, 2.0, 1.0};
   for (int s = 0; s < 4; ++s) {
     if (s == 0) {
       rhs(eta_, phi_s_, t, k_eta_[0], k_phi_[0], 0);
+      relax_inflow_ += dt / 6.0 * b[0] * blend_flux_;
       continue;
     }
     const double f = c[s] * dt;
@@ -168,12 +207,14 @@ void Tank::step(double t, double dt) {
       p_tmp_[i] = phi_s_[i] + f * k_phi_[s - 1][i];
     }
     rhs(e_tmp_, p_tmp_, t + f, k_eta_[s], k_phi_[s], s);
+    relax_inflow_ += dt / 6.0 * b[s] * blend_flux_;
   }
   for (int i = 0; i < nx; ++i) {
     eta_[i] += dt / 6.0 * (k_eta_[0][i] + 2 * k_eta_[1][i] + 2 * k_eta_[2][i] + k_eta_[3][i]);
     phi_s_[i] += dt / 6.0 * (k_phi_[0][i] + 2 * k_phi_[1][i] + 2 * k_phi_[2][i] + k_phi_[3][i]);
   }
   ++steps_;
+  phi_present_ = false;
   history_ = std::min(history_ + 1, 2);
   if (cfg_.filter_every > 0 && steps_ % cfg_.filter_every == 0) filter();
   relax(t + dt, dt);
@@ -188,8 +229,11 @@ void Tank::relax(double t, double dt) {
     const double rate_dt = z.tau > 0 ? dt / z.tau : 0.0;
     for (std::size_t n = 0; n < z.nodes.size(); ++n) {
       const int i = z.nodes[n];
+      const bool coupling = z.kind == "coupling";
+      if (coupling && !z.has_feedback) continue;
       double eta_t = 0.0, phi_t = 0.0;
-      if (z.target) z.target(grid_.x(i), t, eta_t, phi_t);
+      if (coupling) eta_t = z.eta_feedback[n];
+      else if (z.target) z.target(grid_.x(i), t, eta_t, phi_t);
       const double gm = z.tau > 0 ? std::exp(-(1.0 - z.gamma[n]) * rate_dt) : z.gamma[n];
       const double new_eta = gm * eta_[i] + (1.0 - gm) * eta_t;
       // volume ledger: what the zone adds (trapezoid weights as in volume())
@@ -197,13 +241,14 @@ void Tank::relax(double t, double dt) {
       if (!cfg_.periodic && (i == 0 || i == grid_.nx - 1)) wgt *= 0.5;
       relax_inflow_ += (new_eta - eta_[i]) * wgt;
       eta_[i] = new_eta;
-      phi_s_[i] = gm * phi_s_[i] + (1.0 - gm) * phi_t;
+      if (!coupling) phi_s_[i] = gm * phi_s_[i] + (1.0 - gm) * phi_t;
     }
   }
 }
 
 void Tank::filter() {
   const int nx = grid_.nx, m = cfg_.filter_half_width;
+  phi_present_ = false;
   for (std::vector<double>* f : {&eta_, &phi_s_}) {
     std::vector<double> src = *f;
     for (int i = 0; i < nx; ++i) {
@@ -231,28 +276,32 @@ void Tank::check_state(double t) const {
   }
 }
 
-void Tank::stencil5(double x, int& i0, std::vector<double>& w) const {
-  // nodes i0..i0+4 around x (indices may fall outside; the caller maps them)
+void Tank::stencil5(double x, int& i0, double w[5]) const {
+  // nodes i0..i0+4 around x (indices may fall outside; the caller maps them); Lagrange
+  // weights in the node-index coordinate s
   const double s = (x - grid_.x_min) / grid_.dx;
-  const int ic = static_cast<int>(std::floor(s + 0.5));
-  i0 = ic - 2;
-  std::vector<double> nodes(5);
-  for (int k = 0; k < 5; ++k) nodes[k] = i0 + k;
-  w = lagrange_weights(s, nodes);
+  i0 = static_cast<int>(std::floor(s + 0.5)) - 2;
+  for (int k = 0; k < 5; ++k) {
+    double l = 1.0;
+    for (int m = 0; m < 5; ++m)
+      if (m != k) l *= (s - (i0 + m)) / static_cast<double>(k - m);
+    w[k] = l;
+  }
 }
 
-double Tank::eta_at(double x) const {
+double Tank::eta_at(double x, const std::vector<double>& eta) const {
   int i0;
-  std::vector<double> w;
+  double w[5];
   stencil5(x, i0, w);
   double s = 0.0;
-  for (int k = 0; k < 5; ++k) s += w[k] * eta_[map_index(i0 + k, grid_.nx, cfg_.periodic)];
+  for (int k = 0; k < 5; ++k) s += w[k] * eta[map_index(i0 + k, grid_.nx, cfg_.periodic)];
   return s;
 }
 
 const std::vector<double>& Tank::nodal_u() const {
   if (!kin_valid_) {
-    solver_->set_surface(eta_.data());  // geometry of the current (not the last stage's) state
+    solve_present();
+    solver_->set_surface(eta_.data());
     solver_->velocities(Phi_, u_nodes_, w_nodes_);
     kin_valid_ = true;
   }
@@ -264,18 +313,29 @@ const std::vector<double>& Tank::nodal_w() const {
   return w_nodes_;
 }
 
+Tank::Kinematics Tank::kinematics(double t) const {
+  return {t, eta_, nodal_u(), nodal_w()};
+}
+
 void Tank::velocity_at(double x, double z, double& u, double& w) const {
+  sample_velocity(x, z, eta_.data(), nodal_u().data(), nodal_w().data(), u, w);
+}
+
+void Tank::velocity_at(double x, double z, const Kinematics& k, double& u, double& w) const {
+  sample_velocity(x, z, k.eta.data(), k.u.data(), k.w.data(), u, w);
+}
+
+void Tank::sample_velocity(double x, double z, const double* eta, const double* U,
+                           const double* W, double& u, double& w) const {
   const int nx = grid_.nx, nz = grid_.nz;
-  const auto& U = nodal_u();
-  const auto& Wn = nodal_w();
   int i0;
-  std::vector<double> wxs;
+  double wxs[5];
   stencil5(x, i0, wxs);
   double eta_p = 0.0, h_p = 0.0;
   int cols[5];
   for (int k = 0; k < 5; ++k) {
     cols[k] = map_index(i0 + k, nx, cfg_.periodic);
-    eta_p += wxs[k] * eta_[cols[k]];
+    eta_p += wxs[k] * eta[cols[k]];
     h_p += wxs[k] * h_[cols[k]];
   }
   const double sig = std::clamp((z + h_p) / (eta_p + h_p), 0.0, 1.0);
@@ -283,8 +343,13 @@ void Tank::velocity_at(double x, double z, double& u, double& w) const {
   int j0 = 0;
   while (j0 + 1 < nz && grid_.sigma[j0 + 1] <= sig) ++j0;
   j0 = std::clamp(j0 - (r - 1) / 2, 0, nz - r);
-  std::vector<double> nodes(grid_.sigma.begin() + j0, grid_.sigma.begin() + j0 + r);
-  std::vector<double> ws = lagrange_weights(sig, nodes);
+  double ws[5];
+  for (int m = 0; m < r; ++m) {
+    double l = 1.0;
+    for (int q = 0; q < r; ++q)
+      if (q != m) l *= (sig - grid_.sigma[j0 + q]) / (grid_.sigma[j0 + m] - grid_.sigma[j0 + q]);
+    ws[m] = l;
+  }
   // Mirror images across a wall change the sign of u (odd in x) but not of w.
   u = 0.0;
   w = 0.0;
@@ -294,7 +359,7 @@ void Tank::velocity_at(double x, double z, double& u, double& w) const {
     for (int m = 0; m < r; ++m) {
       const int idx = cols[k] * nz + j0 + m;
       u += wxs[k] * ws[m] * usign * U[idx];
-      w += wxs[k] * ws[m] * Wn[idx];
+      w += wxs[k] * ws[m] * W[idx];
     }
   }
 }

@@ -36,6 +36,9 @@ class Tank {
   Tank(const TankConfig& cfg, const std::function<double(double)>& depth, double bed_smoothing);
 
   void add_zone(RelaxationZone zone);
+  // Coupling zone `zone` (index in zones()): the SPH surface data at its nodes (P32).
+  void set_feedback(std::size_t zone, const std::vector<double>& eta_s,
+                    const std::vector<double>& w_s);
   // Initial surface state; Phi is solved from it.
   void set_state(const std::vector<double>& eta, const std::vector<double>& phi_s);
 
@@ -43,26 +46,42 @@ class Tank {
   // Throws UnstableError (NaN, dry column, solver failure).
   void step(double t, double dt);
 
+  // The kinematics of one state, kept by the coupler to interpolate in time between
+  // FNPF steps: eta and the nodal velocities (index i*nz + j).
+  struct Kinematics {
+    double t = 0.0;
+    std::vector<double> eta, u, w;
+  };
+  Kinematics kinematics(double t) const;
+
   // Surface elevation at x (5-point Lagrange interpolation of the nodal eta).
-  double eta_at(double x) const;
+  double eta_at(double x) const { return eta_at(x, eta_); }
+  double eta_at(double x, const std::vector<double>& eta) const;
   // Velocity (u, w) at (x, z) to fourth order: tensor Lagrange interpolation of nodal
   // velocities on the 5 x 5 nodes around the point (= the paper's Taylor series (P33) with
   // 2a + 1 = 5 terms per direction built from the 5-point stencils). Above the computed
   // surface the surface value is used (sigma clamped to 1), as the paper does.
   void velocity_at(double x, double z, double& u, double& w) const;
+  // The same for a kept state
+  void velocity_at(double x, double z, const Kinematics& k, double& u, double& w) const;
 
   bool contains(double x) const { return x >= cfg_.x_min - 1e-12 && x <= cfg_.x_max + 1e-12; }
   const SigmaGrid& grid() const { return grid_; }
   const std::vector<double>& eta() const { return eta_; }
   const std::vector<double>& phi_s() const { return phi_s_; }
-  const std::vector<double>& Phi() const { return Phi_; }  // with halo, (i + a)*nz + j
+  // Phi of the present state, with halo, (i + a)*nz + j
+  const std::vector<double>& Phi() const {
+    solve_present();
+    return Phi_;
+  }
   const std::vector<double>& depth() const { return h_; }
   // Nodal velocities of the current state (computed on demand, cached).
   const std::vector<double>& nodal_u() const;
   const std::vector<double>& nodal_w() const;
   // Water volume per unit width, integral of (eta + h) dx (trapezoidal; periodic: sum).
   double volume() const;
-  // Volume added by the relaxation zones so far (the ledger's inflow).
+  // Volume added by the relaxation zones so far (the ledger's inflow; coupling zones: their
+  // eta relaxation and the flux of their w~ blend).
   double relaxation_inflow() const { return relax_inflow_; }
   const SolveStats& solver_stats() const { return solver_->stats(); }
   const TankConfig& config() const { return cfg_; }
@@ -76,13 +95,21 @@ class Tank {
   void relax(double t, double dt);
   void filter();
   void check_state(double t) const;
-  void stencil5(double x, int& i0, std::vector<double>& w) const;  // 5-point Lagrange in x
+  void stencil5(double x, int& i0, double w[5]) const;  // 5-point Lagrange in x
+  // Phi of the present (eta, phi_s), solved when the last solve was of another state (the
+  // last RK stage): the kinematics are those of the state, and the next step's first stage
+  // reuses the solve.
+  void solve_present() const;
+  void sample_velocity(double x, double z, const double* eta, const double* U, const double* W,
+                       double& u, double& w) const;
 
   TankConfig cfg_;
   SigmaGrid grid_;
   std::vector<double> h_, hx_, hxx_;
   std::unique_ptr<LaplaceSolver> solver_;
-  std::vector<double> eta_, phi_s_, Phi_;
+  std::vector<double> eta_, phi_s_;
+  mutable std::vector<double> Phi_;
+  mutable bool phi_present_ = false;  // Phi_ is the solution for (eta_, phi_s_)
   std::vector<RelaxationZone> zones_;
   // RK4 work
   std::vector<double> k_eta_[4], k_phi_[4], e_tmp_, p_tmp_, w_s_, ex_, px_, halo_;
@@ -94,6 +121,7 @@ class Tank {
   mutable std::vector<double> u_nodes_, w_nodes_;
   mutable bool kin_valid_ = false;
   double relax_inflow_ = 0.0;
+  double blend_flux_ = 0.0;  // volume flux of the coupling zones' w~ blend in the last rhs()
   long steps_ = 0;
 };
 

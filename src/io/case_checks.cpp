@@ -154,6 +154,25 @@ class Checker {
     }
     sph_ok_ = true;
     sph_ = d;
+    // the particle lattice starts dx/2 from x_min: unless the length is a whole number of
+    // dx, the last column stands off the right wall (and the water there rushes into the
+    // gap). Not where that wall starts dry (dam break) or the right end is open.
+    const double tol = 1e-9 * std::max(1.0, d.hi - d.lo);
+    const bool right_open = c_.coupling.present &&
+        std::any_of(c_.coupling.regions.begin(), c_.coupling.regions.end(),
+                    [&](const auto& r) { return std::abs(r[1] - d.hi) <= tol; });
+    const bool right_wet = !(c_.initial == "water_column" && c_.column_x_max < d.hi - s.dx);
+    if (clean("sph.dx") && s.dx > 0 && !right_open && right_wet) {
+      const double n = (d.hi - d.lo) / s.dx;
+      const long nr = std::max(1L, std::lround(n));
+      if (std::abs(n - static_cast<double>(nr)) > 1e-6 * std::max(1.0, n))
+        rd_.error("sph.dx", fmt::format("the SPH domain {} is {} m long, {:.4f} particle spacings "
+                                        "dx = {}: it must be a whole number of them (the particles "
+                                        "next to a wall stand dx/2 off it); use dx = {:.6g} or "
+                                        "sph.x_max = {:.6g}",
+                                        show(d), d.hi - d.lo, n, s.dx, (d.hi - d.lo) / nr,
+                                        d.lo + nr * s.dx));
+    }
     for (std::size_t i = 0; i < s.damping_zones.size(); ++i) {
       const std::string p = index_path("sph.damping_zones", i);
       const Span z{s.damping_zones[i][0], s.damping_zones[i][1]};

@@ -61,6 +61,18 @@ class CellList {
       f(start_[c + i0], start_[c + i1 + 1]);
     }
   }
+  // Calls f(j) for every point j in the 3 columns of cells around x (all heights): the
+  // points within one cell width of x horizontally, e.g. for the highest particle there.
+  template <class F>
+  void for_each_in_columns(double px, F&& f) const {
+    const int ci = cell_x(px);
+    for (int j = 0; j < nz_; ++j) {
+      const int i0 = std::max(ci - 1, 0), i1 = std::min(ci + 1, nx_ - 1);
+      if (i0 > i1) return;
+      const std::size_t c = static_cast<std::size_t>(j) * nx_;
+      for (std::size_t k = start_[c + i0]; k < start_[c + i1 + 1]; ++k) f(order_[k]);
+    }
+  }
   double cell() const { return cell_; }
   // A stamp unique to each build (across all CellList objects of the process): users that
   // cache neighbour data keep the stamp they built it from and rebuild when it differs.

@@ -1,5 +1,7 @@
 #include "sph/gauge.hpp"
 
+#include "sph/rhs.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -21,8 +23,9 @@ double surface_elevation(const Particles& P, const CellList& cells, const Kernel
   // highest fluid particle within one support of x: the scan starts one support above it
   const double sup = K.support();
   double ztop = -std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < P.size(); ++j)
+  cells.for_each_in_columns(x, [&](std::size_t j) {
     if (is_water(P.kind[j]) && std::abs(P.x[j] - x) < sup) ztop = std::max(ztop, P.z[j]);
+  });
   if (!std::isfinite(ztop)) return std::nan("");
   const double step = 0.25 * dx;
   double z_prev = ztop + sup, f_prev = fluid_fraction(P, cells, K, x, z_prev);
@@ -52,6 +55,25 @@ bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, do
   if (!(s > 0)) return false;
   p = sp / s;
   u = su / s;
+  w = sw / s;
+  return true;
+}
+
+bool surface_feedback(const Particles& P, const CellList& cells, const Kernel& K, double x,
+                      double dx, double z_bottom, double& eta, double& w) {
+  eta = surface_elevation(P, cells, K, x, dx, z_bottom);
+  if (!std::isfinite(eta)) return false;
+  const double sup2 = K.support() * K.support();
+  double s = 0.0, sw = 0.0;
+  cells.for_each_near(x, eta, [&](std::size_t j) {
+    if (!integrated(P.kind[j])) return;
+    const double rx = P.x[j] - x, rz = P.z[j] - eta, r2 = rx * rx + rz * rz;
+    if (r2 >= sup2) return;
+    const double wv = K.W(r2) * P.m[j] / P.rho[j];
+    s += wv;
+    sw += wv * P.w[j];
+  });
+  if (!(s > 0)) return false;
   w = sw / s;
   return true;
 }

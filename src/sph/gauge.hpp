@@ -18,5 +18,11 @@ double surface_elevation(const Particles& P, const CellList& cells, const Kernel
 // point has no fluid neighbours (dry).
 bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, double x, double z,
                   double& p, double& u, double& w);
+// The SPH surface data the FNPF receives at a surface node x (paper §4.2.4): eta^S =
+// surface_elevation(x) and the vertical surface velocity (P32)
+//   w~^S = sum_j w_j W(x_s - x_j) V_j / sum_j W(x_s - x_j) V_j   at x_s = (x, eta^S),
+// j over the integrated (fluid and relaxation) particles; false where dry.
+bool surface_feedback(const Particles& P, const CellList& cells, const Kernel& K, double x,
+                      double dx, double z_bottom, double& eta, double& w);
 
 }  // namespace hywave::sph

@@ -41,6 +41,7 @@ Solver::Solver(const SolverConfig& config, Particles particles)
   if (!(cfg_.dx > 0.0) || !(cfg_.h_over_dx > 0.0) || !(cfg_.c0 > 0.0) || !(cfg_.rho0 > 0.0))
     throw std::invalid_argument("sph::Solver: dx, h_over_dx, c0 and rho0 must be > 0");
   if (!(cfg_.skin_over_h >= 0.0)) throw std::invalid_argument("sph::Solver: skin must be >= 0");
+  rebuild_neighbours(false);  // queries (gauges at t = 0) before the first step
 }
 
 void Solver::apply_equation_of_state() {
@@ -185,6 +186,13 @@ double Solver::step() {
   {
     ScopedTimer T(stats_.hooks);
     for (auto& f : after_step) f(*this, dt);
+  }
+  if (P_.layout != layout_built_) {
+    // a hook added or removed particles: the cell list must index the particles as they are
+    // now for the queries between steps (gauges, probes, the coupling's feedback); the next
+    // step finds the lists fresh, so this costs no extra rebuild
+    ScopedTimer T(stats_.neighbours);
+    rebuild_neighbours(false);
   }
   return dt;
 }

@@ -17,8 +17,8 @@
 // The CellList given to hooks holds every particle; it stays valid for queries within the
 // kernel support during the whole step (cells are support + skin wide and no particle
 // moves more than skin/2 between builds: checked before every RHS). Hooks must not add or
-// remove particles; only after_step hooks may (Particles::layout changes, and the next step
-// rebuilds everything).
+// remove particles; only after_step hooks may (Particles::layout changes, and the lists
+// are rebuilt before step() returns, so that cells() indexes the particles as they are).
 #include <cstdint>
 #include <functional>
 #include <limits>

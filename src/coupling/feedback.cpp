@@ -1,0 +1,65 @@
+#include "coupling/feedback.hpp"
+
+#include <algorithm>
+
+namespace hywave::coupling {
+
+void SurfaceFeedback::add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Flume& flume) {
+  Zone z;
+  z.tank = &tank;
+  z.zone = zone;
+  const auto& rz = tank.zones().at(zone);
+  for (int i : rz.nodes) {
+    z.x.push_back(tank.grid().x(i));
+    z.eta_last.push_back(tank.eta()[i]);
+  }
+  z.w_last.assign(z.x.size(), 0.0);
+  z.eta_sum.assign(z.x.size(), 0.0);
+  z.w_sum.assign(z.x.size(), 0.0);
+  sample(z, flume);
+  zones_.push_back(std::move(z));
+}
+
+void SurfaceFeedback::sample(Zone& z, const sph::Flume& flume) {
+  for (std::size_t n = 0; n < z.x.size(); ++n) {
+    double eta, w;
+    if (flume.surface_feedback(z.x[n], eta, w)) {
+      z.eta_last[n] = eta;
+      z.w_last[n] = w;
+    } else {
+      ++dry_;
+    }
+  }
+}
+
+void SurfaceFeedback::accumulate(const sph::Flume& flume, double dt) {
+  dry_ = 0;
+  for (Zone& z : zones_) {
+    sample(z, flume);
+    for (std::size_t n = 0; n < z.x.size(); ++n) {
+      z.eta_sum[n] += dt * z.eta_last[n];
+      z.w_sum[n] += dt * z.w_last[n];
+    }
+    z.weight += dt;
+  }
+}
+
+void SurfaceFeedback::deliver() {
+  for (Zone& z : zones_) {
+    if (z.weight > 0.0) {
+      std::vector<double> eta(z.x.size()), w(z.x.size());
+      for (std::size_t n = 0; n < z.x.size(); ++n) {
+        eta[n] = z.eta_sum[n] / z.weight;
+        w[n] = z.w_sum[n] / z.weight;
+      }
+      z.tank->set_feedback(z.zone, eta, w);
+    } else {
+      z.tank->set_feedback(z.zone, z.eta_last, z.w_last);  // no SPH step since the last
+    }
+    std::fill(z.eta_sum.begin(), z.eta_sum.end(), 0.0);
+    std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);
+    z.weight = 0.0;
+  }
+}
+
+}  // namespace hywave::coupling

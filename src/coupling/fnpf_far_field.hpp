@@ -1,0 +1,33 @@
+#pragma once
+// The FNPF tanks as the far field of the SPH (paper §4.3, DESIGN §4 step 1): eta^F and
+// (u^F, w^F) at particle positions with the tanks' fourth-order kinematics (P33-P36; above
+// the computed surface the surface value). The coupler records the tanks' state after each
+// FNPF step; between the last two records the far field is linear in time, so that the SPH
+// can take several steps per FNPF step (multi-rate), and past the newest record it is
+// extrapolated linearly for at most one more record interval (one-dt stepping: the SPH
+// step from t to t + dt is taken before the FNPF's, and asks for t + dt/2 and t + dt).
+#include <vector>
+
+#include "coupling/far_field.hpp"
+#include "fnpf/tank.hpp"
+
+namespace hywave::coupling {
+
+class FnpfFarField final : public FarField {
+ public:
+  explicit FnpfFarField(std::vector<const fnpf::Tank*> tanks);
+  // The tanks' present states become the newest record, at time t.
+  void record(double t);
+  double newest_time() const { return newer_.empty() ? 0.0 : newer_.front().t; }
+  double eta(double x, double t) const override;
+  waves::Velocity velocity(double x, double z, double t) const override;
+
+ private:
+  int tank_of(double x) const;  // the first tank whose domain holds x; throws if none
+  double theta(double t) const;  // weight of the newest record at time t
+
+  std::vector<const fnpf::Tank*> tanks_;
+  std::vector<fnpf::Tank::Kinematics> older_, newer_;  // per tank
+};
+
+}  // namespace hywave::coupling

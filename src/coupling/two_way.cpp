@@ -1,0 +1,48 @@
+#include "coupling/two_way.hpp"
+
+#include <stdexcept>
+
+namespace hywave::coupling {
+
+TwoWayCoupling::TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
+                               std::shared_ptr<FnpfFarField> far, double fnpf_dt)
+    : flume_(flume), tanks_(std::move(tanks)), far_(std::move(far)), fnpf_dt_(fnpf_dt) {
+  if (!far_ || tanks_.empty()) throw std::invalid_argument("TwoWayCoupling: no FNPF");
+  t_fnpf_ = flume_.time();
+  far_->record(t_fnpf_);
+}
+
+double TwoWayCoupling::step() {
+  const double t = flume_.time();
+  const double eps = 1e-12 * (1.0 + t);
+  if (multi_rate()) {
+    // the FNPF ahead of the SPH step about to be taken (its dt: about the last one)
+    while (t_fnpf_ < t + last_sph_dt_ - eps) advance_fnpf(fnpf_dt_);
+  }
+  double dt;
+  {
+    ScopedTimer st(t_sph_);
+    dt = flume_.step();  // 1-5: the open boundaries run in the step's after-step hook
+  }
+  last_sph_dt_ = dt;
+  {
+    ScopedTimer st(t_exchange_);
+    feedback_.accumulate(flume_, dt);  // 6
+  }
+  if (!multi_rate()) advance_fnpf(dt);  // 7
+  return dt;
+}
+
+void TwoWayCoupling::advance_fnpf(double dt) {
+  {
+    ScopedTimer st(t_exchange_);
+    feedback_.deliver();
+  }
+  ScopedTimer st(t_fnpf_watch_);
+  for (fnpf::Tank* k : tanks_) k->step(t_fnpf_, dt);
+  t_fnpf_ += dt;
+  ++fnpf_steps_;
+  far_->record(t_fnpf_);  // the kinematics of the new state (its solve starts the next step)
+}
+
+}  // namespace hywave::coupling

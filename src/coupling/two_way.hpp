@@ -1,0 +1,61 @@
+#pragma once
+// Two-way SPH-FNPF coupling: the coupled step of the paper's Fig. 2 (DESIGN §4).
+//
+//   1-4  FNPF -> SPH: the open and relaxation particles take eta^F, u^F, w^F from the FNPF
+//        far field (open-boundary hook, coupling/open_boundary.hpp)
+//   5    SPH advances one step
+//   6    SPH -> FNPF: eta^S and w~^S (P32) at the FNPF coupling-zone nodes
+//   7    FNPF advances, its coupling zones blended with the SPH surface (P21)
+//
+// Two time-stepping modes. One dt (the paper, P13): the FNPF takes each SPH step's dt
+// right after it, so the SPH step from t sees the FNPF at t (extrapolated in time to the
+// step's mid-point and end from the last two FNPF states). Multi-rate: the FNPF runs at
+// its own, larger dt, kept ahead of the SPH; the SPH's boundary data are interpolated in
+// time between the two newest FNPF states and the feedback is the mean over the SPH steps
+// of the previous FNPF step.
+#include <memory>
+#include <vector>
+
+#include "core/timer.hpp"
+#include "coupling/feedback.hpp"
+#include "coupling/fnpf_far_field.hpp"
+#include "fnpf/tank.hpp"
+#include "sph/flume.hpp"
+
+namespace hywave::coupling {
+
+class TwoWayCoupling {
+ public:
+  // fnpf_dt = 0: one dt for both models; > 0: multi-rate with this FNPF dt. The far field
+  // must be the one the flume's open boundaries sample, built over `tanks`.
+  TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
+                 std::shared_ptr<FnpfFarField> far, double fnpf_dt);
+  SurfaceFeedback& feedback() { return feedback_; }
+
+  // One coupled step (Fig. 2); returns the SPH dt. Throws UnstableError from either model.
+  double step();
+
+  double time() const { return flume_.time(); }
+  double fnpf_time() const { return t_fnpf_; }
+  long fnpf_steps() const { return fnpf_steps_; }
+  bool multi_rate() const { return fnpf_dt_ > 0.0; }
+  // wall time: the SPH step (its open boundaries included), the FNPF steps, and the
+  // exchange (feedback sampling and the far field's records)
+  const Stopwatch& sph_timer() const { return t_sph_; }
+  const Stopwatch& fnpf_timer() const { return t_fnpf_watch_; }
+  const Stopwatch& exchange_timer() const { return t_exchange_; }
+
+ private:
+  void advance_fnpf(double dt);  // step 7, with the feedback gathered since the last one
+
+  sph::Flume& flume_;
+  std::vector<fnpf::Tank*> tanks_;
+  std::shared_ptr<FnpfFarField> far_;
+  SurfaceFeedback feedback_;
+  double fnpf_dt_;
+  double t_fnpf_ = 0.0, last_sph_dt_ = 0.0;
+  long fnpf_steps_ = 0;
+  Stopwatch t_sph_, t_fnpf_watch_, t_exchange_;
+};
+
+}  // namespace hywave::coupling

@@ -1,0 +1,173 @@
+// Two-way SPH-FNPF coupling (paper §4.2.4, §4.3, Fig. 2): the FNPF far field in time
+// between FNPF states, the FNPF coupling zone driven by the SPH surface (P21, P32), and
+// coupled still water end to end.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/simulation.hpp"
+#include "coupling/fnpf_far_field.hpp"
+#include "fnpf/tank.hpp"
+#include "io/case.hpp"
+
+using namespace hywave;
+
+namespace {
+
+// A walled tank of one wavelength with a linear standing wave, kh = 1
+std::unique_ptr<fnpf::Tank> standing_tank(double A) {
+  fnpf::TankConfig c;
+  c.x_min = 0;
+  c.x_max = 2 * M_PI;
+  c.nx = 65;
+  c.nz = 9;
+  c.solver.tolerance = 1e-12;
+  auto tank = std::make_unique<fnpf::Tank>(c, [](double) { return 1.0; }, 0.0);
+  std::vector<double> eta(c.nx), phi(c.nx, 0.0);
+  for (int i = 0; i < c.nx; ++i) eta[i] = A * std::cos(tank->grid().x(i));
+  tank->set_state(eta, phi);
+  return tank;
+}
+
+}  // namespace
+
+TEST(FnpfFarField, LinearInTimeBetweenTwoStatesAndExtrapolatedPastTheNewest) {
+  auto tank = standing_tank(1e-3);
+  coupling::FnpfFarField far({tank.get()});
+  const double x = 1.3, z = -0.4, dt = 0.05;
+  far.record(0.0);
+  const double e0 = tank->eta_at(x);
+  double u0, w0;
+  tank->velocity_at(x, z, u0, w0);
+  tank->step(0.0, dt);
+  far.record(dt);
+  const double e1 = tank->eta_at(x);
+  double u1, w1;
+  tank->velocity_at(x, z, u1, w1);
+  ASSERT_GT(std::abs(e1 - e0), 1e-6);  // the state moved: the test can tell
+  ASSERT_GT(std::abs(w1 - w0), 1e-6);
+  for (double th : {0.0, 0.3, 1.0, 1.5}) {
+    const double t = th * dt;
+    EXPECT_NEAR(far.eta(x, t), e0 + th * (e1 - e0), 1e-14);
+    const auto v = far.velocity(x, z, t);
+    EXPECT_NEAR(v.u, u0 + th * (u1 - u0), 1e-13);
+    EXPECT_NEAR(v.w, w0 + th * (w1 - w0), 1e-13);
+  }
+  // at most one interval past the newest state
+  EXPECT_NEAR(far.eta(x, 10 * dt), e0 + 2 * (e1 - e0), 1e-14);
+}
+
+TEST(FnpfFarField, KinematicsAreThoseOfTheStateNotOfTheLastRungeKuttaStage) {
+  // after a step, w at the surface of the state must satisfy the kinematic condition's
+  // linearisation d eta/dt = w at the nodes to the time-stepping accuracy: compare the
+  // velocity of the recorded state with the one solved afresh from (eta, phi_s)
+  auto tank = standing_tank(1e-4);
+  tank->step(0.0, 0.1);
+  fnpf::Tank::Kinematics k = tank->kinematics(0.1);
+  auto fresh = standing_tank(1e-4);
+  fresh->set_state(tank->eta(), tank->phi_s());
+  const auto& w_fresh = fresh->nodal_w();
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t q = 0; q < w_fresh.size(); ++q) {
+    worst = std::max(worst, std::abs(k.w[q] - w_fresh[q]));
+    scale = std::max(scale, std::abs(w_fresh[q]));
+  }
+  EXPECT_LT(worst, 1e-8 * scale + 1e-14);
+}
+
+TEST(CouplingZone, FnpfSurfaceFollowsTheSphSurfaceWithTheSphBlendWeight) {
+  // A still tank whose coupling zone [4, 6] is fed a raised SPH surface eta^S = 1 mm with
+  // w^S = 0. gamma = 1 - alpha_r: 1 at L_a = 4 (FNPF), 0 at L_b = 6 (SPH). After one step
+  // eta at L_b is eta^S exactly, at L_a it is the FNPF's own, and between the weight
+  // orders the blend.
+  fnpf::TankConfig c;
+  c.x_min = 0;
+  c.x_max = 6;
+  c.nx = 121;
+  c.nz = 8;
+  fnpf::Tank tank(c, [](double) { return 0.5; }, 0.0);
+  tank.set_state(std::vector<double>(c.nx, 0.0), std::vector<double>(c.nx, 0.0));
+  fnpf::RelaxationZone z;
+  z.x_min = 4.0;
+  z.x_max = 6.0;
+  z.kind = "coupling";
+  z.interior_at_max = false;
+  z.weight = [](double x) {  // 1 - alpha_r of (P20), chi = |x - L_b| / (L_b - L_a)
+    const double chi = std::abs(x - 6.0) / 2.0;
+    return (std::exp(std::pow(chi, 3.5)) - 1.0) / (std::exp(1.0) - 1.0);
+  };
+  tank.add_zone(z);
+  const auto& zone = tank.zones()[0];
+  ASSERT_EQ(zone.nodes.size(), 41u);
+  EXPECT_NEAR(zone.gamma.front(), 1.0, 1e-14);
+  EXPECT_NEAR(zone.gamma.back(), 0.0, 1e-14);
+  const double eta_s = 1e-3;
+  tank.set_feedback(0, std::vector<double>(41, eta_s), std::vector<double>(41, 0.0));
+  const double V0 = tank.volume();
+  tank.step(0.0, 0.01);
+  EXPECT_NEAR(tank.eta()[120], eta_s, 1e-12);
+  EXPECT_LT(std::abs(tank.eta()[80]), 1e-5);
+  EXPECT_GT(tank.eta()[110], tank.eta()[90]);
+  // the volume the zone brought in is on the ledger
+  EXPECT_NEAR(tank.volume() - V0, tank.relaxation_inflow(), 1e-9);
+  EXPECT_GT(tank.relaxation_inflow(), 0.1 * eta_s);
+}
+
+TEST(TwoWay, CoupledStillWaterStaysStill) {
+  // The FNPF over [0, 4] m, the SPH over [2, 5] m, coupled through [2, 3] m, 1.5 s at
+  // dx = 0.05 (cases/verification/coupled_still_water.yaml over 20 s is the validation).
+  const io::Case c = io::read_case_text(R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 5.0}
+time: {end: 1.5}
+fnpf: {domains: [{x_min: 0.0, x_max: 4.0, nx: 81, nz: 6}], order: 4}
+sph: {x_min: 2.0, x_max: 5.0, dx: 0.05, kernel: gaussian}
+coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}]}
+gauges: [{name: g1, x: 1.0}, {name: g4, x: 4.5}]
+output: {gauges_every: 0.5}
+)", "inline");
+  const std::string out = ::testing::TempDir() + "/hywave_two_way_still";
+  Simulation sim(c);
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.progress = false;
+  opt.threads = 2;
+  sim.run(opt);
+  nlohmann::json s;
+  std::ifstream(out + "/summary.json") >> s;
+  EXPECT_EQ(s["status"], "completed");
+  // the FNPF gauge (x = 1 m) over the run
+  std::ifstream g(out + "/gauges.csv");
+  std::string line;
+  std::getline(g, line);
+  double eta_max = 0.0, sph_max = 0.0;
+  int rows = 0;
+  while (std::getline(g, line)) {
+    std::stringstream ss(line);
+    std::string t, g1, g4;
+    std::getline(ss, t, ',');
+    std::getline(ss, g1, ',');
+    std::getline(ss, g4, ',');
+    eta_max = std::max(eta_max, std::abs(std::stod(g1)));
+    sph_max = std::max(sph_max, std::abs(std::stod(g4)));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  // The SPH settles by about 1 mm at this coarse dx (H/dx = 10 layers); the FNPF may
+  // receive that motion through the coupling zone but must not amplify it.
+  EXPECT_LT(eta_max, sph_max);
+  EXPECT_LT(sph_max, 2e-3);
+  EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
+  EXPECT_LT(std::abs(s["mass_by_model"]["sph"]["relative_error"].get<double>()), 1e-10);
+  // the FNPF's ledger (with the coupling zone's eta relaxation and w~ flux) to the level at
+  // which its finite differences keep a closed tank's volume (Conservation test: 1e-6)
+  EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
+  EXPECT_LT(std::abs(s["mass"]["relative_error"].get<double>()), 1e-3);
+  // one dt: the FNPF took every SPH step
+  EXPECT_EQ(s["fnpf"]["steps"].get<long>(), s["steps"].get<long>());
+}
