@@ -537,3 +537,22 @@ TEST(CaseReaderOverrides, BadValuesAndUnknownKeysFromSetNameSet) {
 }
 
 }  // namespace
+
+TEST(CaseChecks, SphDomainMustBeAWholeNumberOfParticleSpacingsNextToAWall) {
+  // 7 m at dx = 0.03 leaves the last column 0.025 m (not dx/2) off the right wall
+  const std::string base = R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0, x_max: 12}
+time: {end: 1}
+sph: {x_min: 5.0, x_max: 12.0, dx: 0.03}
+)";
+  const auto ds = problems_of_text(base);
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "sph.dx");
+  EXPECT_NE(ds[0].message.find("sph.x_max = 11.99"), std::string::npos) << dump(ds);
+  EXPECT_NO_THROW(read_case_text(base, "t.yaml", {{"sph.dx", "0.025"}}));
+  // an open right end has no wall to fit
+  EXPECT_NO_THROW(read_case_text(
+      base + "coupling: {source: still, regions: [{x_min: 11, x_max: 12}]}\n", "t.yaml"));
+}

@@ -36,29 +36,41 @@ std::unique_ptr<fnpf::Tank> standing_tank(double A) {
 }  // namespace
 
 TEST(FnpfFarField, LinearInTimeBetweenTwoStatesAndExtrapolatedPastTheNewest) {
+  // The far field blends the two newest FNPF states node by node: eta is exactly linear in
+  // time anywhere, the velocity exactly at the nodes, and elsewhere to within the change
+  // of the sigma mapping between the states (relative 1e-5 for this amplitude).
   auto tank = standing_tank(1e-3);
   coupling::FnpfFarField far({tank.get()});
-  const double x = 1.3, z = -0.4, dt = 0.05;
+  const int node = 21;
+  const double xn = tank->grid().x(node), x = 1.3, z = -0.4, dt = 0.05;
   far.record(0.0);
-  const double e0 = tank->eta_at(x);
+  const auto k0 = tank->kinematics(0.0);
   double u0, w0;
   tank->velocity_at(x, z, u0, w0);
   tank->step(0.0, dt);
   far.record(dt);
-  const double e1 = tank->eta_at(x);
+  const auto k1 = tank->kinematics(dt);
   double u1, w1;
   tank->velocity_at(x, z, u1, w1);
-  ASSERT_GT(std::abs(e1 - e0), 1e-6);  // the state moved: the test can tell
+  const int nz = tank->grid().nz, top = node * nz + nz - 1;  // the surface node
+  ASSERT_GT(std::abs(k1.eta[node] - k0.eta[node]), 1e-6);  // the state moved: the test can tell
   ASSERT_GT(std::abs(w1 - w0), 1e-6);
   for (double th : {0.0, 0.3, 1.0, 1.5}) {
     const double t = th * dt;
-    EXPECT_NEAR(far.eta(x, t), e0 + th * (e1 - e0), 1e-14);
+    EXPECT_NEAR(far.eta(x, t), (1 - th) * tank->eta_at(x, k0.eta) + th * tank->eta_at(x, k1.eta),
+                1e-15);
+    const double eta_n = (1 - th) * k0.eta[node] + th * k1.eta[node];
+    EXPECT_NEAR(far.eta(xn, t), eta_n, 1e-15);
+    const auto vs = far.velocity(xn, eta_n, t);  // at the surface node
+    EXPECT_NEAR(vs.u, (1 - th) * k0.u[top] + th * k1.u[top], 1e-15);
+    EXPECT_NEAR(vs.w, (1 - th) * k0.w[top] + th * k1.w[top], 1e-15);
     const auto v = far.velocity(x, z, t);
-    EXPECT_NEAR(v.u, u0 + th * (u1 - u0), 1e-13);
-    EXPECT_NEAR(v.w, w0 + th * (w1 - w0), 1e-13);
+    EXPECT_NEAR(v.u, u0 + th * (u1 - u0), 1e-5 * std::max(std::abs(u0), std::abs(u1)));
+    EXPECT_NEAR(v.w, w0 + th * (w1 - w0), 1e-5 * std::max(std::abs(w0), std::abs(w1)));
   }
   // at most one interval past the newest state
-  EXPECT_NEAR(far.eta(x, 10 * dt), e0 + 2 * (e1 - e0), 1e-14);
+  EXPECT_NEAR(far.eta(x, 10 * dt), far.eta(x, 2 * dt), 1e-15);
+  EXPECT_NEAR(far.eta(x, 2 * dt), 2 * tank->eta_at(x, k1.eta) - tank->eta_at(x, k0.eta), 1e-15);
 }
 
 TEST(FnpfFarField, KinematicsAreThoseOfTheStateNotOfTheLastRungeKuttaStage) {

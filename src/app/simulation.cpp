@@ -165,7 +165,9 @@ struct Simulation::Impl {
                                        "still}); the waves come in through the generation zone");
     auto far = std::make_shared<coupling::FnpfFarField>(ctanks);
     const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
-    two_way = std::make_unique<coupling::TwoWayCoupling>(*flume, mtanks, far, fnpf_dt);  // records t = 0
+    const double smoothing = c.coupling.feedback_smoothing >= 0 ? c.coupling.feedback_smoothing
+                                                                 : c.sph.h_over_dx * c.sph.dx;
+    two_way = std::make_unique<coupling::TwoWayCoupling>(*flume, mtanks, far, fnpf_dt, smoothing);  // records t = 0
     open = coupling::attach_open_boundaries(c, *flume, layout, far);
     for (auto& k : tanks)
       for (std::size_t z = 0; z < k->zones().size(); ++z)
@@ -174,10 +176,16 @@ struct Simulation::Impl {
 
   // The FNPF coupling zone of an open end: the region [L_a, L_b] itself, weighted
   // gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (DESIGN §4).
-  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau) {
+  // Where the FNPF domain reaches past L_b into the SPH's fluid zone, the zone extends to
+  // the domain's end with gamma = 0 there: the SPH is the solution over its fluid zone, and
+  // an FNPF stretch left free between a node slaved to the SPH and the wall would ring.
+  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau,
+                                     const fnpf::Tank& tank) {
     fnpf::RelaxationZone rz;
     rz.x_min = std::min(g.x_open, g.x_fluid);
     rz.x_max = std::max(g.x_open, g.x_fluid);
+    if (g.side > 0) rz.x_max = std::max(rz.x_max, std::min(tank.config().x_max, c.sph.x_max));
+    else rz.x_min = std::min(rz.x_min, std::max(tank.config().x_min, c.sph.x_min));
     rz.kind = "coupling";
     rz.beta = beta;
     rz.tau = tau;
@@ -239,7 +247,7 @@ struct Simulation::Impl {
                                        "each region makes its own)",
                                        z.x_min, z.x_max));
         end_has_zone[e] = true;
-        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time));
+        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time, tank));
         continue;
       }
       fnpf::RelaxationZone rz;
@@ -270,7 +278,7 @@ struct Simulation::Impl {
       if (d < 0)
         throw InputError("coupling.regions",
                          fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
-      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, 0.0));
+      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, 0.0, *tanks[d]));
     }
     for (auto& tank : tanks) {
       const int nx = tank->grid().nx;

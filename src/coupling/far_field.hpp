@@ -20,6 +20,9 @@ class FarField {
   // Velocity at (x, z); z above eta(x, t) is evaluated as given (wave theories extend
   // smoothly a little above the surface; the SPH asks there only within dx of it).
   virtual waves::Velocity velocity(double x, double z, double t) const = 0;
+  // After prepare(t), eta and velocity at that t may be called from several threads at
+  // once (a far field that caches per time fills its cache here).
+  virtual void prepare(double /*t*/) const {}
   // SPH -> far field feedback (paper §4.2.4: eta^S and w~^S over the coupling zone).
   // One-way far fields ignore it.
   virtual void feedback(double /*x*/, double /*eta_sph*/, double /*w_sph*/, double /*t*/) {}

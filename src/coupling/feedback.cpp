@@ -1,6 +1,7 @@
 #include "coupling/feedback.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hywave::coupling {
 
@@ -44,6 +45,23 @@ void SurfaceFeedback::accumulate(const sph::Flume& flume, double dt) {
   }
 }
 
+void SurfaceFeedback::smooth(const Zone& z, std::vector<double>& v) const {
+  if (!(smoothing_ > 0.0) || v.size() < 3) return;
+  const std::vector<double> src = v;
+  const double inv2s2 = 0.5 / (smoothing_ * smoothing_), reach = 3.0 * smoothing_;
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    double s = 0.0, ws = 0.0;
+    for (std::size_t q = 0; q < v.size(); ++q) {
+      const double d = z.x[q] - z.x[n];
+      if (std::abs(d) > reach) continue;
+      const double wq = std::exp(-d * d * inv2s2);
+      s += wq * src[q];
+      ws += wq;
+    }
+    v[n] = s / ws;
+  }
+}
+
 void SurfaceFeedback::deliver() {
   for (Zone& z : zones_) {
     if (z.weight > 0.0) {
@@ -52,9 +70,14 @@ void SurfaceFeedback::deliver() {
         eta[n] = z.eta_sum[n] / z.weight;
         w[n] = z.w_sum[n] / z.weight;
       }
+      smooth(z, eta);
+      smooth(z, w);
       z.tank->set_feedback(z.zone, eta, w);
-    } else {
-      z.tank->set_feedback(z.zone, z.eta_last, z.w_last);  // no SPH step since the last
+    } else {  // no SPH step since the last delivery
+      std::vector<double> eta = z.eta_last, w = z.w_last;
+      smooth(z, eta);
+      smooth(z, w);
+      z.tank->set_feedback(z.zone, eta, w);
     }
     std::fill(z.eta_sum.begin(), z.eta_sum.end(), 0.0);
     std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);

@@ -14,6 +14,9 @@ namespace hywave::coupling {
 
 class SurfaceFeedback {
  public:
+  // smoothing: standard deviation [m] of a Gaussian filter applied along each zone's nodes
+  // to the means before they are delivered (0: none); renormalised at the zone's ends.
+  explicit SurfaceFeedback(double smoothing = 0.0) : smoothing_(smoothing) {}
   // Feeds zone `zone` (a coupling zone) of `tank`; samples the flume now, so that a first
   // FNPF step before any SPH step has data.
   void add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Flume& flume);
@@ -34,6 +37,8 @@ class SurfaceFeedback {
     double weight = 0.0;
   };
   void sample(Zone& z, const sph::Flume& flume);
+  void smooth(const Zone& z, std::vector<double>& v) const;
+  double smoothing_;
   std::vector<Zone> zones_;
   std::size_t dry_ = 0;
 };

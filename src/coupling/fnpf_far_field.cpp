@@ -16,6 +16,29 @@ void FnpfFarField::record(double t) {
   older_ = std::move(newer_);
   newer_.clear();
   for (const fnpf::Tank* k : tanks_) newer_.push_back(k->kinematics(t));
+  at_.resize(tanks_.size());
+  at_valid_.assign(tanks_.size(), 0);
+}
+
+const fnpf::Tank::Kinematics& FnpfFarField::state_at(int k, double t) const {
+  if (newer_.empty()) throw std::logic_error("FnpfFarField: no state recorded");
+  if (older_.empty()) return newer_[k];
+  fnpf::Tank::Kinematics& a = at_[k];
+  if (at_valid_[k] && a.t == t) return a;
+  const double th = theta(t);
+  const auto& o = older_[k];
+  const auto& n = newer_[k];
+  auto blend = [th](const std::vector<double>& x0, const std::vector<double>& x1,
+                    std::vector<double>& out) {
+    out.resize(x1.size());
+    for (std::size_t q = 0; q < x1.size(); ++q) out[q] = (1.0 - th) * x0[q] + th * x1[q];
+  };
+  blend(o.eta, n.eta, a.eta);
+  blend(o.u, n.u, a.u);
+  blend(o.w, n.w, a.w);
+  a.t = t;
+  at_valid_[k] = 1;
+  return a;
 }
 
 double FnpfFarField::theta(double t) const {
@@ -31,25 +54,20 @@ int FnpfFarField::tank_of(double x) const {
       "the SPH asked the FNPF far field at x = {} m, outside every FNPF domain", x));
 }
 
+void FnpfFarField::prepare(double t) const {
+  for (std::size_t k = 0; k < tanks_.size(); ++k) state_at(static_cast<int>(k), t);
+}
+
 double FnpfFarField::eta(double x, double t) const {
-  if (newer_.empty()) throw std::logic_error("FnpfFarField: no state recorded");
   const int k = tank_of(x);
-  const double th = theta(t);
-  const double e1 = tanks_[k]->eta_at(x, newer_[k].eta);
-  if (older_.empty()) return e1;
-  return (1.0 - th) * tanks_[k]->eta_at(x, older_[k].eta) + th * e1;
+  return tanks_[k]->eta_at(x, state_at(k, t).eta);  // linear in eta: exactly the blend
 }
 
 waves::Velocity FnpfFarField::velocity(double x, double z, double t) const {
-  if (newer_.empty()) throw std::logic_error("FnpfFarField: no state recorded");
   const int k = tank_of(x);
-  const double th = theta(t);
   waves::Velocity v;
-  tanks_[k]->velocity_at(x, z, newer_[k], v.u, v.w);
-  if (older_.empty()) return v;
-  waves::Velocity o;
-  tanks_[k]->velocity_at(x, z, older_[k], o.u, o.w);
-  return {(1.0 - th) * o.u + th * v.u, (1.0 - th) * o.w + th * v.w};
+  tanks_[k]->velocity_at(x, z, state_at(k, t), v.u, v.w);
+  return v;
 }
 
 }  // namespace hywave::coupling

@@ -18,11 +18,16 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
   const std::size_t ncol = static_cast<std::size_t>(std::ceil(geo_.relaxation_length() / dx));
   std::vector<std::size_t> top(ncol, P.size());
   const std::size_t n = P.size();
+  far_.prepare(t);  // then concurrent queries at t are safe
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
     const double a = geo_.alpha(P.x[i]);
     const waves::Velocity v = far_.velocity(P.x[i], P.z[i], t);
     P.u[i] = a * P.u[i] + (1.0 - a) * v.u;  // (P21) on u_x
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
     const long c = static_cast<long>(std::floor((P.x[i] - lo) / dx));
     if (c < 0 || c >= static_cast<long>(ncol)) continue;
     std::size_t& tc = top[static_cast<std::size_t>(c)];

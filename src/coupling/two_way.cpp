@@ -5,8 +5,13 @@
 namespace hywave::coupling {
 
 TwoWayCoupling::TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
-                               std::shared_ptr<FnpfFarField> far, double fnpf_dt)
-    : flume_(flume), tanks_(std::move(tanks)), far_(std::move(far)), fnpf_dt_(fnpf_dt) {
+                               std::shared_ptr<FnpfFarField> far, double fnpf_dt,
+                               double feedback_smoothing)
+    : flume_(flume),
+      tanks_(std::move(tanks)),
+      far_(std::move(far)),
+      feedback_(feedback_smoothing),
+      fnpf_dt_(fnpf_dt) {
   if (!far_ || tanks_.empty()) throw std::invalid_argument("TwoWayCoupling: no FNPF");
   t_fnpf_ = flume_.time();
   far_->record(t_fnpf_);

@@ -84,6 +84,16 @@ Tank::Tank(const TankConfig& cfg, const std::function<double(double)>& depth, do
   px_.assign(nx, 0.0);
   halo_.assign(cols, 0.0);
   if (cfg.filter_every > 0) sg_weights_ = savitzky_golay(cfg.filter_half_width, cfg.filter_order);
+  // Lagrange denominators of the (up to) 5 sigma levels from each j0, for velocity_at
+  const int r = std::min(5, grid_.nz);
+  sigma_inv_den_.assign(static_cast<std::size_t>(grid_.nz) * 5, 0.0);
+  for (int j0 = 0; j0 + r <= grid_.nz; ++j0)
+    for (int m = 0; m < r; ++m) {
+      double den = 1.0;
+      for (int q = 0; q < r; ++q)
+        if (q != m) den *= grid_.sigma[j0 + m] - grid_.sigma[j0 + q];
+      sigma_inv_den_[static_cast<std::size_t>(j0) * 5 + m] = 1.0 / den;
+    }
 }
 
 void Tank::add_zone(RelaxationZone z) {
@@ -279,12 +289,16 @@ void Tank::check_state(double t) const {
 void Tank::stencil5(double x, int& i0, double w[5]) const {
   // nodes i0..i0+4 around x (indices may fall outside; the caller maps them); Lagrange
   // weights in the node-index coordinate s
+  // on unit-spaced nodes the denominators prod_{m != k} (k - m) are 24, -6, 4, -6, 24
+  static constexpr double inv_den[5] = {1.0 / 24, -1.0 / 6, 1.0 / 4, -1.0 / 6, 1.0 / 24};
   const double s = (x - grid_.x_min) / grid_.dx;
   i0 = static_cast<int>(std::floor(s + 0.5)) - 2;
+  double d[5];
+  for (int m = 0; m < 5; ++m) d[m] = s - (i0 + m);
   for (int k = 0; k < 5; ++k) {
-    double l = 1.0;
+    double l = inv_den[k];
     for (int m = 0; m < 5; ++m)
-      if (m != k) l *= (s - (i0 + m)) / static_cast<double>(k - m);
+      if (m != k) l *= d[m];
     w[k] = l;
   }
 }
@@ -343,11 +357,13 @@ void Tank::sample_velocity(double x, double z, const double* eta, const double* 
   int j0 = 0;
   while (j0 + 1 < nz && grid_.sigma[j0 + 1] <= sig) ++j0;
   j0 = std::clamp(j0 - (r - 1) / 2, 0, nz - r);
-  double ws[5];
+  double ws[5], d[5];
+  for (int q = 0; q < r; ++q) d[q] = sig - grid_.sigma[j0 + q];
+  const double* inv_den = &sigma_inv_den_[static_cast<std::size_t>(j0) * 5];
   for (int m = 0; m < r; ++m) {
-    double l = 1.0;
+    double l = inv_den[m];
     for (int q = 0; q < r; ++q)
-      if (q != m) l *= (sig - grid_.sigma[j0 + q]) / (grid_.sigma[j0 + m] - grid_.sigma[j0 + q]);
+      if (q != m) l *= d[q];
     ws[m] = l;
   }
   // Mirror images across a wall change the sign of u (odd in x) but not of w.

@@ -114,6 +114,7 @@ class Tank {
   // RK4 work
   std::vector<double> k_eta_[4], k_phi_[4], e_tmp_, p_tmp_, w_s_, ex_, px_, halo_;
   std::vector<double> sg_weights_;
+  std::vector<double> sigma_inv_den_;  // 1 / prod (sigma_m - sigma_q) per window start j0
   // Phi of each RK4 stage at the last two steps: the initial guess of a stage is their
   // linear extrapolation in time, which roughly halves the GMRES iterations per solve.
   std::vector<double> phi_prev_[4], phi_prev2_[4];

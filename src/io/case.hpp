@@ -77,6 +77,11 @@ struct CouplingSettings {
   // start-up ramp of the analytic far field (s); < 0: the waves' ramp_time (theory), none
   // for still water and the current
   double ramp_time = -1.0;
+  // Gaussian smoothing length (standard deviation, m) of the SPH surface data fed back to
+  // the FNPF along its coupling zone; < 0 (not given): the SPH smoothing length h. The
+  // particles' disorder puts grid-scale noise on eta^S and w~^S, which the FNPF (no
+  // dissipation) would accumulate; at sigma = h a 2 m wave loses 0.1 % of its height.
+  double feedback_smoothing = -1.0;
 };
 
 struct Gauge {

@@ -231,6 +231,7 @@ void read_coupling(MapReader& r, Case& c) {
     m->error("regions", "needs at least one coupling region {x_min, x_max}");
   m->number("beta", p.beta, Bounds::gt(0));
   m->number("ramp_time", p.ramp_time, Bounds::ge(0));
+  m->number("feedback_smoothing", p.feedback_smoothing, Bounds::ge(0));
 }
 
 void read_points(MapReader& r, Case& c) {
