@@ -1,20 +1,32 @@
-# hywave demo: a coarse regular-wave flume (FNPF), second-order Stokes waves
-# H = 0.1 m, T = 2 s in 0.66 m of water, generated at the left, absorbed at the right.
-# `make demo` runs it and plots the gauges against theory (out/demo/gauges.png).
+# hywave demo: a coarse coupled flume. Second-order Stokes waves H = 0.1 m, T = 2 s in
+# 0.66 m of water are generated in the FNPF (0-13 m) and enter the SPH (10-20 m) through
+# the coupling region 10-13 m; the SPH ends in a 4 m sponge and a wall. SPH waves this
+# coarse (H/dx = 2.5) lose height quickly: the demo shows the machinery, the validation
+# cases (cases/paper/) the accuracy. `make demo` runs it and plots the gauges against
+# theory (out/demo/gauges.png); fields for ParaView in out/demo/fields/ (sph.pvd, fnpf.pvd).
 name: demo
 water_depth: 0.66
-tank: {x_min: 0.0, x_max: 30.0}
-time: {end: 24.0, dt: 0.02}
+tank: {x_min: 0.0, x_max: 20.0}
+time: {end: 20.0, dt: auto, cfl: 0.25}
 waves: {type: stokes2, height: 0.1, period: 2.0, ramp_time: 4.0}
 fnpf:
-  domains: [{x_min: 0.0, x_max: 30.0, nx: 601, nz: 8}]
+  domains: [{x_min: 0.0, x_max: 13.0, nx: 261, nz: 8}]
   order: 6
   relaxation_zones:
     - {x_min: 0.0, x_max: 4.0, kind: generate}
-    - {x_min: 25.0, x_max: 30.0, kind: absorb}
+  time_step: 0.02
+sph:
+  x_min: 10.0
+  x_max: 20.0
+  dx: 0.04
+  kernel: wendland_c2
+  damping_zones: [{x_min: 16.0, x_max: 20.0}]
+coupling:
+  source: fnpf
+  regions: [{x_min: 10.0, x_max: 13.0}]
 gauges:
   - {name: g6, x: 6.0}
+  - {name: g9, x: 9.0}
   - {name: g12, x: 12.0}
-  - {name: g18, x: 18.0}
-  - {name: g24, x: 24.0}
+  - {name: g14, x: 14.0}
 output: {gauges_every: 0.02, fields_every: 1.0}

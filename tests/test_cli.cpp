@@ -59,21 +59,26 @@ TEST(Cli, BadSetOverrideExitsTwo) {
 }
 
 TEST(Cli, ShortRunWritesTheContractOutputs) {
+  // the demo is a coupled flume: both models' fields, the gauges and the timers per model
   const std::string out = "/tmp/hywave_cli_demo";
   std::filesystem::remove_all(out);
   const Result r = run("run --quiet " + src("cases/demo.yaml") + " --out " + out +
-                       " --set time.end=1.0 --set fnpf.domains.0.nx=151 --set output.fields_every=0.5");
+                       " --set time.end=0.2 --set output.fields_every=0.1");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"gauges.csv", "theory.csv", "summary.json", "log.txt", "fields/fnpf.pvd",
-                        "fields/fnpf_000000.vtu"})
+                        "fields/fnpf_000000.vtu", "fields/sph.pvd", "fields/sph_000000.vtu"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   std::ifstream g(out + "/gauges.csv");
   std::string header;
   std::getline(g, header);
-  EXPECT_EQ(header, "t,g6,g12,g18,g24");
+  EXPECT_EQ(header, "t,g6,g9,g12,g14");
   int rows = 0;
   for (std::string line; std::getline(g, line);) ++rows;
-  EXPECT_EQ(rows, 51);  // t = 0 ... 1.0 every 0.02 s
+  EXPECT_EQ(rows, 11);  // t = 0 ... 0.2 every 0.02 s
+  std::ifstream sj(out + "/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(sj)), std::istreambuf_iterator<char>());
+  for (const char* key : {"\"sph\":", "\"fnpf\":", "\"coupling\":", "\"output\":", "\"mass_by_model\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
 }
 
 TEST(Cli, UnstableRunExitsThreeAndKeepsOutputs) {

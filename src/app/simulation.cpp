@@ -278,7 +278,7 @@ struct Simulation::Impl {
       if (d < 0)
         throw InputError("coupling.regions",
                          fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
-      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, 0.0, *tanks[d]));
+      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time, *tanks[d]));
     }
     for (auto& tank : tanks) {
       const int nx = tank->grid().nx;

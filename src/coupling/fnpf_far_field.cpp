@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 namespace hywave::coupling {
 
 FnpfFarField::FnpfFarField(std::vector<const fnpf::Tank*> tanks) : tanks_(std::move(tanks)) {
@@ -50,8 +52,10 @@ double FnpfFarField::theta(double t) const {
 int FnpfFarField::tank_of(double x) const {
   for (std::size_t k = 0; k < tanks_.size(); ++k)
     if (tanks_[k]->contains(x)) return static_cast<int>(k);
-  throw std::out_of_range(fmt::format(
-      "the SPH asked the FNPF far field at x = {} m, outside every FNPF domain", x));
+  throw UnstableError("an open-boundary particle left the FNPF far field", 0.0,
+                      fmt::format("x = {} m, outside every FNPF domain", x),
+                      "a smaller time step (time.cfl), or a finer SPH resolution near the open "
+                      "boundary");
 }
 
 void FnpfFarField::prepare(double t) const {

@@ -82,6 +82,9 @@ struct CouplingSettings {
   // particles' disorder puts grid-scale noise on eta^S and w~^S, which the FNPF (no
   // dissipation) would accumulate; at sigma = h a 2 m wave loses 0.1 % of its height.
   double feedback_smoothing = -1.0;
+  // Relaxation time [s] of the FNPF coupling zones made from the regions (and the default
+  // of explicit ones): < 0 (not given): T/10 (0.2 s without waves).
+  double relaxation_time = -1.0;
 };
 
 struct Gauge {

@@ -232,6 +232,7 @@ void read_coupling(MapReader& r, Case& c) {
   m->number("beta", p.beta, Bounds::gt(0));
   m->number("ramp_time", p.ramp_time, Bounds::ge(0));
   m->number("feedback_smoothing", p.feedback_smoothing, Bounds::ge(0));
+  m->number("relaxation_time", p.relaxation_time, Bounds::ge(0));
 }
 
 void read_points(MapReader& r, Case& c) {
@@ -304,12 +305,18 @@ double Case::max_depth(double x0, double x1) const {
 namespace {
 // Defaults that depend on other keys (documented in docs/case-format.md).
 void resolve_relaxation_defaults(Case& c) {
-  if (!c.fnpf) return;
   const double T = c.waves ? (c.waves->type == "jonswap" ? c.waves->tp : c.waves->period) : 0.0;
+  // coupling zones: a relaxation at the rate (1 - gamma)/tau, tau = T/10 (docs/theory.md:
+  // gamma once per step slaved the FNPF surface to the SPH's within a few steps over the
+  // whole zone, and the two models rang against each other at 2 omega)
+  if (c.coupling.relaxation_time < 0) c.coupling.relaxation_time = T > 0 ? 0.1 * T : 0.2;
+  if (!c.fnpf) return;
   for (auto& z : c.fnpf->relaxation_zones) {
     const bool absorb = z.kind == "absorb";
     if (z.beta <= 0) z.beta = absorb ? 2.0 : 3.5;
-    if (z.relaxation_time < 0) z.relaxation_time = absorb ? (T > 0 ? 0.1 * T : 0.2) : 0.0;
+    if (z.relaxation_time < 0)
+      z.relaxation_time = absorb ? (T > 0 ? 0.1 * T : 0.2)
+                                 : (z.kind == "coupling" ? c.coupling.relaxation_time : 0.0);
   }
 }
 }  // namespace
