@@ -3,6 +3,8 @@
 # directory under runs/validate/ (kept; a case whose summary.json says "completed" is not
 # run again, so an interrupted validation resumes), then the metrics and the figures.
 # Run it in the background on a shared machine:  nohup make validate > validate.log &
+# A subset: CASES="coupled_still wall_coupled" make validate (names as below); the coupled
+# regular case at another resolution: DX=0.01 (the paper's case 1) make validate.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/hywave
@@ -10,8 +12,11 @@ OUT=${OUT:-runs/validate}
 PY=/usr/bin/python3
 mkdir -p "$OUT" docs/figures
 
+CASES=${CASES:-}
+DX=${DX:-0.02}
 run_case() {  # name case [--set ...]
   local name=$1 case=$2; shift 2
+  if [ -n "$CASES" ] && [[ " $CASES " != *" $name "* ]]; then return; fi
   if grep -q '"status": "completed"' "$OUT/$name/summary.json" 2>/dev/null; then
     echo "validate: $name already done"; return
   fi
@@ -35,6 +40,14 @@ run_case open_still cases/verification/open_still_water.yaml
 run_case open_current cases/verification/open_uniform_current.yaml
 run_case c11_dx02 cases/paper/regular_case11_sph.yaml --set sph.dx=0.02 --set sph.kernel=wendland_c2 --set time.end=26 --set output.fields_every=2
 run_case open_dx02 cases/paper/regular_sph_open.yaml --set time.end=26
+# two-way coupling (issue 5): still water, the wall (against FNPF-only), the regular case
+# at DX (case 6 at 0.02, case 1 at 0.01), multi-rate against one dt on the demo flume
+run_case coupled_still cases/verification/coupled_still_water.yaml
+run_case wall_fnpf cases/verification/two_way_wall_fnpf.yaml
+run_case wall_coupled cases/verification/two_way_wall_coupled.yaml
+run_case regular_coupled_dx$DX cases/paper/regular_case6_coupled.yaml --set sph.dx=$DX
+run_case demo_mr cases/demo.yaml
+run_case demo_same cases/demo.yaml --set fnpf.time_step=same
 
 cat "$OUT/convergence.txt"
 G=$(seq -f 'r%02g' 0 40 | paste -sd,)
@@ -51,4 +64,16 @@ for g in g_1L g25; do $PY tools/wavemetrics.py "$OUT/c11_dx02" --gauge $g --peri
 for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/open_dx02" --gauge $g --period 2.0 --window 18 26; done
 $PY tools/open_interfaces.py "$OUT/open_dx02" --interfaces 15.0,19.6 --interior 25.0 --h 0.0266 \
     --depth 0.66 --png docs/figures/open_interfaces.png
+have() { [ -f "$OUT/$1/gauges.csv" ]; }
+if have coupled_still; then $PY tools/open_metrics.py "$OUT/coupled_still" --depth 0.66 --dx 0.03; fi
+if have wall_coupled && have wall_fnpf; then
+  $PY tools/two_way_compare.py "$OUT/wall_coupled" "$OUT/wall_fnpf" --height 0.05 \
+      --gauges g5,g5.5,g6,g6.5 --window 18 30 --png docs/figures/two_way_wall.png
+fi
+if have regular_coupled_dx$DX; then
+  for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0; done
+fi
+if have demo_mr && have demo_same; then
+  $PY tools/two_way_compare.py "$OUT/demo_mr" "$OUT/demo_same" --height 0.1 --gauges g6,g9,g12,g14
+fi
 echo "validate: done; update docs/validation.md with the figures above"
