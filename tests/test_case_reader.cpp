@@ -556,3 +556,22 @@ sph: {x_min: 5.0, x_max: 12.0, dx: 0.03}
   EXPECT_NO_THROW(read_case_text(
       base + "coupling: {source: still, regions: [{x_min: 11, x_max: 12}]}\n", "t.yaml"));
 }
+
+TEST(CaseChecks, FnpfDomainEndsWhereTheSphTakesOver) {
+  const std::string text = R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0, x_max: 5}
+time: {end: 1}
+fnpf: {domains: [{x_min: 0.0, x_max: 4.0, nx: 81, nz: 6}]}
+sph: {x_min: 2.0, x_max: 5.0, dx: 0.05}
+coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}]}
+)";
+  const auto ds = problems_of_text(text);
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "coupling.regions[0]");
+  EXPECT_NE(ds[0].message.find("must end at this coupling region's SPH side, x = 3"),
+            std::string::npos) << dump(ds);
+  EXPECT_NO_THROW(read_case_text(text, "t.yaml", {{"fnpf.domains.0.x_max", "3.0"},
+                                                  {"fnpf.domains.0.nx", "61"}}));
+}

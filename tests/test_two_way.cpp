@@ -130,14 +130,14 @@ TEST(CouplingZone, FnpfSurfaceFollowsTheSphSurfaceWithTheSphBlendWeight) {
 }
 
 TEST(TwoWay, CoupledStillWaterStaysStill) {
-  // The FNPF over [0, 4] m, the SPH over [2, 5] m, coupled through [2, 3] m, 1.5 s at
+  // The FNPF over [0, 3] m, the SPH over [2, 5] m, coupled through [2, 3] m, 1.5 s at
   // dx = 0.05 (cases/verification/coupled_still_water.yaml over 20 s is the validation).
   const io::Case c = io::read_case_text(R"(
 name: t
 water_depth: 0.5
 tank: {x_min: 0.0, x_max: 5.0}
 time: {end: 1.5}
-fnpf: {domains: [{x_min: 0.0, x_max: 4.0, nx: 81, nz: 6}], order: 4}
+fnpf: {domains: [{x_min: 0.0, x_max: 3.0, nx: 61, nz: 6}], order: 4}
 sph: {x_min: 2.0, x_max: 5.0, dx: 0.05, kernel: gaussian}
 coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}]}
 gauges: [{name: g1, x: 1.0}, {name: g4, x: 4.5}]

@@ -1,4 +1,4 @@
-# Coupled still water (issue 5, DESIGN §6 verification): the FNPF over 0-8 m, the SPH over
+# Coupled still water (issue 5, DESIGN §6 verification): the FNPF over 0-7.5 m, the SPH over
 # 5-12.5 m, coupled two ways through the region 5.0-7.5 m (the SPH's open relaxation zone and
 # the FNPF's coupling zone). Nothing may move: FNPF |eta| <= 1e-4 m, SPH speeds <= 1 % of
 # sqrt(g d), and the mass ledger within 0.1 %.
@@ -7,7 +7,7 @@ water_depth: 0.66
 tank: {x_min: 0.0, x_max: 12.5}
 time: {end: 20.0, dt: auto, cfl: 0.25}
 fnpf:
-  domains: [{x_min: 0.0, x_max: 8.0, nx: 321, nz: 8, sides: walls}]
+  domains: [{x_min: 0.0, x_max: 7.5, nx: 301, nz: 8, sides: walls}]
   order: 6
   time_step: same
 sph:

@@ -1,6 +1,6 @@
 # Two-way coupling (issue 5): waves generated in the FNPF (0-10 m) run into the SPH (8-11 m)
 # and reflect off the wall at 11 m; the reflected waves travel back out through the
-# coupling region (8.0-9.6 m) into the FNPF, where the partial standing wave at the gauges
+# coupling region (8.0-10.0 m) into the FNPF, where the partial standing wave at the gauges
 # 5-6.5 m must match the FNPF-only run with the same wall (two_way_wall_fnpf.yaml) within
 # 5 % of H. The generation zone absorbs what comes back (it relaxes to the incident wave).
 #   tools/two_way_compare.py OUT_COUPLED OUT_FNPF --height 0.05
@@ -22,7 +22,7 @@ sph:
   kernel: wendland_c2
 coupling:
   source: fnpf
-  regions: [{x_min: 8.0, x_max: 9.6}]
+  regions: [{x_min: 8.0, x_max: 10.0}]
 gauges: [{name: g5, x: 5.0}, {name: g5.5, x: 5.5}, {name: g6, x: 6.0}, {name: g6.5, x: 6.5},
          {name: g9, x: 9.0}, {name: g10.5, x: 10.5}]
 output: {gauges_every: 0.01, fields_every: 2.0}

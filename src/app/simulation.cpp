@@ -176,16 +176,11 @@ struct Simulation::Impl {
 
   // The FNPF coupling zone of an open end: the region [L_a, L_b] itself, weighted
   // gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (DESIGN §4).
-  // Where the FNPF domain reaches past L_b into the SPH's fluid zone, the zone extends to
-  // the domain's end with gamma = 0 there: the SPH is the solution over its fluid zone, and
-  // an FNPF stretch left free between a node slaved to the SPH and the wall would ring.
-  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau,
-                                     const fnpf::Tank& tank) {
+  // The FNPF domain ends at L_b (io/case_checks.cpp), so the zone ends at its wall.
+  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau) {
     fnpf::RelaxationZone rz;
     rz.x_min = std::min(g.x_open, g.x_fluid);
     rz.x_max = std::max(g.x_open, g.x_fluid);
-    if (g.side > 0) rz.x_max = std::max(rz.x_max, std::min(tank.config().x_max, c.sph.x_max));
-    else rz.x_min = std::min(rz.x_min, std::max(tank.config().x_min, c.sph.x_min));
     rz.kind = "coupling";
     rz.beta = beta;
     rz.tau = tau;
@@ -247,7 +242,7 @@ struct Simulation::Impl {
                                        "each region makes its own)",
                                        z.x_min, z.x_max));
         end_has_zone[e] = true;
-        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time, tank));
+        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time));
         continue;
       }
       fnpf::RelaxationZone rz;
@@ -278,7 +273,7 @@ struct Simulation::Impl {
       if (d < 0)
         throw InputError("coupling.regions",
                          fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
-      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time, *tanks[d]));
+      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time));
     }
     for (auto& tank : tanks) {
       const int nx = tank->grid().nx;

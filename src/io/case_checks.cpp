@@ -215,6 +215,21 @@ class Checker {
                             [&](const Span& d) { return inside(r, d); }))
         rd_.error(p, fmt::format("coupling region {} is not inside an FNPF domain ({})", show(r),
                                  show_all(domains_)));
+      else if (k.source == "fnpf" && c_.fnpf && domains_ok_ && sph_ok_) {
+        // the FNPF domain ends where the SPH takes over, at L_b (the paper's layouts): an
+        // FNPF stretch beyond it, under the SPH's fluid zone, rang against its wall and
+        // blew up (docs/theory.md)
+        const bool left = std::abs(r.lo - sph_.lo) <= 1e-9 * std::max(1.0, sph_.hi - sph_.lo);
+        for (const auto& d : domains_) {
+          if (!inside(r, d)) continue;
+          const double end = left ? d.hi : d.lo, lb = left ? r.hi : r.lo;
+          if (std::abs(end - lb) > eps_)
+            rd_.error(p, fmt::format("the FNPF domain {} must end at this coupling region's SPH "
+                                     "side, x = {} (L_b), where the SPH takes over; it ends at {}",
+                                     show(d), lb, end));
+          break;
+        }
+      }
     }
   }
 
