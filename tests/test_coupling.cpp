@@ -194,7 +194,8 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::relaxation) continue;
     const double a = left_end().alpha(P.x[i]);
-    ASSERT_NEAR(P.u[i], a * 0.05 + (1.0 - a) * 0.2, 1e-14);  // (P21)
+    // (P21), alpha_r from the end's table: within 2e-8 of (P20)
+    ASSERT_NEAR(P.u[i], a * 0.05 + (1.0 - a) * 0.2, 2e-8 * 0.15);
   }
   // the raised particle is removed; the lowered column gets one particle dx above its top
   EXPECT_EQ(L.surface_removed, 1);

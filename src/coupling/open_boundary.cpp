@@ -39,6 +39,21 @@ OpenEnd::OpenEnd(OpenEndGeometry geo, const OpenBoundarySettings& s,
   z_bed_open_ = bed_(geo_.x_open);
   const long n = std::max(1L, static_cast<long>(std::ceil((s_.z_top - z_bed_outer_) / s_.dx)));
   m_s_.assign(static_cast<std::size_t>(n), 0.0);
+  // alpha_r tabulated across the relaxation zone (P20 costs a pow and an exp; the blend
+  // asks for it at every relaxation particle every step); linear interpolation error
+  // below 2e-8 at 16384 intervals (h^2/8 max alpha'', alpha'' <= 33 per unit chi^2)
+  alpha_table_.resize(kAlphaTable + 1);
+  for (int k = 0; k <= kAlphaTable; ++k)
+    alpha_table_[k] = geo_.alpha(geo_.x_open + geo_.side * geo_.relaxation_length() * k / kAlphaTable);
+}
+
+double OpenEnd::alpha(double x) const {
+  const double s = (geo_.xi(x) - geo_.open_width()) / geo_.relaxation_length() * kAlphaTable;
+  if (s <= 0.0) return 0.0;
+  if (s >= kAlphaTable) return 1.0;
+  const int k = static_cast<int>(s);
+  const double f = s - k;
+  return (1.0 - f) * alpha_table_[k] + f * alpha_table_[k + 1];
 }
 
 double OpenEnd::rho_at(double z, double eta) const {

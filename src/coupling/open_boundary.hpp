@@ -120,6 +120,10 @@ class OpenEnd {
   void give_to_segments(double z, double m);
   // hydrostatic SPH density at depth below the surface eta (as the initial lattice)
   double rho_at(double z, double eta) const;
+  // geo_.alpha(x) from a table (the hot loop of relax())
+  double alpha(double x) const;
+  static constexpr int kAlphaTable = 16384;
+  std::vector<double> alpha_table_;
 
   OpenEndGeometry geo_;
   OpenBoundarySettings s_;

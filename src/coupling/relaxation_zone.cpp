@@ -22,7 +22,7 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
-    const double a = geo_.alpha(P.x[i]);
+    const double a = alpha(P.x[i]);
     const waves::Velocity v = far_.velocity(P.x[i], P.z[i], t);
     P.u[i] = a * P.u[i] + (1.0 - a) * v.u;  // (P21) on u_x
   }
@@ -41,7 +41,7 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
     const std::size_t i = top[c];
     if (i == P.size()) continue;
     const double eta_s = P.z[i] + 0.5 * dx;
-    const double a = geo_.alpha(P.x[i]);
+    const double a = alpha(P.x[i]);
     const double eta_t = a * eta_s + (1.0 - a) * far_.eta(P.x[i], t);  // (P21) on eta
     // For an addition the surface is the highest of this and the two neighbouring columns:
     // particles drifting through the fixed columns leave a column without its top-row

@@ -14,6 +14,7 @@ TwoWayCoupling::TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks
       fnpf_dt_(fnpf_dt) {
   if (!far_ || tanks_.empty()) throw std::invalid_argument("TwoWayCoupling: no FNPF");
   t_fnpf_ = flume_.time();
+  last_feedback_ = t_fnpf_;
   far_->record(t_fnpf_);
 }
 
@@ -30,9 +31,14 @@ double TwoWayCoupling::step() {
     dt = flume_.step();  // 1-5: the open boundaries run in the step's after-step hook
   }
   last_sph_dt_ = dt;
-  {
+  // 6: every step with one dt; multi-rate: about 8 samples per FNPF step, each weighted
+  // by the time since the last (the surface scan per node costs as much as the rest of
+  // the exchange, and the FNPF sees only the mean)
+  const double now = flume_.time();
+  if (!multi_rate() || now - last_feedback_ >= 0.125 * fnpf_dt_ - 1e-12 * (1.0 + now)) {
     ScopedTimer st(t_exchange_);
-    feedback_.accumulate(flume_, dt);  // 6
+    feedback_.accumulate(flume_, now - last_feedback_);
+    last_feedback_ = now;
   }
   if (!multi_rate()) advance_fnpf(dt);  // 7
   return dt;

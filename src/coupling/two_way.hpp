@@ -11,8 +11,8 @@
 // right after it, so the SPH step from t sees the FNPF at t (extrapolated in time to the
 // step's mid-point and end from the last two FNPF states). Multi-rate: the FNPF runs at
 // its own, larger dt, kept ahead of the SPH; the SPH's boundary data are interpolated in
-// time between the two newest FNPF states and the feedback is the mean over the SPH steps
-// of the previous FNPF step.
+// time between the two newest FNPF states and the feedback is the mean over the previous
+// FNPF step (sampled about 8 times per FNPF step).
 #include <memory>
 #include <vector>
 
@@ -54,7 +54,7 @@ class TwoWayCoupling {
   std::shared_ptr<FnpfFarField> far_;
   SurfaceFeedback feedback_;
   double fnpf_dt_;
-  double t_fnpf_ = 0.0, last_sph_dt_ = 0.0;
+  double t_fnpf_ = 0.0, last_sph_dt_ = 0.0, last_feedback_ = 0.0;
   long fnpf_steps_ = 0;
   Stopwatch t_sph_, t_fnpf_watch_, t_exchange_;
 };

@@ -366,18 +366,24 @@ void Tank::sample_velocity(double x, double z, const double* eta, const double* 
       if (q != m) l *= d[q];
     ws[m] = l;
   }
-  // Mirror images across a wall change the sign of u (odd in x) but not of w.
-  u = 0.0;
-  w = 0.0;
+  // Mirror images across a wall change the sign of u (odd in x) but not of w. (Sums in
+  // locals: through the references the compiler must store at every term.)
+  double su = 0.0, sw = 0.0;
   for (int k = 0; k < 5; ++k) {
     const int q = i0 + k;
     const double usign = (!cfg_.periodic && (q < 0 || q > nx - 1)) ? -1.0 : 1.0;
+    const double* Uc = U + cols[k] * nz + j0;
+    const double* Wc = W + cols[k] * nz + j0;
+    double cu = 0.0, cw = 0.0;
     for (int m = 0; m < r; ++m) {
-      const int idx = cols[k] * nz + j0 + m;
-      u += wxs[k] * ws[m] * usign * U[idx];
-      w += wxs[k] * ws[m] * W[idx];
+      cu += ws[m] * Uc[m];
+      cw += ws[m] * Wc[m];
     }
+    su += wxs[k] * usign * cu;
+    sw += wxs[k] * cw;
   }
+  u = su;
+  w = sw;
 }
 
 double Tank::volume() const {
