@@ -1,12 +1,12 @@
 # hywave demo: a coarse coupled flume. Second-order Stokes waves H = 0.1 m, T = 2 s in
-# 0.66 m of water are generated in the FNPF (0-13 m) and enter the SPH (10-20 m) through
+# 0.66 m of water are generated in the FNPF (0-13 m) and enter the SPH (10-19.9 m) through
 # the coupling region 10-13 m; the SPH ends in a 4 m sponge and a wall. SPH waves this
-# coarse (H/dx = 2.5) lose height quickly: the demo shows the machinery, the validation
+# coarse (H/dx = 3) lose height quickly: the demo shows the machinery, the validation
 # cases (cases/paper/) the accuracy. `make demo` runs it and plots the gauges against
 # theory (out/demo/gauges.png); fields for ParaView in out/demo/fields/ (sph.pvd, fnpf.pvd).
 name: demo
 water_depth: 0.66
-tank: {x_min: 0.0, x_max: 20.0}
+tank: {x_min: 0.0, x_max: 19.9}
 time: {end: 20.0, dt: auto, cfl: 0.25}
 waves: {type: stokes2, height: 0.1, period: 2.0, ramp_time: 4.0}
 fnpf:
@@ -17,10 +17,10 @@ fnpf:
   time_step: 0.02
 sph:
   x_min: 10.0
-  x_max: 20.0
-  dx: 0.04
+  x_max: 19.9
+  dx: 0.033
   kernel: wendland_c2
-  damping_zones: [{x_min: 16.0, x_max: 20.0}]
+  damping_zones: [{x_min: 16.0, x_max: 19.9}]
 coupling:
   source: fnpf
   regions: [{x_min: 10.0, x_max: 13.0}]

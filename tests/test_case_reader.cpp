@@ -75,7 +75,7 @@ name: regular_wave_case1
 gravity: 9.80
 density: 1025.0
 bathymetry:
-  points: [[0, -0.66], [10, -0.66], [20, -0.33], [40, -0.33]]
+  points: [[0, -0.66], [10, -0.66], [20, -0.34], [40, -0.34]]
   smoothing: 0.2
 tank: {x_min: 0.0, x_max: 40.0}
 time: {end: 30.0, dt: 0.001, cfl: 0.2}
@@ -273,10 +273,10 @@ TEST(CaseReader, BedIsFlatOrPiecewiseLinear) {
   EXPECT_DOUBLE_EQ(flat.bed(3.0), -0.5);
   const Case c = read_case_text(kFullCase, "full.yaml");
   EXPECT_DOUBLE_EQ(c.bed(5.0), -0.66);
-  EXPECT_NEAR(c.bed(15.0), -0.495, 1e-12);  // halfway down the slope 10..20
-  EXPECT_DOUBLE_EQ(c.bed(30.0), -0.33);
+  EXPECT_NEAR(c.bed(15.0), -0.5, 1e-12);  // halfway down the slope 10..20
+  EXPECT_DOUBLE_EQ(c.bed(30.0), -0.34);
   EXPECT_DOUBLE_EQ(c.bed(-1.0), -0.66);  // constant beyond the points
-  EXPECT_DOUBLE_EQ(c.bed(45.0), -0.33);
+  EXPECT_DOUBLE_EQ(c.bed(45.0), -0.34);
 }
 
 // ---------------------------------------------------------------- cases/invalid
@@ -542,7 +542,7 @@ TEST(CaseChecks, SphDomainMustBeAWholeNumberOfParticleSpacingsNextToAWall) {
   // 7 m at dx = 0.03 leaves the last column 0.025 m (not dx/2) off the right wall
   const std::string base = R"(
 name: t
-water_depth: 0.5
+water_depth: 0.6
 tank: {x_min: 0, x_max: 12}
 time: {end: 1}
 sph: {x_min: 5.0, x_max: 12.0, dx: 0.03}
@@ -555,6 +555,10 @@ sph: {x_min: 5.0, x_max: 12.0, dx: 0.03}
   // an open right end has no wall to fit
   EXPECT_NO_THROW(read_case_text(
       base + "coupling: {source: still, regions: [{x_min: 11, x_max: 12}]}\n", "t.yaml"));
+  // the depth too: 0.5 m is 16.67 spacings of 0.03 m, and the water would stand high
+  const auto dd = problems_of_text(base, {{"water_depth", "0.5"}, {"sph.x_max", "11.99"}});
+  ASSERT_EQ(dd.size(), 1u) << dump(dd);
+  EXPECT_NE(dd[0].message.find("still-water depth 0.5 m"), std::string::npos) << dump(dd);
 }
 
 TEST(CaseChecks, FnpfDomainEndsWhereTheSphTakesOver) {

@@ -72,12 +72,12 @@ void SurfaceFeedback::deliver() {
       }
       smooth(z, eta);
       smooth(z, w);
-      z.tank->set_feedback(z.zone, eta, w);
+      z.tank->set_feedback(z.zone, eta, with_w_ ? w : std::vector<double>{});
     } else {  // no SPH step since the last delivery
       std::vector<double> eta = z.eta_last, w = z.w_last;
       smooth(z, eta);
       smooth(z, w);
-      z.tank->set_feedback(z.zone, eta, w);
+      z.tank->set_feedback(z.zone, eta, with_w_ ? w : std::vector<double>{});
     }
     std::fill(z.eta_sum.begin(), z.eta_sum.end(), 0.0);
     std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);

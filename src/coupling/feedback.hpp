@@ -16,7 +16,9 @@ class SurfaceFeedback {
  public:
   // smoothing: standard deviation [m] of a Gaussian filter applied along each zone's nodes
   // to the means before they are delivered (0: none); renormalised at the zone's ends.
-  explicit SurfaceFeedback(double smoothing = 0.0) : smoothing_(smoothing) {}
+  // with_w: also w~^S (P32), blended into the kinematic condition; false: eta^S only.
+  explicit SurfaceFeedback(double smoothing = 0.0, bool with_w = true)
+      : smoothing_(smoothing), with_w_(with_w) {}
   // Feeds zone `zone` (a coupling zone) of `tank`; samples the flume now, so that a first
   // FNPF step before any SPH step has data.
   void add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Flume& flume);
@@ -39,6 +41,7 @@ class SurfaceFeedback {
   void sample(Zone& z, const sph::Flume& flume);
   void smooth(const Zone& z, std::vector<double>& v) const;
   double smoothing_;
+  bool with_w_;
   std::vector<Zone> zones_;
   std::size_t dry_ = 0;
 };

@@ -30,7 +30,8 @@ class TwoWayCoupling {
   // must be the one the flume's open boundaries sample, built over `tanks`.
   // feedback_smoothing: SurfaceFeedback's filter length [m].
   TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
-                 std::shared_ptr<FnpfFarField> far, double fnpf_dt, double feedback_smoothing);
+                 std::shared_ptr<FnpfFarField> far, double fnpf_dt, double feedback_smoothing,
+                 bool feedback_w);
   SurfaceFeedback& feedback() { return feedback_; }
 
   // One coupled step (Fig. 2); returns the SPH dt. Throws UnstableError from either model.

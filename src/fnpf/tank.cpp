@@ -114,7 +114,8 @@ void Tank::add_zone(RelaxationZone z) {
 void Tank::set_feedback(std::size_t zone, const std::vector<double>& eta_s,
                         const std::vector<double>& w_s) {
   RelaxationZone& z = zones_.at(zone);
-  if (z.kind != "coupling" || eta_s.size() != z.nodes.size() || w_s.size() != z.nodes.size())
+  if (z.kind != "coupling" || eta_s.size() != z.nodes.size() ||
+      (!w_s.empty() && w_s.size() != z.nodes.size()))
     throw std::invalid_argument("Tank::set_feedback: not a coupling zone, or wrong node count");
   z.eta_feedback = eta_s;
   z.w_feedback = w_s;
@@ -183,7 +184,7 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
   // adds through (P6) goes on the ledger (step())
   blend_flux_ = 0.0;
   for (const RelaxationZone& z : zones_) {
-    if (z.kind != "coupling" || !z.has_feedback) continue;
+    if (z.kind != "coupling" || !z.has_feedback || z.w_feedback.empty()) continue;
     for (std::size_t n = 0; n < z.nodes.size(); ++n) {
       const int i = z.nodes[n];
       const double w_new = z.gamma[n] * w_s_[i] + (1.0 - z.gamma[n]) * z.w_feedback[n];

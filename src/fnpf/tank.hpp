@@ -36,7 +36,8 @@ class Tank {
   Tank(const TankConfig& cfg, const std::function<double(double)>& depth, double bed_smoothing);
 
   void add_zone(RelaxationZone zone);
-  // Coupling zone `zone` (index in zones()): the SPH surface data at its nodes (P32).
+  // Coupling zone `zone` (index in zones()): the SPH surface data at its nodes (P32);
+  // w_s empty: eta only (the FNPF's own w~ in the kinematic condition).
   void set_feedback(std::size_t zone, const std::vector<double>& eta_s,
                     const std::vector<double>& w_s);
   // Initial surface state; Phi is solved from it.

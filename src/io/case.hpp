@@ -85,6 +85,10 @@ struct CouplingSettings {
   // Relaxation time [s] of the FNPF coupling zones made from the regions (and the default
   // of explicit ones): < 0 (not given): T/10 (0.2 s without waves).
   double relaxation_time = -1.0;
+  // What the FNPF receives (paper §4.2.4): eta (eta^S, relaxed into its coupling zone) |
+  // eta_w (also w~^S (P32) blended into the kinematic condition, the paper's; it made the
+  // FNPF blow up at its wall at L_b here: docs/theory.md).
+  std::string feedback = "eta";
 };
 
 struct Gauge {

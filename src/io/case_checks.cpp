@@ -162,6 +162,19 @@ class Checker {
         std::any_of(c_.coupling.regions.begin(), c_.coupling.regions.end(),
                     [&](const auto& r) { return std::abs(r[1] - d.hi) <= tol; });
     const bool right_wet = !(c_.initial == "water_column" && c_.column_x_max < d.hi - s.dx);
+    // the lattice's rows start dx/2 above the deepest bed: unless that depth is a whole
+    // number of dx, the top row is not dx/2 below z = 0 and the SPH still-water level is off
+    // by up to dx/2 (the demo at dx = 0.04 in 0.66 m stood 2 cm high)
+    if (clean("sph.dx") && s.dx > 0 && clean("water_depth") && clean("bathymetry")) {
+      const double depth = c_.max_depth(d.lo, d.hi), n = depth / s.dx;
+      const long nr = std::max(1L, std::lround(n));
+      if (depth > 0 && std::abs(n - static_cast<double>(nr)) > 1e-6 * std::max(1.0, n))
+        rd_.error("sph.dx", fmt::format("the still-water depth {} m over the SPH domain is {:.4f} "
+                                        "particle spacings dx = {}: it must be a whole number of "
+                                        "them, or the SPH's still-water level is off by up to "
+                                        "dx/2; use dx = {:.6g}",
+                                        depth, n, s.dx, depth / nr));
+    }
     if (clean("sph.dx") && s.dx > 0 && !right_open && right_wet) {
       const double n = (d.hi - d.lo) / s.dx;
       const long nr = std::max(1L, std::lround(n));
@@ -219,13 +232,21 @@ class Checker {
         // the FNPF domain ends where the SPH takes over, at L_b (the paper's layouts): an
         // FNPF stretch beyond it, under the SPH's fluid zone, rang against its wall and
         // blew up (docs/theory.md)
+        // ... unless it goes on to an absorbing zone at its end
         const bool left = std::abs(r.lo - sph_.lo) <= 1e-9 * std::max(1.0, sph_.hi - sph_.lo);
         for (const auto& d : domains_) {
           if (!inside(r, d)) continue;
           const double end = left ? d.hi : d.lo, lb = left ? r.hi : r.lo;
-          if (std::abs(end - lb) > eps_)
+          const bool absorbed = std::any_of(
+              c_.fnpf->relaxation_zones.begin(), c_.fnpf->relaxation_zones.end(),
+              [&](const RelaxationZone& z) {
+                return z.kind == "absorb" && std::abs((left ? z.x_max : z.x_min) - end) <= eps_ &&
+                       (left ? z.x_min >= lb - eps_ : z.x_max <= lb + eps_);
+              });
+          if (std::abs(end - lb) > eps_ && !absorbed)
             rd_.error(p, fmt::format("the FNPF domain {} must end at this coupling region's SPH "
-                                     "side, x = {} (L_b), where the SPH takes over; it ends at {}",
+                                     "side, x = {} (L_b), where the SPH takes over, or go on to "
+                                     "an absorb zone at its end; it ends at {}",
                                      show(d), lb, end));
           break;
         }
