@@ -543,7 +543,14 @@ void Simulation::run(const RunOptions& opt) {
   }
   const double wall = wall_now() - wall0;
   if (status != "completed") {
-    write_fields(t);  // FNPF: the last good state; SPH: the state where it failed
+    // FNPF: the last good state; SPH and coupled: the state where it failed (which may be
+    // too broken to write: the FNPF's kinematics need a solve; the run's failure is what
+    // is reported either way)
+    try {
+      write_fields(t);
+    } catch (const std::exception& e) {
+      m.log << "could not write the fields of the failed state: " << e.what() << "\n";
+    }
   } else if (c.fields_every > 0 && std::abs(t - (next_field - c.fields_every)) > eps) {
     write_fields(t);  // the final state
   }

@@ -139,7 +139,7 @@ void Tank::solve_present() const {
   if (phi_present_) return;
   solver_->set_surface(eta_.data());
   if (!solver_->solve(phi_s_.data(), Phi_))  // from the last stage's Phi: a close guess
-    throw UnstableError("the Laplace solver (GMRES) did not converge on the updated state", 0.0,
+    throw UnstableError("the Laplace solver (GMRES) did not converge on the updated state", t_,
                         fmt::format("FNPF domain [{}, {}] m", cfg_.x_min, cfg_.x_max),
                         "a smaller time step, fnpf.filter (Savitzky-Golay), or a finer grid");
   phi_present_ = true;
@@ -228,6 +228,7 @@ void Tank::step(double t, double dt) {
   phi_present_ = false;
   history_ = std::min(history_ + 1, 2);
   if (cfg_.filter_every > 0 && steps_ % cfg_.filter_every == 0) filter();
+  t_ = t + dt;
   relax(t + dt, dt);
   check_state(t + dt);
   kin_valid_ = false;

@@ -123,6 +123,7 @@ class Tank {
   mutable std::vector<double> u_nodes_, w_nodes_;
   mutable bool kin_valid_ = false;
   double relax_inflow_ = 0.0;
+  double t_ = 0.0;           // time of the present state (for messages)
   double blend_flux_ = 0.0;  // volume flux of the coupling zones' w~ blend in the last rhs()
   long steps_ = 0;
 };
