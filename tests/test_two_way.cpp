@@ -183,3 +183,35 @@ output: {gauges_every: 0.5}
   // one dt: the FNPF took every SPH step
   EXPECT_EQ(s["fnpf"]["steps"].get<long>(), s["steps"].get<long>());
 }
+
+TEST(TwoWay, MultiRateStepsTheFnpfAtItsOwnDtAheadOfTheSph) {
+  // the still-water flume above, the FNPF at dt = 0.02 s: 1.5 s take 75 FNPF steps (the
+  // FNPF is kept one step ahead of the SPH: 76), the SPH hundreds, and nothing moves
+  const io::Case c = io::read_case_text(R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 5.0}
+time: {end: 1.5}
+fnpf: {domains: [{x_min: 0.0, x_max: 3.0, nx: 61, nz: 6}], order: 4, time_step: 0.02}
+sph: {x_min: 2.0, x_max: 5.0, dx: 0.05, kernel: gaussian}
+coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}]}
+gauges: [{name: g1, x: 1.0}]
+output: {gauges_every: 0.5}
+)", "inline");
+  const std::string out = ::testing::TempDir() + "/hywave_two_way_multirate";
+  Simulation sim(c);
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.progress = false;
+  opt.threads = 2;
+  sim.run(opt);
+  nlohmann::json s;
+  std::ifstream(out + "/summary.json") >> s;
+  EXPECT_EQ(s["status"], "completed");
+  const long fsteps = s["fnpf"]["steps"].get<long>();
+  EXPECT_GE(fsteps, 75);
+  EXPECT_LE(fsteps, 76);
+  EXPECT_GT(s["steps"].get<long>(), 10 * fsteps);
+  EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
+  EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
+}
