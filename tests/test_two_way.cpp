@@ -33,6 +33,19 @@ std::unique_ptr<fnpf::Tank> standing_tank(double A) {
   return tank;
 }
 
+// Runs a case into `out` (two threads, quiet); its summary.json.
+nlohmann::json run_and_summarise(const io::Case& c, const std::string& out) {
+  Simulation sim(c);
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.progress = false;
+  opt.threads = 2;
+  sim.run(opt);
+  nlohmann::json s;
+  std::ifstream(out + "/summary.json") >> s;
+  return s;
+}
+
 }  // namespace
 
 TEST(FnpfFarField, LinearInTimeBetweenTwoStatesAndExtrapolatedPastTheNewest) {
@@ -144,14 +157,7 @@ gauges: [{name: g1, x: 1.0}, {name: g4, x: 4.5}]
 output: {gauges_every: 0.5}
 )", "inline");
   const std::string out = ::testing::TempDir() + "/hywave_two_way_still";
-  Simulation sim(c);
-  RunOptions opt;
-  opt.out_dir = out;
-  opt.progress = false;
-  opt.threads = 2;
-  sim.run(opt);
-  nlohmann::json s;
-  std::ifstream(out + "/summary.json") >> s;
+  const nlohmann::json s = run_and_summarise(c, out);
   EXPECT_EQ(s["status"], "completed");
   // the FNPF gauge (x = 1 m) over the run
   std::ifstream g(out + "/gauges.csv");
@@ -199,14 +205,7 @@ gauges: [{name: g1, x: 1.0}]
 output: {gauges_every: 0.5}
 )", "inline");
   const std::string out = ::testing::TempDir() + "/hywave_two_way_multirate";
-  Simulation sim(c);
-  RunOptions opt;
-  opt.out_dir = out;
-  opt.progress = false;
-  opt.threads = 2;
-  sim.run(opt);
-  nlohmann::json s;
-  std::ifstream(out + "/summary.json") >> s;
+  const nlohmann::json s = run_and_summarise(c, out);
   EXPECT_EQ(s["status"], "completed");
   const long fsteps = s["fnpf"]["steps"].get<long>();
   EXPECT_GE(fsteps, 75);
