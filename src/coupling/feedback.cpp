@@ -64,21 +64,16 @@ void SurfaceFeedback::smooth(const Zone& z, std::vector<double>& v) const {
 
 void SurfaceFeedback::deliver() {
   for (Zone& z : zones_) {
-    if (z.weight > 0.0) {
-      std::vector<double> eta(z.x.size()), w(z.x.size());
+    // the mean since the last delivery; without an SPH step since, the last sample
+    std::vector<double> eta = z.eta_last, w = z.w_last;
+    if (z.weight > 0.0)
       for (std::size_t n = 0; n < z.x.size(); ++n) {
         eta[n] = z.eta_sum[n] / z.weight;
         w[n] = z.w_sum[n] / z.weight;
       }
-      smooth(z, eta);
-      smooth(z, w);
-      z.tank->set_feedback(z.zone, eta, with_w_ ? w : std::vector<double>{});
-    } else {  // no SPH step since the last delivery
-      std::vector<double> eta = z.eta_last, w = z.w_last;
-      smooth(z, eta);
-      smooth(z, w);
-      z.tank->set_feedback(z.zone, eta, with_w_ ? w : std::vector<double>{});
-    }
+    smooth(z, eta);
+    if (with_w_) smooth(z, w);
+    z.tank->set_feedback(z.zone, eta, with_w_ ? w : std::vector<double>{});
     std::fill(z.eta_sum.begin(), z.eta_sum.end(), 0.0);
     std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);
     z.weight = 0.0;
