@@ -44,7 +44,11 @@ target_link_libraries(hywave_tests PRIVATE hywave_lib GTest::gtest GTest::gtest_
 target_compile_definitions(hywave_tests PRIVATE HYWAVE_EXE="$<TARGET_FILE:hywave>")
 add_dependencies(hywave_tests hywave)
 include(GoogleTest)
-gtest_discover_tests(hywave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# ctest runs two tests at once (make test: -j 2); each test gets one OpenMP
+# thread, since two 2-thread teams on two cores spin against each other and
+# ran 10-100x slower (CI timed out on it).
+gtest_discover_tests(hywave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+  ENVIRONMENT OMP_NUM_THREADS=1)
 
 # one executable per bench/*.cpp: bench_fnpf.cpp -> hywave_bench_fnpf
 file(GLOB HYWAVE_BENCH CONFIGURE_DEPENDS bench/*.cpp)

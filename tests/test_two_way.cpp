@@ -33,13 +33,13 @@ std::unique_ptr<fnpf::Tank> standing_tank(double A) {
   return tank;
 }
 
-// Runs a case into `out` (two threads, quiet); its summary.json.
+// Runs a case into `out` (one thread: ctest runs two tests at once; quiet); its summary.json.
 nlohmann::json run_and_summarise(const io::Case& c, const std::string& out) {
   Simulation sim(c);
   RunOptions opt;
   opt.out_dir = out;
   opt.progress = false;
-  opt.threads = 2;
+  opt.threads = 1;
   sim.run(opt);
   nlohmann::json s;
   std::ifstream(out + "/summary.json") >> s;
