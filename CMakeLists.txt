@@ -49,6 +49,10 @@ include(GoogleTest)
 # ran 10-100x slower (CI timed out on it).
 gtest_discover_tests(hywave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
   ENVIRONMENT OMP_NUM_THREADS=1)
+# the post-processing tools (gauge metrics, bar and irregular comparisons) on synthetic
+# records whose answers are known
+add_test(NAME Tools.SelfTest COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/selftest.py)
+set_tests_properties(Tools.SelfTest PROPERTIES TIMEOUT 300)
 
 # one executable per bench/*.cpp: bench_fnpf.cpp -> hywave_bench_fnpf
 file(GLOB HYWAVE_BENCH CONFIGURE_DEPENDS bench/*.cpp)

@@ -3,6 +3,7 @@
 // coupled still water end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "app/simulation.hpp"
+#include "coupling/feedback.hpp"
 #include "coupling/fnpf_far_field.hpp"
 #include "fnpf/tank.hpp"
 #include "io/case.hpp"
@@ -140,6 +142,73 @@ TEST(CouplingZone, FnpfSurfaceFollowsTheSphSurfaceWithTheSphBlendWeight) {
   // the volume the zone brought in is on the ledger
   EXPECT_NEAR(tank.volume() - V0, tank.relaxation_inflow(), 1e-9);
   EXPECT_GT(tank.relaxation_inflow(), 0.1 * eta_s);
+}
+
+TEST(CouplingZone, SurfacePotentialFromTheSurfaceVelocityIsSecondOrder) {
+  // A linear wave A cos(kx) on depth h, kh = 1, kA = 0.1: phi = (g A/omega) cosh k(z + h) /
+  // cosh kh sin kx. The potential at the surface z = eta(x), phi_s(x) = phi(x, eta(x)),
+  // has d phi_s/dx = u + w eta_x exactly; integrating that from the sampled (eta, u, w)
+  // must give phi_s - phi_s(x_0) with an error falling as dx^2.
+  const double g = 9.81, h = 1.0, k = 1.0, A = 0.1;
+  const double omega = std::sqrt(g * k * std::tanh(k * h)), c = g * A / omega / std::cosh(k * h);
+  auto err = [&](int n) {
+    std::vector<double> x(n), eta(n), u(n), w(n), exact(n);
+    for (int q = 0; q < n; ++q) {
+      x[q] = 0.3 + 4.0 * q / (n - 1);
+      eta[q] = A * std::cos(k * x[q]);
+      const double z = eta[q];
+      u[q] = c * k * std::cosh(k * (z + h)) * std::cos(k * x[q]);
+      w[q] = c * k * std::sinh(k * (z + h)) * std::sin(k * x[q]);
+      exact[q] = c * std::cosh(k * (z + h)) * std::sin(k * x[q]);
+    }
+    const auto phi = coupling::SurfaceFeedback::surface_potential(x, eta, u, w);
+    double e = 0.0;
+    for (int q = 0; q < n; ++q) e = std::max(e, std::abs(phi[q] - (exact[q] - exact[0])));
+    return e;
+  };
+  const double e1 = err(41), e2 = err(81), e3 = err(161);
+  // the trapezoid's bound (L/12) dx^2 max|phi_s'''|, with a factor 2 for the centred eta_x
+  const double dx3 = 4.0 / 160;
+  EXPECT_LT(e3, 2.0 * (4.0 / 12.0) * dx3 * dx3 * c * k * k * k);
+  EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.15);
+  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.15);
+}
+
+TEST(CouplingZone, PotentialFeedbackRelaxesPhiUpToTheConstantTheFnpfFixes) {
+  // A still tank (phi_s = 0.2 everywhere, an arbitrary constant) whose coupling zone [4, 6]
+  // is fed phi~^S = 0.01 (x - 4)^2, known only up to a constant. After one step with
+  // tau = 0 (gamma applied once): at L_b (gamma = 0) phi_s = phi~^S + c, where c is the
+  // gamma-weighted mean of phi_s - phi~^S; at L_a (gamma = 1) phi_s is untouched.
+  fnpf::TankConfig c;
+  c.x_min = 0;
+  c.x_max = 6;
+  c.nx = 121;
+  c.nz = 8;
+  fnpf::Tank tank(c, [](double) { return 0.5; }, 0.0);
+  tank.set_state(std::vector<double>(c.nx, 0.0), std::vector<double>(c.nx, 0.2));
+  fnpf::RelaxationZone z;
+  z.x_min = 4.0;
+  z.x_max = 6.0;
+  z.kind = "coupling";
+  z.interior_at_max = false;
+  z.weight = [](double x) { return 1.0 - (x - 4.0) / 2.0; };
+  tank.add_zone(z);
+  const auto& zone = tank.zones()[0];
+  std::vector<double> phi_t(zone.nodes.size());
+  double s = 0.0, sg = 0.0;
+  for (std::size_t n = 0; n < phi_t.size(); ++n) {
+    const double x = tank.grid().x(zone.nodes[n]);
+    phi_t[n] = 0.01 * (x - 4.0) * (x - 4.0);
+    s += zone.gamma[n] * (0.2 - phi_t[n]);
+    sg += zone.gamma[n];
+  }
+  const double offset = s / sg;
+  tank.set_feedback(0, std::vector<double>(phi_t.size(), 0.0), {}, phi_t);
+  tank.step(0.0, 0.001);
+  // one short step of still water moves phi_s by O(dt * g * eta) = 0: the relaxation alone
+  EXPECT_NEAR(tank.phi_s()[120], phi_t.back() + offset, 1e-9);
+  EXPECT_NEAR(tank.phi_s()[80], 0.2, 1e-9);
+  EXPECT_NEAR(tank.phi_s()[100], 0.5 * 0.2 + 0.5 * (phi_t[20] + offset), 1e-9);
 }
 
 TEST(TwoWay, CoupledStillWaterStaysStill) {

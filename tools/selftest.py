@@ -12,6 +12,7 @@ them:
   * the measured bar records, shifted by a known time, as a fake run:
     shift recovered within 5 ms and nRMS ~ 0
   * plot_gauges.py writes a figure, and fails cleanly on missing/empty data
+  * an irregular sea 4 % too high and 0.1 s late: Hs ratio 1.04, r_max = 1 at lag 0.1 s
 Exits 1 when any check fails.
 """
 
@@ -261,6 +262,30 @@ def test_plot_gauges(work, stokes_dir):
         check_true("%s --help" % script, rc == 0 and "usage" in out)
 
 
+def test_irregular(work):
+    """irregular_compare.py: a known scale and lag of a random sea are recovered."""
+    import irregular_compare
+    rng = np.random.default_rng(3)
+    t = np.arange(0.0, 60.0, 0.01)
+    f = np.linspace(0.3, 1.2, 40)
+    amp = 0.01 * np.exp(-((f - 0.5) / 0.12) ** 2)
+    ph = rng.uniform(0, 2 * math.pi, f.size)
+    def sea(tt):
+        return np.sum(amp[:, None] * np.cos(2 * math.pi * f[:, None] * tt[None, :]
+                                            + ph[:, None]), axis=0)
+    run = os.path.join(work, "irregular")
+    write_run(run, t, {"g15": 1.04 * sea(t - 0.1)}, theory={"g15": sea(t)})
+    res, _ = irregular_compare.compare(run, "g15", (20.0, 60.0))
+    check("irregular: Hs ratio", res["hs_ratio"], 1.04, 0.002)
+    check("irregular: lag [s]", res["lag_s"], 0.1, 0.011)
+    check("irregular: r_max", res["r_max"], 1.0, 1e-3)
+    check_true("irregular: r(0) < r_max", res["r"] < res["r_max"])
+    rc, out, err = run_tool("irregular_compare.py", run, "--gauge", "g15",
+                            "--window", 20, 60)
+    check_true("irregular_compare.py runs and writes its figure",
+               rc == 0 and os.path.isfile(os.path.join(run, "irregular_g15.png")), err.strip())
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -272,6 +297,7 @@ def main():
         test_reflection(work)
         test_bar(work)
         test_plot_gauges(work, stokes_dir)
+        test_irregular(work)
     if FAILURES:
         print("\nselftest: %d check(s) FAILED: %s"
               % (len(FAILURES), "; ".join(FAILURES)))

@@ -167,8 +167,11 @@ struct Simulation::Impl {
     const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
     const double smoothing = c.coupling.feedback_smoothing >= 0 ? c.coupling.feedback_smoothing
                                                                  : c.sph.h_over_dx * c.sph.dx;
+    const auto kind = c.coupling.feedback == "eta_w"     ? coupling::FeedbackKind::eta_w
+                      : c.coupling.feedback == "eta_phi" ? coupling::FeedbackKind::eta_phi
+                                                         : coupling::FeedbackKind::eta;
     two_way = std::make_unique<coupling::TwoWayCoupling>(*flume, mtanks, far, fnpf_dt, smoothing,
-                                                         c.coupling.feedback == "eta_w");  // records t = 0
+                                                         kind);  // records t = 0
     open = coupling::attach_open_boundaries(c, *flume, layout, far);
     for (auto& k : tanks)
       for (std::size_t z = 0; z < k->zones().size(); ++z)

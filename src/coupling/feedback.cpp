@@ -14,8 +14,10 @@ void SurfaceFeedback::add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Fl
     z.x.push_back(tank.grid().x(i));
     z.eta_last.push_back(tank.eta()[i]);
   }
+  z.u_last.assign(z.x.size(), 0.0);
   z.w_last.assign(z.x.size(), 0.0);
   z.eta_sum.assign(z.x.size(), 0.0);
+  z.u_sum.assign(z.x.size(), 0.0);
   z.w_sum.assign(z.x.size(), 0.0);
   sample(z, flume);
   zones_.push_back(std::move(z));
@@ -23,9 +25,10 @@ void SurfaceFeedback::add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Fl
 
 void SurfaceFeedback::sample(Zone& z, const sph::Flume& flume) {
   for (std::size_t n = 0; n < z.x.size(); ++n) {
-    double eta, w;
-    if (flume.surface_feedback(z.x[n], eta, w)) {
+    double eta, u, w;
+    if (flume.surface_feedback(z.x[n], eta, u, w)) {
       z.eta_last[n] = eta;
+      z.u_last[n] = u;
       z.w_last[n] = w;
     } else {
       ++dry_;
@@ -39,6 +42,7 @@ void SurfaceFeedback::accumulate(const sph::Flume& flume, double dt) {
     sample(z, flume);
     for (std::size_t n = 0; n < z.x.size(); ++n) {
       z.eta_sum[n] += dt * z.eta_last[n];
+      z.u_sum[n] += dt * z.u_last[n];
       z.w_sum[n] += dt * z.w_last[n];
     }
     z.weight += dt;
@@ -62,19 +66,44 @@ void SurfaceFeedback::smooth(const Zone& z, std::vector<double>& v) const {
   }
 }
 
+std::vector<double> SurfaceFeedback::surface_potential(const std::vector<double>& x,
+                                                       const std::vector<double>& eta,
+                                                       const std::vector<double>& u,
+                                                       const std::vector<double>& w) {
+  const std::size_t n = x.size();
+  std::vector<double> phi(n, 0.0);
+  if (n < 2) return phi;
+  std::vector<double> g(n);  // d phi~/dx = u + w eta_x
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? n - 1 : k + 1;
+    const double eta_x = (eta[b] - eta[a]) / (x[b] - x[a]);
+    g[k] = u[k] + w[k] * eta_x;
+  }
+  for (std::size_t k = 1; k < n; ++k) phi[k] = phi[k - 1] + 0.5 * (g[k - 1] + g[k]) * (x[k] - x[k - 1]);
+  return phi;
+}
+
 void SurfaceFeedback::deliver() {
   for (Zone& z : zones_) {
     // the mean since the last delivery; without an SPH step since, the last sample
-    std::vector<double> eta = z.eta_last, w = z.w_last;
+    std::vector<double> eta = z.eta_last, u = z.u_last, w = z.w_last;
     if (z.weight > 0.0)
       for (std::size_t n = 0; n < z.x.size(); ++n) {
         eta[n] = z.eta_sum[n] / z.weight;
+        u[n] = z.u_sum[n] / z.weight;
         w[n] = z.w_sum[n] / z.weight;
       }
     smooth(z, eta);
-    if (with_w_) smooth(z, w);
-    z.tank->set_feedback(z.zone, eta, with_w_ ? w : std::vector<double>{});
+    std::vector<double> w_blend, phi;
+    if (kind_ != FeedbackKind::eta) smooth(z, w);
+    if (kind_ == FeedbackKind::eta_w) w_blend = w;
+    if (kind_ == FeedbackKind::eta_phi) {
+      smooth(z, u);
+      phi = surface_potential(z.x, eta, u, w);
+    }
+    z.tank->set_feedback(z.zone, eta, w_blend, phi);
     std::fill(z.eta_sum.begin(), z.eta_sum.end(), 0.0);
+    std::fill(z.u_sum.begin(), z.u_sum.end(), 0.0);
     std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);
     z.weight = 0.0;
   }

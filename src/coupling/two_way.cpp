@@ -6,11 +6,11 @@ namespace hywave::coupling {
 
 TwoWayCoupling::TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
                                std::shared_ptr<FnpfFarField> far, double fnpf_dt,
-                               double feedback_smoothing, bool feedback_w)
+                               double feedback_smoothing, FeedbackKind feedback)
     : flume_(flume),
       tanks_(std::move(tanks)),
       far_(std::move(far)),
-      feedback_(feedback_smoothing, feedback_w),
+      feedback_(feedback_smoothing, feedback),
       fnpf_dt_(fnpf_dt) {
   if (!far_ || tanks_.empty()) throw std::invalid_argument("TwoWayCoupling: no FNPF");
   t_fnpf_ = flume_.time();

@@ -28,10 +28,10 @@ class TwoWayCoupling {
  public:
   // fnpf_dt = 0: one dt for both models; > 0: multi-rate with this FNPF dt. The far field
   // must be the one the flume's open boundaries sample, built over `tanks`.
-  // feedback_smoothing: SurfaceFeedback's filter length [m].
+  // feedback_smoothing: SurfaceFeedback's filter length [m]; feedback: what the FNPF receives.
   TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
                  std::shared_ptr<FnpfFarField> far, double fnpf_dt, double feedback_smoothing,
-                 bool feedback_w);
+                 FeedbackKind feedback);
   SurfaceFeedback& feedback() { return feedback_; }
 
   // One coupled step (Fig. 2); returns the SPH dt. Throws UnstableError from either model.

@@ -27,11 +27,14 @@ struct RelaxationZone {
   // Optional weight gamma(x) replacing the chi-based one (coupling zones use 1 - alpha_r of
   // the SPH relaxation zone, so that both sides of the exchange blend alike, DESIGN §4).
   std::function<double(double)> weight;
-  // Coupling zones (kind "coupling", paper §4.2.4): the SPH surface eta^S and vertical
-  // surface velocity w~^S (P32) at the zone's nodes, set by the coupler before each step.
-  // eta is relaxed toward eta^S after the step and w~ is blended with w~^S in the
-  // kinematic condition (P6), both with gamma (P21); phi_s follows through (P7).
-  std::vector<double> eta_feedback, w_feedback;
+  // Coupling zones (kind "coupling", paper §4.2.4): the SPH surface eta^S, vertical
+  // surface velocity w~^S (P32) and surface potential phi~^S (up to a constant) at the
+  // zone's nodes, set by the coupler before each step. eta is relaxed toward eta^S after
+  // the step; w~ (if given) is blended with w~^S in the kinematic condition (P6) with
+  // gamma (P21); phi_s (if phi~^S is given) is relaxed toward phi~^S + c, c the
+  // gamma-weighted mean of phi_s - phi~^S over the zone (the SPH knows phi only up to a
+  // constant, the FNPF fixes it where it dominates); otherwise phi_s follows through (P7).
+  std::vector<double> eta_feedback, w_feedback, phi_feedback;
   bool has_feedback = false;
   // filled by the tank: node indices inside the zone and their weights gamma
   std::vector<int> nodes;

@@ -112,13 +112,15 @@ void Tank::add_zone(RelaxationZone z) {
 }
 
 void Tank::set_feedback(std::size_t zone, const std::vector<double>& eta_s,
-                        const std::vector<double>& w_s) {
+                        const std::vector<double>& w_s, const std::vector<double>& phi_s) {
   RelaxationZone& z = zones_.at(zone);
   if (z.kind != "coupling" || eta_s.size() != z.nodes.size() ||
-      (!w_s.empty() && w_s.size() != z.nodes.size()))
+      (!w_s.empty() && w_s.size() != z.nodes.size()) ||
+      (!phi_s.empty() && phi_s.size() != z.nodes.size()))
     throw std::invalid_argument("Tank::set_feedback: not a coupling zone, or wrong node count");
   z.eta_feedback = eta_s;
   z.w_feedback = w_s;
+  z.phi_feedback = phi_s;
   z.has_feedback = true;
 }
 
@@ -239,13 +241,27 @@ void Tank::relax(double t, double dt) {
     // tau > 0: the zone is a relaxation at the rate (1 - gamma)/tau, integrated exactly over
     // the step, so its effect does not depend on dt; tau = 0: gamma once per step.
     const double rate_dt = z.tau > 0 ? dt / z.tau : 0.0;
+    const bool coupling = z.kind == "coupling";
+    if (coupling && !z.has_feedback) continue;
+    const bool relax_phi = !coupling || !z.phi_feedback.empty();
+    double phi_offset = 0.0;  // c of the coupling zone's phi~^S + c (relaxation.hpp)
+    if (coupling && relax_phi) {
+      double s = 0.0, sg = 0.0;
+      for (std::size_t n = 0; n < z.nodes.size(); ++n) {
+        s += z.gamma[n] * (phi_s_[z.nodes[n]] - z.phi_feedback[n]);
+        sg += z.gamma[n];
+      }
+      if (sg > 0.0) phi_offset = s / sg;
+    }
     for (std::size_t n = 0; n < z.nodes.size(); ++n) {
       const int i = z.nodes[n];
-      const bool coupling = z.kind == "coupling";
-      if (coupling && !z.has_feedback) continue;
       double eta_t = 0.0, phi_t = 0.0;
-      if (coupling) eta_t = z.eta_feedback[n];
-      else if (z.target) z.target(grid_.x(i), t, eta_t, phi_t);
+      if (coupling) {
+        eta_t = z.eta_feedback[n];
+        if (relax_phi) phi_t = z.phi_feedback[n] + phi_offset;
+      } else if (z.target) {
+        z.target(grid_.x(i), t, eta_t, phi_t);
+      }
       const double gm = z.tau > 0 ? std::exp(-(1.0 - z.gamma[n]) * rate_dt) : z.gamma[n];
       const double new_eta = gm * eta_[i] + (1.0 - gm) * eta_t;
       // volume ledger: what the zone adds (trapezoid weights as in volume())
@@ -253,7 +269,7 @@ void Tank::relax(double t, double dt) {
       if (!cfg_.periodic && (i == 0 || i == grid_.nx - 1)) wgt *= 0.5;
       relax_inflow_ += (new_eta - eta_[i]) * wgt;
       eta_[i] = new_eta;
-      if (!coupling) phi_s_[i] = gm * phi_s_[i] + (1.0 - gm) * phi_t;
+      if (relax_phi) phi_s_[i] = gm * phi_s_[i] + (1.0 - gm) * phi_t;
     }
   }
 }

@@ -37,9 +37,10 @@ class Tank {
 
   void add_zone(RelaxationZone zone);
   // Coupling zone `zone` (index in zones()): the SPH surface data at its nodes (P32);
-  // w_s empty: eta only (the FNPF's own w~ in the kinematic condition).
+  // w_s empty: the FNPF's own w~ in the kinematic condition; phi_s empty: phi_s is not
+  // relaxed (fnpf/relaxation.hpp).
   void set_feedback(std::size_t zone, const std::vector<double>& eta_s,
-                    const std::vector<double>& w_s);
+                    const std::vector<double>& w_s, const std::vector<double>& phi_s = {});
   // Initial surface state; Phi is solved from it.
   void set_state(const std::vector<double>& eta, const std::vector<double>& phi_s);
 

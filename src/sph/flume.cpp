@@ -129,9 +129,9 @@ bool Flume::probe(double x, double z, double& p, double& u, double& w) const {
   return sample_point(solver_->particles(), solver_->cells(), solver_->kernel(), x, z, p, u, w);
 }
 
-bool Flume::surface_feedback(double x, double& eta, double& w) const {
+bool Flume::surface_feedback(double x, double& eta, double& u, double& w) const {
   return sph::surface_feedback(solver_->particles(), solver_->cells(), solver_->kernel(), x,
-                               c_.sph.dx, z_bottom_, eta, w);
+                               c_.sph.dx, z_bottom_, eta, u, w);
 }
 
 double Flume::fluid_mass() const {

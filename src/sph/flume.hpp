@@ -32,8 +32,9 @@ class Flume {
   const Particles& particles() const { return solver_->particles(); }
   double eta_at(double x) const;  // SPH gauge (NaN where dry)
   bool probe(double x, double z, double& p, double& u, double& w) const;
-  // eta^S and w~^S (P32) at x for the FNPF (sph/gauge.hpp); false where dry
-  bool surface_feedback(double x, double& eta, double& w) const;
+  // eta^S and the surface velocity (u~^S, w~^S (P32)) at x for the FNPF (sph/gauge.hpp);
+  // false where dry
+  bool surface_feedback(double x, double& eta, double& u, double& w) const;
   double fluid_mass() const;
   // Energies of the fluid particles per unit width [J/m]: kinetic sum m |u|^2 / 2,
   // potential sum m g z, and compressible (elastic) sum m c0^2 [ln(rho/rho0) + rho0/rho - 1],

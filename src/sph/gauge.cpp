@@ -60,20 +60,22 @@ bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, do
 }
 
 bool surface_feedback(const Particles& P, const CellList& cells, const Kernel& K, double x,
-                      double dx, double z_bottom, double& eta, double& w) {
+                      double dx, double z_bottom, double& eta, double& u, double& w) {
   eta = surface_elevation(P, cells, K, x, dx, z_bottom);
   if (!std::isfinite(eta)) return false;
   const double sup2 = K.support() * K.support();
-  double s = 0.0, sw = 0.0;
+  double s = 0.0, su = 0.0, sw = 0.0;
   cells.for_each_near(x, eta, [&](std::size_t j) {
     if (!integrated(P.kind[j])) return;
     const double rx = P.x[j] - x, rz = P.z[j] - eta, r2 = rx * rx + rz * rz;
     if (r2 >= sup2) return;
     const double wv = K.W(r2) * P.m[j] / P.rho[j];
     s += wv;
+    su += wv * P.u[j];
     sw += wv * P.w[j];
   });
   if (!(s > 0)) return false;
+  u = su / s;
   w = sw / s;
   return true;
 }

@@ -19,10 +19,10 @@ double surface_elevation(const Particles& P, const CellList& cells, const Kernel
 bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, double x, double z,
                   double& p, double& u, double& w);
 // The SPH surface data the FNPF receives at a surface node x (paper §4.2.4): eta^S =
-// surface_elevation(x) and the vertical surface velocity (P32)
+// surface_elevation(x) and the surface velocity, vertical (P32) and horizontal alike,
 //   w~^S = sum_j w_j W(x_s - x_j) V_j / sum_j W(x_s - x_j) V_j   at x_s = (x, eta^S),
 // j over the integrated (fluid and relaxation) particles; false where dry.
 bool surface_feedback(const Particles& P, const CellList& cells, const Kernel& K, double x,
-                      double dx, double z_bottom, double& eta, double& w);
+                      double dx, double z_bottom, double& eta, double& u, double& w);
 
 }  // namespace hywave::sph
