@@ -48,6 +48,14 @@ run_case wall_coupled cases/verification/two_way_wall_coupled.yaml
 run_case regular_coupled_dx$DX cases/paper/regular_case6_coupled.yaml --set sph.dx=$DX
 run_case demo_mr cases/demo.yaml
 run_case demo_same cases/demo.yaml --set fnpf.time_step=same
+# the paper's other coupled cases: the bar (two FNPF domains) against the measurements and
+# against FNPF-only, the spilling bar, the JONSWAP sea against linear theory
+run_case bar_coupled cases/paper/bar_T202_coupled.yaml
+run_case bar25_fnpf cases/paper/bar_T25_fnpf.yaml
+run_case bar25_h042_fnpf cases/paper/bar_T25_fnpf.yaml --set waves.height=0.042
+run_case bar25_coupled cases/paper/bar_T25_H022_coupled.yaml
+run_case bar25_h042_coupled cases/paper/bar_T25_H042_coupled.yaml
+run_case jonswap_coupled cases/paper/jonswap_coupled.yaml
 
 cat "$OUT/convergence.txt"
 G=$(seq -f 'r%02g' 0 40 | paste -sd,)
@@ -76,4 +84,22 @@ fi
 if have demo_mr && have demo_same; then
   $PY tools/two_way_compare.py "$OUT/demo_mr" "$OUT/demo_same" --height 0.1 --gauges g6,g9,g12,g14
 fi
-echo "validate: done; update docs/validation.md with the figures above"
+if have bar_coupled && have bar; then
+  $PY tools/bar_compare.py "$OUT/bar_coupled" --label coupled --other "$OUT/bar" --other-label FNPF \
+      --png docs/figures/bar_T202_coupled.png
+fi
+for H in 022 042; do
+  f=bar25_fnpf; [ $H = 042 ] && f=bar25_h042_fnpf
+  c=bar25_coupled; [ $H = 042 ] && c=bar25_h042_coupled
+  if have $c && have $f; then
+    $PY tools/two_way_compare.py "$OUT/$c" "$OUT/$f" --height 0.$H --window 20 30 \
+        --png docs/figures/bar_T25_H${H}.png
+  fi
+done
+if have jonswap_coupled; then
+  $PY tools/irregular_compare.py "$OUT/jonswap_coupled" --gauge g15 --window 10 40 \
+      --png docs/figures/jonswap_g15.png
+fi
+# the paper's Tables 1 and 2 beside ours, from the runs present
+$PY tools/validation_tables.py "$OUT" > docs/validation_tables.md
+echo "validate: done; docs/validation_tables.md regenerated; update docs/validation.md with the figures above"

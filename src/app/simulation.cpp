@@ -577,6 +577,7 @@ void Simulation::run(const RunOptions& opt) {
   js["steps"] = step;
   js["simulated_time"] = t;
   js["wall_seconds"] = wall;
+  js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
   const std::size_t particles1 = m.flume ? m.flume->fluid_count() : 0;
   js["particles"] = {{"initial", particles0}, {"final", particles1},
                      {"mean", step > 0 ? particle_sum / step : double(particles0)}};
