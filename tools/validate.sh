@@ -4,10 +4,11 @@
 # run again, so an interrupted validation resumes), then the metrics and the figures.
 # Run it in the background on a shared machine:  nohup make validate > validate.log &
 # A subset: CASES="coupled_still wall_coupled" make validate (names as below); the coupled
-# regular case at another resolution: DX=0.01 (the paper's case 1) make validate.
+# regular case at another resolution: DX=0.01 (the paper's case 1) make validate. The metrics
+# below are computed for the runs present, so a subset ends cleanly too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BIN=build/hywave
+BIN=${BIN:-build/hywave}
 OUT=${OUT:-runs/validate}
 PY=/usr/bin/python3
 mkdir -p "$OUT" docs/figures
@@ -57,22 +58,34 @@ run_case bar25_coupled cases/paper/bar_T25_H022_coupled.yaml
 run_case bar25_h042_coupled cases/paper/bar_T25_H042_coupled.yaml
 run_case jonswap_coupled cases/paper/jonswap_coupled.yaml
 
+have() { [ -f "$OUT/$1/gauges.csv" ]; }
 cat "$OUT/convergence.txt"
 G=$(seq -f 'r%02g' 0 40 | paste -sd,)
-$PY tools/wavemetrics.py "$OUT/flume" --reflection --gauges "$G" --period 2.0 --depth 0.66 --window 28 40
-for g in g8 g15 g25; do $PY tools/wavemetrics.py "$OUT/case10" --gauge $g --period 2.0; done
-$PY tools/wavemetrics.py "$OUT/case10_sf" --gauge g25 --period 2.0
-$PY tools/bar_compare.py "$OUT/bar" --png docs/figures/fnpf_bar_T202.png
-$PY tools/plot_gauges.py "$OUT/case10" --png docs/figures/fnpf_case10_gauges.png --gauges g8,g15,g25,g30
-$PY tools/validation_figures.py "$OUT" docs/figures
-$PY tools/sph_dam_break.py "$OUT/dam05" "$OUT/dam025" --png docs/figures/sph_dam_break.png
-$PY tools/open_metrics.py "$OUT/open_still" --depth 0.5 --dx 0.025
-$PY tools/open_metrics.py "$OUT/open_current" --depth 0.5 --dx 0.025 --current 0.1
-for g in g_1L g25; do $PY tools/wavemetrics.py "$OUT/c11_dx02" --gauge $g --period 2.0 --window 18 26; done
-for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/open_dx02" --gauge $g --period 2.0 --window 18 26; done
-$PY tools/open_interfaces.py "$OUT/open_dx02" --interfaces 15.0,19.6 --interior 25.0 --h 0.0266 \
-    --depth 0.66 --png docs/figures/open_interfaces.png
-have() { [ -f "$OUT/$1/gauges.csv" ]; }
+if have flume; then
+  $PY tools/wavemetrics.py "$OUT/flume" --reflection --gauges "$G" --period 2.0 --depth 0.66 --window 28 40
+fi
+if have case10; then
+  for g in g8 g15 g25; do $PY tools/wavemetrics.py "$OUT/case10" --gauge $g --period 2.0; done
+  $PY tools/plot_gauges.py "$OUT/case10" --png docs/figures/fnpf_case10_gauges.png --gauges g8,g15,g25,g30
+fi
+if have case10_sf; then $PY tools/wavemetrics.py "$OUT/case10_sf" --gauge g25 --period 2.0; fi
+if have bar; then $PY tools/bar_compare.py "$OUT/bar" --png docs/figures/fnpf_bar_T202.png; fi
+$PY tools/validation_figures.py "$OUT" docs/figures || echo "validate: validation_figures.py needs runs not present"
+if have dam05 && have dam025; then
+  $PY tools/sph_dam_break.py "$OUT/dam05" "$OUT/dam025" --png docs/figures/sph_dam_break.png
+fi
+if have open_still; then $PY tools/open_metrics.py "$OUT/open_still" --depth 0.5 --dx 0.025; fi
+if have open_current; then
+  $PY tools/open_metrics.py "$OUT/open_current" --depth 0.5 --dx 0.025 --current 0.1
+fi
+if have c11_dx02; then
+  for g in g_1L g25; do $PY tools/wavemetrics.py "$OUT/c11_dx02" --gauge $g --period 2.0 --window 18 26; done
+fi
+if have open_dx02; then
+  for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/open_dx02" --gauge $g --period 2.0 --window 18 26; done
+  $PY tools/open_interfaces.py "$OUT/open_dx02" --interfaces 15.0,19.6 --interior 25.0 --h 0.0266 \
+      --depth 0.66 --png docs/figures/open_interfaces.png
+fi
 if have coupled_still; then $PY tools/open_metrics.py "$OUT/coupled_still" --depth 0.66 --dx 0.03; fi
 if have wall_coupled && have wall_fnpf; then
   $PY tools/two_way_compare.py "$OUT/wall_coupled" "$OUT/wall_fnpf" --height 0.05 \

@@ -1,5 +1,6 @@
 # The paper's bar case (Zhu et al. 2023, §5.2, Figs. 15-19): T = 2.5 s, H = 0.042 m, spilling on the bar's lee side (the paper's Fig. 17).
-# The coupled layout of bar_T202_coupled.yaml: FNPF 0-9 m and 20-40 m, SPH 6.65-22.35 m,
+# The coupled layout of bar_T202_coupled.yaml: FNPF 0-9 m and 20-40 m (each with an
+# absorbing tail past L_b), SPH 6.65-22.35 m,
 # coupling regions 6.65-9 m and 20-22.35 m. The gauges are those of the Luth et al. data
 # (the paper's WG1-WG4 sit among them; their positions are only in its Fig. 15). Compare
 # with the FNPF-only run (bar_T25_fnpf.yaml --set waves.height=0.042):
@@ -13,12 +14,14 @@ time: {end: 30.0, dt: auto, cfl: 0.25}
 waves: {type: stream_function, height: 0.042, period: 2.5, ramp_time: 5.0}
 fnpf:
   domains:
-    - {x_min: 0.0, x_max: 9.0, nx: 361, nz: 12, sides: walls}
-    - {x_min: 20.0, x_max: 40.0, nx: 801, nz: 12, sides: walls}
+    - {x_min: 0.0, x_max: 14.5, nx: 581, nz: 12, sides: walls}
+    - {x_min: 14.5, x_max: 40.0, nx: 1021, nz: 12, sides: walls}
   order: 6
   sigma: clustered
   relaxation_zones:
     - {x_min: 0.0, x_max: 4.0, kind: generate}
+    - {x_min: 9.0, x_max: 14.5, kind: absorb}  # beyond L_b = 9: no end wall to reflect
+    - {x_min: 14.5, x_max: 20.0, kind: absorb}  # before L_b = 20, the same
     - {x_min: 32.0, x_max: 40.0, kind: absorb}
   time_step: 0.01
 sph:

@@ -6,16 +6,20 @@
 #   tools/wavemetrics.py OUT --gauge g25 --period 2
 # The FNPF runs at its own dt (multi-rate); --set fnpf.time_step=same gives the paper's
 # one dt for both models (P13).
+# Beyond the paper's layout (its FNPF ends at L_b): the FNPF goes on 6 m past L_b into an
+# absorbing zone, so no end wall reflects the FNPF's own wave back into the coupling region
+# (with the wall at L_b the zone's wave came out a third too high; docs/validation.md).
 name: regular_case8_coupled
 water_depth: 0.66
 tank: {x_min: 0.0, x_max: 40.0}
 time: {end: 30.0, dt: auto, cfl: 0.25}
 waves: {type: stokes2, height: 0.1, period: 2.0, x_ref: 0.0, ramp_time: 4.0}
 fnpf:
-  domains: [{x_min: 0.0, x_max: 17.3, nx: 900, nz: 10, sides: walls}]
+  domains: [{x_min: 0.0, x_max: 23.3, nx: 1212, nz: 10, sides: walls}]
   order: 6
   relaxation_zones:
     - {x_min: 0.0, x_max: 4.0, kind: generate}
+    - {x_min: 17.3, x_max: 23.3, kind: absorb}  # beyond L_b: no wall for the FNPF to reflect
   solver: {tolerance: 1.0e-8, max_iterations: 50}
   time_step: 0.01
 sph:
