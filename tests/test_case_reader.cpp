@@ -579,3 +579,26 @@ coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}]}
   EXPECT_NO_THROW(read_case_text(text, "t.yaml", {{"fnpf.domains.0.x_max", "3.0"},
                                                   {"fnpf.domains.0.nx", "61"}}));
 }
+
+TEST(CaseChecks, CouplingRegionMustLieOverFlatBed) {
+  // the region 6.65-9 m of the paper's bar layout sits on the 1:20 slope (6-12 m); the
+  // open zone's particles are filled from one bed level
+  const std::string text = R"(
+name: t
+bathymetry: {points: [[0.0, -0.4], [6.0, -0.4], [12.0, -0.1], [14.0, -0.1], [17.0, -0.4], [20.0, -0.4]]}
+tank: {x_min: 0, x_max: 20}
+time: {end: 1}
+fnpf: {domains: [{x_min: 0.0, x_max: 9.0, nx: 181, nz: 6}]}
+sph: {x_min: 6.65, x_max: 19.99, dx: 0.02}
+coupling: {source: fnpf, regions: [{x_min: 6.65, x_max: 9.0}]}
+)";
+  const auto ds = problems_of_text(text);
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "coupling.regions[0]");
+  EXPECT_NE(ds[0].message.find("sloping bed"), std::string::npos) << dump(ds);
+  // on the flat bed before the slope it is accepted
+  EXPECT_NO_THROW(read_case_text(text, "t.yaml",
+                                 {{"sph.x_min", "3.65"}, {"coupling.regions.0.x_min", "3.65"},
+                                  {"coupling.regions.0.x_max", "6.0"},
+                                  {"fnpf.domains.0.x_max", "6.0"}, {"fnpf.domains.0.nx", "121"}}));
+}

@@ -22,7 +22,7 @@ run_case() {  # name case [--set ...]
     echo "validate: $name already done"; return
   fi
   echo "validate: running $name"
-  "$BIN" run "$case" --out "$OUT/$name" --quiet "$@"
+  "$BIN" run "$case" --out "$OUT/$name" --quiet "$@" || echo "validate: $name did not complete (its log.txt says why)"
 }
 
 [ -f "$OUT/convergence.txt" ] || build/hywave_convergence_standing_wave > "$OUT/convergence.txt"

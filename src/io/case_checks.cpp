@@ -223,6 +223,13 @@ class Checker {
         rd_.error(p, fmt::format("coupling region {} must start at the SPH domain's x_min or end "
                                  "at its x_max {}: it is the relaxation zone of an open end",
                                  show(r), show(sph_)));
+      else if (sph_ok_ && c_.sph.dx > 0 && !flat_bed(r))
+        rd_.error(p, fmt::format("coupling region {} and its open zone lie over a sloping bed "
+                                 "(z from {:.4f} to {:.4f} m): the open boundary fills its open "
+                                 "zone from one bed level, and a run with a region on the bar's "
+                                 "slope blew up at the bed; move the region (and the SPH "
+                                 "domain's end) onto flat bed",
+                                 show(r), bed_lo_, bed_hi_));
       else if (k.source == "fnpf" && c_.fnpf && domains_ok_ &&
                std::none_of(domains_.begin(), domains_.end(),
                             [&](const Span& d) { return inside(r, d); }))
@@ -253,6 +260,23 @@ class Checker {
       }
     }
   }
+
+  // The bed over a coupling region and its open zone (three smoothing lengths beyond the
+  // SPH end, more than the kernel support) is flat within dx/10.
+  bool flat_bed(const Span& r) {
+    const double dx = c_.sph.dx, reach = 3.0 * c_.sph.h_over_dx * dx;
+    const bool left = std::abs(r.lo - sph_.lo) <= 1e-9 * std::max(1.0, sph_.hi - sph_.lo);
+    const double a = left ? r.lo - reach : r.lo, b = left ? r.hi : r.hi + reach;
+    bed_lo_ = bed_hi_ = c_.bed(a);
+    const int n = 200;
+    for (int q = 1; q <= n; ++q) {
+      const double z = c_.bed(a + (b - a) * q / n);
+      bed_lo_ = std::min(bed_lo_, z);
+      bed_hi_ = std::max(bed_hi_, z);
+    }
+    return bed_hi_ - bed_lo_ <= 0.1 * dx;
+  }
+  double bed_lo_ = 0.0, bed_hi_ = 0.0;
 
   template <class Name, class X>
   void points(const std::string& list, const std::string& what, std::size_t n, Name name, X xof) {
