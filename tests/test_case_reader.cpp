@@ -75,7 +75,7 @@ name: regular_wave_case1
 gravity: 9.80
 density: 1025.0
 bathymetry:
-  points: [[0, -0.66], [10, -0.66], [20, -0.34], [40, -0.34]]
+  points: [[0, -0.66], [5, -0.66], [10, -0.34], [40, -0.34]]
   smoothing: 0.2
 tank: {x_min: 0.0, x_max: 40.0}
 time: {end: 30.0, dt: 0.001, cfl: 0.2}
@@ -273,7 +273,7 @@ TEST(CaseReader, BedIsFlatOrPiecewiseLinear) {
   EXPECT_DOUBLE_EQ(flat.bed(3.0), -0.5);
   const Case c = read_case_text(kFullCase, "full.yaml");
   EXPECT_DOUBLE_EQ(c.bed(5.0), -0.66);
-  EXPECT_NEAR(c.bed(15.0), -0.5, 1e-12);  // halfway down the slope 10..20
+  EXPECT_NEAR(c.bed(7.5), -0.5, 1e-12);  // halfway down the slope 5..10
   EXPECT_DOUBLE_EQ(c.bed(30.0), -0.34);
   EXPECT_DOUBLE_EQ(c.bed(-1.0), -0.66);  // constant beyond the points
   EXPECT_DOUBLE_EQ(c.bed(45.0), -0.34);
