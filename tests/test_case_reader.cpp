@@ -578,6 +578,12 @@ coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}]}
             std::string::npos) << dump(ds);
   EXPECT_NO_THROW(read_case_text(text, "t.yaml", {{"fnpf.domains.0.x_max", "3.0"},
                                                   {"fnpf.domains.0.nx", "61"}}));
+  // or go on past L_b into an absorbing zone at its end
+  EXPECT_NO_THROW(read_case_text(
+      text, "t.yaml", {{"fnpf.relaxation_zones", "[{x_min: 3.0, x_max: 4.0, kind: absorb}]"}}));
+  // an absorbing zone that does not reach the domain's end leaves its wall
+  EXPECT_EQ(problems_of_text(text, {{"fnpf.relaxation_zones",
+                                     "[{x_min: 3.0, x_max: 3.5, kind: absorb}]"}}).size(), 1u);
 }
 
 TEST(CaseChecks, CouplingRegionMustLieOverFlatBed) {

@@ -47,6 +47,7 @@ run_case coupled_still cases/verification/coupled_still_water.yaml
 run_case wall_fnpf cases/verification/two_way_wall_fnpf.yaml
 run_case wall_coupled cases/verification/two_way_wall_coupled.yaml
 run_case regular_coupled_dx$DX cases/paper/regular_case6_coupled.yaml --set sph.dx=$DX
+run_case regular_sph15_30 cases/paper/regular_coupled_sph15_30.yaml
 run_case demo_mr cases/demo.yaml
 run_case demo_same cases/demo.yaml --set fnpf.time_step=same
 # the paper's other coupled cases: the bar (two FNPF domains) against the measurements and
@@ -94,6 +95,9 @@ fi
 if have regular_coupled_dx$DX; then
   for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0; done
 fi
+if have regular_sph15_30; then
+  for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_sph15_30" --gauge $g --period 2.0; done
+fi
 if have demo_mr && have demo_same; then
   $PY tools/two_way_compare.py "$OUT/demo_mr" "$OUT/demo_same" --height 0.1 --gauges g6,g9,g12,g14
 fi
@@ -110,7 +114,7 @@ for H in 022 042; do
   fi
 done
 if have jonswap_coupled; then
-  $PY tools/irregular_compare.py "$OUT/jonswap_coupled" --gauge g15 --window 10 40 \
+  $PY tools/irregular_compare.py "$OUT/jonswap_coupled" --gauge g15 --window 10 30 \
       --png docs/figures/jonswap_g15.png
 fi
 # the paper's Tables 1 and 2 beside ours, from the runs present

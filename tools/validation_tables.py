@@ -41,6 +41,7 @@ PAPER_T2 = {
 RUNS = [
     ("regular_coupled_dx0.01", 1, "coupled, dx 0.01"),
     ("regular_coupled_dx0.02", 6, "coupled, dx 0.02"),
+    ("regular_sph15_30", 6, "coupled, SPH only 15-30 m, dx 0.02"),
     ("regular_coupled_dx0.005", 7, "coupled, dx 0.005"),
     ("case10", 10, "FNPF only"),
     ("c11_dx02", 11, "SPH only (dx 0.02)"),

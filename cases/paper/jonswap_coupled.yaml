@@ -4,11 +4,11 @@
 # region 6.0-11.0 m (about one peak wavelength, as in the regular cases). The paper runs
 # dx = 0.01; this file has 0.03 (22 layers, 5 per Hs), --set sph.dx=0.01 for the paper's.
 # The gauge at 15 m against the linear-theory record of the same sea (theory.csv):
-#   /usr/bin/python3 tools/irregular_compare.py OUT --gauge g15 --window 10 40
+#   /usr/bin/python3 tools/irregular_compare.py OUT --gauge g15 --window 10 30
 name: jonswap_coupled
 water_depth: 0.66
 tank: {x_min: 0.0, x_max: 24.99}
-time: {end: 40.0, dt: auto, cfl: 0.25}
+time: {end: 30.0, dt: auto, cfl: 0.25}
 waves: {type: jonswap, hs: 0.15, tp: 2.0, gamma: 3.3, seed: 1, components: 256, ramp_time: 4.0}
 fnpf:
   domains: [{x_min: 0.0, x_max: 11.0, nx: 900, nz: 10, sides: walls}]

@@ -247,13 +247,15 @@ class Checker {
           const bool absorbed = std::any_of(
               c_.fnpf->relaxation_zones.begin(), c_.fnpf->relaxation_zones.end(),
               [&](const RelaxationZone& z) {
-                return z.kind == "absorb" && std::abs((left ? z.x_max : z.x_min) - end) <= eps_ &&
+                // a generation zone absorbs too: it relaxes toward the incident wave
+                return (z.kind == "absorb" || z.kind == "generate") &&
+                       std::abs((left ? z.x_max : z.x_min) - end) <= eps_ &&
                        (left ? z.x_min >= lb - eps_ : z.x_max <= lb + eps_);
               });
           if (std::abs(end - lb) > eps_ && !absorbed)
             rd_.error(p, fmt::format("the FNPF domain {} must end at this coupling region's SPH "
                                      "side, x = {} (L_b), where the SPH takes over, or go on to "
-                                     "an absorb zone at its end; it ends at {}",
+                                     "an absorb (or generate) zone at its end; it ends at {}",
                                      show(d), lb, end));
           break;
         }
