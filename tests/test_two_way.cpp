@@ -174,6 +174,42 @@ TEST(CouplingZone, SurfacePotentialFromTheSurfaceVelocityIsSecondOrder) {
   EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.15);
 }
 
+TEST(CouplingZone, MultiRateFeedbackCarriedToTheRelaxationTimeIsSecondOrder) {
+  // Multi-rate: the SPH surface sin(omega t) is averaged over each FNPF step [t_n, t_n+1]
+  // (8 samples, right-point weights, as TwoWayCoupling samples it) and the FNPF step that
+  // receives it relaxes at t_n+1 + D, 1.5 D after the mean's centre. The mean itself lags
+  // by 1.5 D (first order in D); carried along the last two means it is second order.
+  const double omega = M_PI;  // T = 2 s
+  auto errors = [&](double D) {
+    double e_mean = 0, e_carry = 0, prev = 0, t_prev = 0;
+    bool has_prev = false;
+    for (int n = 0; n < 40; ++n) {
+      const double t0 = 4.0 + n * D;
+      double sum = 0, wsum = 0, tsum = 0;
+      for (int q = 1; q <= 8; ++q) {
+        const double t = t0 + q * D / 8;
+        sum += (D / 8) * std::sin(omega * t);
+        tsum += (D / 8) * t;
+        wsum += D / 8;
+      }
+      const double mean = sum / wsum, t_c = tsum / wsum, t_relax = t0 + 2 * D;
+      const double exact = std::sin(omega * t_relax);
+      if (has_prev) {
+        e_mean = std::max(e_mean, std::abs(mean - exact));
+        e_carry = std::max(e_carry, std::abs(coupling::carry_to(t_relax, mean, t_c, prev, t_prev) - exact));
+      }
+      prev = mean, t_prev = t_c, has_prev = true;
+    }
+    return std::make_pair(e_mean, e_carry);
+  };
+  const auto [m1, c1] = errors(0.04);
+  const auto [m2, c2] = errors(0.02);
+  EXPECT_NEAR(std::log2(m1 / m2), 1.0, 0.1);
+  EXPECT_NEAR(std::log2(c1 / c2), 2.0, 0.15);
+  // their ratio is about (omega^2 1.5 D 2.5 D / 2) / (omega 1.5 D) = 1.25 omega D, 8 % at T/100
+  EXPECT_LT(c2, 0.1 * m2);
+}
+
 TEST(CouplingZone, PotentialFeedbackRelaxesPhiUpToTheConstantTheFnpfFixes) {
   // A still tank (phi_s = 0.2 everywhere, an arbitrary constant) whose coupling zone [4, 6]
   // is fed phi~^S = 0.01 (x - 4)^2, known only up to a constant. After one step with

@@ -38,6 +38,7 @@ void SurfaceFeedback::sample(Zone& z, const sph::Flume& flume) {
 
 void SurfaceFeedback::accumulate(const sph::Flume& flume, double dt) {
   dry_ = 0;
+  const double t = flume.time();
   for (Zone& z : zones_) {
     sample(z, flume);
     for (std::size_t n = 0; n < z.x.size(); ++n) {
@@ -46,6 +47,7 @@ void SurfaceFeedback::accumulate(const sph::Flume& flume, double dt) {
       z.w_sum[n] += dt * z.w_last[n];
     }
     z.weight += dt;
+    z.t_sum += dt * t;
   }
 }
 
@@ -83,16 +85,32 @@ std::vector<double> SurfaceFeedback::surface_potential(const std::vector<double>
   return phi;
 }
 
-void SurfaceFeedback::deliver() {
+void SurfaceFeedback::deliver(double t_relax) {
   for (Zone& z : zones_) {
     // the mean since the last delivery; without an SPH step since, the last sample
     std::vector<double> eta = z.eta_last, u = z.u_last, w = z.w_last;
-    if (z.weight > 0.0)
+    if (z.weight > 0.0) {
       for (std::size_t n = 0; n < z.x.size(); ++n) {
         eta[n] = z.eta_sum[n] / z.weight;
         u[n] = z.u_sum[n] / z.weight;
         w[n] = z.w_sum[n] / z.weight;
       }
+      // carried from its centre to t_relax along the line through the previous mean
+      const double t_c = z.t_sum / z.weight;
+      const std::vector<double> eta_m = eta, u_m = u, w_m = w;
+      if (z.has_prev && t_c - z.t_prev > 1e-12 * (1.0 + std::abs(t_c))) {
+        for (std::size_t n = 0; n < z.x.size(); ++n) {
+          eta[n] = carry_to(t_relax, eta_m[n], t_c, z.eta_prev[n], z.t_prev);
+          u[n] = carry_to(t_relax, u_m[n], t_c, z.u_prev[n], z.t_prev);
+          w[n] = carry_to(t_relax, w_m[n], t_c, z.w_prev[n], z.t_prev);
+        }
+      }
+      z.eta_prev = eta_m;
+      z.u_prev = u_m;
+      z.w_prev = w_m;
+      z.t_prev = t_c;
+      z.has_prev = true;
+    }
     smooth(z, eta);
     std::vector<double> w_blend, phi;
     if (kind_ != FeedbackKind::eta) smooth(z, w);
@@ -106,6 +124,7 @@ void SurfaceFeedback::deliver() {
     std::fill(z.u_sum.begin(), z.u_sum.end(), 0.0);
     std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);
     z.weight = 0.0;
+    z.t_sum = 0.0;
   }
 }
 

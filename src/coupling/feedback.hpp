@@ -2,8 +2,13 @@
 // SPH -> FNPF (paper §4.2.4, DESIGN §4 step 6): at the FNPF surface nodes of each coupling
 // zone, the SPH free surface eta^S and surface velocity (u~^S, w~^S (P32)), averaged over
 // the SPH steps since the last FNPF step (weights dt: the time mean over the FNPF step in
-// multi-rate stepping; one SPH step, so the value itself, in one-dt stepping). The tank
-// blends them into its coupling zone with (P21) (fnpf/relaxation.hpp).
+// multi-rate stepping; one SPH step, so the value itself, in one-dt stepping). A mean is
+// centred half an FNPF step back, and in multi-rate stepping the FNPF runs ahead, so the
+// step it feeds relaxes at a time 1.5 FNPF steps after that centre: the delivered value is
+// the mean carried to that time along the line through the last two means (second order
+// in the FNPF dt; the lag itself, 3 % of a period at T/100 steps, cost 6-11 % of H in the
+// SPH against one-dt stepping). The tank blends them into its coupling zone with (P21)
+// (fnpf/relaxation.hpp).
 #include <cstddef>
 #include <vector>
 
@@ -21,6 +26,12 @@ namespace hywave::coupling {
 //            both, like a generation zone whose target is the SPH.
 enum class FeedbackKind { eta, eta_w, eta_phi };
 
+// A time mean `mean` centred at t_c, carried to t along the line through the previous
+// mean `prev` (centred at t_prev < t_c): second order in the spacing of the means.
+inline double carry_to(double t, double mean, double t_c, double prev, double t_prev) {
+  return mean + (t - t_c) / (t_c - t_prev) * (mean - prev);
+}
+
 class SurfaceFeedback {
  public:
   // smoothing: standard deviation [m] of a Gaussian filter applied along each zone's nodes
@@ -30,10 +41,12 @@ class SurfaceFeedback {
   // Feeds zone `zone` (a coupling zone) of `tank`; samples the flume now, so that a first
   // FNPF step before any SPH step has data.
   void add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Flume& flume);
-  // Samples the SPH surface at every node, weighted by the SPH step dt just taken.
+  // Samples the SPH surface at every node (at the flume's time), weighted by the SPH
+  // step dt just taken.
   void accumulate(const sph::Flume& flume, double dt);
-  // Hands the means to the tanks and starts new means.
-  void deliver();
+  // Hands the tanks the means, carried to time t_relax (when the FNPF step they feed
+  // relaxes toward them), and starts new means.
+  void deliver(double t_relax);
   // Nodes where the SPH was dry at the last sample (they keep their previous value).
   std::size_t dry_nodes() const { return dry_; }
   FeedbackKind kind() const { return kind_; }
@@ -52,7 +65,11 @@ class SurfaceFeedback {
     std::vector<double> x;
     std::vector<double> eta_last, u_last, w_last;  // the last sample (also where dry)
     std::vector<double> eta_sum, u_sum, w_sum;
-    double weight = 0.0;
+    double weight = 0.0, t_sum = 0.0;  // sum of dt, and of dt * sample time
+    // the previous delivery's means and their centre time (for the carry to t_relax)
+    std::vector<double> eta_prev, u_prev, w_prev;
+    double t_prev = 0.0;
+    bool has_prev = false;
   };
   void sample(Zone& z, const sph::Flume& flume);
   void smooth(const Zone& z, std::vector<double>& v) const;

@@ -47,7 +47,7 @@ double TwoWayCoupling::step() {
 void TwoWayCoupling::advance_fnpf(double dt) {
   {
     ScopedTimer st(t_exchange_);
-    feedback_.deliver();
+    feedback_.deliver(t_fnpf_ + dt);  // the step relaxes toward it at its end
   }
   ScopedTimer st(t_fnpf_watch_);
   for (fnpf::Tank* k : tanks_) k->step(t_fnpf_, dt);

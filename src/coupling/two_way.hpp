@@ -12,7 +12,8 @@
 // step's mid-point and end from the last two FNPF states). Multi-rate: the FNPF runs at
 // its own, larger dt, kept ahead of the SPH; the SPH's boundary data are interpolated in
 // time between the two newest FNPF states and the feedback is the mean over the previous
-// FNPF step (sampled about 8 times per FNPF step).
+// FNPF step (sampled about 8 times per FNPF step), carried forward to the time the FNPF
+// step relaxes toward it (coupling/feedback.hpp).
 #include <memory>
 #include <vector>
 
