@@ -4,16 +4,20 @@
 # 5-6.5 m must match the FNPF-only run with the same wall (two_way_wall_fnpf.yaml) within
 # 5 % of H. The generation zone absorbs what comes back (it relaxes to the incident wave).
 #   tools/two_way_compare.py OUT_COUPLED OUT_FNPF --height 0.05
+# The FNPF goes on past L_b = 10 m into an absorbing zone (10-16 m, a numerical sponge the
+# SPH never sees: the SPH ends in its own wall at 11 m), so the FNPF's end wall reflects
+# nothing; the tank reaches 16 m only to hold it.
 name: two_way_wall_coupled
 water_depth: 0.66
-tank: {x_min: 0.0, x_max: 11.0}
+tank: {x_min: 0.0, x_max: 16.0}
 time: {end: 30.0, dt: auto, cfl: 0.25}
 waves: {type: linear, height: 0.05, period: 2.0, x_ref: 0.0, ramp_time: 4.0}
 fnpf:
-  domains: [{x_min: 0.0, x_max: 10.0, nx: 460, nz: 10, sides: walls}]
+  domains: [{x_min: 0.0, x_max: 16.0, nx: 736, nz: 10, sides: walls}]
   order: 6
   relaxation_zones:
     - {x_min: 0.0, x_max: 4.0, kind: generate}
+    - {x_min: 10.0, x_max: 16.0, kind: absorb}
   time_step: 0.01
 sph:
   x_min: 8.0
