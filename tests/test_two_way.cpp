@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -32,6 +33,26 @@ std::unique_ptr<fnpf::Tank> standing_tank(double A) {
   std::vector<double> eta(c.nx), phi(c.nx, 0.0);
   for (int i = 0; i < c.nx; ++i) eta[i] = A * std::cos(tank->grid().x(i));
   tank->set_state(eta, phi);
+  return tank;
+}
+
+// A still tank 0-6 m (121 x 8, depth 0.5 m, phi_s = phi0) with one coupling zone [4, 6]
+// of weight gamma(x), the SPH side at 6 m.
+std::unique_ptr<fnpf::Tank> coupling_tank(std::function<double(double)> gamma, double phi0) {
+  fnpf::TankConfig c;
+  c.x_min = 0;
+  c.x_max = 6;
+  c.nx = 121;
+  c.nz = 8;
+  auto tank = std::make_unique<fnpf::Tank>(c, [](double) { return 0.5; }, 0.0);
+  tank->set_state(std::vector<double>(c.nx, 0.0), std::vector<double>(c.nx, phi0));
+  fnpf::RelaxationZone z;
+  z.x_min = 4.0;
+  z.x_max = 6.0;
+  z.kind = "coupling";
+  z.interior_at_max = false;
+  z.weight = std::move(gamma);
+  tank->add_zone(z);
   return tank;
 }
 
@@ -111,23 +132,13 @@ TEST(CouplingZone, FnpfSurfaceFollowsTheSphSurfaceWithTheSphBlendWeight) {
   // w^S = 0. gamma = 1 - alpha_r: 1 at L_a = 4 (FNPF), 0 at L_b = 6 (SPH). After one step
   // eta at L_b is eta^S exactly, at L_a it is the FNPF's own, and between the weight
   // orders the blend.
-  fnpf::TankConfig c;
-  c.x_min = 0;
-  c.x_max = 6;
-  c.nx = 121;
-  c.nz = 8;
-  fnpf::Tank tank(c, [](double) { return 0.5; }, 0.0);
-  tank.set_state(std::vector<double>(c.nx, 0.0), std::vector<double>(c.nx, 0.0));
-  fnpf::RelaxationZone z;
-  z.x_min = 4.0;
-  z.x_max = 6.0;
-  z.kind = "coupling";
-  z.interior_at_max = false;
-  z.weight = [](double x) {  // 1 - alpha_r of (P20), chi = |x - L_b| / (L_b - L_a)
-    const double chi = std::abs(x - 6.0) / 2.0;
-    return (std::exp(std::pow(chi, 3.5)) - 1.0) / (std::exp(1.0) - 1.0);
-  };
-  tank.add_zone(z);
+  auto tank_p = coupling_tank(
+      [](double x) {  // 1 - alpha_r of (P20), chi = |x - L_b| / (L_b - L_a)
+        const double chi = std::abs(x - 6.0) / 2.0;
+        return (std::exp(std::pow(chi, 3.5)) - 1.0) / (std::exp(1.0) - 1.0);
+      },
+      0.0);
+  fnpf::Tank& tank = *tank_p;
   const auto& zone = tank.zones()[0];
   ASSERT_EQ(zone.nodes.size(), 41u);
   EXPECT_NEAR(zone.gamma.front(), 1.0, 1e-14);
@@ -215,20 +226,8 @@ TEST(CouplingZone, PotentialFeedbackRelaxesPhiUpToTheConstantTheFnpfFixes) {
   // is fed phi~^S = 0.01 (x - 4)^2, known only up to a constant. After one step with
   // tau = 0 (gamma applied once): at L_b (gamma = 0) phi_s = phi~^S + c, where c is the
   // gamma-weighted mean of phi_s - phi~^S; at L_a (gamma = 1) phi_s is untouched.
-  fnpf::TankConfig c;
-  c.x_min = 0;
-  c.x_max = 6;
-  c.nx = 121;
-  c.nz = 8;
-  fnpf::Tank tank(c, [](double) { return 0.5; }, 0.0);
-  tank.set_state(std::vector<double>(c.nx, 0.0), std::vector<double>(c.nx, 0.2));
-  fnpf::RelaxationZone z;
-  z.x_min = 4.0;
-  z.x_max = 6.0;
-  z.kind = "coupling";
-  z.interior_at_max = false;
-  z.weight = [](double x) { return 1.0 - (x - 4.0) / 2.0; };
-  tank.add_zone(z);
+  auto tank_p = coupling_tank([](double x) { return 1.0 - (x - 4.0) / 2.0; }, 0.2);
+  fnpf::Tank& tank = *tank_p;
   const auto& zone = tank.zones()[0];
   std::vector<double> phi_t(zone.nodes.size());
   double s = 0.0, sg = 0.0;
