@@ -58,6 +58,7 @@ struct SphSettings {  // the near field (DESIGN §3); coupled runs come with iss
   bool present = false;
   double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
   std::string kernel = "gaussian";
+  std::string surface_reading = "fraction";  // fraction | volume (sph/gauge.hpp)
   std::string ghost_interpolation = "shepard";  // shepard | mls (values at the ghosts' nodes)
   std::optional<double> c0;  // empty: auto
   double delta = 0.1, alpha = 0.01;

@@ -197,6 +197,8 @@ void read_sph(MapReader& r, Case& c) {
   s->choice("kernel", p.kernel, {"gaussian", "wendland_c2"}, false, "kernel");
   s->choice("ghost_interpolation", p.ghost_interpolation, {"shepard", "mls"}, false,
             "ghost interpolation");
+  s->choice("surface_reading", p.surface_reading, {"fraction", "volume"}, false,
+            "surface reading");
   s->number_or("c0", p.c0, "auto", Bounds::gt(0));
   s->number("delta", p.delta, Bounds::ge(0));
   s->number("alpha", p.alpha, Bounds::ge(0));

@@ -73,6 +73,17 @@ class CellList {
       for (std::size_t k = start_[c + i0]; k < start_[c + i1 + 1]; ++k) f(order_[k]);
     }
   }
+  // The same over the columns of cells within `reach` of x horizontally (at least the 3).
+  template <class F>
+  void for_each_in_columns(double px, double reach, F&& f) const {
+    const int r = std::max(1, static_cast<int>(std::ceil(reach * inv_cell_)));
+    const int ci = cell_x(px), i0 = std::max(ci - r, 0), i1 = std::min(ci + r, nx_ - 1);
+    if (i0 > i1) return;
+    for (int j = 0; j < nz_; ++j) {
+      const std::size_t c = static_cast<std::size_t>(j) * nx_;
+      for (std::size_t k = start_[c + i0]; k < start_[c + i1 + 1]; ++k) f(order_[k]);
+    }
+  }
   double cell() const { return cell_; }
   // A stamp unique to each build (across all CellList objects of the process): users that
   // cache neighbour data keep the stamp they built it from and rebuild when it differs.

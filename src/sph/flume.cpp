@@ -42,6 +42,7 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
       if (p[0] > geo.x_left && p[0] < geo.x_right) geo.bed.push_back(p);
   geo.bed.push_back({geo.x_right, c.bed(geo.x_right)});
   z_bottom_ = -d;
+  reading_ = parse_surface_reading(s.surface_reading);
   const double amp = c.initial == "standing_wave" ? c.standing_amplitude : 0.0;
   geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * s.h_over_dx * s.dx;
   // dam break: a square tank (walls as high as the tank is long); the surge runs up the far wall
@@ -121,8 +122,14 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
 double Flume::step() { return solver_->step(); }
 
 double Flume::eta_at(double x) const {
-  return surface_elevation(solver_->particles(), solver_->cells(), solver_->kernel(), x,
-                           c_.sph.dx, z_bottom_);
+  if (reading_ == SurfaceReading::fraction)
+    return surface_elevation(solver_->particles(), solver_->cells(), solver_->kernel(), x,
+                             c_.sph.dx, z_bottom_);
+  // the water spans the walls (the paddle where it has moved) or an open zone's outer edge
+  const WallGeometry& geo = ghosts_->geometry();
+  const double x_left = geo.x_left + (piston_ ? piston_->displacement(time()) : 0.0);
+  return column_surface(solver_->particles(), solver_->cells(), x, solver_->config().h(),
+                        geo.bed_z(x), x_left, geo.x_right);
 }
 
 bool Flume::probe(double x, double z, double& p, double& u, double& w) const {
@@ -130,8 +137,9 @@ bool Flume::probe(double x, double z, double& p, double& u, double& w) const {
 }
 
 bool Flume::surface_feedback(double x, double& eta, double& u, double& w) const {
-  return sph::surface_feedback(solver_->particles(), solver_->cells(), solver_->kernel(), x,
-                               c_.sph.dx, z_bottom_, eta, u, w);
+  eta = eta_at(x);
+  if (!std::isfinite(eta)) return false;
+  return surface_velocity(solver_->particles(), solver_->cells(), solver_->kernel(), x, eta, u, w);
 }
 
 double Flume::fluid_mass() const {

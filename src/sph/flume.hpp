@@ -8,6 +8,7 @@
 
 #include "io/case.hpp"
 #include "sph/damping.hpp"
+#include "sph/gauge.hpp"
 #include "sph/ghost_boundary.hpp"
 #include "sph/solver.hpp"
 #include "sph/wave_maker.hpp"
@@ -30,7 +31,8 @@ class Flume {
   Solver& solver() { return *solver_; }
   const Solver& solver() const { return *solver_; }
   const Particles& particles() const { return solver_->particles(); }
-  double eta_at(double x) const;  // SPH gauge (NaN where dry)
+  // SPH gauge (NaN where dry), read as sph.surface_reading says (sph/gauge.hpp)
+  double eta_at(double x) const;
   bool probe(double x, double z, double& p, double& u, double& w) const;
   // eta^S and the surface velocity (u~^S, w~^S (P32)) at x for the FNPF (sph/gauge.hpp);
   // false where dry
@@ -58,6 +60,7 @@ class Flume {
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;
   double z_bottom_ = 0.0;
+  SurfaceReading reading_ = SurfaceReading::fraction;
   std::size_t reflections_ = 0;  // particles put back out of the walls (safeguard)
 };
 

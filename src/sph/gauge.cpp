@@ -1,5 +1,6 @@
 #include "sph/gauge.hpp"
 
+#include "core/error.hpp"
 #include "sph/rhs.hpp"
 
 #include <cmath>
@@ -59,10 +60,46 @@ bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, do
   return true;
 }
 
+SurfaceReading parse_surface_reading(const std::string& name) {
+  if (name == "fraction") return SurfaceReading::fraction;
+  if (name == "volume") return SurfaceReading::volume;
+  throw InputError("sph.surface_reading",
+                   "unknown surface reading '" + name + "' (use fraction or volume)");
+}
+
+double column_surface(const Particles& P, const CellList& cells, double x, double h,
+                      double z_bed, double x_left, double x_right) {
+  constexpr double cut = 3.5;  // in h: the sampled Gaussian sums to 1 within 1.3e-6
+  const double reach = cut * h, inv_h = 1.0 / h;
+  // mirror images about an end within reach (the wall's symmetry, eta_x = 0 there)
+  const bool img_l = x - x_left < 2.0 * reach, img_r = x_right - x < 2.0 * reach;
+  double s = 0.0;
+  bool any = false;
+  auto add = [&](double xj, double V) {
+    const double q = (xj - x) * inv_h;
+    if (std::abs(q) < cut) s += std::exp(-q * q) * V;
+  };
+  cells.for_each_in_columns(x, reach, [&](std::size_t j) {
+    if (!is_water(P.kind[j])) return;
+    const double V = P.m[j] / P.rho[j];
+    add(P.x[j], V);
+    if (img_l) add(2.0 * x_left - P.x[j], V);
+    if (img_r) add(2.0 * x_right - P.x[j], V);
+    any = any || std::abs(P.x[j] - x) < reach;
+  });
+  if (!any) return std::nan("");
+  return z_bed + s / (std::sqrt(M_PI) * h * std::erf(cut));
+}
+
 bool surface_feedback(const Particles& P, const CellList& cells, const Kernel& K, double x,
                       double dx, double z_bottom, double& eta, double& u, double& w) {
   eta = surface_elevation(P, cells, K, x, dx, z_bottom);
   if (!std::isfinite(eta)) return false;
+  return surface_velocity(P, cells, K, x, eta, u, w);
+}
+
+bool surface_velocity(const Particles& P, const CellList& cells, const Kernel& K, double x,
+                      double eta, double& u, double& w) {
   const double sup2 = K.support() * K.support();
   double s = 0.0, su = 0.0, sw = 0.0;
   cells.for_each_near(x, eta, [&](std::size_t j) {
