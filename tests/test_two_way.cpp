@@ -221,6 +221,54 @@ TEST(CouplingZone, MultiRateFeedbackCarriedToTheRelaxationTimeIsSecondOrder) {
   EXPECT_LT(c2, 0.1 * m2);
 }
 
+TEST(CouplingZone, MultiRateFeedbackCarriedAlongTheQuadraticIsThirdOrder) {
+  // The same means as above (the signal cos(omega t) + 0.3 sin(2 omega t), with a second
+  // harmonic as a steep wave has), carried along the quadratic through the last three,
+  // each first taken back from its mean to a point value with its samples' variance.
+  const double omega = M_PI;
+  auto f = [&](double t) { return std::cos(omega * t) + 0.3 * std::sin(2 * omega * t); };
+  auto errors = [&](double D) {
+    double e_line = 0, e_quad = 0;
+    std::vector<coupling::TimeMean> h;  // newest first
+    for (int n = 0; n < 40; ++n) {
+      const double t0 = 4.0 + n * D;
+      double sum = 0, wsum = 0, tsum = 0, t2sum = 0;
+      for (int q = 1; q <= 8; ++q) {
+        const double t = t0 + q * D / 8;
+        sum += (D / 8) * f(t);
+        tsum += (D / 8) * t;
+        t2sum += (D / 8) * t * t;
+        wsum += D / 8;
+      }
+      const double t_c = tsum / wsum;
+      const coupling::TimeMean m{sum / wsum, t_c, t2sum / wsum - t_c * t_c};
+      const double t_relax = t0 + 2 * D, exact = f(t_relax);
+      if (h.size() == 2) {
+        e_line = std::max(e_line, std::abs(coupling::carry_to(t_relax, m.value, m.t, h[0].value, h[0].t) - exact));
+        e_quad = std::max(e_quad, std::abs(coupling::carry_to(t_relax, m, h[0], h[1]) - exact));
+      }
+      h.insert(h.begin(), m);
+      if (h.size() > 2) h.pop_back();
+    }
+    return std::make_pair(e_line, e_quad);
+  };
+  const auto [l1, q1] = errors(0.04);
+  const auto [l2, q2] = errors(0.02);
+  EXPECT_NEAR(std::log2(l1 / l2), 2.0, 0.15);
+  EXPECT_NEAR(std::log2(q1 / q2), 3.0, 0.2);
+  // at T/100 steps: 1.6e-3 against 1.3e-2 (their ratio is about 1.2 omega D per harmonic,
+  // 0.07 for the first, 0.15 for the second)
+  EXPECT_LT(q2, 0.2 * l2);
+  // a quadratic is carried exactly: its means' offsets p'' var / 2 are taken back
+  auto p = [](double t) { return 1.0 - 2.0 * t + 3.0 * t * t; };
+  auto mean_of = [&](double a, double b) {  // exact mean of p over [a, b]
+    auto P = [](double t) { return t - t * t + t * t * t; };
+    return coupling::TimeMean{(P(b) - P(a)) / (b - a), 0.5 * (a + b), (b - a) * (b - a) / 12};
+  };
+  EXPECT_NEAR(coupling::carry_to(1.3, mean_of(0.9, 1.0), mean_of(0.75, 0.9), mean_of(0.7, 0.75)),
+              p(1.3), 1e-12);
+}
+
 TEST(CouplingZone, PotentialFeedbackRelaxesPhiUpToTheConstantTheFnpfFixes) {
   // A still tank (phi_s = 0.2 everywhere, an arbitrary constant) whose coupling zone [4, 6]
   // is fed phi~^S = 0.01 (x - 4)^2, known only up to a constant. After one step with

@@ -48,6 +48,7 @@ void SurfaceFeedback::accumulate(const sph::Flume& flume, double dt) {
     }
     z.weight += dt;
     z.t_sum += dt * t;
+    z.t2_sum += dt * t * t;
   }
 }
 
@@ -95,21 +96,29 @@ void SurfaceFeedback::deliver(double t_relax) {
         u[n] = z.u_sum[n] / z.weight;
         w[n] = z.w_sum[n] / z.weight;
       }
-      // carried from its centre to t_relax along the line through the previous mean
-      const double t_c = z.t_sum / z.weight;
-      const std::vector<double> eta_m = eta, u_m = u, w_m = w;
-      if (z.has_prev && t_c - z.t_prev > 1e-12 * (1.0 + std::abs(t_c))) {
-        for (std::size_t n = 0; n < z.x.size(); ++n) {
-          eta[n] = carry_to(t_relax, eta_m[n], t_c, z.eta_prev[n], z.t_prev);
-          u[n] = carry_to(t_relax, u_m[n], t_c, z.u_prev[n], z.t_prev);
-          w[n] = carry_to(t_relax, w_m[n], t_c, z.w_prev[n], z.t_prev);
-        }
+      // carried from its centre to t_relax along the quadratic through the last three
+      // means (the line through two while only two exist)
+      Zone::Means now{eta, u, w, z.t_sum / z.weight, 0.0};
+      now.var = std::max(0.0, z.t2_sum / z.weight - now.t * now.t);
+      const double gap = 1e-12 * (1.0 + std::abs(now.t));
+      auto& h = z.history;
+      const bool two = h.size() == 2 && now.t - h[0].t > gap && h[0].t - h[1].t > gap;
+      const bool one = !h.empty() && now.t - h[0].t > gap;
+      for (std::size_t n = 0; n < z.x.size(); ++n) {
+        auto carry = [&](const std::vector<double> Zone::Means::*f) {
+          const double m0 = (now.*f)[n];
+          if (two)
+            return carry_to(t_relax, {m0, now.t, now.var}, {(h[0].*f)[n], h[0].t, h[0].var},
+                            {(h[1].*f)[n], h[1].t, h[1].var});
+          if (one) return carry_to(t_relax, m0, now.t, (h[0].*f)[n], h[0].t);
+          return m0;
+        };
+        eta[n] = carry(&Zone::Means::eta);
+        u[n] = carry(&Zone::Means::u);
+        w[n] = carry(&Zone::Means::w);
       }
-      z.eta_prev = eta_m;
-      z.u_prev = u_m;
-      z.w_prev = w_m;
-      z.t_prev = t_c;
-      z.has_prev = true;
+      h.insert(h.begin(), std::move(now));
+      if (h.size() > 2) h.pop_back();
     }
     smooth(z, eta);
     std::vector<double> w_blend, phi;
@@ -125,6 +134,7 @@ void SurfaceFeedback::deliver(double t_relax) {
     std::fill(z.w_sum.begin(), z.w_sum.end(), 0.0);
     z.weight = 0.0;
     z.t_sum = 0.0;
+    z.t2_sum = 0.0;
   }
 }
 

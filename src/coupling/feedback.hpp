@@ -32,6 +32,41 @@ inline double carry_to(double t, double mean, double t_c, double prev, double t_
   return mean + (t - t_c) / (t_c - t_prev) * (mean - prev);
 }
 
+// A weighted time mean of a signal: its value, the centre t of its sample times and their
+// variance var (sum dt_k (t_k - t)^2 / sum dt_k; D^2/12 for a mean over an interval D).
+struct TimeMean {
+  double value, t, var;
+};
+// The three newest means (t0 > t1 > t2) carried to t along the quadratic p whose means
+// they are: p = a + b s + c s^2 (s = time - t0) has the mean a + b s_k + c (s_k^2 + var_k)
+// over mean k's samples, three equations for (a, b, c). Third order in the spacing (the
+// line is second order: 1.5 spacings ahead it is off by about 1.9 (omega D)^2 of the
+// amplitude, the quadratic by 2.2 (omega D)^3).
+inline double carry_to(double t, const TimeMean& m0, const TimeMean& m1, const TimeMean& m2) {
+  const TimeMean* m[3] = {&m0, &m1, &m2};
+  double A[3][3], y[3];
+  for (int k = 0; k < 3; ++k) {
+    const double s = m[k]->t - m0.t;
+    A[k][0] = 1.0, A[k][1] = s, A[k][2] = s * s + m[k]->var;
+    y[k] = m[k]->value;
+  }
+  auto det = [](const double (&M)[3][3]) {
+    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  };
+  const double D = det(A);
+  double coef[3];
+  for (int c = 0; c < 3; ++c) {  // Cramer's rule
+    double B[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) B[r][q] = q == c ? y[r] : A[r][q];
+    coef[c] = det(B) / D;
+  }
+  const double s = t - m0.t;
+  return coef[0] + coef[1] * s + coef[2] * s * s;
+}
+
 class SurfaceFeedback {
  public:
   // smoothing: standard deviation [m] of a Gaussian filter applied along each zone's nodes
@@ -65,11 +100,13 @@ class SurfaceFeedback {
     std::vector<double> x;
     std::vector<double> eta_last, u_last, w_last;  // the last sample (also where dry)
     std::vector<double> eta_sum, u_sum, w_sum;
-    double weight = 0.0, t_sum = 0.0;  // sum of dt, and of dt * sample time
-    // the previous delivery's means and their centre time (for the carry to t_relax)
-    std::vector<double> eta_prev, u_prev, w_prev;
-    double t_prev = 0.0;
-    bool has_prev = false;
+    double weight = 0.0, t_sum = 0.0, t2_sum = 0.0;  // sums of dt, dt t and dt t^2
+    // the last two deliveries' means, newest first (for the carry to t_relax)
+    struct Means {
+      std::vector<double> eta, u, w;
+      double t, var;
+    };
+    std::vector<Means> history;
   };
   void sample(Zone& z, const sph::Flume& flume);
   void smooth(const Zone& z, std::vector<double>& v) const;
