@@ -15,6 +15,7 @@ sph:
   x_max: 12.5
   dx: 0.03
   kernel: gaussian
+  surface_reading: volume   # the FNPF receives the SPH's volume (fraction: 5.5e-4 m in the FNPF)
 coupling:
   source: fnpf
   regions: [{x_min: 5.0, x_max: 7.5}]
