@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -181,10 +182,13 @@ struct Simulation::Impl {
   // The FNPF coupling zone of an open end: the region [L_a, L_b] itself, weighted
   // gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (DESIGN §4).
   // The FNPF domain ends at L_b (io/case_checks.cpp), so the zone ends at its wall.
-  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau) {
+  // With coupling.feedback_over: sph the zone goes on from L_b to x_far, where the weight
+  // is 0 (the FNPF relaxed toward the SPH alone).
+  fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau,
+                                     std::optional<double> x_far = {}) {
     fnpf::RelaxationZone rz;
-    rz.x_min = std::min(g.x_open, g.x_fluid);
-    rz.x_max = std::max(g.x_open, g.x_fluid);
+    rz.x_min = std::min(g.x_open, x_far.value_or(g.x_fluid));
+    rz.x_max = std::max(g.x_open, x_far.value_or(g.x_fluid));
     rz.kind = "coupling";
     rz.beta = beta;
     rz.tau = tau;
@@ -224,6 +228,17 @@ struct Simulation::Impl {
     if (c.sph.present && c.coupling.present && c.coupling.source == "fnpf")
       ends = coupling::open_layout(c).zones;
     std::vector<bool> end_has_zone(ends.size(), false);
+    // coupling.feedback_over: sph, each zone's far end: the SPH's other end, or half-way
+    // to the other region's fluid side; within the FNPF domain holding the region
+    auto far_of = [&](std::size_t e) -> std::optional<double> {
+      if (c.coupling.feedback_over != "sph") return std::nullopt;
+      const auto& g = ends[e];
+      double x = g.side > 0 ? c.sph.x_max : c.sph.x_min;
+      if (ends.size() == 2) x = 0.5 * (ends[0].x_fluid + ends[1].x_fluid);
+      const int d = tank_of(0.5 * (g.x_open + g.x_fluid));
+      if (d >= 0) x = std::clamp(x, tanks[d]->config().x_min, tanks[d]->config().x_max);
+      return x;
+    };
     auto end_of = [&](double x0, double x1) {
       for (std::size_t e = 0; e < ends.size(); ++e) {
         const double lo = std::min(ends[e].x_open, ends[e].x_fluid);
@@ -246,7 +261,7 @@ struct Simulation::Impl {
                                        "each region makes its own)",
                                        z.x_min, z.x_max));
         end_has_zone[e] = true;
-        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time));
+        tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time, far_of(e)));
         continue;
       }
       fnpf::RelaxationZone rz;
@@ -277,8 +292,22 @@ struct Simulation::Impl {
       if (d < 0)
         throw InputError("coupling.regions",
                          fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
-      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time));
+      tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time, far_of(e)));
     }
+    // an extended coupling zone must not run into the FNPF's own zones
+    if (c.coupling.feedback_over == "sph")
+      for (const auto& tank : tanks)
+        for (const auto& a : tank->zones()) {
+          if (a.kind != "coupling") continue;
+          for (const auto& b : tank->zones())
+            if (&a != &b && b.kind != "coupling" && b.x_min < a.x_max - 1e-9 && b.x_max > a.x_min + 1e-9)
+              throw InputError("coupling.feedback_over",
+                               fmt::format("with feedback_over: sph the FNPF coupling zone covers "
+                                           "[{}, {}] m, which the FNPF {} zone [{}, {}] overlaps; "
+                                           "start that zone at or beyond {} m",
+                                           a.x_min, a.x_max, b.kind, b.x_min, b.x_max,
+                                           b.x_min > a.x_min ? a.x_max : a.x_min));
+        }
     for (auto& tank : tanks) {
       const int nx = tank->grid().nx;
       std::vector<double> eta(nx, 0.0), phi(nx, 0.0);

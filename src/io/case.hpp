@@ -90,6 +90,11 @@ struct CouplingSettings {
   // eta_w (also w~^S (P32) blended into the kinematic condition, the paper's; it made the
   // FNPF blow up at its wall at L_b here: docs/theory.md).
   std::string feedback = "eta";
+  // Where the FNPF is relaxed toward the SPH: region (the coupling region [L_a, L_b], the
+  // paper's) | sph (on from L_b over the SPH's fluid zone, with the SPH's weight 1 there,
+  // to the SPH's far end, or half-way to the next region, within the FNPF domain), so that
+  // a wave reflected in the SPH is in the FNPF before it reaches the region.
+  std::string feedback_over = "region";
 };
 
 struct Gauge {

@@ -236,6 +236,7 @@ void read_coupling(MapReader& r, Case& c) {
   m->number("feedback_smoothing", p.feedback_smoothing, Bounds::ge(0));
   m->number("relaxation_time", p.relaxation_time, Bounds::ge(0));
   m->choice("feedback", p.feedback, {"eta_phi", "eta_w", "eta"}, false, "feedback");
+  m->choice("feedback_over", p.feedback_over, {"region", "sph"}, false, "feedback extent");
 }
 
 void read_points(MapReader& r, Case& c) {
