@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/simulation.hpp"
+#include "core/error.hpp"
 #include "coupling/feedback.hpp"
 #include "coupling/fnpf_far_field.hpp"
 #include "fnpf/tank.hpp"
@@ -365,4 +366,42 @@ output: {gauges_every: 0.5}
   EXPECT_GT(s["steps"].get<long>(), 10 * fsteps);
   EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
   EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
+}
+
+TEST(TwoWay, FeedbackOverTheSphFluidZoneKeepsStillWaterStillAndRefusesOverlaps) {
+  // coupling.feedback_over: sph. The FNPF (0-5 m) runs under the whole SPH (2-5 m, open at
+  // 2 m, wall at 5 m); its coupling zone goes on from L_b = 3 m to the SPH's wall at 5 m.
+  // Still water stays still; an FNPF absorbing zone inside that extent is refused, with
+  // where to move it.
+  const std::string text = R"(
+name: t
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 5.0}
+time: {end: 1.5}
+fnpf: {domains: [{x_min: 0.0, x_max: 5.0, nx: 101, nz: 6}], order: 4, time_step: 0.02}
+sph: {x_min: 2.0, x_max: 5.0, dx: 0.05, kernel: gaussian, surface_reading: volume}
+coupling: {source: fnpf, regions: [{x_min: 2.0, x_max: 3.0}], feedback_over: sph}
+gauges: [{name: g1, x: 1.0}]
+output: {gauges_every: 0.5}
+)";
+  const io::Case c = io::read_case_text(text, "inline");
+  EXPECT_EQ(c.coupling.feedback_over, "sph");
+  const std::string out = ::testing::TempDir() + "/hywave_two_way_over";
+  const nlohmann::json s = run_and_summarise(c, out);
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
+  EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
+
+  std::string bad_text = text;
+  const std::string dom = "nz: 6}], ";
+  bad_text.insert(bad_text.find(dom) + dom.size(),
+                  "relaxation_zones: [{x_min: 4.0, x_max: 5.0, kind: absorb}], ");
+  const io::Case bad = io::read_case_text(bad_text, "inline");
+  try {
+    Simulation sim(bad);
+    FAIL() << "an absorbing zone inside the extended coupling zone was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("start that zone at or beyond 5 m"), std::string::npos)
+        << e.what();
+  }
 }

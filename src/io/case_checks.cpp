@@ -252,7 +252,9 @@ class Checker {
                        std::abs((left ? z.x_max : z.x_min) - end) <= eps_ &&
                        (left ? z.x_min >= lb - eps_ : z.x_max <= lb + eps_);
               });
-          if (std::abs(end - lb) > eps_ && !absorbed)
+          // ... or, with feedback_over: sph, ends within the SPH (relaxed toward it throughout)
+          const bool covered = k.feedback_over == "sph" && (left ? end <= sph_.hi + eps_ : end >= sph_.lo - eps_);
+          if (std::abs(end - lb) > eps_ && !absorbed && !covered)
             rd_.error(p, fmt::format("the FNPF domain {} must end at this coupling region's SPH "
                                      "side, x = {} (L_b), where the SPH takes over, or go on to "
                                      "an absorb (or generate) zone at its end; it ends at {}",
