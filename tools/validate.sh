@@ -41,6 +41,9 @@ run_case open_still cases/verification/open_still_water.yaml
 run_case open_current cases/verification/open_uniform_current.yaml
 run_case c11_dx02 cases/paper/regular_case11_sph.yaml --set sph.dx=0.02 --set sph.kernel=wendland_c2 --set time.end=26 --set output.fields_every=2
 run_case open_dx02 cases/paper/regular_sph_open.yaml --set time.end=26
+# which kernel carries the wave: the short open flume with each (about 25 and 50 min)
+run_case short_wendland cases/verification/open_regular_short.yaml --set sph.kernel=wendland_c2
+run_case short_gaussian cases/verification/open_regular_short.yaml
 # two-way coupling (issue 5): still water, the wall (against FNPF-only), the regular case
 # at DX (case 6 at 0.02, case 1 at 0.01), multi-rate against one dt on the demo flume
 run_case coupled_still cases/verification/coupled_still_water.yaml
@@ -60,6 +63,13 @@ run_case bar25_h042_coupled cases/paper/bar_T25_H042_coupled.yaml
 run_case jonswap_coupled cases/paper/jonswap_coupled.yaml
 
 have() { [ -f "$OUT/$1/gauges.csv" ]; }
+for k in short_wendland short_gaussian; do
+  if have $k; then
+    echo "== $k"
+    $PY tools/wavemetrics.py "$OUT/$k" --envelope --window 10 14 --positions 17,20,22.5,25
+    $PY tools/wavemetrics.py "$OUT/$k" --gauge g25 --period 2 --window 10 14
+  fi
+done
 cat "$OUT/convergence.txt"
 G=$(seq -f 'r%02g' 0 40 | paste -sd,)
 if have flume; then

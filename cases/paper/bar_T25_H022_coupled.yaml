@@ -35,7 +35,7 @@ sph:
   x_min: 3.65
   x_max: 22.35
   dx: 0.02
-  kernel: wendland_c2
+  kernel: gaussian   # the paper's; Wendland C2 at h = 1.33 dx loses 4 %/m of H (docs/validation.md)
 coupling:
   source: fnpf
   regions: [{x_min: 3.65, x_max: 6.0}, {x_min: 20.0, x_max: 22.35}]

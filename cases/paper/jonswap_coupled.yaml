@@ -21,7 +21,7 @@ sph:
   x_min: 6.0
   x_max: 24.99
   dx: 0.03
-  kernel: wendland_c2
+  kernel: gaussian   # the paper's; Wendland C2 at h = 1.33 dx loses 4 %/m of H (docs/validation.md)
   damping_zones: [{x_min: 20.0, x_max: 24.99}]
 coupling:
   source: fnpf

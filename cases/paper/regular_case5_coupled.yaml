@@ -26,7 +26,7 @@ sph:
   x_min: 15.0
   x_max: 40.0
   dx: 0.01
-  kernel: wendland_c2
+  kernel: gaussian   # the paper's; Wendland C2 at h = 1.33 dx loses 4 %/m of H (docs/validation.md)
   damping_zones: [{x_min: 35.0, x_max: 40.0}]
 coupling:
   source: fnpf

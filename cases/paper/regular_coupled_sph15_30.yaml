@@ -23,7 +23,7 @@ sph:
   x_min: 15.0
   x_max: 30.0
   dx: 0.02
-  kernel: wendland_c2
+  kernel: gaussian   # the paper's; Wendland C2 at h = 1.33 dx loses 4 %/m of H (docs/validation.md)
 coupling:
   source: fnpf
   regions: [{x_min: 15.0, x_max: 19.6}, {x_min: 25.4, x_max: 30.0}]
