@@ -27,6 +27,9 @@ sph:
 coupling:
   source: fnpf
   regions: [{x_min: 15.0, x_max: 19.6}, {x_min: 25.4, x_max: 30.0}]
+  # the FNPF under the SPH's fluid zone (19.6-25.4 m) relaxed toward the SPH, each zone to
+  # 22.5 m: left free between two coupling regions it ran dry at 25.3 m after 21.3 s
+  feedback_over: sph
 gauges: [{name: g8, x: 8.0}, {name: g15, x: 15.0}, {name: g17, x: 17.0}, {name: g20, x: 20.0},
          {name: g25, x: 25.0}, {name: g28, x: 28.0}, {name: g35, x: 35.0}]
 output: {gauges_every: 0.01, fields_every: 2.0}
