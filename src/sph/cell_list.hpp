@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace hywave::sph {
@@ -65,13 +66,7 @@ class CellList {
   // points within one cell width of x horizontally, e.g. for the highest particle there.
   template <class F>
   void for_each_in_columns(double px, F&& f) const {
-    const int ci = cell_x(px);
-    for (int j = 0; j < nz_; ++j) {
-      const int i0 = std::max(ci - 1, 0), i1 = std::min(ci + 1, nx_ - 1);
-      if (i0 > i1) return;
-      const std::size_t c = static_cast<std::size_t>(j) * nx_;
-      for (std::size_t k = start_[c + i0]; k < start_[c + i1 + 1]; ++k) f(order_[k]);
-    }
+    for_each_in_columns(px, 0.0, std::forward<F>(f));  // reach 0: the 3 columns
   }
   // The same over the columns of cells within `reach` of x horizontally (at least the 3).
   template <class F>
