@@ -608,3 +608,38 @@ coupling: {source: fnpf, regions: [{x_min: 6.65, x_max: 9.0}]}
                                   {"coupling.regions.0.x_max", "6.0"},
                                   {"fnpf.domains.0.x_max", "6.0"}, {"fnpf.domains.0.nx", "121"}}));
 }
+
+// sph.settle_time runs the SPH before t = 0: only from still water, and only where what
+// drives the SPH (a paddle, an analytic far field) is still before t = 0, i.e. ramped.
+TEST(CaseChecks, SettlingNeedsAStillStartAndARampedDrive) {
+  const std::string base = R"(
+name: t
+water_depth: 0.6
+tank: {x_min: 0, x_max: 12}
+time: {end: 1}
+sph: {x_min: 6.0, x_max: 12.0, dx: 0.03, settle_time: 2.0}
+)";
+  EXPECT_NO_THROW(read_case_text(base, "t.yaml"));
+  const auto ds = problems_of_text(base, {{"initial.type", "standing_wave"},
+                                          {"initial.amplitude", "0.01"},
+                                          {"initial.wavelength", "12"}});
+  const Diagnostic* d = with_key(ds, "sph.settle_time");
+  ASSERT_NE(d, nullptr) << dump(ds);
+  EXPECT_NE(d->message.find("'standing_wave' would be lost"), std::string::npos) << dump(ds);
+  // waves fed by theory through an open end: with the waves' ramp fine, without refused
+  const std::string fed = base +
+      "waves: {type: linear, height: 0.05, period: 2.0, ramp_time: 2.0}\n"
+      "coupling: {source: theory, regions: [{x_min: 6.0, x_max: 8.0}]}\n";
+  EXPECT_NO_THROW(read_case_text(fed, "t.yaml"));
+  const auto dr = problems_of_text(fed, {{"waves.ramp_time", "0"}});
+  ASSERT_EQ(dr.size(), 1u) << dump(dr);
+  EXPECT_EQ(dr[0].key, "sph.settle_time");
+  EXPECT_NE(dr[0].message.find("waves.ramp_time"), std::string::npos) << dump(dr);
+  // a current has no ramp unless given one
+  const std::string current = base + "coupling: {source: current, current: 0.1, regions: "
+                                     "[{x_min: 6.0, x_max: 8.0}]}\n";
+  const auto dc = problems_of_text(current);
+  ASSERT_EQ(dc.size(), 1u) << dump(dc);
+  EXPECT_NE(dc[0].message.find("coupling.ramp_time"), std::string::npos) << dump(dc);
+  EXPECT_NO_THROW(read_case_text(current, "t.yaml", {{"coupling.ramp_time", "1.0"}}));
+}

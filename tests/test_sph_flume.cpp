@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "io/case.hpp"
 #include "sph/flume.hpp"
@@ -48,6 +49,48 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02}
   EXPECT_LT(std::abs(bed_error_sum / bed_layer), 0.03);
   EXPECT_LT(vmax, 0.02 * std::sqrt(g * d));     // at rest (the start-up transient: < 2 %)
   EXPECT_NEAR(flume.fluid_mass(), m0, 1e-13 * m0);  // closed tank: mass exact (round-off)
+}
+
+// Settling (sph.settle_time, Flume::settle): the same tank, 0.8 s from rest, with and
+// without a settling of 1 s (damping time 0.1 s) before t = 0. The lattice at rest is not
+// the SPH's equilibrium: without settling the start-up transient reaches a kinetic energy
+// E_peak; after the settling the run starts near the damped dynamics' equilibrium and its
+// kinetic energy must stay below a fifth of that, its mid-tank surface motion below a tenth,
+// while the
+// settling itself must leave t = 0, the water at rest and its mass.
+TEST(SphFlume, SettlingBeforeTheStartRemovesTheLatticesStartUpMotion) {
+  const io::Case c = io::read_case_text(R"(
+name: small_settle
+water_depth: 0.2
+tank: {x_min: 0.0, x_max: 0.4}
+time: {end: 1.0}
+sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, surface_reading: volume}
+)", "small_settle.yaml");
+  sph::Flume plain(c), settled(c);
+  const double m0 = settled.fluid_mass();
+  const auto report = settled.settle(1.0, 0.1);
+  EXPECT_EQ(settled.time(), 0.0);
+  EXPECT_EQ(settled.energy().kinetic, 0.0);
+  EXPECT_NEAR(settled.fluid_mass(), m0, 1e-13 * m0);
+  EXPECT_GT(report.steps, 100);
+  auto run = [](sph::Flume& f, double& ke_peak, double& eta_peak) {
+    ke_peak = eta_peak = 0.0;
+    const double eta0 = f.eta_at(0.2);
+    while (f.time() < 0.8) {
+      f.step();
+      ke_peak = std::max(ke_peak, f.energy().kinetic);
+      eta_peak = std::max(eta_peak, std::abs(f.eta_at(0.2) - eta0));
+    }
+  };
+  double ke_plain, eta_plain, ke_settled, eta_settled;
+  run(plain, ke_plain, eta_plain);
+  run(settled, ke_settled, eta_settled);
+  std::printf("kinetic energy peak %.2e J/m -> %.2e J/m after settling (settling: peak %.2e, "
+              "end %.2e); mid-tank |eta| %.1e m -> %.1e m\n",
+              ke_plain, ke_settled, report.kinetic_peak, report.kinetic_end, eta_plain, eta_settled);
+  // measured: 1.8e-3 -> 1.4e-4 J/m, 1.2e-3 -> 2.4e-5 m
+  EXPECT_LT(ke_settled, 0.2 * ke_plain);
+  EXPECT_LT(eta_settled, 0.1 * eta_plain);
 }
 
 // The dam break's collapse and run-out (cases/verification/sph_dam_break.yaml at dx = 0.05,

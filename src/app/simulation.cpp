@@ -483,6 +483,29 @@ void Simulation::run(const RunOptions& opt) {
     }
   };
 
+  // sph.settle_time: the SPH settles before t = 0 (sph::Flume::settle); the run, its
+  // ledger and its outputs start after it
+  std::optional<sph::Flume::SettleReport> settled;
+  double settle_wall = 0.0, open_settle = 0.0;  // wall time of the settling, its open-boundary part
+  if (m.flume && c.sph.settle_time > 0) {
+    // default: about the critical damping 1 / (2 omega_1) of the SPH domain's gravest
+    // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
+    // damping lets the seiche ring, faster freezes the particles' rearrangement
+    const double depth = c.max_depth(c.sph.x_min, c.sph.x_max);
+    const double tau = c.sph.settle_damping_time > 0
+                           ? c.sph.settle_damping_time
+                           : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
+    const double w0 = wall_now();
+    settled = m.flume->settle(c.sph.settle_time, tau);  // timed apart from the run
+    settle_wall = wall_now() - w0;
+    if (m.open) open_settle = m.open->timer().seconds();
+    if (m.open) m.open->reset_ledger();
+    m.log << fmt::format("settled the SPH over {} s (damping time {} s): {} steps, kinetic "
+                         "energy peak {:.3e} J/m, {:.3e} J/m at the end, {:.1f} s wall\n",
+                         c.sph.settle_time, tau, settled->steps, settled->kinetic_peak,
+                         settled->kinetic_end, settle_wall);
+    m.log.flush();
+  }
   // FNPF: rho * water volume; SPH: the fluid particles' mass; coupled: both (the ledger
   // holds for their sum, and summary.json gives each)
   auto fnpf_mass = [&] {
@@ -612,7 +635,7 @@ void Simulation::run(const RunOptions& opt) {
                      {"mean", step > 0 ? particle_sum / step : double(particles0)}};
   // the open boundaries run inside the SPH step (after_step hooks): their time is moved
   // from the SPH timer to the coupling timer
-  const double t_open = m.open ? m.open->timer().seconds() : 0.0;
+  const double t_open = m.open ? m.open->timer().seconds() - open_settle : 0.0;
   const double t_sph_all = m.two_way ? m.two_way->sph_timer().seconds() : m.t_sph.seconds();
   const double t_coupling = t_open + (m.two_way ? m.two_way->exchange_timer().seconds() : 0.0);
   const double t_fnpf_all = m.two_way ? m.two_way->fnpf_timer().seconds() : m.t_fnpf.seconds();
@@ -651,6 +674,12 @@ void Simulation::run(const RunOptions& opt) {
                              {"rhs", st.rhs.seconds()},
                              {"integration", st.integration.seconds()},
                              {"boundaries", st.hooks.seconds() - t_open}}}};
+    if (settled)
+      js["sph"]["settle"] = {{"time", c.sph.settle_time},
+                             {"steps", settled->steps},
+                             {"kinetic_peak", settled->kinetic_peak},
+                             {"kinetic_end", settled->kinetic_end},
+                             {"wall_seconds", settle_wall}};
     if (m.open) {
       const auto& L = m.open->ledger();
       js["sph"]["open_boundary"] = {{"mass_in", L.mass_in},

@@ -148,6 +148,8 @@ class OpenBoundaries {
              double dt);
   const OpenBoundaryLedger& ledger() const { return ledger_; }
   double net_inflow() const { return ledger_.mass_in - ledger_.mass_out; }
+  // A fresh ledger: the mass ledger of a run starts at t = 0, after the SPH's settling.
+  void reset_ledger() { ledger_ = {}; }
   const FarField& far_field() const { return *far_; }
   const Stopwatch& timer() const { return timer_; }  // wall time in apply()
 

@@ -67,6 +67,11 @@ struct SphSettings {  // the near field (DESIGN §3); coupled runs come with iss
   std::string wave_maker_type = "piston";  // piston
   double wave_maker_x = 0.0;                // rest position of the paddle [m]
   int wave_maker_order = 2;                 // 1: linear, 2: second order (Madsen 1971)
+  // Settling of the start lattice before t = 0 (sph::Flume::settle): the SPH alone from
+  // t = -settle_time, its velocities relaxed with the time scale settle_damping_time
+  // (< 0: L / (pi sqrt(g d)), about critical for the domain's gravest seiche); 0: none.
+  double settle_time = 0.0;
+  double settle_damping_time = -1.0;
 };
 
 struct CouplingSettings {

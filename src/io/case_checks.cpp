@@ -348,6 +348,34 @@ class Checker {
       rd_.error("initial.type", "initial type 'waves' needs a waves: section");
     if (c_.sph.wave_maker && !present("waves"))
       rd_.error("sph.wave_maker", "a wave maker needs a waves: section (its height and period)");
+    settling();
+  }
+
+  // sph.settle_time: the SPH runs alone before t = 0 (sph::Flume::settle), from a still
+  // start, with whatever drives it (paddle, analytic far field) still before t = 0. An FNPF
+  // far field is not stepped then: it stays at its still start.
+  void settling() {
+    if (!c_.sph.present || !(c_.sph.settle_time > 0) || !clean("sph.settle_time")) return;
+    if (clean("initial.type") && c_.initial != "still")
+      rd_.error("sph.settle_time",
+                fmt::format("settling is for a start from still water; the initial state '{}' "
+                            "would be lost in it: drop settle_time or use initial: {{type: still}}",
+                            c_.initial));
+    const bool analytic = c_.coupling.present &&
+                          (c_.coupling.source == "theory" || c_.coupling.source == "current");
+    if (!c_.sph.wave_maker && !analytic) return;
+    const double ramp = analytic && c_.coupling.ramp_time >= 0 ? c_.coupling.ramp_time
+                        : c_.coupling.source == "current" && analytic ? 0.0
+                                                                      : c_.ramp_time;
+    const bool driven = c_.sph.wave_maker || c_.coupling.source == "current" || c_.waves;
+    if (driven && !(ramp > 0))
+      rd_.error("sph.settle_time",
+                fmt::format("the {} starts at full strength (no start-up ramp), so it would "
+                            "already drive the SPH during the settling before t = 0; give it a "
+                            "ramp ({} > 0)",
+                            c_.sph.wave_maker ? "wave maker" : "far field",
+                            analytic && c_.coupling.source == "current" ? "coupling.ramp_time"
+                                                                        : "waves.ramp_time"));
   }
 
   // The only call into src/waves, kept in one place so the reader can be built without it.

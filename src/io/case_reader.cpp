@@ -202,6 +202,8 @@ void read_sph(MapReader& r, Case& c) {
   s->number_or("c0", p.c0, "auto", Bounds::gt(0));
   s->number("delta", p.delta, Bounds::ge(0));
   s->number("alpha", p.alpha, Bounds::ge(0));
+  s->number("settle_time", p.settle_time, Bounds::ge(0));
+  s->number("settle_damping_time", p.settle_damping_time, Bounds::gt(0));
   for (auto& z : s->maps("damping_zones", "{x_min, x_max}")) {
     std::array<double, 2> iv{0.0, 0.0};
     read_interval(z, iv);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "sph/free_surface.hpp"
@@ -120,6 +121,29 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
 }
 
 double Flume::step() { return solver_->step(); }
+
+Flume::SettleReport Flume::settle(double duration, double tau) {
+  if (!(duration > 0) || !(tau > 0)) throw std::invalid_argument("Flume::settle: duration, tau > 0");
+  SettleReport r;
+  Solver& s = *solver_;
+  s.set_time(s.time() - duration);
+  const double eps = 1e-9 * (1.0 + duration);
+  while (s.time() < -eps) {
+    const double dt = s.step();
+    const double f = std::exp(-dt / tau);
+    Particles& P = s.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::fluid) P.u[i] *= f, P.w[i] *= f;
+    ++r.steps;
+    r.kinetic_end = energy().kinetic;
+    r.kinetic_peak = std::max(r.kinetic_peak, r.kinetic_end);
+  }
+  Particles& P = s.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (is_water(P.kind[i])) P.u[i] = P.w[i] = 0.0;
+  s.set_time(0.0);
+  return r;
+}
 
 double Flume::eta_at(double x) const {
   if (reading_ == SurfaceReading::fraction)

@@ -27,6 +27,19 @@ class Flume {
   explicit Flume(const io::Case& c, const FlumeEnds& ends = {});
   // Advances one SPH step; returns its dt.
   double step();
+  // Settles the start lattice. A lattice at rest with the hydrostatic density is not an
+  // SPH equilibrium near the free surface, where the kernel is cut: the particles there
+  // rearrange over the first seconds and leave a seiche (coupled still water: kinetic
+  // energy 0.056 J/m at 3 s, +-2e-4 m in the FNPF; docs/validation.md). settle() runs the
+  // SPH from t = -duration to 0 with all its hooks (walls, open boundaries, whose drive is
+  // still before t = 0), relaxes the fluid velocities after each step by exp(-dt / tau)
+  // (a damped dynamics that decays toward the nearest equilibrium), then sets them to 0 and
+  // the clock to t = 0.
+  struct SettleReport {
+    long steps = 0;
+    double kinetic_peak = 0, kinetic_end = 0;  // [J/m], before the final reset
+  };
+  SettleReport settle(double duration, double tau);
   double time() const { return solver_->time(); }
   Solver& solver() { return *solver_; }
   const Solver& solver() const { return *solver_; }
