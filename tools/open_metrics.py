@@ -9,6 +9,9 @@ Prints:
   particles   min / max of the particle count (energy.csv)
   max speed   summary.json sph.max_speed (at the end) / sqrt(g d)
   surface     largest |eta| over the gauges after --after (default 1 s), in units of dx
+  FNPF        coupled runs (fields/fnpf_*.vtu present): the largest |eta| over the FNPF's
+              nodes in every snapshot, and over the gauges named by --fnpf-gauges (those
+              the FNPF reads: outside the SPH domain), in m
   profile     with --current U: the time mean of the probes' u over the last quarter of
               the run, each against U, excluding probes named *bed* (the bottom boundary
               layer)
@@ -30,7 +33,23 @@ def read_csv(path):
     return {k: d[k] for k in d.dtype.names}
 
 
-def metrics(run, depth, dx, current=None, after=1.0, g=9.81):
+def fnpf_snapshot_max(run):
+    """Largest |eta| over every FNPF node of every fields/fnpf_*.vtu (all pieces); None
+    when the run has no FNPF snapshots."""
+    import glob
+    import re
+    files = sorted(glob.glob(os.path.join(run, "fields", "fnpf_*.vtu")))
+    if not files:
+        return None
+    worst = 0.0
+    for f in files:
+        text = open(f).read()
+        for m in re.finditer(r'<DataArray[^>]*Name="eta"[^>]*>(.*?)</DataArray>', text, re.S):
+            worst = max(worst, float(np.max(np.abs(np.array(m.group(1).split(), dtype=float)))))
+    return worst, len(files)
+
+
+def metrics(run, depth, dx, current=None, after=1.0, g=9.81, fnpf_gauges=()):
     s = runio.read_summary(run)
     out = {"status": s.get("status"), "simulated_time": s.get("simulated_time")}
     out["ledger_relative_error"] = s["mass"]["relative_error"]
@@ -50,6 +69,13 @@ def metrics(run, depth, dx, current=None, after=1.0, g=9.81):
         if v.size:
             eta_max = max(eta_max, float(np.max(np.abs(v))))
     out["surface_max_abs_over_dx"] = eta_max / dx
+    snap = fnpf_snapshot_max(run)
+    if snap is not None:
+        out["fnpf_nodes_max_abs_eta"], out["fnpf_snapshots"] = snap
+    for name in fnpf_gauges:
+        if name not in rec.eta:
+            raise ValueError("no gauge %r in %s/gauges.csv" % (name, run))
+        out.setdefault("fnpf_gauges_max_abs_eta", {})[name] = float(np.nanmax(np.abs(rec.eta[name])))
     probes = os.path.join(run, "probes.csv")
     if current is not None and os.path.exists(probes):
         with open(probes) as f:
@@ -78,10 +104,12 @@ def main():
     ap.add_argument("--dx", type=float, required=True)
     ap.add_argument("--current", type=float)
     ap.add_argument("--after", type=float, default=1.0)
+    ap.add_argument("--fnpf-gauges", default="", help="comma-separated gauges the FNPF reads")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     try:
-        m = metrics(a.run, a.depth, a.dx, a.current, a.after)
+        m = metrics(a.run, a.depth, a.dx, a.current, a.after,
+                    fnpf_gauges=runio.parse_list(a.fnpf_gauges) if a.fnpf_gauges else ())
     except (OSError, KeyError, ValueError, runio.RunDataError) as err:
         sys.exit("open_metrics: error: %s" % err)
     if a.json:
@@ -94,6 +122,11 @@ def main():
         print("  particles           %d .. %d" % (m["particles_min"], m["particles_max"]))
     print("  max speed           %.3f %% of sqrt(g d)" % (100 * m["max_speed_over_sqrt_gd"]))
     print("  surface max |eta|   %.3f dx (after t = %g s)" % (m["surface_max_abs_over_dx"], a.after))
+    if "fnpf_nodes_max_abs_eta" in m:
+        print("  FNPF max |eta|      %.2e m (all nodes, %d snapshots)"
+              % (m["fnpf_nodes_max_abs_eta"], m["fnpf_snapshots"]))
+    for n, v in m.get("fnpf_gauges_max_abs_eta", {}).items():
+        print("  FNPF gauge %-8s %.2e m (whole record)" % (n, v))
     if "profile_u" in m:
         for n, u in m["profile_u"].items():
             print("  u at %-12s %.4f m/s" % (n, u))

@@ -1,7 +1,8 @@
 # Coupled still water (issue 5, DESIGN §6 verification): the FNPF over 0-7.5 m, the SPH over
 # 5-12.5 m, coupled two ways through the region 5.0-7.5 m (the SPH's open relaxation zone and
 # the FNPF's coupling zone). Nothing may move: FNPF |eta| <= 1e-4 m, SPH speeds <= 1 % of
-# sqrt(g d), and the mass ledger within 0.1 %.
+# sqrt(g d), and the mass ledger within 0.1 %. The SPH first settles its start lattice for
+# 8 s (damping time L / (pi sqrt(g d)) = 0.94 s); the 20 s run starts after it.
 name: coupled_still_water
 water_depth: 0.66
 tank: {x_min: 0.0, x_max: 12.5}
@@ -16,6 +17,7 @@ sph:
   dx: 0.03
   kernel: gaussian
   surface_reading: volume   # the FNPF receives the SPH's volume (fraction: 5.5e-4 m in the FNPF)
+  settle_time: 8.0          # the lattice settles before t = 0 (without: 3.1e-4 m in the FNPF)
 coupling:
   source: fnpf
   regions: [{x_min: 5.0, x_max: 7.5}]

@@ -52,6 +52,8 @@ std::vector<std::string> Derived::lines() const {
     s.push_back(fmt::format("SPH smoothing      h   = {:.5g} m", h));
     if (height_over_dx > 0) s.push_back(fmt::format("SPH resolution     H/dx = {:.1f}", height_over_dx));
     s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (CFL h / c0; adaptive when dt: auto)", sph_dt));
+    if (settle_time > 0)
+      s.push_back(fmt::format("SPH settling           {:.4g} s before t = 0 (sph.settle_time)", settle_time));
   }
   s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
   s.push_back(fmt::format("steps                  = {}", steps));
@@ -85,6 +87,7 @@ Derived derive(const io::Case& c) {
   }
   if (c.sph.present) {
     const auto& sp = c.sph;
+    d.settle_time = sp.settle_time;
     const double H = theory ? theory->height() : 0.0;
     const double hs = c.max_depth(sp.x_min, sp.x_max);
     d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
@@ -113,6 +116,9 @@ Derived derive(const io::Case& c) {
   }
   // SPH: about 1e6 particle-steps per second on two threads (docs/performance.md)
   if (d.particles > 0) d.estimated_seconds += static_cast<double>(d.steps) * d.particles / 1.0e6;
+  // the settling before t = 0 (sph.settle_time) at the SPH's dt
+  if (d.particles > 0 && c.sph.settle_time > 0)
+    d.estimated_seconds += c.sph.settle_time / d.sph_dt * d.particles / 1.0e6;
   return d;
 }
 
@@ -500,7 +506,7 @@ void Simulation::run(const RunOptions& opt) {
     settle_wall = wall_now() - w0;
     if (m.open) open_settle = m.open->timer().seconds();
     if (m.open) m.open->reset_ledger();
-    m.log << fmt::format("settled the SPH over {} s (damping time {} s): {} steps, kinetic "
+    m.log << fmt::format("settled the SPH over {:.4g} s (damping time {:.3g} s): {} steps, kinetic "
                          "energy peak {:.3e} J/m, {:.3e} J/m at the end, {:.1f} s wall\n",
                          c.sph.settle_time, tau, settled->steps, settled->kinetic_peak,
                          settled->kinetic_end, settle_wall);

@@ -21,6 +21,7 @@ struct Derived {
   // SPH (when the case has an sph: section)
   long particles = 0;        // fluid particles of the still-water state
   double c0 = 0.0, h = 0.0, sph_dt = 0.0, height_over_dx = 0.0;
+  double settle_time = 0.0;  // sph.settle_time (s before t = 0)
   double estimated_seconds = 0.0;
   std::vector<std::string> lines() const;
 };
