@@ -16,6 +16,10 @@ if(HYWAVE_ARCH)
   add_compile_options("$<$<CONFIG:Release>:-march=${HYWAVE_ARCH}>")
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# No code here reads floating-point exception flags. Without this flag GCC may not compute
+# a kernel value and then select it inside the support (the computation "may trap"), and
+# the SPH pair loops stayed scalar (docs/performance.md). Values are unchanged (IEEE).
+add_compile_options(-fno-trapping-math)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

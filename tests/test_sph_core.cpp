@@ -397,3 +397,20 @@ TEST(SphSolver, SkinRebuildsMatchRebuildingEveryStep) {
     }
   }
 }
+
+// The Gaussian kernel's inline exp (sph/exp_neg.hpp) against std::exp, the plain version:
+// within 2 ulp over the kernel's range q^2 in [0, 9] (dense) and beyond to 708, and exact
+// at 0 (W(0) enters every density sum).
+TEST(SphKernel, InlineExpMatchesStdExpWithinTwoUlp) {
+  EXPECT_EQ(exp_neg(0.0), 1.0);
+  double worst = 0.0;
+  auto check = [&](double s) {
+    const double e = std::exp(-s), a = exp_neg(s);
+    const double ulp = std::nextafter(e, 2.0 * e + 1.0) - e;
+    worst = std::max(worst, std::abs(a - e) / ulp);
+  };
+  for (int i = 0; i <= 900000; ++i) check(9.0 * i / 900000.0);
+  for (int i = 0; i <= 100000; ++i) check(9.0 + 699.0 * i / 100000.0);
+  std::printf("exp_neg: worst %.2f ulp\n", worst);
+  EXPECT_LE(worst, 2.0);
+}

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "sph/exp_neg.hpp"
+
 namespace hywave::sph {
 
 enum class KernelType { gaussian, wendland_c2 };
@@ -34,26 +36,30 @@ class Kernel {
   double shift_;   // Gaussian: exp(-9), the value subtracted at the support
 };
 
+// Branch-free (the value is computed, then selected inside the support) so that the pair
+// loops that call these vectorise; r2 >= 0, so sqrt and exp_neg are defined either way.
 template <KernelType T>
 inline double Kernel::W_of(double r2) const {
-  if (!(r2 < support2_)) return 0.0;
+  double v;
   if constexpr (T == KernelType::gaussian) {
-    return norm_ * (std::exp(-r2 * inv_h2_) - shift_);
+    v = norm_ * (exp_neg(r2 * inv_h2_) - shift_);
   } else {
     const double q = std::sqrt(r2 * inv_h2_), a = 1.0 - 0.5 * q, a2 = a * a;
-    return norm_ * a2 * a2 * (2.0 * q + 1.0);
+    v = norm_ * a2 * a2 * (2.0 * q + 1.0);
   }
+  return r2 < support2_ ? v : 0.0;
 }
 
 template <KernelType T>
 inline double Kernel::F_of(double r2) const {
-  if (!(r2 < support2_)) return 0.0;
+  double v;
   if constexpr (T == KernelType::gaussian) {
-    return fnorm_ * std::exp(-r2 * inv_h2_);
+    v = fnorm_ * exp_neg(r2 * inv_h2_);
   } else {
     const double q = std::sqrt(r2 * inv_h2_), a = 1.0 - 0.5 * q;
-    return fnorm_ * a * a * a;
+    v = fnorm_ * a * a * a;
   }
+  return r2 < support2_ ? v : 0.0;
 }
 
 inline double Kernel::W(double r2) const {
