@@ -93,3 +93,24 @@ TEST(Cli, UnstableRunExitsThreeAndKeepsOutputs) {
   EXPECT_TRUE(std::filesystem::exists(out + "/gauges.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/fields/fnpf.pvd"));
 }
+
+TEST(Cli, SettlingRunsBeforeTheStartAndIsReported) {
+  // sph.settle_time: the SPH settles before t = 0; the gauges still start at t = 0, the
+  // ledger starts after the settling, and log.txt and summary.json report it
+  const std::string out = "/tmp/hywave_cli_settle";
+  std::filesystem::remove_all(out);
+  const Result r = run("run --quiet " + src("cases/demo.yaml") + " --out " + out +
+                       " --set sph.settle_time=0.05 --set time.end=0.04 --set output.fields_every=0");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream g(out + "/gauges.csv");
+  std::string header, first;
+  std::getline(g, header);
+  std::getline(g, first);
+  EXPECT_EQ(first.substr(0, first.find(',')), "0.000000");
+  std::ifstream lg(out + "/log.txt");
+  const std::string log((std::istreambuf_iterator<char>(lg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(log.find("settled the SPH over 0.05 s"), std::string::npos) << log;
+  std::ifstream sj(out + "/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(sj)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"settle\":"), std::string::npos);
+}
