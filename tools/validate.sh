@@ -103,7 +103,9 @@ if have wall_coupled && have wall_fnpf; then
       --gauges g5,g5.5,g6,g6.5 --window 18 30 --png docs/figures/two_way_wall.png
 fi
 if have regular_coupled_dx$DX; then
-  for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0; done
+  for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0 --window 18 30; done
+  $PY tools/plot_gauges.py "$OUT/regular_coupled_dx$DX" --gauges g8,g15,g17,g20,g25,g30 --tmin 14 --tmax 30 \
+      --png docs/figures/coupled_case6_gauges.png
 fi
 if have regular_sph15_30; then
   for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_sph15_30" --gauge $g --period 2.0; done
