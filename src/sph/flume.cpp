@@ -132,11 +132,14 @@ Flume::SettleReport Flume::settle(double duration, double tau) {
     const double dt = s.step();
     const double f = std::exp(-dt / tau);
     Particles& P = s.particles();
-    for (std::size_t i = 0; i < P.size(); ++i)
+    double kinetic = 0.0;  // energy().kinetic, in the same pass
+    for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.kind[i] == Kind::fluid) P.u[i] *= f, P.w[i] *= f;
+      if (is_water(P.kind[i])) kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
+    }
     ++r.steps;
-    r.kinetic_end = energy().kinetic;
-    r.kinetic_peak = std::max(r.kinetic_peak, r.kinetic_end);
+    r.kinetic_end = kinetic;
+    r.kinetic_peak = std::max(r.kinetic_peak, kinetic);
   }
   Particles& P = s.particles();
   for (std::size_t i = 0; i < P.size(); ++i)
