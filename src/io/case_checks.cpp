@@ -361,21 +361,23 @@ class Checker {
                 fmt::format("settling is for a start from still water; the initial state '{}' "
                             "would be lost in it: drop settle_time or use initial: {{type: still}}",
                             c_.initial));
-    const bool analytic = c_.coupling.present &&
-                          (c_.coupling.source == "theory" || c_.coupling.source == "current");
-    if (!c_.sph.wave_maker && !analytic) return;
-    const double ramp = analytic && c_.coupling.ramp_time >= 0 ? c_.coupling.ramp_time
-                        : c_.coupling.source == "current" && analytic ? 0.0
-                                                                      : c_.ramp_time;
-    const bool driven = c_.sph.wave_maker || c_.coupling.source == "current" || c_.waves;
-    if (driven && !(ramp > 0))
+    // each drive needs its own start-up ramp: the paddle the waves', an analytic far field
+    // coupling.ramp_time (not given: the waves', none for a current)
+    auto unramped = [&](const char* what, const char* key) {
       rd_.error("sph.settle_time",
                 fmt::format("the {} starts at full strength (no start-up ramp), so it would "
                             "already drive the SPH during the settling before t = 0; give it a "
                             "ramp ({} > 0)",
-                            c_.sph.wave_maker ? "wave maker" : "far field",
-                            analytic && c_.coupling.source == "current" ? "coupling.ramp_time"
-                                                                        : "waves.ramp_time"));
+                            what, key));
+    };
+    if (c_.sph.wave_maker && !(c_.ramp_time > 0)) unramped("wave maker", "waves.ramp_time");
+    const auto& cp = c_.coupling;
+    if (cp.present && (cp.source == "theory" || cp.source == "current")) {
+      const bool current = cp.source == "current", own = cp.ramp_time >= 0;
+      const double ramp = own ? cp.ramp_time : current ? 0.0 : c_.ramp_time;
+      if ((current || c_.waves) && !(ramp > 0))
+        unramped("far field", own || current ? "coupling.ramp_time" : "waves.ramp_time");
+    }
   }
 
   // The only call into src/waves, kept in one place so the reader can be built without it.
