@@ -191,3 +191,57 @@ TEST(Conservation, VolumeKeptInClosedTank) {
   EXPECT_LT(std::abs(tank.volume() - V0) / V0, 1e-6);
   EXPECT_GT(std::abs(tank.eta()[0] - eta[0]), 1e-4);  // the surface did move
 }
+
+// The Savitzky-Golay filter (fnpf.filter; OceanWave3D's remedy for grid-scale modes): applied
+// every step it must leave a resolved standing wave's period and height alone and take out
+// a two-node sawtooth, the mode that grew at case 6's coupling/absorbing junction.
+TEST(Filter, KeepsAResolvedStandingWaveAndRemovesTheTwoNodeMode) {
+  const double g = 9.81, h = 1.0, k = 1.0, L = 2 * M_PI / k, A = 1e-4;
+  struct Result {
+    double period_error, crest, sawtooth;
+  };
+  auto run = [&](int every, double saw) {
+    TankConfig c;
+    c.x_min = 0;
+    c.x_max = L;
+    c.nx = 65;  // 64 intervals per wavelength
+    c.nz = 10;
+    c.gravity = g;
+    c.solver.tolerance = 1e-12;
+    c.filter_every = every;
+    Tank tank(c, [h](double) { return h; }, 0.0);
+    std::vector<double> eta(c.nx), phi(c.nx, 0.0);
+    for (int i = 0; i < c.nx; ++i)
+      eta[i] = A * std::cos(k * tank.grid().x(i)) + (i % 2 ? -saw : saw);
+    tank.set_state(eta, phi);
+    const double T = 2 * M_PI / omega_linear(k, h, g);
+    const int per = 160;
+    const double dt = T / per;
+    double t = 0, prev = tank.eta()[0];
+    std::vector<double> down;
+    Result r{0, 0, 0};
+    for (int n = 0; n < 3 * per + 10; ++n) {
+      tank.step(t, dt);
+      t += dt;
+      const double e = tank.eta()[0];
+      if (n >= 3 * per - per / 2) r.crest = std::max(r.crest, e);  // the third period's crest
+      if (prev > 0 && e <= 0) down.push_back(t - dt + dt * prev / (prev - e));
+      prev = e;
+    }
+    r.period_error = ((down.back() - down.front()) / (down.size() - 1) - T) / T;
+    // the sawtooth's amplitude from the fourth difference (16 saw for (-1)^i saw; the
+    // wave's own, (k dx)^4 A, is 1e-4 of A here)
+    for (int i = 2; i < c.nx - 2; ++i) {
+      const auto& e = tank.eta();
+      r.sawtooth = std::max(r.sawtooth,
+                            std::abs(e[i - 2] - 4 * e[i - 1] + 6 * e[i] - 4 * e[i + 1] + e[i + 2]) / 16);
+    }
+    return r;
+  };
+  const Result clean = run(0, 0.0), noisy = run(0, 0.01 * A), filtered = run(1, 0.01 * A);
+  EXPECT_GT(noisy.sawtooth, 1e-3 * A);                          // unfiltered, the sawtooth stays
+  EXPECT_LT(filtered.sawtooth, 2e-2 * noisy.sawtooth);           // filtered, it is gone
+  EXPECT_LT(std::abs(filtered.period_error), 1e-3);              // period within 1 per mille
+  EXPECT_LT(std::abs(filtered.period_error - clean.period_error), 2e-4);  // barely moved
+  EXPECT_LT(std::abs(filtered.crest - clean.crest), 1e-3 * A);   // height within 0.1 %
+}

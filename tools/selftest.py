@@ -122,6 +122,24 @@ def test_regular_wave_errors(work):
         res = json.loads(out)
         check("CLI MAE_a (window 20-30 s)", res["mae_a"], 0.03, 0.001)
         check("CLI MAE_p (window 20-30 s)", res["mae_p"], 0.05, 0.001)
+        # the same theory given as another run's gauge record (--reference)
+        ref_dir = os.path.join(work, "stokes_reference")
+        write_run(ref_dir, t, {"g20": theory[20], "g25": theory[25]},
+                  summary={"name": "synthetic_reference",
+                           "gauges": [{"name": "g20", "x": 20.0},
+                                      {"name": "g25", "x": 25.0}]})
+        rc, out, err = run_tool("wavemetrics.py", run_dir, "--gauge", "g25",
+                                "--period", period, "--window", 20, 30,
+                                "--reference", ref_dir, "--json")
+        check_true("wavemetrics.py --reference runs", rc == 0, err.strip())
+        if rc == 0:
+            ref = json.loads(out)
+            check("--reference MAE_a = theory.csv's", ref["mae_a"], res["mae_a"], 1e-12)
+            check("--reference MAE_p = theory.csv's", ref["mae_p"], res["mae_p"], 1e-12)
+        rc, out, err = run_tool("wavemetrics.py", run_dir, "--gauge", "g30",
+                                "--period", period, "--reference", ref_dir)
+        check_true("--reference without the gauge is an error naming it",
+                   rc == 1 and "no gauge 'g30'" in err, err.strip())
     exact = wavemetrics.regular_wave_errors(t, theory[25], t, theory[25],
                                             period)
     check("MAE_a + MAE_p of the theory itself", exact["mae_a"]

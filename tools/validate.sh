@@ -104,6 +104,11 @@ if have wall_coupled && have wall_fnpf; then
 fi
 if have regular_coupled_dx$DX; then
   for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0 --window 18 30; done
+  # against the FNPF-only flume (case 10: the same generated wave, fully nonlinear)
+  if have case10; then
+    for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0 \
+        --window 18 30 --reference "$OUT/case10"; done
+  fi
   $PY tools/plot_gauges.py "$OUT/regular_coupled_dx$DX" --gauges g8,g15,g17,g20,g25,g30 --tmin 14 --tmax 30 \
       --png docs/figures/coupled_case6_gauges.png
 fi

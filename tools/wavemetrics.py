@@ -12,6 +12,7 @@ Library
 
 Command line
   wavemetrics.py DIR --gauge NAME --period T [--window T0 T1] [--json]
+                 [--reference RUN]   (RUN's gauges.csv instead of theory.csv)
   wavemetrics.py DIR --reflection --gauges g1,g2,... [--positions x1,x2,...]
                  --period T (--wavenumber K | --depth D) [--window T0 T1]
   wavemetrics.py DIR --envelope [--gauges ...] [--positions ...]
@@ -320,7 +321,17 @@ def _window(args, t):
 
 def _run_errors(args):
     num = runio.read_gauges(args.dir)
-    theory = runio.read_theory(args.dir)
+    if args.reference:
+        # another run's record of the same gauge: e.g. the FNPF-only flume, a fully
+        # nonlinear reference that has the amplitude dispersion Stokes-2 theory lacks
+        theory = runio.read_gauges(args.reference)
+        if args.gauge not in theory.names:
+            raise runio.RunDataError(
+                "%s/gauges.csv has no gauge '%s' (it has: %s): the reference run "
+                "needs a gauge of the same name" % (args.reference, args.gauge,
+                                                   ", ".join(theory.names)))
+    else:
+        theory = runio.read_theory(args.dir)
     if theory is None:
         raise runio.RunDataError(
             "%s/theory.csv not found: MAE_a/MAE_p compare with the case's "
@@ -329,6 +340,7 @@ def _run_errors(args):
                                  theory[args.gauge], args.period,
                                  _window(args, num.t))
     result["gauge"] = args.gauge
+    result["reference"] = args.reference or "theory.csv"
     if args.json:
         print(json.dumps(result, indent=2))
     else:
@@ -403,6 +415,9 @@ def main(argv=None):
                         % DEFAULT_WINDOW_PERIODS)
     parser.add_argument("--json", action="store_true",
                         help="print the result as JSON")
+    parser.add_argument("--reference", metavar="RUN",
+                        help="compare with the same gauge of another run "
+                        "directory (default: this run's theory.csv)")
     parser.add_argument("--reflection", action="store_true",
                         help="incident/reflected separation (Mansard & Funke)")
     parser.add_argument("--envelope", action="store_true",

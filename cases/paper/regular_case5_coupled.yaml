@@ -22,6 +22,7 @@ fnpf:
     - {x_min: 19.6, x_max: 25.6, kind: absorb}  # beyond L_b: no wall for the FNPF to reflect
   solver: {tolerance: 1.0e-8, max_iterations: 50}
   time_step: 0.01
+  filter: {every: 1}  # Savitzky-Golay: keeps the L_b junction stable (case 6; docs/theory.md)
 sph:
   x_min: 15.0
   x_max: 40.0

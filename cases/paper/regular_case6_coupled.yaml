@@ -22,6 +22,11 @@ fnpf:
     - {x_min: 19.6, x_max: 25.6, kind: absorb}  # beyond L_b: no wall for the FNPF to reflect
   solver: {tolerance: 1.0e-8, max_iterations: 50}
   time_step: 0.01
+  # Savitzky-Golay smoothing of eta and phi_s every step (13 points, order 4: it leaves
+  # the 240-node wavelength alone). Without it a grid-scale kink grows at L_b, where the
+  # coupling zone (the SPH's surface imposed) meets the free FNPF of the absorbing zone:
+  # the run ran dry there at t = 29.99 s (docs/validation.md).
+  filter: {every: 1}
 sph:
   x_min: 15.0
   x_max: 40.0
