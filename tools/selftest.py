@@ -304,6 +304,26 @@ def test_irregular(work):
                rc == 0 and os.path.isfile(os.path.join(run, "irregular_g15.png")), err.strip())
 
 
+def test_validation_tables(work, stokes_dir):
+    """validation_tables.py: case 6 against theory and against the FNPF-only run; the
+    reference here is the theory itself, so both columns must agree."""
+    print("\n-- validation_tables.py (case 6 against theory and against case 10)")
+    import shutil
+    out = os.path.join(work, "tables")
+    shutil.copytree(stokes_dir, os.path.join(out, "regular_coupled_dx0.02"))
+    shutil.copytree(os.path.join(work, "stokes_reference"), os.path.join(out, "case10"))
+    with open(os.path.join(out, "regular_coupled_dx0.02", "summary.json"), "w") as f:
+        json.dump({"status": "completed", "wall_seconds": 10.0, "threads": 1,
+                   "timers": {"sph": 9.0, "fnpf": 0.5, "coupling": 0.5}}, f)
+    rc, text, err = run_tool("validation_tables.py", out)
+    check_true("validation_tables.py runs", rc == 0, err.strip())
+    row = [l for l in text.splitlines() if l.startswith("| 6 | coupled, dx 0.02 |")]
+    cells = [c.strip() for c in row[0].split("|")] if row else []
+    check_true("case 6 row: the same MAE against theory and against the reference",
+               len(cells) > 5 and cells[4] == cells[5] and cells[4] != "-",
+               row[0] if row else "no case 6 row")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -316,6 +336,7 @@ def main():
         test_bar(work)
         test_plot_gauges(work, stokes_dir)
         test_irregular(work)
+        test_validation_tables(work, stokes_dir)
     if FAILURES:
         print("\nselftest: %d check(s) FAILED: %s"
               % (len(FAILURES), "; ".join(FAILURES)))

@@ -51,9 +51,12 @@ RUNS = [
 WINDOW = (18.0, 30.0)
 
 
-def errors(run, gauge="g25"):
+def errors(run, gauge="g25", reference=None):
+    """MAE_a, MAE_p [%] of the run's gauge against its theory.csv, or against the same
+    gauge of the run ``reference`` (the FNPF-only flume: fully nonlinear, so it has the
+    amplitude dispersion that second-order theory lacks)."""
     g = runio.read_gauges(run)
-    th = runio.read_theory(run, required=True)
+    th = runio.read_gauges(reference) if reference else runio.read_theory(run, required=True)
     t = np.asarray(g.t)
     window = (WINDOW[0], min(WINDOW[1], float(t[-1])))
     e = wavemetrics.regular_wave_errors(t, np.asarray(g[gauge]), np.asarray(th.t),
@@ -67,12 +70,14 @@ def main(argv):
         return 2
     out = argv[1]
     rows1, rows2 = [], []
+    fnpf_only = os.path.join(out, "case10")
+    have_ref = os.path.isfile(os.path.join(fnpf_only, "gauges.csv"))
     for name, case, what in RUNS:
         run = os.path.join(out, name)
         p = PAPER_T1[case]
         paper = "%.1f / %.1f" % (p[3], p[4])
         if not os.path.isfile(os.path.join(run, "gauges.csv")):
-            rows1.append("| %d | %s | %s | no run in OUT | see docs/validation.md for earlier runs |" % (case, what, paper))
+            rows1.append("| %d | %s | %s | no run in OUT | | see docs/validation.md for earlier runs |" % (case, what, paper))
             continue
         s = runio.read_summary(run)
         try:
@@ -81,9 +86,15 @@ def main(argv):
             note = "window %.0f-%.0f s" % w
         except (ValueError, runio.RunDataError) as err:
             ours, note = "-", str(err)
+        vs_fnpf = ""
+        if have_ref and name != "case10":
+            try:
+                vs_fnpf = "%.1f / %.1f" % errors(run, reference=fnpf_only)[:2]
+            except (ValueError, runio.RunDataError) as err:
+                vs_fnpf = "- (%s)" % err
         if s.get("status") != "completed":
             note += "; run %s at t = %.1f s" % (s.get("status", "?"), s.get("simulated_time", 0))
-        rows1.append("| %d | %s | %s | %s | %s |" % (case, what, paper, ours, note))
+        rows1.append("| %d | %s | %s | %s | %s | %s |" % (case, what, paper, ours, vs_fnpf, note))
         tm = s.get("timers", {})
         total = s.get("wall_seconds", 0.0)
         if total > 0 and case in PAPER_T2:
@@ -100,7 +111,11 @@ def main(argv):
           "Zhu et al. (2023), Tables 1 and 2 (49 cores). Ours: the runs of `make validate` "
           "(docs/validation.md says on which machine).\n")
     print("## Table 1: MAE_a / MAE_p at x = 25 m [%]\n")
-    print("| case | hywave run | paper | hywave | note |\n|---|---|---|---|---|")
+    print("The paper's and hywave's columns are against second-order Stokes theory; the "
+          "next, where the FNPF-only run (case 10) is present, against its gauge at 25 m: "
+          "the same generated wave, fully nonlinear.\n")
+    print("| case | hywave run | paper | hywave | hywave against FNPF-only | note |\n"
+          "|---|---|---|---|---|---|")
     print("\n".join(rows1))
     print("\n## Table 2: time per model\n")
     print("| case | hywave run | paper SPH | hywave SPH | paper FNPF | hywave FNPF | "
