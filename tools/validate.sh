@@ -108,6 +108,9 @@ if have regular_coupled_dx$DX; then
   if have case10; then
     for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_coupled_dx$DX" --gauge $g --period 2.0 \
         --window 18 30 --reference "$OUT/case10"; done
+    $PY tools/kernel_compare.py "$OUT/regular_coupled_dx$DX" "$OUT/case10" \
+        --labels "coupled (dx $DX),FNPF only (case 10)" --gauges g20,g25 --window 20 30 \
+        --png docs/figures/coupled_case6_vs_fnpf.png
   fi
   $PY tools/plot_gauges.py "$OUT/regular_coupled_dx$DX" --gauges g8,g15,g17,g20,g25,g30 --tmin 14 --tmax 30 \
       --png docs/figures/coupled_case6_gauges.png
