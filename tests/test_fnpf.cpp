@@ -2,6 +2,7 @@
 // against linear dispersion (with convergence orders), kinematics, conservation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fnpf/stencils.hpp"
@@ -14,12 +15,17 @@ namespace {
 double omega_linear(double k, double h, double g) { return std::sqrt(g * k * std::tanh(k * h)); }
 
 // Period of a linear standing wave eta = A cos(k x) in a walled tank of one wavelength,
-// from the zero up-crossings of eta at x = 0 over three periods.
+// from the zero up-crossings of eta at x = 0 over three periods. Optionally with the
+// Savitzky-Golay filter every `filter_every` steps and a two-node sawtooth of amplitude
+// `sawtooth` A on top; crest (the third period's, at x = 0) and the sawtooth left at the
+// end are returned in units of A.
 struct StandingResult {
   double period_error;
   double mean_iterations;
+  double crest = 0.0, sawtooth = 0.0;
 };
-StandingResult standing_wave(int ppw, int nz, int order, double kh = 1.0, int steps_per_period = 160) {
+StandingResult standing_wave(int ppw, int nz, int order, double kh = 1.0, int steps_per_period = 160,
+                             int filter_every = 0, double sawtooth = 0.0) {
   const double g = 9.81, h = 1.0, k = kh / h, L = 2 * M_PI / k;
   TankConfig c;
   c.x_min = 0;
@@ -29,23 +35,32 @@ StandingResult standing_wave(int ppw, int nz, int order, double kh = 1.0, int st
   c.order = order;
   c.gravity = g;
   c.solver.tolerance = 1e-12;
+  c.filter_every = filter_every;
   Tank tank(c, [h](double) { return h; }, 0.0);
   const double A = 1e-5 * h;  // linear regime
   std::vector<double> eta(c.nx), phi(c.nx, 0.0);
-  for (int i = 0; i < c.nx; ++i) eta[i] = A * std::cos(k * tank.grid().x(i));
+  for (int i = 0; i < c.nx; ++i)
+    eta[i] = A * (std::cos(k * tank.grid().x(i)) + (i % 2 ? -sawtooth : sawtooth));
   tank.set_state(eta, phi);
   const double T = 2 * M_PI / omega_linear(k, h, g), dt = T / steps_per_period;
-  double t = 0, prev = tank.eta()[0];
+  double t = 0, prev = tank.eta()[0], crest = 0;
   std::vector<double> down;  // eta(0) starts at a crest: use down-crossings
   for (int n = 0; n < 3 * steps_per_period + 10; ++n) {
     tank.step(t, dt);
     t += dt;
     const double e = tank.eta()[0];
+    if (n >= 3 * steps_per_period - steps_per_period / 2) crest = std::max(crest, e);
     if (prev > 0 && e <= 0) down.push_back(t - dt + dt * prev / (prev - e));
     prev = e;
   }
+  // the sawtooth from the fourth difference: 16 s for (-1)^i s; the wave's own is (k dx)^4 A
+  double saw = 0;
+  const auto& e = tank.eta();
+  for (int i = 2; i < c.nx - 2; ++i)
+    saw = std::max(saw, std::abs(e[i - 2] - 4 * e[i - 1] + 6 * e[i] - 4 * e[i + 1] + e[i + 2]) / 16);
   const double Tnum = (down.back() - down.front()) / (down.size() - 1);
-  return {(Tnum - T) / T, double(tank.solver_stats().iterations) / tank.solver_stats().solves};
+  return {(Tnum - T) / T, double(tank.solver_stats().iterations) / tank.solver_stats().solves,
+          crest / A, saw / A};
 }
 
 }  // namespace
@@ -196,52 +211,11 @@ TEST(Conservation, VolumeKeptInClosedTank) {
 // every step it must leave a resolved standing wave's period and height alone and take out
 // a two-node sawtooth, the mode that grew at case 6's coupling/absorbing junction.
 TEST(Filter, KeepsAResolvedStandingWaveAndRemovesTheTwoNodeMode) {
-  const double g = 9.81, h = 1.0, k = 1.0, L = 2 * M_PI / k, A = 1e-4;
-  struct Result {
-    double period_error, crest, sawtooth;
-  };
-  auto run = [&](int every, double saw) {
-    TankConfig c;
-    c.x_min = 0;
-    c.x_max = L;
-    c.nx = 65;  // 64 intervals per wavelength
-    c.nz = 10;
-    c.gravity = g;
-    c.solver.tolerance = 1e-12;
-    c.filter_every = every;
-    Tank tank(c, [h](double) { return h; }, 0.0);
-    std::vector<double> eta(c.nx), phi(c.nx, 0.0);
-    for (int i = 0; i < c.nx; ++i)
-      eta[i] = A * std::cos(k * tank.grid().x(i)) + (i % 2 ? -saw : saw);
-    tank.set_state(eta, phi);
-    const double T = 2 * M_PI / omega_linear(k, h, g);
-    const int per = 160;
-    const double dt = T / per;
-    double t = 0, prev = tank.eta()[0];
-    std::vector<double> down;
-    Result r{0, 0, 0};
-    for (int n = 0; n < 3 * per + 10; ++n) {
-      tank.step(t, dt);
-      t += dt;
-      const double e = tank.eta()[0];
-      if (n >= 3 * per - per / 2) r.crest = std::max(r.crest, e);  // the third period's crest
-      if (prev > 0 && e <= 0) down.push_back(t - dt + dt * prev / (prev - e));
-      prev = e;
-    }
-    r.period_error = ((down.back() - down.front()) / (down.size() - 1) - T) / T;
-    // the sawtooth's amplitude from the fourth difference (16 saw for (-1)^i saw; the
-    // wave's own, (k dx)^4 A, is 1e-4 of A here)
-    for (int i = 2; i < c.nx - 2; ++i) {
-      const auto& e = tank.eta();
-      r.sawtooth = std::max(r.sawtooth,
-                            std::abs(e[i - 2] - 4 * e[i - 1] + 6 * e[i] - 4 * e[i + 1] + e[i + 2]) / 16);
-    }
-    return r;
-  };
-  const Result clean = run(0, 0.0), noisy = run(0, 0.01 * A), filtered = run(1, 0.01 * A);
-  EXPECT_GT(noisy.sawtooth, 1e-3 * A);                          // unfiltered, the sawtooth stays
-  EXPECT_LT(filtered.sawtooth, 2e-2 * noisy.sawtooth);           // filtered, it is gone
-  EXPECT_LT(std::abs(filtered.period_error), 1e-3);              // period within 1 per mille
-  EXPECT_LT(std::abs(filtered.period_error - clean.period_error), 2e-4);  // barely moved
-  EXPECT_LT(std::abs(filtered.crest - clean.crest), 1e-3 * A);   // height within 0.1 %
+  const StandingResult clean = standing_wave(64, 10, 6), noisy = standing_wave(64, 10, 6, 1.0, 160, 0, 0.01),
+                       filtered = standing_wave(64, 10, 6, 1.0, 160, 1, 0.01);
+  EXPECT_GT(noisy.sawtooth, 1e-3);                                       // unfiltered, it stays
+  EXPECT_LT(filtered.sawtooth, 2e-2 * noisy.sawtooth);                   // filtered, it is gone
+  EXPECT_LT(std::abs(filtered.period_error), 1e-3);                      // period within 1 per mille
+  EXPECT_LT(std::abs(filtered.period_error - clean.period_error), 2e-4);  // and barely moved
+  EXPECT_LT(std::abs(filtered.crest - clean.crest), 1e-3);               // height within 0.1 %
 }
