@@ -27,6 +27,11 @@ Result run(const std::string& args) {
 
 std::string src(const std::string& rel) { return std::string(HYWAVE_SOURCE_DIR) + "/" + rel; }
 
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
 }  // namespace
 
 TEST(Cli, EveryInvalidCaseExitsTwoWithALocatedMessage) {
@@ -75,8 +80,7 @@ TEST(Cli, ShortRunWritesTheContractOutputs) {
   int rows = 0;
   for (std::string line; std::getline(g, line);) ++rows;
   EXPECT_EQ(rows, 11);  // t = 0 ... 0.2 every 0.02 s
-  std::ifstream sj(out + "/summary.json");
-  const std::string summary((std::istreambuf_iterator<char>(sj)), std::istreambuf_iterator<char>());
+  const std::string summary = read_text(out + "/summary.json");
   for (const char* key : {"\"sph\":", "\"fnpf\":", "\"coupling\":", "\"output\":", "\"mass_by_model\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
 }
@@ -107,10 +111,8 @@ TEST(Cli, SettlingRunsBeforeTheStartAndIsReported) {
   std::getline(g, header);
   std::getline(g, first);
   EXPECT_EQ(first.substr(0, first.find(',')), "0.000000");
-  std::ifstream lg(out + "/log.txt");
-  const std::string log((std::istreambuf_iterator<char>(lg)), std::istreambuf_iterator<char>());
+  const std::string log = read_text(out + "/log.txt");
   EXPECT_NE(log.find("settled the SPH over 0.05 s"), std::string::npos) << log;
-  std::ifstream sj(out + "/summary.json");
-  const std::string summary((std::istreambuf_iterator<char>(sj)), std::istreambuf_iterator<char>());
+  const std::string summary = read_text(out + "/summary.json");
   EXPECT_NE(summary.find("\"settle\":"), std::string::npos);
 }
