@@ -1,7 +1,7 @@
 // The open relaxation boundary (paper §4.2): zones and the relaxation function (P20), kinds
 // by position, the segment mass flux (P14-P19), the relaxation blend (P21) and the
 // free-surface particles (Fig. 4), the MLS reconstruction for open particles (P22-P31),
-// and the analytic far fields.
+// the analytic far fields, and the return current at the open ends.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -310,4 +310,90 @@ coupling: {source: current, current: 0.1, ramp_time: 0.5,
   ASSERT_TRUE(flume.probe(1.5, -0.25, p, u, w));
   EXPECT_NEAR(u, 0.1, 0.02);
   EXPECT_NEAR(w, 0.0, 0.01);
+}
+
+namespace {
+
+// A depth-uniform oscillating flow over a flat still surface: u = U0 + a sin(omega t).
+class OscillatingFlow final : public FarField {
+ public:
+  OscillatingFlow(double U0, double a, double omega) : U0_(U0), a_(a), omega_(omega) {}
+  double eta(double, double) const override { return 0.0; }
+  waves::Velocity velocity(double, double, double t) const override {
+    return {U0_ + a_ * std::sin(omega_ * t), 0.0};
+  }
+
+ private:
+  double U0_, a_, omega_;
+};
+
+// Advances `rc` from 0 to t_end in steps of dt, as the open boundaries do after each step.
+void run_return_current(ReturnCurrent& rc, const FarField& far, double t_end, double dt) {
+  for (double t = dt; t <= t_end + 1e-12; t += dt) rc.advance(far, t, dt);
+}
+
+}  // namespace
+
+TEST(ReturnCurrent, ReturnsTheMeanOfAnOscillatingInflowAndNoneOfTheOscillation) {
+  // Window = the period: the two box means remove the oscillation exactly (sinc^2 is zero
+  // at 1/W) and keep the mean inflow U0 d, returned as U_r = U0 over the depth d.
+  const double T = 2.0, U0 = 0.01, a = 0.3, d = 0.5;
+  OscillatingFlow raw(U0, a, 2 * M_PI / T);
+  ReturnCurrent rc(T);
+  rc.add_end({+1, 0.0, -d});
+  run_return_current(rc, raw, 1.0, 7e-4);
+  EXPECT_GT(std::abs(rc.velocity() - U0), 0.02 * a);  // within the first window: not yet
+  run_return_current(rc, raw, 3.0 * T, 7e-4);
+  EXPECT_NEAR(rc.velocity(), U0, 1e-4 * a);
+  // the SPH sees the flow less the current: no mean inflow left
+  auto raw_ptr = std::make_shared<OscillatingFlow>(U0, a, 2 * M_PI / T);
+  ReturnCurrentFarField seen(raw_ptr, rc);
+  EXPECT_NEAR(seen.velocity(0.3, -0.2, 1.234).u, raw.velocity(0.3, -0.2, 1.234).u - rc.velocity(), 1e-15);
+  EXPECT_EQ(seen.eta(0.3, 1.234), 0.0);
+}
+
+TEST(ReturnCurrent, AtARightEndTheCurrentPointsInward) {
+  // A right end (side -1): the inflow is -u, so a mean flow toward -x (into the domain) is
+  // returned by a current toward +x.
+  const double T = 1.0, U0 = -0.02, d = 0.4;
+  auto raw = std::make_shared<OscillatingFlow>(U0, 0.2, 2 * M_PI / T);
+  ReturnCurrent rc(T);
+  rc.add_end({-1, 10.0, -d});
+  run_return_current(rc, *raw, 3.0 * T, 1e-3);
+  EXPECT_NEAR(rc.velocity(), -U0, 1e-5);
+  ReturnCurrentFarField seen(raw, rc);
+  EXPECT_NEAR(seen.velocity(9.9, -0.1, 0.0).u, U0 + (-U0), 1e-5);  // u + U_r at the right
+}
+
+TEST(ReturnCurrent, NoneWhereTheFlowLeavesThroughAnotherOpenEnd) {
+  // A current through a domain open at both ends: what enters at one end leaves at the
+  // other, so the net inflow, and the return current, are zero.
+  UniformCurrent raw(0.1, 0.5);
+  ReturnCurrent rc(2.0);
+  rc.add_end({+1, 0.0, -0.5});
+  rc.add_end({-1, 6.0, -0.5});
+  run_return_current(rc, raw, 6.0, 1e-3);
+  EXPECT_NEAR(rc.velocity(), 0.0, 1e-14);
+  EXPECT_EQ(rc.side_at(1.0), +1);
+  EXPECT_EQ(rc.side_at(5.0), -1);
+}
+
+TEST(ReturnCurrent, ReturnsTheStokesWavesMassTransport) {
+  // A second-order Stokes wave (no mean Eulerian current) carries g H^2 / (8 c) per unit
+  // width; the return current over a period is that transport over the depth. The flux
+  // of the full Stokes-2 field differs at fourth order in kA: 1.8 % at H = 0.1 m, T = 2 s
+  // in 0.66 m (kA = 0.07), 0.16 % at H = 0.03 m (the ratio of the squares).
+  waves::WaveParams wp;
+  wp.type = "stokes2";
+  wp.height = 0.03;
+  wp.period = 2.0;
+  const double d = 0.66, g = 9.81;
+  auto theory = waves::make_wave_theory(wp, d, g);
+  const double c = theory->wavelength() / theory->period();
+  TheoryFarField raw(waves::make_wave_theory(wp, d, g), 0.0);
+  ReturnCurrent rc(wp.period);
+  rc.add_end({+1, 0.0, -d});
+  run_return_current(rc, raw, 3.0 * wp.period, 1e-3);
+  const double transport = g * wp.height * wp.height / (8.0 * c);
+  EXPECT_NEAR(rc.velocity() * d, transport, 0.005 * transport);  // 0.16 %: fourth order
 }

@@ -1,6 +1,6 @@
 // Two-way SPH-FNPF coupling (paper §4.2.4, §4.3, Fig. 2): the FNPF far field in time
-// between FNPF states, the FNPF coupling zone driven by the SPH surface (P21, P32), and
-// coupled still water end to end.
+// between FNPF states, the FNPF coupling zone driven by the SPH surface (P21, P32),
+// coupled still water end to end, and the FNPF gauges of a multi-rate run at the SPH time.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +10,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/simulation.hpp"
 #include "core/error.hpp"
@@ -366,6 +368,81 @@ output: {gauges_every: 0.5}
   EXPECT_GT(s["steps"].get<long>(), 10 * fsteps);
   EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
   EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
+}
+
+namespace {
+
+// A gauges.csv as columns: t, then one per gauge.
+std::vector<std::vector<double>> read_gauges(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string v;
+    for (std::size_t k = 0; std::getline(ss, v, ','); ++k) {
+      if (cols.size() <= k) cols.emplace_back();
+      cols[k].push_back(std::stod(v));
+    }
+  }
+  return cols;
+}
+
+}  // namespace
+
+TEST(TwoWay, MultiRateGaugesInTheFnpfAreAtTheSphTime) {
+  // Multi-rate stepping keeps the FNPF up to one of its steps ahead of the SPH; a gauge in
+  // the FNPF region must still give eta at the row's time (the SPH's), interpolated
+  // between the FNPF's states. Waves (T = 1 s) from a generation zone pass x = 1.3 m in the
+  // first 1.5 s, long before they, or anything from the SPH at 6-8 m, could come back: the
+  // coupled FNPF there is the FNPF-only flume's, run at the same dt (0.05 s = T/20) and
+  // interpolated linearly to the same times. Read from the FNPF's state, the gauge was up
+  // to a step early: 19 % of the peak off.
+  const std::string waves = R"(
+name: t
+water_depth: 0.5
+waves: {type: linear, height: 0.04, period: 1.0, ramp_time: 0.5}
+gauges: [{name: g, x: 1.3}]
+)";
+  const io::Case coupled = io::read_case_text(waves + R"(
+tank: {x_min: 0.0, x_max: 8.0}
+time: {end: 1.5}
+fnpf:
+  domains: [{x_min: 0.0, x_max: 7.0, nx: 141, nz: 6}]
+  order: 4
+  time_step: 0.05
+  relaxation_zones: [{x_min: 0.0, x_max: 1.0, kind: generate, relaxation_time: 0.05}]
+sph: {x_min: 6.0, x_max: 8.0, dx: 0.05, kernel: gaussian}
+coupling: {source: fnpf, regions: [{x_min: 6.0, x_max: 7.0}]}
+output: {gauges_every: 0.03}
+)", "inline");
+  const io::Case alone = io::read_case_text(waves + R"(
+tank: {x_min: 0.0, x_max: 7.0}
+time: {end: 1.5, dt: 0.05}
+fnpf:
+  domains: [{x_min: 0.0, x_max: 7.0, nx: 141, nz: 6}]
+  order: 4
+  relaxation_zones: [{x_min: 0.0, x_max: 1.0, kind: generate, relaxation_time: 0.05}]
+output: {gauges_every: 0.05}
+)", "inline");
+  const std::string out = ::testing::TempDir() + "/hywave_two_way_mr_gauges";
+  ASSERT_EQ(run_and_summarise(coupled, out + "_coupled")["status"], "completed");
+  ASSERT_EQ(run_and_summarise(alone, out + "_alone")["status"], "completed");
+  const auto c = read_gauges(out + "_coupled/gauges.csv");
+  const auto a = read_gauges(out + "_alone/gauges.csv");
+  double err = 0.0, peak = 0.0;
+  for (std::size_t i = 0; i < c[0].size(); ++i) {
+    const double t = c[0][i];
+    // the FNPF-only flume's states are at multiples of its dt: linear between them
+    const auto k = std::min<std::size_t>(static_cast<std::size_t>(t / 0.05), a[0].size() - 2);
+    const double th = (t - a[0][k]) / (a[0][k + 1] - a[0][k]);
+    const double ref = (1 - th) * a[1][k] + th * a[1][k + 1];
+    err = std::max(err, std::abs(c[1][i] - ref));
+    peak = std::max(peak, std::abs(ref));
+  }
+  ASSERT_GT(peak, 0.005);  // the waves have arrived
+  EXPECT_LT(err, 0.01 * peak);  // 1.4e-4 of it; read from the FNPF state, 0.19
 }
 
 TEST(TwoWay, FeedbackOverTheSphFluidZoneKeepsStillWaterStillAndRefusesOverlaps) {

@@ -130,6 +130,7 @@ struct Simulation::Impl {
   std::unique_ptr<sph::Flume> flume;  // SPH runs
   std::shared_ptr<coupling::OpenBoundaries> open;  // its open ends (coupling: section)
   std::unique_ptr<coupling::TwoWayCoupling> two_way;  // SPH + FNPF (coupling.source fnpf)
+  std::shared_ptr<coupling::FnpfFarField> far;  // the FNPF as the SPH sees it (coupled runs)
   Stopwatch t_fnpf, t_sph, t_output;
   std::ofstream log;
 
@@ -170,7 +171,7 @@ struct Simulation::Impl {
     if (c.initial != "still")
       throw InputError("initial.type", "a coupled run starts from still water (initial: {type: "
                                        "still}); the waves come in through the generation zone");
-    auto far = std::make_shared<coupling::FnpfFarField>(ctanks);
+    far = std::make_shared<coupling::FnpfFarField>(ctanks);
     const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
     const double smoothing = c.coupling.feedback_smoothing >= 0 ? c.coupling.feedback_smoothing
                                                                  : c.sph.h_over_dx * c.sph.dx;
@@ -335,21 +336,32 @@ struct Simulation::Impl {
   }
 
   // SPH where it covers x, else the FNPF
-  double eta_at(double x) const {
+  // at time t, the flume's time: with multi-rate stepping the FNPF runs up to one of its
+  // steps ahead, so its gauges and probes are interpolated in time between its last two
+  // states (the far field's records; linear: at most (omega dt_F)^2/8 of the amplitude low,
+  // 5e-4 at T/100). Read from the FNPF's own state, the gauges ran 0.02 s early in the demo.
+  double eta_at(double x, double t) const {
     if (in_sph(x) || (flume && tanks.empty())) return flume->eta_at(x);
     const int d = tank_of(x);
-    return d < 0 ? std::nan("") : tanks[d]->eta_at(x);
+    if (d < 0) return std::nan("");
+    return far ? far->eta(x, t) : tanks[d]->eta_at(x);
   }
 
   // p, u, w at a probe: SPH where it covers the point; FNPF gives u, w only
-  void probe(double x, double z, double& p, double& u, double& w) const {
+  void probe(double x, double z, double t, double& p, double& u, double& w) const {
     p = u = w = std::nan("");
     if (in_sph(x) || (flume && tanks.empty())) {
       if (!flume->probe(x, z, p, u, w)) p = u = w = std::nan("");
       return;
     }
     const int k = tank_of(x);
-    if (k >= 0 && z <= tanks[k]->eta_at(x)) tanks[k]->velocity_at(x, z, u, w);
+    if (k < 0 || z > eta_at(x, t)) return;
+    if (far) {
+      const waves::Velocity v = far->velocity(x, z, t);
+      u = v.u, w = v.w;
+    } else {
+      tanks[k]->velocity_at(x, z, u, w);
+    }
   }
 
   void write_particles(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
@@ -370,7 +382,7 @@ struct Simulation::Impl {
                         {"kind", kind}, {"free_surface", fs}, {"id", id}};
     const std::string name = fmt::format("sph_{:06d}.vtu", index);
     io::write_vtu(dir + "/fields/" + name, {piece});
-    pvd.add(t, name);
+    pvd.add(two_way ? two_way->fnpf_time() : t, name);  // multi-rate: the FNPF's own time
   }
 
   void write_fields(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
@@ -401,7 +413,7 @@ struct Simulation::Impl {
     }
     const std::string name = fmt::format("fnpf_{:06d}.vtu", index);
     io::write_vtu(dir + "/fields/" + name, pieces);
-    pvd.add(t, name);
+    pvd.add(two_way ? two_way->fnpf_time() : t, name);  // multi-rate: the FNPF's own time
   }
 };
 
@@ -465,7 +477,7 @@ void Simulation::run(const RunOptions& opt) {
   auto sample = [&](double t) {
     ScopedTimer st(m.t_output);
     gauges << fmt::format("{:.6f}", t);
-    for (const auto& g : c.gauges) gauges << fmt::format(",{:.8e}", m.eta_at(g.x));
+    for (const auto& g : c.gauges) gauges << fmt::format(",{:.8e}", m.eta_at(g.x, t));
     gauges << "\n";
     if (m.theory) {
       theory_csv << fmt::format("{:.6f}", t);
@@ -482,7 +494,7 @@ void Simulation::run(const RunOptions& opt) {
       probes << fmt::format("{:.6f}", t);
       for (const auto& p : c.probes) {
         double pp, u, w;
-        m.probe(p.x, p.z, pp, u, w);
+        m.probe(p.x, p.z, t, pp, u, w);
         probes << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
       }
       probes << "\n";
@@ -696,6 +708,10 @@ void Simulation::run(const RunOptions& opt) {
                                     {"surface_added", L.surface_added},
                                     {"surface_removed", L.surface_removed},
                                     {"mls_fallbacks", L.mls_fallbacks}};
+      if (const auto* rc = m.open->return_current())
+        js["sph"]["open_boundary"]["return_current"] = {{"window", rc->window()},
+                                                        {"velocity", rc->velocity()},
+                                                        {"inflow", rc->last_inflow()}};
     }
   } else {
     js["dt"] = dt_fnpf;

@@ -105,12 +105,19 @@ void OpenEnd::classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L) {
 
 OpenBoundaries::OpenBoundaries(const OpenBoundarySettings& s, std::function<double(double)> bed,
                                std::shared_ptr<const FarField> far)
-    : s_(s), bed_(std::move(bed)), far_(std::move(far)) {
+    : s_(s), bed_(std::move(bed)), far_(std::move(far)), seen_(far_) {
   if (!far_) throw std::invalid_argument("OpenBoundaries: no far field");
 }
 
+void OpenBoundaries::enable_return_current(double window) {
+  if (!ends_.empty()) throw std::logic_error("OpenBoundaries: the return current comes before the ends");
+  return_current_ = std::make_unique<ReturnCurrent>(window);
+  seen_ = std::make_shared<ReturnCurrentFarField>(far_, *return_current_);
+}
+
 void OpenBoundaries::add_end(const OpenEndGeometry& geo) {
-  ends_.push_back(std::make_unique<OpenEnd>(geo, s_, bed_, *far_));
+  if (return_current_) return_current_->add_end({geo.side, geo.x_outer, bed_(geo.x_outer)});
+  ends_.push_back(std::make_unique<OpenEnd>(geo, s_, bed_, *seen_));
 }
 
 void OpenBoundaries::classify_initial(sph::Particles& P) {
@@ -127,6 +134,7 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   ScopedTimer T(timer_);
   OpenEnd::Changes ch;
   ch.marked.assign(P.size(), 0);
+  if (return_current_) return_current_->advance(*far_, t, dt);      // the far field's mean inflow
   for (auto& e : ends_) e->advect_open(P, t, dt);                   // 0.
   for (auto& e : ends_) e->classify(P, ch, ledger_);                // 1.
   for (auto& e : ends_) e->relax(P, t, ch, ledger_);                // 2.

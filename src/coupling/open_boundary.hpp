@@ -33,6 +33,7 @@
 
 #include "core/timer.hpp"
 #include "coupling/far_field.hpp"
+#include "coupling/return_current.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
@@ -138,7 +139,11 @@ class OpenBoundaries {
  public:
   OpenBoundaries(const OpenBoundarySettings& s, std::function<double(double)> bed,
                  std::shared_ptr<const FarField> far);
+  // The return current (coupling/return_current.hpp) with the window W [s]: call before
+  // add_end; the ends then see the far field with it.
+  void enable_return_current(double window);
   void add_end(const OpenEndGeometry& geo);
+  const ReturnCurrent* return_current() const { return return_current_.get(); }
   bool empty() const { return ends_.empty(); }
   const std::vector<std::unique_ptr<OpenEnd>>& ends() const { return ends_; }
   // Kinds of a freshly built particle set (all fluid) set by position: call once at start.
@@ -150,14 +155,16 @@ class OpenBoundaries {
   double net_inflow() const { return ledger_.mass_in - ledger_.mass_out; }
   // A fresh ledger: the mass ledger of a run starts at t = 0, after the SPH's settling.
   void reset_ledger() { ledger_ = {}; }
-  const FarField& far_field() const { return *far_; }
+  const FarField& far_field() const { return *far_; }  // without the return current
   const Stopwatch& timer() const { return timer_; }  // wall time in apply()
 
  private:
   Stopwatch timer_;
   OpenBoundarySettings s_;
   std::function<double(double)> bed_;
-  std::shared_ptr<const FarField> far_;
+  std::shared_ptr<const FarField> far_;   // the far field as given
+  std::unique_ptr<ReturnCurrent> return_current_;
+  std::shared_ptr<const FarField> seen_;  // as the ends see it (far_, or with the current)
   std::vector<std::unique_ptr<OpenEnd>> ends_;
   OpenBoundaryLedger ledger_;
 };

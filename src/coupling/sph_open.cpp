@@ -63,6 +63,7 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const io::Case& c, sph::F
   s.g = c.gravity;
   s.z_top = flume.z_top();
   auto ob = std::make_shared<OpenBoundaries>(s, [&c](double x) { return c.bed(x); }, std::move(far));
+  if (c.coupling.return_current) ob->enable_return_current(c.coupling.return_current_window);
   for (const auto& g : layout.zones) ob->add_end(g);
   ob->classify_initial(S.particles());
   OpenBoundaries* raw = ob.get();

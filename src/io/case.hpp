@@ -100,6 +100,15 @@ struct CouplingSettings {
   // to the SPH's far end, or half-way to the next region, within the FNPF domain), so that
   // a wave reflected in the SPH is in the FNPF before it reaches the region.
   std::string feedback_over = "region";
+  // The return current at the SPH's open ends (coupling/return_current.hpp): the far
+  // field's mean net inflow into the SPH returned by a depth-uniform current, so that the
+  // waves' mass transport does not fill an SPH domain that ends at a wall; false: the
+  // paper's boundary (the far field's velocity as it is).
+  bool return_current = true;
+  // Its averaging window W [s]: two box means of length W in cascade; < 0 (auto): the
+  // wave period T, 5 T_p for JONSWAP waves (sidelobes (pi f W)^-2 below 0.5 %), 10 s
+  // without waves.
+  double return_current_window = -1.0;
 };
 
 struct Gauge {

@@ -239,6 +239,12 @@ void read_coupling(MapReader& r, Case& c) {
   m->number("relaxation_time", p.relaxation_time, Bounds::ge(0));
   m->choice("feedback", p.feedback, {"eta_phi", "eta_w", "eta"}, false, "feedback");
   m->choice("feedback_over", p.feedback_over, {"region", "sph"}, false, "feedback extent");
+  std::string rc = p.return_current ? "true" : "false";
+  if (m->choice("return_current", rc, {"true", "false"}, false, "return_current (true or false)"))
+    p.return_current = rc == "true";
+  std::optional<double> window;
+  if (m->number_or("return_current_window", window, "auto", Bounds::gt(0)) && window)
+    p.return_current_window = *window;
 }
 
 void read_points(MapReader& r, Case& c) {
@@ -316,6 +322,9 @@ void resolve_relaxation_defaults(Case& c) {
   // gamma once per step slaved the FNPF surface to the SPH's within a few steps over the
   // whole zone, and the two models rang against each other at 2 omega)
   if (c.coupling.relaxation_time < 0) c.coupling.relaxation_time = T > 0 ? 0.1 * T : 0.2;
+  if (c.coupling.return_current_window < 0)
+    c.coupling.return_current_window =
+        T > 0 ? (c.waves->type == "jonswap" ? 5.0 * T : T) : 10.0;
   if (!c.fnpf) return;
   for (auto& z : c.fnpf->relaxation_zones) {
     const bool absorb = z.kind == "absorb";

@@ -1,0 +1,82 @@
+#pragma once
+// The SPH domain's mean mass balance at its open ends (beyond the paper; docs/theory.md).
+//
+// Waves carry mass: a second-order Stokes wave transports g H^2 / (8 c) per unit width
+// (Stokes drift, with no mean Eulerian current). The far field's velocity at an open end
+// brings that transport into the SPH through the segment mass flux (P14-P15). Where the
+// SPH domain ends at a wall (regular case 6, the demo) nothing takes it out again, and the
+// SPH fills: case 6 rose 4.4 mm at 25 m by 20-28 s and kept rising. A real flume has no
+// net flux through any section once its waves are steady: the transport is returned by a
+// current under them. The FNPF lacks it (its absorbing zone swallows the transport).
+//
+// ReturnCurrent supplies it: the SPH sees the far field with a depth-uniform velocity
+// U_r(t) against the inflow added at its open ends, U_r = q_bar / D, where q is the far
+// field's net volume inflow through all open ends (per unit width), q_bar its causal
+// time mean and D the ends' summed still-water depths. The mean: two box means of length
+// W in cascade (the response to a frequency f is sinc^2(f W): zero at every multiple of
+// 1/W, so exactly none for a periodic wave of period W, and below (pi f W)^-2 otherwise).
+// Where the far field carries the transport out of another open end too (the bar: FNPF
+// on both sides), q_bar is small and so is U_r.
+#include <memory>
+#include <vector>
+
+#include "coupling/far_field.hpp"
+
+namespace hywave::coupling {
+
+class ReturnCurrent {
+ public:
+  struct End {
+    int side;        // +1: a left end (inflow along +x), -1: a right end
+    double x_outer;  // the outer boundary, where the mass flux is counted
+    double z_bed;    // the bed there
+  };
+  // window W [s] > 0; the two box means are kept in `bins` time bins of W / bins each
+  explicit ReturnCurrent(double window, int bins = 50);
+  void add_end(const End& e);  // before the first advance
+
+  // q(t) = sum over ends of the integral from the bed to eta of side * u dz (8-point
+  // Gauss-Legendre in z), from the far field without the return current.
+  double inflow(const FarField& raw, double t) const;
+  // Adds the inflow over the step [t - dt, t] (its mid-point value) to the means.
+  void advance(const FarField& raw, double t, double dt);
+  // The last inflow q advance() took (m^2/s) and the mean the current is made of
+  double last_inflow() const { return last_q_; }
+  // U_r [m/s], positive against the inflow; changes once per bin.
+  double velocity() const { return u_r_; }
+  double window() const { return window_; }
+  // Which end x belongs to: the side of the nearer end's outer boundary.
+  int side_at(double x) const;
+
+ private:
+  void close_bin();
+  std::vector<End> ends_;
+  double window_, bin_;
+  double depth_ = 0.0;          // summed still-water depths of the ends
+  std::vector<double> first_;   // per bin: its volume q dt (the first box's data)
+  std::vector<double> second_;  // per bin end: the first box's mean (the second's data)
+  std::size_t head_ = 0;        // the ring position of the next bin
+  double open_volume_ = 0.0, open_time_ = 0.0;  // the bin being filled
+  double u_r_ = 0.0, last_q_ = 0.0;
+};
+
+// The far field as the SPH sees it with the return current: eta unchanged, u reduced by
+// U_r toward the outside of the nearer open end.
+class ReturnCurrentFarField final : public FarField {
+ public:
+  ReturnCurrentFarField(std::shared_ptr<const FarField> raw, const ReturnCurrent& current)
+      : raw_(std::move(raw)), current_(current) {}
+  double eta(double x, double t) const override { return raw_->eta(x, t); }
+  waves::Velocity velocity(double x, double z, double t) const override {
+    waves::Velocity v = raw_->velocity(x, z, t);
+    v.u -= current_.side_at(x) * current_.velocity();
+    return v;
+  }
+  void prepare(double t) const override { raw_->prepare(t); }
+
+ private:
+  std::shared_ptr<const FarField> raw_;
+  const ReturnCurrent& current_;
+};
+
+}  // namespace hywave::coupling
