@@ -51,8 +51,12 @@ run_case wall_fnpf cases/verification/two_way_wall_fnpf.yaml
 run_case wall_coupled cases/verification/two_way_wall_coupled.yaml
 run_case regular_coupled_dx$DX cases/paper/regular_case6_coupled.yaml --set sph.dx=$DX
 run_case regular_sph15_30 cases/paper/regular_coupled_sph15_30.yaml
-run_case demo_mr cases/demo.yaml
-run_case demo_same cases/demo.yaml --set fnpf.time_step=same
+# (the generation zone's strength independent of dt, so that both runs have the same zone;
+# the floor: one dt at CFL 0.24, what a 4 % change of the SPH's dt does)
+TAU="--set fnpf.relaxation_zones.0.relaxation_time=0.02"
+run_case demo_mr cases/demo.yaml $TAU
+run_case demo_same cases/demo.yaml --set fnpf.time_step=same $TAU
+run_case demo_same024 cases/demo.yaml --set fnpf.time_step=same --set time.cfl=0.24 $TAU
 # the paper's other coupled cases: the bar (two FNPF domains) against the measurements and
 # against FNPF-only, the spilling bar, the JONSWAP sea against linear theory
 run_case bar_coupled cases/paper/bar_T202_coupled.yaml
@@ -119,7 +123,12 @@ if have regular_sph15_30; then
   for g in g20 g25; do $PY tools/wavemetrics.py "$OUT/regular_sph15_30" --gauge $g --period 2.0; done
 fi
 if have demo_mr && have demo_same; then
-  $PY tools/two_way_compare.py "$OUT/demo_mr" "$OUT/demo_same" --height 0.1 --gauges g6,g9,g12,g14
+  $PY tools/two_way_compare.py "$OUT/demo_mr" "$OUT/demo_same" --height 0.1 --gauges g6,g9,g12,g14 \
+      --window 12 20
+  if have demo_same024; then
+    $PY tools/two_way_compare.py "$OUT/demo_same024" "$OUT/demo_same" --height 0.1 --gauges g6,g9,g12,g14 \
+        --window 12 20
+  fi
 fi
 if have bar_coupled && have bar; then
   $PY tools/bar_compare.py "$OUT/bar_coupled" --label coupled --other "$OUT/bar" --other-label FNPF \
