@@ -486,6 +486,25 @@ TEST(CaseReaderOverrides, ValuesAndIndexPaths) {
   EXPECT_DOUBLE_EQ(c.fields_every, 0.0);
 }
 
+TEST(CaseReader, ReturnCurrentDefaultsOnWithTheWavePeriodAsItsWindow) {
+  // kFullCase: regular waves of T = 2 s
+  Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_TRUE(c.coupling.return_current);
+  EXPECT_DOUBLE_EQ(c.coupling.return_current_window, 2.0);
+  c = read_case_text(kFullCase, "full.yaml",
+                     {{"coupling.return_current", "false"}, {"coupling.return_current_window", "6"}});
+  EXPECT_FALSE(c.coupling.return_current);
+  EXPECT_DOUBLE_EQ(c.coupling.return_current_window, 6.0);
+  c = read_case_text(kFullCase, "full.yaml",
+                     {{"waves", "{type: jonswap, hs: 0.1, tp: 1.8, seed: 1, components: 32}"}});
+  EXPECT_DOUBLE_EQ(c.coupling.return_current_window, 9.0);  // 5 T_p
+  const auto ds = problems_of_text(kFullCase, {{"coupling.return_current", "maybe"},
+                                               {"coupling.return_current_window", "-1"}});
+  ASSERT_EQ(ds.size(), 2u) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling.return_current"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling.return_current_window"), nullptr) << dump(ds);
+}
+
 TEST(CaseReaderOverrides, NewKeysAndSections) {
   const Case c = read_case_text(kMinimalCase, "min.yaml",
                                 {{"waves.height", "0.05"},

@@ -57,6 +57,17 @@ TEST(Cli, CheckPrintsDerivedQuantities) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
 }
 
+TEST(Cli, CheckOfACoupledCaseGivesTheReturnCurrentItExpects) {
+  // the demo: H = 0.1 m, T = 2 s, d = 0.66 m, c = L/T = 2.262 m/s: g H^2 / (8 c d) = 8.21 mm/s;
+  // switched off, no such line
+  Result r = run("check " + src("cases/demo.yaml"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("return current     U_r ~ 0.00821 m/s"), std::string::npos) << r.output;
+  r = run("check " + src("cases/demo.yaml") + " --set coupling.return_current=false");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("return current"), std::string::npos) << r.output;
+}
+
 TEST(Cli, BadSetOverrideExitsTwo) {
   const Result r = run("check " + src("cases/demo.yaml") + " --set fnpf.domains.4.nx=3");
   EXPECT_EQ(r.code, 2) << r.output;

@@ -54,6 +54,9 @@ std::vector<std::string> Derived::lines() const {
     s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (CFL h / c0; adaptive when dt: auto)", sph_dt));
     if (settle_time > 0)
       s.push_back(fmt::format("SPH settling           {:.4g} s before t = 0 (sph.settle_time)", settle_time));
+    if (return_current > 0)
+      s.push_back(fmt::format("return current     U_r ~ {:.3g} m/s (g H^2 / (8 c d); mean over {:.3g} s)",
+                              return_current, return_window));
   }
   s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
   s.push_back(fmt::format("steps                  = {}", steps));
@@ -94,6 +97,13 @@ Derived derive(const io::Case& c) {
     d.h = sp.h_over_dx * sp.dx;
     d.sph_dt = c.cfl * d.h / d.c0;
     if (H > 0) d.height_over_dx = H / sp.dx;
+    // one open end (the other a wall or a sponge): all the transport is returned there
+    if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != "jonswap" &&
+        c.coupling.regions.size() == 1) {
+      const double depth = -c.bed(c.coupling.regions.front()[0]);
+      d.return_current = c.gravity * H * H / (8.0 * c_wave * depth);
+      d.return_window = c.coupling.return_current_window;
+    }
     double area = 0.0;  // still-water area of the SPH domain
     for (int k = 0; k < 400; ++k) {
       const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;

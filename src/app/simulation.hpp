@@ -22,6 +22,10 @@ struct Derived {
   long particles = 0;        // fluid particles of the still-water state
   double c0 = 0.0, h = 0.0, sph_dt = 0.0, height_over_dx = 0.0;
   double settle_time = 0.0;  // sph.settle_time (s before t = 0)
+  // coupling.return_current with regular waves and one open end: the Stokes transport
+  // g H^2 / (8 c) over the depth there, about what the current comes to (summary.json
+  // reports the value reached)
+  double return_current = 0.0, return_window = 0.0;
   double estimated_seconds = 0.0;
   std::vector<std::string> lines() const;
 };
