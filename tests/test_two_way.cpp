@@ -389,6 +389,19 @@ std::vector<std::vector<double>> read_gauges(const std::string& file) {
   return cols;
 }
 
+// The timestep values of a ParaView collection, in file order.
+std::vector<double> pvd_times(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<double> t;
+  const std::string key = "timestep=\"";
+  while (std::getline(in, line)) {
+    const auto p = line.find(key);
+    if (p != std::string::npos) t.push_back(std::stod(line.substr(p + key.size())));
+  }
+  return t;
+}
+
 }  // namespace
 
 TEST(TwoWay, MultiRateGaugesInTheFnpfAreAtTheSphTime) {
@@ -415,7 +428,7 @@ fnpf:
   relaxation_zones: [{x_min: 0.0, x_max: 1.0, kind: generate, relaxation_time: 0.05}]
 sph: {x_min: 6.0, x_max: 8.0, dx: 0.05, kernel: gaussian}
 coupling: {source: fnpf, regions: [{x_min: 6.0, x_max: 7.0}]}
-output: {gauges_every: 0.03}
+output: {gauges_every: 0.03, fields_every: 0.3}
 )", "inline");
   const io::Case alone = io::read_case_text(waves + R"(
 tank: {x_min: 0.0, x_max: 7.0}
@@ -443,6 +456,20 @@ output: {gauges_every: 0.05}
   }
   ASSERT_GT(peak, 0.005);  // the waves have arrived
   EXPECT_LT(err, 0.01 * peak);  // 1.4e-4 of it; read from the FNPF state, 0.19
+  // the fields: the particles at the SPH's time (a gauge row's), the FNPF grid at its own,
+  // a whole number of its steps and at most one ahead
+  const auto sph_t = pvd_times(out + "_coupled/fields/sph.pvd");
+  const auto fnpf_t = pvd_times(out + "_coupled/fields/fnpf.pvd");
+  ASSERT_EQ(sph_t.size(), 6u);  // t = 0, 0.3, ..., 1.5
+  ASSERT_EQ(fnpf_t.size(), sph_t.size());
+  for (std::size_t i = 0; i < sph_t.size(); ++i) {
+    double nearest = 1e9;
+    for (double t : c[0]) nearest = std::min(nearest, std::abs(t - sph_t[i]));
+    EXPECT_LT(nearest, 2e-6) << "sph.pvd time " << sph_t[i];
+    EXPECT_GE(fnpf_t[i], sph_t[i] - 1e-9);
+    EXPECT_LE(fnpf_t[i], sph_t[i] + 0.05 + 1e-9);
+    EXPECT_NEAR(std::remainder(fnpf_t[i], 0.05), 0.0, 1e-9);
+  }
 }
 
 TEST(TwoWay, FeedbackOverTheSphFluidZoneKeepsStillWaterStillAndRefusesOverlaps) {

@@ -140,7 +140,7 @@ struct Simulation::Impl {
   std::unique_ptr<sph::Flume> flume;  // SPH runs
   std::shared_ptr<coupling::OpenBoundaries> open;  // its open ends (coupling: section)
   std::unique_ptr<coupling::TwoWayCoupling> two_way;  // SPH + FNPF (coupling.source fnpf)
-  std::shared_ptr<coupling::FnpfFarField> far;  // the FNPF as the SPH sees it (coupled runs)
+  std::shared_ptr<coupling::FnpfFarField> far;  // the FNPF's states in time (coupled runs)
   Stopwatch t_fnpf, t_sph, t_output;
   std::ofstream log;
 
@@ -392,7 +392,7 @@ struct Simulation::Impl {
                         {"kind", kind}, {"free_surface", fs}, {"id", id}};
     const std::string name = fmt::format("sph_{:06d}.vtu", index);
     io::write_vtu(dir + "/fields/" + name, {piece});
-    pvd.add(two_way ? two_way->fnpf_time() : t, name);  // multi-rate: the FNPF's own time
+    pvd.add(t, name);
   }
 
   void write_fields(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
@@ -478,10 +478,12 @@ void Simulation::run(const RunOptions& opt) {
   if (m.flume) pvd_sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
   if (!m.tanks.empty()) pvd_fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
   int field_index = 0;
+  double last_field_t = -1.0;  // the time of the fields last written
   auto write_fields = [&](double t) {
     if (pvd_sph) m.write_particles(dir, *pvd_sph, field_index, t);
     if (pvd_fnpf) m.write_fields(dir, *pvd_fnpf, field_index, t);
     ++field_index;
+    last_field_t = t;
   };
 
   auto sample = [&](double t) {
@@ -634,8 +636,8 @@ void Simulation::run(const RunOptions& opt) {
     } catch (const std::exception& e) {
       m.log << "could not write the fields of the failed state: " << e.what() << "\n";
     }
-  } else if (c.fields_every > 0 && std::abs(t - (next_field - c.fields_every)) > eps) {
-    write_fields(t);  // the final state
+  } else if (c.fields_every > 0 && t != last_field_t) {
+    write_fields(t);  // the final state, unless the last step's fields were it
   }
   gauges.flush();
 
