@@ -324,6 +324,23 @@ def test_validation_tables(work, stokes_dir):
                row[0] if row else "no case 6 row")
 
 
+def test_stokes3_lead():
+    """Deep water: omega^2 = g k (1 + (kA)^2), so at a fixed period k3 (1 + (k3 A)^2) = k0
+    (solved here by fixed-point iteration), and the crest lead over X is (k0 - k3) X / omega."""
+    T, A, X = 1.0, 0.02, 10.0
+    omega = 2 * math.pi / T
+    k0 = omega ** 2 / 9.81
+    code, out, err = run_tool("stokes3_lead.py", "--height", 2 * A, "--period", T, "--depth", 50,
+                              "--x0", 0, X)
+    check_true("stokes3_lead runs", code == 0, err.strip())
+    lead = float(out.strip().splitlines()[-1].split()[-2]) if code == 0 else float("nan")
+    k3 = k0
+    for _ in range(100):
+        k3 = k0 / (1 + (k3 * A) ** 2)
+    expected = (k0 - k3) * X / omega
+    check("stokes3_lead: deep-water lead [s]", lead, expected, 1e-3 * expected)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -337,6 +354,7 @@ def main():
         test_plot_gauges(work, stokes_dir)
         test_irregular(work)
         test_validation_tables(work, stokes_dir)
+        test_stokes3_lead()
     if FAILURES:
         print("\nselftest: %d check(s) FAILED: %s"
               % (len(FAILURES), "; ".join(FAILURES)))
