@@ -72,6 +72,36 @@ nlohmann::json run_and_summarise(const io::Case& c, const std::string& out) {
   return s;
 }
 
+// A gauges.csv as columns: t, then one per gauge.
+std::vector<std::vector<double>> read_gauges(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string v;
+    for (std::size_t k = 0; std::getline(ss, v, ','); ++k) {
+      if (cols.size() <= k) cols.emplace_back();
+      cols[k].push_back(std::stod(v));
+    }
+  }
+  return cols;
+}
+
+// The timestep values of a ParaView collection, in file order.
+std::vector<double> pvd_times(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<double> t;
+  const std::string key = "timestep=\"";
+  while (std::getline(in, line)) {
+    const auto p = line.find(key);
+    if (p != std::string::npos) t.push_back(std::stod(line.substr(p + key.size())));
+  }
+  return t;
+}
+
 }  // namespace
 
 TEST(FnpfFarField, LinearInTimeBetweenTwoStatesAndExtrapolatedPastTheNewest) {
@@ -314,23 +344,15 @@ output: {gauges_every: 0.5}
   const std::string out = ::testing::TempDir() + "/hywave_two_way_still";
   const nlohmann::json s = run_and_summarise(c, out);
   EXPECT_EQ(s["status"], "completed");
-  // the FNPF gauge (x = 1 m) over the run
-  std::ifstream g(out + "/gauges.csv");
-  std::string line;
-  std::getline(g, line);
+  // the FNPF gauge (x = 1 m) and the SPH gauge (x = 4.5 m) over the run
+  const auto g = read_gauges(out + "/gauges.csv");
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0].size(), 4u);
   double eta_max = 0.0, sph_max = 0.0;
-  int rows = 0;
-  while (std::getline(g, line)) {
-    std::stringstream ss(line);
-    std::string t, g1, g4;
-    std::getline(ss, t, ',');
-    std::getline(ss, g1, ',');
-    std::getline(ss, g4, ',');
-    eta_max = std::max(eta_max, std::abs(std::stod(g1)));
-    sph_max = std::max(sph_max, std::abs(std::stod(g4)));
-    ++rows;
+  for (std::size_t i = 0; i < g[0].size(); ++i) {
+    eta_max = std::max(eta_max, std::abs(g[1][i]));
+    sph_max = std::max(sph_max, std::abs(g[2][i]));
   }
-  EXPECT_EQ(rows, 4);
   // The SPH settles by about 1 mm at this coarse dx (H/dx = 10 layers); the FNPF may
   // receive that motion through the coupling zone but must not amplify it.
   EXPECT_LT(eta_max, sph_max);
@@ -369,40 +391,6 @@ output: {gauges_every: 0.5}
   EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
   EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
 }
-
-namespace {
-
-// A gauges.csv as columns: t, then one per gauge.
-std::vector<std::vector<double>> read_gauges(const std::string& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string v;
-    for (std::size_t k = 0; std::getline(ss, v, ','); ++k) {
-      if (cols.size() <= k) cols.emplace_back();
-      cols[k].push_back(std::stod(v));
-    }
-  }
-  return cols;
-}
-
-// The timestep values of a ParaView collection, in file order.
-std::vector<double> pvd_times(const std::string& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::vector<double> t;
-  const std::string key = "timestep=\"";
-  while (std::getline(in, line)) {
-    const auto p = line.find(key);
-    if (p != std::string::npos) t.push_back(std::stod(line.substr(p + key.size())));
-  }
-  return t;
-}
-
-}  // namespace
 
 TEST(TwoWay, MultiRateGaugesInTheFnpfAreAtTheSphTime) {
   // Multi-rate stepping keeps the FNPF up to one of its steps ahead of the SPH; a gauge in

@@ -15,8 +15,9 @@
 // time mean and D the ends' summed still-water depths. The mean: two box means of length
 // W in cascade (the response to a frequency f is sinc^2(f W): zero at every multiple of
 // 1/W, so exactly none for a periodic wave of period W, and below (pi f W)^-2 otherwise).
-// Where the far field carries the transport out of another open end too (the bar: FNPF
-// on both sides), q_bar is small and so is U_r.
+// Where the SPH is open at both ends (the bar: FNPF on both sides) q counts both: what
+// comes in at one end and leaves at the other needs no current; what stays in the SPH
+// (the waves it damps carry less out) does.
 #include <memory>
 #include <vector>
 
@@ -40,7 +41,7 @@ class ReturnCurrent {
   double inflow(const FarField& raw, double t) const;
   // Adds the inflow over the step [t - dt, t] (its mid-point value) to the means.
   void advance(const FarField& raw, double t, double dt);
-  // The last inflow q advance() took (m^2/s) and the mean the current is made of
+  // The inflow q of the last advance() (m^2/s)
   double last_inflow() const { return last_q_; }
   // U_r [m/s], positive against the inflow; changes once per bin.
   double velocity() const { return u_r_; }
