@@ -29,6 +29,11 @@ coupling:
   source: fnpf
   regions: [{x_min: 8.0, x_max: 10.0}]
   feedback_over: sph
+  # the FNPF under the SPH is a closed tank (walls, no absorbing zone): it returns the
+  # waves' mass transport itself. With the return current on, the current came to
+  # 6.7 mm/s against that closed FNPF and the heights moved 0.2-2.9 % of H further from
+  # FNPF-only's (docs/validation.md)
+  return_current: false
 gauges: [{name: g5, x: 5.0}, {name: g5.5, x: 5.5}, {name: g6, x: 6.0}, {name: g6.5, x: 6.5},
          {name: g9, x: 9.0}, {name: g10.5, x: 10.5}]
 output: {gauges_every: 0.01, fields_every: 2.0}
