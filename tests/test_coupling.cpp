@@ -314,17 +314,26 @@ coupling: {source: current, current: 0.1, ramp_time: 0.5,
 
 namespace {
 
-// A depth-uniform oscillating flow over a flat still surface: u = U0 + a sin(omega t).
-class OscillatingFlow final : public FarField {
+// A linear long wave of amplitude a travelling along `dir` (+1 or -1) on a mean current U0
+// in depth d: eta = a sin(omega t - dir k x), u = U0 + dir (c/d) eta, uniform over the
+// depth and above the surface. Its flux above the still level is eta u exactly, with mean
+// c a^2 / (2 d) along dir; below it, d u, with mean d U0.
+class LongWave final : public FarField {
  public:
-  OscillatingFlow(double U0, double a, double omega) : U0_(U0), a_(a), omega_(omega) {}
-  double eta(double, double) const override { return 0.0; }
-  waves::Velocity velocity(double, double, double t) const override {
-    return {U0_ + a_ * std::sin(omega_ * t), 0.0};
+  LongWave(double a, double T, double d, double U0, int dir) : a_(a), d_(d), U0_(U0), dir_(dir) {
+    omega_ = 2 * M_PI / T;
+    c_ = std::sqrt(9.81 * d);
+    k_ = omega_ / c_;
   }
+  double eta(double x, double t) const override { return a_ * std::sin(omega_ * t - dir_ * k_ * x); }
+  waves::Velocity velocity(double x, double, double t) const override {
+    return {U0_ + dir_ * c_ / d_ * eta(x, t), 0.0};
+  }
+  double transport() const { return c_ * a_ * a_ / (2 * d_); }  // along dir
 
  private:
-  double U0_, a_, omega_;
+  double a_, d_, U0_, omega_ = 0, c_ = 0, k_ = 0;
+  int dir_;
 };
 
 // Advances `rc` from 0 to t_end in steps of dt, as the open boundaries do after each step.
@@ -334,48 +343,94 @@ void run_return_current(ReturnCurrent& rc, const FarField& far, double t_end, do
 
 }  // namespace
 
-TEST(ReturnCurrent, ReturnsTheMeanOfAnOscillatingInflowAndNoneOfTheOscillation) {
-  // Window = the period: the two box means remove the oscillation exactly (sinc^2 is zero
-  // at 1/W) and keep the mean inflow U0 d, returned as U_r = U0 over the depth d.
-  const double T = 2.0, U0 = 0.01, a = 0.3, d = 0.5;
-  OscillatingFlow raw(U0, a, 2 * M_PI / T);
+TEST(ReturnCurrent, EndInflowSplitsTheFluxAtTheStillLevel) {
+  // A uniform u over the column: below = U d, above = U eta, in a crest and in a trough;
+  // a right end counts -u.
+  const double U = 0.3, d = 0.5;
+  for (double eta : {0.04, -0.03}) {
+    class Column final : public FarField {
+     public:
+      Column(double e, double u) : e_(e), u_(u) {}
+      double eta(double, double) const override { return e_; }
+      waves::Velocity velocity(double, double, double) const override { return {u_, 0.0}; }
+
+     private:
+      double e_, u_;
+    } far(eta, U);
+    const EndInflow left = end_inflow(far, +1, 0.0, -d, 0.0);
+    EXPECT_NEAR(left.below, U * d, 1e-14);
+    EXPECT_NEAR(left.above, U * eta, 1e-14);
+    EXPECT_NEAR(left.total(), U * (eta + d), 1e-14);
+    EXPECT_NEAR(end_inflow(far, -1, 0.0, -d, 0.0).total(), -U * (eta + d), 1e-14);
+  }
+}
+
+TEST(ReturnCurrent, ReturnsTheWavesTransportAndNotTheMeanCurrent) {
+  // Window = the period: the two box means remove the oscillations exactly (sinc^2 is zero
+  // at 1/W and 2/W) and keep the waves' transport c a^2 / (2 d), returned over the depth d.
+  // The mean current U0 lives below the still level and passes as it is.
+  const double T = 2.0, a = 0.02, d = 0.5, U0 = 0.03;
+  LongWave raw(a, T, d, U0, +1);
   ReturnCurrent rc(T);
   rc.add_end({+1, 0.0, -d});
   run_return_current(rc, raw, 1.0, 7e-4);
-  EXPECT_GT(std::abs(rc.velocity() - U0), 0.02 * a);  // within the first window: not yet
+  EXPECT_LT(rc.velocity(), 0.5 * raw.transport() / d);  // within the first window: not yet
   run_return_current(rc, raw, 3.0 * T, 7e-4);
-  EXPECT_NEAR(rc.velocity(), U0, 1e-4 * a);
-  // the SPH sees the flow less the current: no mean inflow left
-  auto raw_ptr = std::make_shared<OscillatingFlow>(U0, a, 2 * M_PI / T);
+  EXPECT_NEAR(rc.velocity(), raw.transport() / d, 1e-4 * raw.transport() / d);
+  // the SPH sees the flow less the current
+  auto raw_ptr = std::make_shared<LongWave>(a, T, d, U0, +1);
   ReturnCurrentFarField seen(raw_ptr, rc);
   EXPECT_NEAR(seen.velocity(0.3, -0.2, 1.234).u, raw.velocity(0.3, -0.2, 1.234).u - rc.velocity(), 1e-15);
-  EXPECT_EQ(seen.eta(0.3, 1.234), 0.0);
+  EXPECT_EQ(seen.eta(0.3, 1.234), raw.eta(0.3, 1.234));
 }
 
 TEST(ReturnCurrent, AtARightEndTheCurrentPointsInward) {
-  // A right end (side -1): the inflow is -u, so a mean flow toward -x (into the domain) is
-  // returned by a current toward +x.
-  const double T = 1.0, U0 = -0.02, d = 0.4;
-  auto raw = std::make_shared<OscillatingFlow>(U0, 0.2, 2 * M_PI / T);
+  // A right end (side -1) with a wave coming in along -x: its transport is returned by a
+  // current toward +x.
+  const double T = 1.0, a = 0.03, d = 0.4;
+  auto raw = std::make_shared<LongWave>(a, T, d, -0.02, -1);
   ReturnCurrent rc(T);
   rc.add_end({-1, 10.0, -d});
   run_return_current(rc, *raw, 3.0 * T, 1e-3);
-  EXPECT_NEAR(rc.velocity(), -U0, 1e-5);
+  EXPECT_NEAR(rc.velocity(), raw->transport() / d, 1e-4 * raw->transport() / d);
   ReturnCurrentFarField seen(raw, rc);
-  EXPECT_NEAR(seen.velocity(9.9, -0.1, 0.0).u, U0 + (-U0), 1e-5);  // u + U_r at the right
+  EXPECT_NEAR(seen.velocity(9.9, -0.1, 0.0).u, raw->velocity(9.9, -0.1, 0.0).u + rc.velocity(), 1e-15);
 }
 
-TEST(ReturnCurrent, NoneWhereTheFlowLeavesThroughAnotherOpenEnd) {
-  // A current through a domain open at both ends: what enters at one end leaves at the
-  // other, so the net inflow, and the return current, are zero.
-  UniformCurrent raw(0.1, 0.5);
-  ReturnCurrent rc(2.0);
-  rc.add_end({+1, 0.0, -0.5});
-  rc.add_end({-1, 6.0, -0.5});
-  run_return_current(rc, raw, 6.0, 1e-3);
-  EXPECT_NEAR(rc.velocity(), 0.0, 1e-14);
+TEST(ReturnCurrent, NoneWhereTheWavesLeaveThroughAnotherOpenEnd) {
+  // A wave (on a current) through a domain open at both ends: the transport that enters at
+  // one end leaves at the other, so the return current is zero; where the far field's wave
+  // is weaker at the far end (damped on the way), the difference is returned.
+  const double T = 2.0, a = 0.02, d = 0.5;
+  LongWave raw(a, T, d, 0.1, +1);
+  ReturnCurrent rc(T);
+  rc.add_end({+1, 0.0, -d});
+  rc.add_end({-1, 6.0, -d});
+  run_return_current(rc, raw, 3.0 * T, 1e-3);
+  EXPECT_NEAR(rc.velocity(), 0.0, 1e-6 * raw.transport() / d);
   EXPECT_EQ(rc.side_at(1.0), +1);
   EXPECT_EQ(rc.side_at(5.0), -1);
+  // half the amplitude out at x = 6: (1 - 1/4) of the transport stays, over both depths
+  class Damped final : public FarField {
+   public:
+    explicit Damped(const LongWave& w) : w_(w) {}
+    double eta(double x, double t) const override { return (x > 3.0 ? 0.5 : 1.0) * w_.eta(x, t); }
+    waves::Velocity velocity(double x, double z, double t) const override {
+      waves::Velocity v = w_.velocity(x, z, t);
+      v.u = 0.1 + (x > 3.0 ? 0.5 : 1.0) * (v.u - 0.1);
+      return v;
+    }
+
+   private:
+    const LongWave& w_;
+  } damped(raw);
+  ReturnCurrent rc2(T);
+  rc2.add_end({+1, 0.0, -d});
+  rc2.add_end({-1, 6.0, -d});
+  run_return_current(rc2, damped, 3.0 * T, 1e-3);
+  // eta u at the far end: the half wave's transport c (a/2)^2 / (2 d) plus the current's
+  // 0.1 * eta, whose mean is zero
+  EXPECT_NEAR(rc2.velocity(), 0.75 * raw.transport() / (2 * d), 1e-4 * raw.transport() / d);
 }
 
 TEST(ReturnCurrent, ReturnsTheStokesWavesMassTransport) {

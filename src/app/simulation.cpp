@@ -473,6 +473,18 @@ void Simulation::run(const RunOptions& opt) {
     energy_csv.open(dir + "/energy.csv");
     energy_csv << "t,kinetic,potential,compressible,total,particles,mass\n";
   }
+  // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
+  // return current (docs/case-format.md, open_boundary.csv)
+  std::ofstream open_csv;
+  if (m.open && !m.open->empty()) {
+    open_csv.open(dir + "/open_boundary.csv");
+    open_csv << "t";
+    for (const auto& e : m.open->ends()) {
+      const char* side = e->geometry().side > 0 ? "left" : "right";
+      open_csv << "," << side << "_q_below," << side << "_q_above," << side << "_mass_in";
+    }
+    open_csv << ",U_r\n";
+  }
   // ParaView collections: the particles (sph.pvd) and the FNPF grids (fnpf.pvd)
   std::unique_ptr<io::PvdCollection> pvd_sph, pvd_fnpf;
   if (m.flume) pvd_sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
@@ -501,6 +513,15 @@ void Simulation::run(const RunOptions& opt) {
       energy_csv << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
                                 e.potential, e.compressible, e.total(), m.flume->fluid_count(),
                                 m.flume->fluid_mass());
+    }
+    if (open_csv.is_open()) {
+      open_csv << fmt::format("{:.6f}", t);
+      const std::vector<coupling::EndInflow> q = m.open->far_inflow_per_end(t);
+      const std::vector<double>& net = m.open->net_inflow_per_end();
+      for (std::size_t k = 0; k < q.size(); ++k)
+        open_csv << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
+      const auto* rc = m.open->return_current();
+      open_csv << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
     }
     if (probes.is_open()) {
       probes << fmt::format("{:.6f}", t);
@@ -599,6 +620,7 @@ void Simulation::run(const RunOptions& opt) {
         gauges.flush();
         if (probes.is_open()) probes.flush();
         if (theory_csv.is_open()) theory_csv.flush();
+        if (open_csv.is_open()) open_csv.flush();
       }
       if (opt.progress && now - last_progress > c.progress_every) {
         const double rate = step / (now - wall0), sim_rate = t / (now - wall0);

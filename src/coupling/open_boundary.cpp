@@ -118,6 +118,24 @@ void OpenBoundaries::enable_return_current(double window) {
 void OpenBoundaries::add_end(const OpenEndGeometry& geo) {
   if (return_current_) return_current_->add_end({geo.side, geo.x_outer, bed_(geo.x_outer)});
   ends_.push_back(std::make_unique<OpenEnd>(geo, s_, bed_, *seen_));
+  end_net_.push_back(0.0);
+}
+
+std::size_t OpenBoundaries::end_of(double x) const {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < ends_.size(); ++k)
+    if (std::abs(x - ends_[k]->geometry().x_outer) < std::abs(x - ends_[best]->geometry().x_outer))
+      best = k;
+  return best;
+}
+
+std::vector<EndInflow> OpenBoundaries::far_inflow_per_end(double t) const {
+  std::vector<EndInflow> q;
+  for (const auto& e : ends_) {
+    const OpenEndGeometry& g = e->geometry();
+    q.push_back(end_inflow(*far_, g.side, g.x_outer, bed_(g.x_outer), t));
+  }
+  return q;
 }
 
 void OpenBoundaries::classify_initial(sph::Particles& P) {
@@ -141,12 +159,16 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   for (auto& e : ends_) e->set_open(P, cells, K, t, ledger_);       // 3.
   for (auto& e : ends_) e->mass_flux(P, t, dt, ch, ledger_);        // 4.
   // apply: removals first (indices refer to the arrays as they are), then additions
-  for (std::size_t i : ch.remove) ledger_.mass_out += P.m[i];
+  for (std::size_t i : ch.remove) {
+    ledger_.mass_out += P.m[i];
+    end_net_[end_of(P.x[i])] -= P.m[i];
+  }
   P.remove(std::move(ch.remove));
   for (const auto& a : ch.add) {
     P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
     P.p.back() = s_.c0 * s_.c0 * (a.rho - s_.rho0);
     ledger_.mass_in += a.m;
+    end_net_[end_of(a.x)] += a.m;
   }
 }
 

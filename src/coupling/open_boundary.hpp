@@ -153,8 +153,17 @@ class OpenBoundaries {
              double dt);
   const OpenBoundaryLedger& ledger() const { return ledger_; }
   double net_inflow() const { return ledger_.mass_in - ledger_.mass_out; }
+  // The net mass in [kg/m] through each end (in add_end order): particles added minus
+  // particles removed, each counted at the end nearer to it.
+  const std::vector<double>& net_inflow_per_end() const { return end_net_; }
+  // The far field's volume inflow [m^2/s] through each end's outer boundary at time t,
+  // without the return current (end_inflow: below and above the still level).
+  std::vector<EndInflow> far_inflow_per_end(double t) const;
   // A fresh ledger: the mass ledger of a run starts at t = 0, after the SPH's settling.
-  void reset_ledger() { ledger_ = {}; }
+  void reset_ledger() {
+    ledger_ = {};
+    end_net_.assign(end_net_.size(), 0.0);
+  }
   const FarField& far_field() const { return *far_; }  // without the return current
   const Stopwatch& timer() const { return timer_; }  // wall time in apply()
 
@@ -167,6 +176,8 @@ class OpenBoundaries {
   std::shared_ptr<const FarField> seen_;  // as the ends see it (far_, or with the current)
   std::vector<std::unique_ptr<OpenEnd>> ends_;
   OpenBoundaryLedger ledger_;
+  std::vector<double> end_net_;  // net mass in per end [kg/m]
+  std::size_t end_of(double x) const;  // the end whose outer boundary is nearest x
 };
 
 }  // namespace hywave::coupling

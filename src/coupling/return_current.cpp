@@ -1,5 +1,6 @@
 #include "coupling/return_current.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -26,22 +27,44 @@ int ReturnCurrent::side_at(double x) const {
   return best->side;
 }
 
+namespace {
+
+// Gauss-Legendre nodes and weights on [-1, 1], the positive half
+constexpr double xg8[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                           0.9602898564975363};
+constexpr double wg8[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                           0.1012285362903763};
+constexpr double xg4[2] = {0.3399810435848563, 0.8611363115940526};
+constexpr double wg4[2] = {0.6521451548625461, 0.3478548451374538};
+
+// the integral of u(x, z, t) dz from z0 to z1 (signed: negative for z1 < z0)
+template <int N>
+double integral_u(const FarField& far, double x, double z0, double z1, double t, const double* xg,
+                  const double* wg) {
+  const double half = 0.5 * (z1 - z0), mid = 0.5 * (z1 + z0);
+  double s = 0.0;
+  for (int k = 0; k < N; ++k)
+    for (double sg : {-1.0, 1.0}) s += wg[k] * far.velocity(x, mid + sg * half * xg[k], t).u;
+  return half * s;
+}
+
+}  // namespace
+
+EndInflow end_inflow(const FarField& far, int side, double x_outer, double z_bed, double t) {
+  EndInflow q;
+  const double eta = far.eta(x_outer, t);
+  if (!(eta > z_bed)) return q;  // dry
+  // below: the bed to z = 0, in a trough through the far field's velocity above its
+  // surface; above: z = 0 to eta, signed, so that below + above is the flux bed to eta
+  const double z_still = std::max(0.0, z_bed);
+  if (z_bed < 0.0) q.below = side * integral_u<4>(far, x_outer, z_bed, 0.0, t, xg8, wg8);
+  q.above = side * integral_u<2>(far, x_outer, z_still, eta, t, xg4, wg4);
+  return q;
+}
+
 double ReturnCurrent::inflow(const FarField& raw, double t) const {
-  // 8-point Gauss-Legendre nodes and weights on [-1, 1]
-  static constexpr double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                                   0.9602898564975363};
-  static constexpr double wg[4] = {0.3626837833783620, 0.3137066806771250, 0.2223810344533745,
-                                   0.1012285362903763};
   double q = 0.0;
-  for (const End& e : ends_) {
-    const double eta = raw.eta(e.x_outer, t);
-    const double half = 0.5 * (eta - e.z_bed), mid = 0.5 * (eta + e.z_bed);
-    if (!(half > 0.0)) continue;
-    double s = 0.0;
-    for (int k = 0; k < 4; ++k)
-      for (double sg : {-1.0, 1.0}) s += wg[k] * raw.velocity(e.x_outer, mid + sg * half * xg[k], t).u;
-    q += e.side * half * s;
-  }
+  for (const End& e : ends_) q += end_inflow(raw, e.side, e.x_outer, e.z_bed, t).above;
   return q;
 }
 

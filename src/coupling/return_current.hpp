@@ -10,20 +10,40 @@
 // current under them. The FNPF lacks it (its absorbing zone swallows the transport).
 //
 // ReturnCurrent supplies it: the SPH sees the far field with a depth-uniform velocity
-// U_r(t) against the inflow added at its open ends, U_r = q_bar / D, where q is the far
-// field's net volume inflow through all open ends (per unit width), q_bar its causal
-// time mean and D the ends' summed still-water depths. The mean: two box means of length
+// U_r(t) against the inflow added at its open ends, U_r = q_bar / D, where q is the waves'
+// volume inflow through all open ends (per unit width): the far field's flux above the
+// still-water level (end_inflow's `above`, whose mean is the mass transport <eta u_s>),
+// q_bar its causal time mean and D the ends' summed still-water depths. The far field's
+// flux below the still level (its mean current) is not returned: it passes into the SPH
+// as it is. Returning all of the flux (as a first version did) also returned the mean
+// flow the FNPF makes toward a coupling zone whose SPH level sits low, which is what
+// refills the SPH: the SPH then stayed low and the FNPF kept draining into it (the demo:
+// 40 % more current than the waves' transport, the bar: 7 times).
+// The mean: two box means of length
 // W in cascade (the response to a frequency f is sinc^2(f W): zero at every multiple of
 // 1/W, so exactly none for a periodic wave of period W, and below (pi f W)^-2 otherwise).
 // Where the SPH is open at both ends (the bar: FNPF on both sides) q counts both: what
 // comes in at one end and leaves at the other needs no current; what stays in the SPH
-// (the waves it damps carry less out) does.
+// (the waves it damps carry less out) does. A far field that returns the transport itself
+// (an FNPF tank closed under the SPH, as the wall case's) needs no current: set
+// coupling.return_current false there.
 #include <memory>
 #include <vector>
 
 #include "coupling/far_field.hpp"
 
 namespace hywave::coupling {
+
+// The far field's volume inflow per unit width [m^2/s] through the vertical at x_outer,
+// counted along side * x (side +1: a left end), in two parts: below the still-water level
+// z = 0 (from the bed z_bed; the far field's mean current lives there) and above it, to
+// eta (negative in a trough; its mean is the waves' mass transport, <eta u_s> to second
+// order). Gauss-Legendre in z, 8 points below and 4 above.
+struct EndInflow {
+  double below = 0.0, above = 0.0;
+  double total() const { return below + above; }
+};
+EndInflow end_inflow(const FarField& far, int side, double x_outer, double z_bed, double t);
 
 class ReturnCurrent {
  public:
@@ -36,9 +56,10 @@ class ReturnCurrent {
   explicit ReturnCurrent(double window, int bins = 50);
   void add_end(const End& e);  // before the first advance
 
-  // q(t) = sum over ends of the integral from the bed to eta of side * u dz (8-point
-  // Gauss-Legendre in z), from the far field without the return current.
+  // q(t) = sum over ends of end_inflow(...).above, from the far field without the return
+  // current.
   double inflow(const FarField& raw, double t) const;
+  const std::vector<End>& ends() const { return ends_; }
   // Adds the inflow over the step [t - dt, t] (its mid-point value) to the means.
   void advance(const FarField& raw, double t, double dt);
   // The inflow q of the last advance() (m^2/s)
