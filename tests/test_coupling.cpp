@@ -297,6 +297,13 @@ coupling: {source: current, current: 0.1, ramp_time: 0.5,
   EXPECT_GT(L.removed_outside, 0);
   EXPECT_GT(layout_steps, 0u);
   EXPECT_NEAR(flume.fluid_mass(), m0 + ob->net_inflow(), 1e-10 * m0);  // ledger exact
+  // per end (open_boundary.csv): in at the left, out at the right, their sum the ledger's;
+  // each about the current's 0.1 m/s x 0.5 m x 1000 kg/m^3 over the 2.75 s past the ramp
+  const auto& per_end = ob->net_inflow_per_end();
+  ASSERT_EQ(per_end.size(), 2u);
+  EXPECT_NEAR(per_end[0] + per_end[1], ob->net_inflow(), 1e-10 * m0);
+  EXPECT_NEAR(per_end[0], 137.5, 0.15 * 137.5);
+  EXPECT_NEAR(per_end[1], -137.5, 0.15 * 137.5);
   // Columns enter and leave whole: the mass steps by one column (1/44 = 2.3 % at dx = 0.05).
   // A column leaves when its centres cross the outer boundary, half a spacing before the
   // next enters at the other end, so the domain holds half a column less on average

@@ -428,9 +428,25 @@ fnpf:
 output: {gauges_every: 0.05}
 )", "inline");
   const std::string out = ::testing::TempDir() + "/hywave_two_way_mr_gauges";
-  ASSERT_EQ(run_and_summarise(coupled, out + "_coupled")["status"], "completed");
+  const nlohmann::json js = run_and_summarise(coupled, out + "_coupled");
+  ASSERT_EQ(js["status"], "completed");
   ASSERT_EQ(run_and_summarise(alone, out + "_alone")["status"], "completed");
   const auto c = read_gauges(out + "_coupled/gauges.csv");
+  // open_boundary.csv (t, left_q_below, left_q_above, left_mass_in, U_r) at the gauges'
+  // times: the one end's net mass in is the SPH's ledger (the last row is the run's end)
+  {
+    std::ifstream in(out + "_coupled/open_boundary.csv");
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header, "t,left_q_below,left_q_above,left_mass_in,U_r");
+  }
+  const auto ob = read_gauges(out + "_coupled/open_boundary.csv");
+  ASSERT_EQ(ob.size(), 5u);
+  ASSERT_EQ(ob[0].size(), c[0].size());
+  EXPECT_NEAR(ob[0].back(), 1.5, 1e-3);  // the SPH step that reaches t_end
+  const double net = js["mass_by_model"]["sph"]["net_inflow"];
+  EXPECT_NEAR(ob[3].back(), net, 1e-9 * std::max(1.0, std::abs(net)));
+  EXPECT_NEAR(ob[4].back(), js["sph"]["open_boundary"]["return_current"]["velocity"].get<double>(), 1e-12);
   const auto a = read_gauges(out + "_alone/gauges.csv");
   double err = 0.0, peak = 0.0;
   for (std::size_t i = 0; i < c[0].size(); ++i) {
