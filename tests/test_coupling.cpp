@@ -372,42 +372,47 @@ TEST(ReturnCurrent, EndInflowSplitsTheFluxAtTheStillLevel) {
   }
 }
 
-TEST(ReturnCurrent, ReturnsTheWavesTransportAndNotTheMeanCurrent) {
+TEST(ReturnCurrent, ReturnsTheMeanInflowSoTheSphSeesTheWavesReturnFlowAlone) {
   // Window = the period: the two box means remove the oscillations exactly (sinc^2 is zero
-  // at 1/W and 2/W) and keep the waves' transport c a^2 / (2 d), returned over the depth d.
-  // The mean current U0 lives below the still level and passes as it is.
-  const double T = 2.0, a = 0.02, d = 0.5, U0 = 0.03;
-  LongWave raw(a, T, d, U0, +1);
-  ReturnCurrent rc(T);
-  rc.add_end({+1, 0.0, -d});
-  run_return_current(rc, raw, 1.0, 7e-4);
-  EXPECT_LT(rc.velocity(), 0.5 * raw.transport() / d);  // within the first window: not yet
-  run_return_current(rc, raw, 3.0 * T, 7e-4);
-  EXPECT_NEAR(rc.velocity(), raw.transport() / d, 1e-4 * raw.transport() / d);
-  // the SPH sees the flow less the current
-  auto raw_ptr = std::make_shared<LongWave>(a, T, d, U0, +1);
-  ReturnCurrentFarField seen(raw_ptr, rc);
-  EXPECT_NEAR(seen.velocity(0.3, -0.2, 1.234).u, raw.velocity(0.3, -0.2, 1.234).u - rc.velocity(), 1e-15);
-  EXPECT_EQ(seen.eta(0.3, 1.234), raw.eta(0.3, 1.234));
+  // at 1/W and 2/W) and keep the mean inflow, the waves' transport c a^2 / (2 d) and the far
+  // field's mean current U0 d. Returned over the depth d, the SPH's mean velocity at the
+  // end is U0 - U_r = -c a^2 / (2 d^2): the waves' return flow, whatever U0.
+  const double T = 2.0, a = 0.02, d = 0.5;
+  for (double U0 : {0.0, 0.03}) {
+    LongWave raw(a, T, d, U0, +1);
+    ReturnCurrent rc(T);
+    rc.add_end({+1, 0.0, -d});
+    run_return_current(rc, raw, 1.0, 7e-4);
+    const double mean = raw.transport() / d + U0;
+    EXPECT_GT(std::abs(rc.velocity() - mean), 0.1 * mean);  // within the first window: not yet
+    run_return_current(rc, raw, 3.0 * T, 7e-4);
+    EXPECT_NEAR(rc.velocity(), mean, 1e-4 * raw.transport() / d);
+    // the SPH sees the flow less the current
+    auto raw_ptr = std::make_shared<LongWave>(a, T, d, U0, +1);
+    ReturnCurrentFarField seen(raw_ptr, rc);
+    EXPECT_NEAR(seen.velocity(0.3, -0.2, 1.234).u, raw.velocity(0.3, -0.2, 1.234).u - rc.velocity(), 1e-15);
+    EXPECT_NEAR(U0 - rc.velocity(), -raw.transport() / d, 1e-4 * raw.transport() / d);
+    EXPECT_EQ(seen.eta(0.3, 1.234), raw.eta(0.3, 1.234));
+  }
 }
 
 TEST(ReturnCurrent, AtARightEndTheCurrentPointsInward) {
-  // A right end (side -1) with a wave coming in along -x: its transport is returned by a
-  // current toward +x.
-  const double T = 1.0, a = 0.03, d = 0.4;
-  auto raw = std::make_shared<LongWave>(a, T, d, -0.02, -1);
+  // A right end (side -1) with a wave coming in along -x on a current toward -x: the
+  // transport and the current's inflow are returned by a current toward +x.
+  const double T = 1.0, a = 0.03, d = 0.4, U0 = -0.02;
+  auto raw = std::make_shared<LongWave>(a, T, d, U0, -1);
   ReturnCurrent rc(T);
   rc.add_end({-1, 10.0, -d});
   run_return_current(rc, *raw, 3.0 * T, 1e-3);
-  EXPECT_NEAR(rc.velocity(), raw->transport() / d, 1e-4 * raw->transport() / d);
+  EXPECT_NEAR(rc.velocity(), raw->transport() / d - U0, 1e-4 * raw->transport() / d);
   ReturnCurrentFarField seen(raw, rc);
   EXPECT_NEAR(seen.velocity(9.9, -0.1, 0.0).u, raw->velocity(9.9, -0.1, 0.0).u + rc.velocity(), 1e-15);
 }
 
 TEST(ReturnCurrent, NoneWhereTheWavesLeaveThroughAnotherOpenEnd) {
-  // A wave (on a current) through a domain open at both ends: the transport that enters at
-  // one end leaves at the other, so the return current is zero; where the far field's wave
-  // is weaker at the far end (damped on the way), the difference is returned.
+  // A wave on a current through a domain open at both ends: the transport and the current
+  // that enter at one end leave at the other, so the return current is zero; where the far
+  // field's wave is weaker at the far end (damped on the way), the difference is returned.
   const double T = 2.0, a = 0.02, d = 0.5;
   LongWave raw(a, T, d, 0.1, +1);
   ReturnCurrent rc(T);
@@ -435,8 +440,9 @@ TEST(ReturnCurrent, NoneWhereTheWavesLeaveThroughAnotherOpenEnd) {
   rc2.add_end({+1, 0.0, -d});
   rc2.add_end({-1, 6.0, -d});
   run_return_current(rc2, damped, 3.0 * T, 1e-3);
-  // eta u at the far end: the half wave's transport c (a/2)^2 / (2 d) plus the current's
-  // 0.1 * eta, whose mean is zero
+  // the current's 0.1 d enters at one end and leaves at the other; at the far end the half
+  // wave carries c (a/2)^2 / (2 d) out (the current's 0.1 eta above the still level has
+  // zero mean)
   EXPECT_NEAR(rc2.velocity(), 0.75 * raw.transport() / (2 * d), 1e-4 * raw.transport() / d);
 }
 

@@ -8,7 +8,9 @@ Pressure noise of a particle: p_i minus its kernel average with the hydrostatic 
   <p>_i = sum_j W_ij V_j (p_j + rho_j g (z_j - z_i)) / sum_j W_ij V_j    (j != i, water),
 with the Gaussian kernel of the run's h (support 3h): zero for a smooth (locally linear)
 field, so it measures the particle-to-particle disorder. The noise of a band is the RMS over
-the water particles with |x - X| < 3h and more than 3h from the bed and the surface.
+the water particles with |x - X| < 3h and more than 3h from the bed and the surface; it is
+also given for the band's open particles (set by the boundary from the MLS nodes) and its
+integrated ones (fluid and relaxation: what the solver moves) apart.
 The script prints each interface band's noise and its ratio to the interior band at
 --interior, from the snapshot nearest to --time (default: the last), and with --png draws
 p - p_hydrostatic, u and w around each interface (kind boundaries marked).
@@ -42,13 +44,24 @@ def snapshot(run, time):
     return files[k], times[k]
 
 
-def band_noise(d, x0, h, depth):
+OPEN = 2  # sph::Kind::open: set by the boundary, not integrated
+
+
+def band_noise(d, x0, h, depth, kinds="all"):
+    """RMS pressure noise of the band's particles: kinds "all", "open" (the open zone's,
+    set from the MLS nodes) or "integrated" (fluid and relaxation, which the solver moves)."""
     water = d["kind"] != 1
     x, z, p, rho = d["x"][water], d["z"][water], d["p"][water], d["rho"][water]
+    kind = d["kind"][water]
     vol = np.ones_like(rho)  # V_j = m_j / rho_j: dx^2 within the 1 % compression
     sup = 3.0 * h
     top = np.max(z[np.abs(x - x0) < sup]) if np.any(np.abs(x - x0) < sup) else 0.0
-    band = np.nonzero((np.abs(x - x0) < sup) & (z > -depth + sup) & (z < top - sup))[0]
+    in_band = (np.abs(x - x0) < sup) & (z > -depth + sup) & (z < top - sup)
+    if kinds == "open":
+        in_band &= kind == OPEN
+    elif kinds == "integrated":
+        in_band &= kind != OPEN
+    band = np.nonzero(in_band)[0]
     near = np.nonzero(np.abs(x - x0) < 2 * sup)[0]
     noise = []
     for i in band:
@@ -82,7 +95,11 @@ def main():
                "interfaces": []}
         for x0 in xs:
             v, n = band_noise(d, x0, a.h, a.depth)
-            res["interfaces"].append({"x": x0, "rms_Pa": v, "n": n, "ratio": v / ref})
+            vi, ni = band_noise(d, x0, a.h, a.depth, "integrated")
+            vo, no = band_noise(d, x0, a.h, a.depth, "open")
+            res["interfaces"].append({"x": x0, "rms_Pa": v, "n": n, "ratio": v / ref,
+                                      "integrated": {"rms_Pa": vi, "n": ni, "ratio": vi / ref},
+                                      "open": {"rms_Pa": vo, "n": no, "ratio": vo / ref}})
     except (OSError, KeyError, ValueError, runio.RunDataError) as err:
         sys.exit("open_interfaces: error: %s" % err)
     if a.json:
@@ -93,6 +110,9 @@ def main():
         for r in res["interfaces"]:
             print("  interface x = %g: %.2f Pa (%d particles), %.2f x the interior"
                   % (r["x"], r["rms_Pa"], r["n"], r["ratio"]))
+            for k in ("integrated", "open"):
+                if r[k]["n"]:
+                    print("    its %s particles: %.2f Pa (%d), %.2f x" % (k, r[k]["rms_Pa"], r[k]["n"], r[k]["ratio"]))
     if a.png:
         import matplotlib
         matplotlib.use("Agg")

@@ -64,7 +64,7 @@ EndInflow end_inflow(const FarField& far, int side, double x_outer, double z_bed
 
 double ReturnCurrent::inflow(const FarField& raw, double t) const {
   double q = 0.0;
-  for (const End& e : ends_) q += end_inflow(raw, e.side, e.x_outer, e.z_bed, t).above;
+  for (const End& e : ends_) q += end_inflow(raw, e.side, e.x_outer, e.z_bed, t).total();
   return q;
 }
 

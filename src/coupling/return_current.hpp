@@ -10,23 +10,25 @@
 // current under them. The FNPF lacks it (its absorbing zone swallows the transport).
 //
 // ReturnCurrent supplies it: the SPH sees the far field with a depth-uniform velocity
-// U_r(t) against the inflow added at its open ends, U_r = q_bar / D, where q is the waves'
-// volume inflow through all open ends (per unit width): the far field's flux above the
-// still-water level (end_inflow's `above`, whose mean is the mass transport <eta u_s>),
-// q_bar its causal time mean and D the ends' summed still-water depths. The far field's
-// flux below the still level (its mean current) is not returned: it passes into the SPH
-// as it is. Returning all of the flux (as a first version did) also returned the mean
-// flow the FNPF makes toward a coupling zone whose SPH level sits low, which is what
-// refills the SPH: the SPH then stayed low and the FNPF kept draining into it (the demo:
-// 40 % more current than the waves' transport, the bar: 7 times).
-// The mean: two box means of length
-// W in cascade (the response to a frequency f is sinc^2(f W): zero at every multiple of
-// 1/W, so exactly none for a periodic wave of period W, and below (pi f W)^-2 otherwise).
+// U_r(t) against the inflow added at its open ends, U_r = q_bar / D, where q is the far
+// field's net volume inflow through all open ends (per unit width, bed to eta), q_bar its
+// causal time mean and D the ends' summed still-water depths. The SPH's mean inflow is then
+// zero over the window, and the mean velocity it sees at an end is the far field's mean
+// current there less U_r: with one open end, minus the waves' transport over D, whatever
+// mean current the FNPF has at that end. The FNPF has one: toward its coupling zone and
+// its absorbing zone beyond L_b (the demo: 4 mm/s, so U_r came to 12.3 mm/s while the SPH
+// saw -8.2 mm/s, the waves' 0.00544 m^2/s over 0.66 m; open_boundary.csv has the flux
+// below and above the still level per end). Returning only the part above the still level
+// (the waves' transport) let that current into the SPH, which filled (the demo: 0.034 m^2
+// by 36-40 s, and rising: a higher SPH raises the FNPF's coupling zone, which drains
+// beyond L_b, which draws more through the open end).
+// The mean: two box means of length W in cascade (the response to a frequency f is
+// sinc^2(f W): zero at every multiple of 1/W, so exactly none for a periodic wave of
+// period W, and below (pi f W)^-2 otherwise).
 // Where the SPH is open at both ends (the bar: FNPF on both sides) q counts both: what
 // comes in at one end and leaves at the other needs no current; what stays in the SPH
 // (the waves it damps carry less out) does. A far field that returns the transport itself
-// (an FNPF tank closed under the SPH, as the wall case's) needs no current: set
-// coupling.return_current false there.
+// (an FNPF tank closed under the SPH, as the wall case's) has no mean inflow to return.
 #include <memory>
 #include <vector>
 
@@ -56,7 +58,7 @@ class ReturnCurrent {
   explicit ReturnCurrent(double window, int bins = 50);
   void add_end(const End& e);  // before the first advance
 
-  // q(t) = sum over ends of end_inflow(...).above, from the far field without the return
+  // q(t) = sum over ends of end_inflow(...).total(), from the far field without the return
   // current.
   double inflow(const FarField& raw, double t) const;
   const std::vector<End>& ends() const { return ends_; }
