@@ -505,6 +505,16 @@ TEST(CaseReader, ReturnCurrentDefaultsOnWithTheWavePeriodAsItsWindow) {
   EXPECT_NE(with_key(ds, "coupling.return_current_window"), nullptr) << dump(ds);
 }
 
+TEST(CaseReader, OpenFitIsTheQuadraticMlsUnlessChosen) {
+  Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_EQ(c.coupling.open_fit, "quadratic");
+  c = read_case_text(kFullCase, "full.yaml", {{"coupling.open_fit", "shepard"}});
+  EXPECT_EQ(c.coupling.open_fit, "shepard");
+  const auto ds = problems_of_text(kFullCase, {{"coupling.open_fit", "cubic"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling.open_fit"), nullptr) << dump(ds);
+}
+
 TEST(CaseReaderOverrides, NewKeysAndSections) {
   const Case c = read_case_text(kMinimalCase, "min.yaml",
                                 {{"waves.height", "0.05"},

@@ -50,6 +50,20 @@ TEST(Cli, EveryInvalidCaseExitsTwoWithALocatedMessage) {
   EXPECT_GE(n, 10);
 }
 
+TEST(Cli, EveryShippedCaseChecksClean) {
+  // the cases we ship (paper, verification, the demo) must pass their own checks: a key
+  // renamed or a new check must not leave one of them behind
+  int n = 0;
+  for (const char* dir : {"cases/paper", "cases/verification"})
+    for (const auto& e : std::filesystem::directory_iterator(src(dir))) {
+      if (e.path().extension() != ".yaml") continue;
+      ++n;
+      const Result r = run("check " + e.path().string());
+      EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.output;
+    }
+  EXPECT_GE(n, 30);
+}
+
 TEST(Cli, CheckPrintsDerivedQuantities) {
   const Result r = run("check " + src("cases/paper/regular_case10_fnpf.yaml"));
   ASSERT_EQ(r.code, 0) << r.output;

@@ -243,6 +243,42 @@ TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
   EXPECT_EQ(L.mls_fallbacks, 0);
 }
 
+TEST(OpenBoundary, TheLinearAndShepardFitsReproduceWhatTheyCan) {
+  // coupling.open_fit: the linear MLS (three terms) is exact for linear p and w as the
+  // quadratic is; the Shepard average, carried hydrostatically, for a hydrostatic p and a
+  // uniform w (its one-sided average sits about a support inside the zone, so an x
+  // gradient would be off by that).
+  UniformCurrent far(0.3);
+  const sph::Kernel K(sph::KernelType::wendland_c2, 1.33 * kDx);
+  for (int terms : {3, 1}) {
+    OpenBoundarySettings s = settings();
+    s.fit_terms = terms;
+    OpenEnd end(left_end(), s, flat_bed, far);
+    sph::Particles P = lattice(0.94, 1.3);
+    auto ch = changes_for(P);
+    OpenBoundaryLedger L;
+    end.classify(P, ch, L);
+    auto p_of = [terms](double x, double z) { return 200.0 + (terms == 3 ? 50.0 * x : 0.0) - 9810.0 * z; };
+    auto w_of = [terms](double, double z) { return 0.02 + (terms == 3 ? 0.1 * z : 0.0); };
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      P.p[i] = p_of(P.x[i], P.z[i]);
+      P.w[i] = w_of(P.x[i], P.z[i]);
+    }
+    sph::CellList cells(K.support() + 0.1 * K.h());
+    cells.build(P.x.data(), P.z.data(), P.size());
+    end.set_open(P, cells, K, 0.0, L);
+    int checked = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::open) continue;
+      EXPECT_NEAR(P.p[i], p_of(1.0, P.z[i]), 1e-6) << terms << ": " << P.x[i] << " " << P.z[i];
+      EXPECT_NEAR(P.w[i], w_of(P.x[i], P.z[i]), 1e-9) << terms;
+      ++checked;
+    }
+    EXPECT_EQ(checked, 3 * 25);
+    EXPECT_EQ(L.mls_fallbacks, 0);
+  }
+}
+
 TEST(FarField, TheoryFarFieldIsTheRampedTheory) {
   waves::WaveParams wp;
   wp.type = "linear";

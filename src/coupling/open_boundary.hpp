@@ -61,6 +61,9 @@ struct OpenBoundarySettings {
   double dx = 0.01;
   double rho0 = 1000.0, c0 = 20.0, g = 9.81;
   double z_top = 1.0;  // highest segment centre considered (the top of the SPH domain)
+  // terms of the interface nodes' fit (coupling.open_fit): 6 quadratic MLS (P23), 3
+  // linear, 1 the Shepard average with the hydrostatic carry
+  int fit_terms = 6;
 };
 
 // What an open boundary did (summary.json: sph.open_boundary).
@@ -70,7 +73,7 @@ struct OpenBoundaryLedger {
   std::int64_t removed_segment = 0;      // nearest open particle of a segment below -m_ref
   std::int64_t removed_outside = 0;      // left through the outer boundary
   std::int64_t surface_added = 0, surface_removed = 0;  // relaxation zone (Fig. 4)
-  std::int64_t mls_fallbacks = 0;        // nodes where the quadratic MLS was singular
+  std::int64_t mls_fallbacks = 0;        // nodes where the chosen MLS fit was refused
 };
 
 // One open end. Made by OpenBoundaries; its phases are called by OpenBoundaries::apply.

@@ -103,7 +103,7 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
       const double wq = Wq.W(r2) * P.m[j] / P.rho[j];  // W_q V_j
       nb.push_back({dxj / h, dzj / h, wq, P.p[j], P.w[j]});
       sw += wq;
-      swp += wq * (P.p[j] - P.rho[j] * s_.g * dzj);  // carried hydrostatically to the node
+      swp += wq * (P.p[j] + P.rho[j] * s_.g * dzj);  // carried hydrostatically to the node
       sww += wq * P.w[j];
       ok.pmin = std::min(ok.pmin, P.p[j]);
       ok.pmax = std::max(ok.pmax, P.p[j]);
@@ -114,9 +114,14 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
     // a node in or above the surface layer (fluid fraction below 0.3, as the ghosts') gets
     // no reconstruction: the open particles there take the highest node below
     if (sw < 0.3) continue;
-    if (nb.size() >= 10 && solve_fit<6>(nb, h, ok, f)) continue;
-    ++L.mls_fallbacks;
-    if (nb.size() >= 4 && solve_fit<3>(nb, h, ok, f)) continue;
+    if (s_.fit_terms == 6) {
+      if (nb.size() >= 10 && solve_fit<6>(nb, h, ok, f)) continue;
+      ++L.mls_fallbacks;
+    }
+    if (s_.fit_terms >= 3) {
+      if (nb.size() >= 4 && solve_fit<3>(nb, h, ok, f)) continue;
+      if (s_.fit_terms == 3) ++L.mls_fallbacks;
+    }
     // Shepard value, hydrostatic gradient
     f = {true, swp / sw, 0.0, -s_.rho0 * s_.g, sww / sw, 0.0, 0.0};
   }

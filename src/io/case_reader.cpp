@@ -239,6 +239,7 @@ void read_coupling(MapReader& r, Case& c) {
   m->number("relaxation_time", p.relaxation_time, Bounds::ge(0));
   m->choice("feedback", p.feedback, {"eta_phi", "eta_w", "eta"}, false, "feedback");
   m->choice("feedback_over", p.feedback_over, {"region", "sph"}, false, "feedback extent");
+  m->choice("open_fit", p.open_fit, {"quadratic", "linear", "shepard"}, false, "open-boundary fit");
   std::string rc = p.return_current ? "true" : "false";
   if (m->choice("return_current", rc, {"true", "false"}, false, "return_current (true or false)"))
     p.return_current = rc == "true";
