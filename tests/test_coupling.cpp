@@ -206,20 +206,18 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   EXPECT_EQ(ch.add[0].kind, Kind::relaxation);
 }
 
-TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
-  // Relaxation particles carry linear p and w: the quadratic MLS (P22-P30) reproduces them
-  // at the interface nodes (x = 1.0), and (P31) with the Neumann condition carries p from
-  // the nodes vertically with dp/dz: every open particle gets p(x_open, z_o), its own depth
-  // at the interface; w is interpolated between the nodes (docs/theory.md); u comes from
-  // the far field.
+namespace {
+
+// A left open end over the water lattice of 0.94-1.3 m (a uniform 0.3 m/s current as its
+// far field) whose particles carry p_of and w_of: the open particles after set_open().
+template <class P_of, class W_of>
+sph::Particles open_particles_from(const OpenBoundarySettings& s, P_of p_of, W_of w_of,
+                                   OpenBoundaryLedger& L) {
   UniformCurrent far(0.3);
-  OpenEnd end(left_end(), settings(), flat_bed, far);
+  OpenEnd end(left_end(), s, flat_bed, far);
   sph::Particles P = lattice(0.94, 1.3);
   auto ch = changes_for(P);
-  OpenBoundaryLedger L;
   end.classify(P, ch, L);
-  auto p_of = [](double x, double z) { return 200.0 + 50.0 * x - 9810.0 * z; };
-  auto w_of = [](double, double z) { return 0.02 + 0.1 * z; };
   for (std::size_t i = 0; i < P.size(); ++i) {
     P.p[i] = p_of(P.x[i], P.z[i]);
     P.w[i] = w_of(P.x[i], P.z[i]);
@@ -228,6 +226,21 @@ TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
   sph::CellList cells(K.support() + 0.1 * K.h());
   cells.build(P.x.data(), P.z.data(), P.size());
   end.set_open(P, cells, K, 0.0, L);
+  return P;
+}
+
+}  // namespace
+
+TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
+  // Relaxation particles carry linear p and w: the quadratic MLS (P22-P30) reproduces them
+  // at the interface nodes (x = 1.0), and (P31) with the Neumann condition carries p from
+  // the nodes vertically with dp/dz: every open particle gets p(x_open, z_o), its own depth
+  // at the interface; w is interpolated between the nodes (docs/theory.md); u comes from
+  // the far field.
+  auto p_of = [](double x, double z) { return 200.0 + 50.0 * x - 9810.0 * z; };
+  auto w_of = [](double, double z) { return 0.02 + 0.1 * z; };
+  OpenBoundaryLedger L;
+  const sph::Particles P = open_particles_from(settings(), p_of, w_of, L);
   int checked = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::open) continue;
@@ -248,25 +261,13 @@ TEST(OpenBoundary, TheLinearAndShepardFitsReproduceWhatTheyCan) {
   // quadratic is; the Shepard average, carried hydrostatically, for a hydrostatic p and a
   // uniform w (its one-sided average sits about a support inside the zone, so an x
   // gradient would be off by that).
-  UniformCurrent far(0.3);
-  const sph::Kernel K(sph::KernelType::wendland_c2, 1.33 * kDx);
   for (int terms : {3, 1}) {
     OpenBoundarySettings s = settings();
     s.fit_terms = terms;
-    OpenEnd end(left_end(), s, flat_bed, far);
-    sph::Particles P = lattice(0.94, 1.3);
-    auto ch = changes_for(P);
-    OpenBoundaryLedger L;
-    end.classify(P, ch, L);
     auto p_of = [terms](double x, double z) { return 200.0 + (terms == 3 ? 50.0 * x : 0.0) - 9810.0 * z; };
     auto w_of = [terms](double, double z) { return 0.02 + (terms == 3 ? 0.1 * z : 0.0); };
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      P.p[i] = p_of(P.x[i], P.z[i]);
-      P.w[i] = w_of(P.x[i], P.z[i]);
-    }
-    sph::CellList cells(K.support() + 0.1 * K.h());
-    cells.build(P.x.data(), P.z.data(), P.size());
-    end.set_open(P, cells, K, 0.0, L);
+    OpenBoundaryLedger L;
+    const sph::Particles P = open_particles_from(s, p_of, w_of, L);
     int checked = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.kind[i] != Kind::open) continue;
