@@ -515,6 +515,16 @@ TEST(CaseReader, OpenFitIsTheQuadraticMlsUnlessChosen) {
   EXPECT_NE(with_key(ds, "coupling.open_fit"), nullptr) << dump(ds);
 }
 
+TEST(CaseReader, OpenInflowIsByRowsUnlessChosen) {
+  Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_EQ(c.coupling.open_inflow, "rows");
+  c = read_case_text(kFullCase, "full.yaml", {{"coupling.open_inflow", "segments"}});
+  EXPECT_EQ(c.coupling.open_inflow, "segments");
+  const auto ds = problems_of_text(kFullCase, {{"coupling.open_inflow", "buffer"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling.open_inflow"), nullptr) << dump(ds);
+}
+
 TEST(CaseReaderOverrides, NewKeysAndSections) {
   const Case c = read_case_text(kMinimalCase, "min.yaml",
                                 {{"waves.height", "0.05"},

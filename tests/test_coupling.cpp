@@ -4,6 +4,7 @@
 // the analytic far fields, and the return current at the open ends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -118,7 +119,9 @@ TEST(OpenBoundary, SegmentFluxInjectsOneParticleMassPerInflowOfOneParticleMass) 
   // particle mass (P15), so injected + kept = inflow exactly.
   const double U = 0.1, dt = 1e-3;
   UniformCurrent far(U);
-  OpenEnd end(left_end(), settings(), flat_bed, far);
+  OpenBoundarySettings st = settings();
+  st.inflow = OpenBoundarySettings::Inflow::segments;
+  OpenEnd end(left_end(), st, flat_bed, far);
   sph::Particles P;  // no particles needed for inflow
   OpenBoundaryLedger L;
   double injected_mass = 0.0;
@@ -148,7 +151,9 @@ TEST(OpenBoundary, SegmentFluxInjectsOneParticleMassPerInflowOfOneParticleMass) 
 
 TEST(OpenBoundary, SegmentBelowMinusOneParticleRemovesTheNearestOpenParticle) {
   UniformCurrent far(-0.1);  // outflow
-  OpenEnd end(left_end(), settings(), flat_bed, far);
+  OpenBoundarySettings st = settings();
+  st.inflow = OpenBoundarySettings::Inflow::segments;
+  OpenEnd end(left_end(), st, flat_bed, far);
   sph::Particles P = lattice(0.94, 1.2);
   auto ch0 = changes_for(P);
   OpenBoundaryLedger L;
@@ -165,6 +170,139 @@ TEST(OpenBoundary, SegmentBelowMinusOneParticleRemovesTheNearestOpenParticle) {
   }
   EXPECT_GT(removed, 0);
   EXPECT_EQ(L.removed_segment, removed);
+}
+
+namespace {
+
+// u = U sin(2 pi t / T) everywhere, eta = 0: the open zone's particles swing back and forth
+// through the outer boundary, as under a wave.
+class OscillatingCurrent final : public FarField {
+ public:
+  OscillatingCurrent(double U, double T) : U_(U), T_(T) {}
+  double eta(double, double) const override { return 0.0; }
+  waves::Velocity velocity(double, double, double t) const override {
+    return {U_ * std::sin(2.0 * M_PI * t / T_), 0.0};
+  }
+
+ private:
+  double U_, T_;
+};
+
+}  // namespace
+
+TEST(OpenBoundary, AnOscillatingCurrentKeepsTheOpenZonesLatticeWhole) {
+  // Every particle moves with the far field (the solver's part replaced by the same rigid
+  // motion), so the lattice stays perfect unless the boundary's removals and injections
+  // break it. The swing, +-2 dx over a period, takes particles out through the outer
+  // boundary and brings them back in by injection, which must fall in step with the rows
+  // they join. Both inflows keep this lattice (a wave's vertical motion is what breaks the
+  // segments' budget: AWaveKeepsTheOpenZoneFull).
+  const double U = 0.1, T = 2.5, dt = 1e-3;
+  OscillatingCurrent far(U, T);
+  for (auto inflow : {OpenBoundarySettings::Inflow::rows, OpenBoundarySettings::Inflow::segments}) {
+  OpenBoundarySettings st = settings();
+  st.inflow = inflow;
+  OpenEnd end(left_end(), st, flat_bed, far);
+  sph::Particles P = lattice(0.94, 2.5);
+  OpenBoundaryLedger L;
+  {
+    auto ch = changes_for(P);
+    end.classify(P, ch, L);
+  }
+  const int steps = static_cast<int>(std::lround(8 * T / dt));
+  for (int s = 1; s <= steps; ++s) {
+    const double t = s * dt;
+    end.advect_open(P, t, dt);
+    const double u = far.velocity(0.0, 0.0, t - 0.5 * dt).u;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] != Kind::open) P.x[i] += dt * u;
+    auto ch = changes_for(P);
+    end.classify(P, ch, L);
+    end.mass_flux(P, t, dt, ch, L);
+    P.remove(std::move(ch.remove));
+    for (const auto& a : ch.add) P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
+  }
+  ASSERT_GT(L.injected, 100);
+  // after eight periods the lattice is back where it started: each row's particles from
+  // the outer boundary to x = 1.3 spaced dx apart
+  double worst_gap = 0.0, closest = 1.0;
+  for (int k = 0; k < 25; ++k) {
+    const double zc = -kDepth + (k + 0.5) * kDx;
+    std::vector<double> row;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (std::abs(P.z[i] - zc) < 0.5 * kDx && P.x[i] < 1.3) row.push_back(P.x[i]);
+    std::sort(row.begin(), row.end());
+    ASSERT_GE(row.size(), 2u);
+    EXPECT_LT(row.front() - 0.94, kDx) << "row " << k;  // no gap at the outer boundary
+    for (std::size_t j = 1; j < row.size(); ++j) {
+      worst_gap = std::max(worst_gap, row[j] - row[j - 1]);
+      closest = std::min(closest, row[j] - row[j - 1]);
+    }
+  }
+  EXPECT_LT(worst_gap, 1.05 * kDx);
+  EXPECT_GT(closest, 0.95 * kDx);
+  }
+}
+
+TEST(OpenBoundary, AWaveKeepsTheOpenZoneFull) {
+  // A linear wave (H = 0.05 m, T = 2.5 s, 0.5 m of water) through the open end, every
+  // particle moving with the far field (the solver's part replaced by the same motion): the
+  // water in the first 0.3 m must stay the far field's, N = V / dx^2, while the rows swing
+  // in and out through the outer boundary. Mean of N - V/dx^2 over periods 5-8: rows -2.2
+  // particles; the segments' budget (P14-P15) -17.6, still falling, with 7824 injections
+  // where the wave brings in 750 (its injections fell out of step with the rows and most
+  // left again at once: mass_flux.cpp).
+  const double dt = 1e-3, T = 2.5;
+  waves::WaveParams wp;
+  wp.type = "linear";
+  wp.height = 0.05;
+  wp.period = T;
+  TheoryFarField far(waves::make_wave_theory(wp, kDepth, 9.81), T);
+  OpenBoundarySettings st = settings();
+  st.inflow = OpenBoundarySettings::Inflow::rows;
+  OpenEnd end(left_end(), st, flat_bed, far);
+  sph::Particles P = lattice(0.94, 2.5);
+  OpenBoundaryLedger L;
+  {
+    auto ch = changes_for(P);
+    end.classify(P, ch, L);
+  }
+  const double x_end = 1.24;
+  double excess = 0.0;
+  int samples = 0;
+  const int steps = static_cast<int>(std::lround(8 * T / dt));
+  for (int s = 1; s <= steps; ++s) {
+    const double t = s * dt;
+    end.advect_open(P, t, dt);
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] != Kind::open) {
+        const auto v = far.velocity(P.x[i], P.z[i], t - 0.5 * dt);
+        P.x[i] += dt * v.u;
+        P.z[i] += dt * v.w;
+      }
+    auto ch = changes_for(P);
+    end.classify(P, ch, L);
+    end.mass_flux(P, t, dt, ch, L);
+    P.remove(std::move(ch.remove));
+    for (const auto& a : ch.add) P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
+    if (t > 4 * T && s % 50 == 0) {
+      int n = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) n += P.x[i] < x_end;
+      double volume = 0.0;  // midpoint rule, 1 mm intervals
+      const int m = static_cast<int>(std::lround((x_end - 0.94) / 0.001));
+      for (int q = 0; q < m; ++q) volume += 0.001 * (kDepth + far.eta(0.94 + 0.001 * (q + 0.5), t));
+      excess += n - volume / (kDx * kDx);
+      ++samples;
+    }
+  }
+  ASSERT_GT(samples, 150);
+  // each row took in what the wave brings through, no more (the swing u/omega is +-0.047 m
+  // at the surface, +-0.040 m at the bed: 4-4.7 particles a period, the first period
+  // ramped): about 25 x 4.3 x 7 = 750
+  EXPECT_GT(L.injected, 650);
+  EXPECT_LT(L.injected, 850);
+  std::printf("mean excess %.2f particles\n", excess / samples);
+  EXPECT_LT(std::abs(excess / samples), 5.0);  // a fifth of a column
 }
 
 TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
@@ -341,12 +479,13 @@ coupling: {source: current, current: 0.1, ramp_time: 0.5,
   EXPECT_NEAR(per_end[0] + per_end[1], ob->net_inflow(), 1e-10 * m0);
   EXPECT_NEAR(per_end[0], 137.5, 0.15 * 137.5);
   EXPECT_NEAR(per_end[1], -137.5, 0.15 * 137.5);
-  // Columns enter and leave whole: the mass steps by one column (1/44 = 2.3 % at dx = 0.05).
-  // A column leaves when its centres cross the outer boundary, half a spacing before the
-  // next enters at the other end, so the domain holds half a column less on average
-  // (1.1 %); more than that would be a leak or a gain.
+  // Columns enter and leave whole (one column: 1/44 = 2.3 % at dx = 0.05). A column leaves
+  // when its centres cross the right end's outer boundary; at the left a column enters when
+  // the outermost one is a dx in (coupling.open_inflow: rows), which is the same moment for
+  // a lattice that started half a spacing from both boundaries: the mass stays m0.
+  // (The segments' budget let in a column half a spacing late: 1.1 % less on average.)
   EXPECT_LT(worst, 0.03);
-  EXPECT_NEAR(sum / n, m0 * (1.0 - 0.5 / 44.0), 0.004 * m0);
+  EXPECT_NEAR(sum / n, m0, 0.004 * m0);
   EXPECT_EQ(L.surface_added + L.surface_removed, 0);  // a flat surface stays flat
   // mid-domain, mid-depth: the current, within the seiche left by the start-up (the 20 s
   // run of cases/verification/open_uniform_current.yaml measures the settled profile)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "coupling/open_boundary.hpp"
 
@@ -26,6 +27,14 @@ void OpenEnd::give_to_segments(double z, double m) {
 
 void OpenEnd::mass_flux(const sph::Particles& P, double t, double dt, Changes& ch,
                         OpenBoundaryLedger& L) {
+  if (s_.inflow == OpenBoundarySettings::Inflow::rows)
+    row_inflow(P, t, ch, L);
+  else
+    segment_inflow(P, t, dt, ch, L);
+}
+
+void OpenEnd::segment_inflow(const sph::Particles& P, double t, double dt, Changes& ch,
+                             OpenBoundaryLedger& L) {
   const double dx = s_.dx, eta = far_.eta(geo_.x_outer, t);
   for (std::size_t k = 0; k < m_s_.size(); ++k) {
     const double z0 = z_bed_outer_ + k * dx;
@@ -61,6 +70,46 @@ void OpenEnd::mass_flux(const sph::Particles& P, double t, double dt, Changes& c
         ++L.removed_segment;
       }
     }
+  }
+}
+
+// Row by row (coupling.open_inflow: rows). The open particles move with the far field: a
+// lattice that keeps its rows dx apart. When an open particle near the boundary is a full
+// dx in from it and the place one dx behind it, at its height, is free (no open particle
+// within 3/4 dx), a particle joins its row there. Particles leave where they cross the outer
+// boundary (classify). So the lattice stays whole and its inflow is the far field's. The
+// segments' budget (P14-P15) does the same on average, but its injections at the segment
+// centres are not in step with the rows: a particle that left through the boundary gave its
+// mass to the two segments about its height, and the crest brought it back late or in
+// another row. Under a wave the open zone lost up to five layers' worth of water within four
+// periods (the test OpenBoundary.AWaveKeepsTheOpenZoneFull), and the open particles,
+// moving with the far field, carried the gaps to the relaxation zone (docs/theory.md).
+void OpenEnd::row_inflow(const sph::Particles& P, double t, Changes& ch,
+                         OpenBoundaryLedger& L) const {
+  const double dx = s_.dx, r2 = 0.5625 * dx * dx;
+  std::vector<std::size_t> near;  // open particles within 3 dx of the boundary, outermost first
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::open && !ch.marked[i] && claims(P.x[i]) && geo_.xi(P.x[i]) < 3.0 * dx)
+      near.push_back(i);
+  std::sort(near.begin(), near.end(),
+            [&](std::size_t a, std::size_t b) { return geo_.xi(P.x[a]) < geo_.xi(P.x[b]); });
+  const std::size_t added_before = ch.add.size();
+  for (std::size_t j : near) {
+    if (geo_.xi(P.x[j]) < dx) continue;  // no room behind it
+    const double xn = P.x[j] - geo_.side * dx, zn = P.z[j];
+    bool taken = false;
+    for (std::size_t i : near)
+      taken |= (P.x[i] - xn) * (P.x[i] - xn) + (P.z[i] - zn) * (P.z[i] - zn) < r2;
+    for (std::size_t a = added_before; a < ch.add.size() && !taken; ++a)
+      taken |= (ch.add[a].x - xn) * (ch.add[a].x - xn) + (ch.add[a].z - zn) * (ch.add[a].z - zn) < r2;
+    if (taken) continue;
+    const double eta = far_.eta(xn, t);
+    if (zn > eta) continue;  // above the far field's surface
+    const waves::Velocity v = far_.velocity(xn, zn, t);
+    if (geo_.side * v.u <= 0.0) continue;  // the flow goes out: the place is left empty
+    const double rho = rho_at(zn, eta);
+    ch.add.push_back({xn, zn, v.u, v.w, rho, rho * dx * dx, Kind::open});
+    ++L.injected;
   }
 }
 

@@ -64,6 +64,11 @@ struct OpenBoundarySettings {
   // terms of the interface nodes' fit (coupling.open_fit): 6 quadratic MLS (P23), 3
   // linear, 1 the Shepard average with the hydrostatic carry
   int fit_terms = 6;
+  // how particles enter through the outer boundary (coupling.open_inflow): by the segments'
+  // mass budget (P14-P15, the paper) or row by row, one dx behind each row's outermost
+  // open particle (mass_flux.cpp)
+  enum class Inflow { segments, rows };
+  Inflow inflow = Inflow::rows;
 };
 
 // What an open boundary did (summary.json: sph.open_boundary).
@@ -110,7 +115,8 @@ class OpenEnd {
   // 3. open particles: u_x from the far field, w and p by MLS at the interface nodes
   void set_open(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K, double t,
                 OpenBoundaryLedger& L) const;
-  // 4. segment mass flux over dt, injections and removals
+  // 4. the inflow through the outer boundary over dt: the segments' mass flux, injections
+  //    and removals (P14-P15), or the rows' (s_.inflow)
   void mass_flux(const sph::Particles& P, double t, double dt, Changes& ch, OpenBoundaryLedger& L);
 
   // Segment bookkeeping (tests): accumulated mass per segment, bottom up.
@@ -122,6 +128,9 @@ class OpenEnd {
   bool claims(double x) const { return geo_.where(x) != OpenEndGeometry::Where::fluid; }
   // the mass of a removed particle at height z goes to the two nearest segments (P16-P19)
   void give_to_segments(double z, double m);
+  // the two inflows of mass_flux()
+  void segment_inflow(const sph::Particles& P, double t, double dt, Changes& ch, OpenBoundaryLedger& L);
+  void row_inflow(const sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger& L) const;
   // hydrostatic SPH density at depth below the surface eta (as the initial lattice)
   double rho_at(double z, double eta) const;
   // geo_.alpha(x) from a table (the hot loop of relax())

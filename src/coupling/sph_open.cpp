@@ -63,6 +63,8 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const io::Case& c, sph::F
   s.g = c.gravity;
   s.z_top = flume.z_top();
   s.fit_terms = c.coupling.open_fit == "linear" ? 3 : c.coupling.open_fit == "shepard" ? 1 : 6;
+  s.inflow = c.coupling.open_inflow == "segments" ? OpenBoundarySettings::Inflow::segments
+                                                  : OpenBoundarySettings::Inflow::rows;
   auto ob = std::make_shared<OpenBoundaries>(s, [&c](double x) { return c.bed(x); }, std::move(far));
   if (c.coupling.return_current) ob->enable_return_current(c.coupling.return_current_window);
   for (const auto& g : layout.zones) ob->add_end(g);

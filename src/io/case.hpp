@@ -109,6 +109,12 @@ struct CouplingSettings {
   // MLS, six terms) | linear (three) | shepard (the kernel average carried hydrostatically
   // to the node, dp/dz = -rho0 g): fewer terms, less of the one-sided extrapolation's noise.
   std::string open_fit = "quadratic";
+  // How particles enter through the outer open boundary (coupling/mass_flux.cpp): rows (a
+  // particle one dx behind each row's outermost open particle once it has moved a dx in:
+  // the open zone's lattice stays whole) | segments (the paper's mass budget per segment,
+  // P14-P15, injecting at the segment centres: under waves its injections fall out of step
+  // with the rows and the open zone loses water, docs/validation.md).
+  std::string open_inflow = "rows";
   // Its averaging window W [s]: two box means of length W in cascade; < 0 (auto): the
   // wave period T, 5 T_p for JONSWAP waves (sidelobes (pi f W)^-2 below 0.5 %), 10 s
   // without waves.

@@ -240,6 +240,7 @@ void read_coupling(MapReader& r, Case& c) {
   m->choice("feedback", p.feedback, {"eta_phi", "eta_w", "eta"}, false, "feedback");
   m->choice("feedback_over", p.feedback_over, {"region", "sph"}, false, "feedback extent");
   m->choice("open_fit", p.open_fit, {"quadratic", "linear", "shepard"}, false, "open-boundary fit");
+  m->choice("open_inflow", p.open_inflow, {"rows", "segments"}, false, "open-boundary inflow");
   std::string rc = p.return_current ? "true" : "false";
   if (m->choice("return_current", rc, {"true", "false"}, false, "return_current (true or false)"))
     p.return_current = rc == "true";
