@@ -44,10 +44,12 @@ run_case open_dx02 cases/paper/regular_sph_open.yaml --set time.end=26
 # which kernel carries the wave: the short open flume with each (about 25 and 50 min)
 run_case short_wendland cases/verification/open_regular_short.yaml --set sph.kernel=wendland_c2
 run_case short_gaussian cases/verification/open_regular_short.yaml
-# the bar's left open end alone, one run per open_fit (about 7 min each)
+# the bar's left open end alone, one run per open_fit and one with the paper's segment
+# inflow (about 7 min each)
 for f in quadratic linear shepard; do
   run_case open_noise_$f cases/verification/open_interface_noise.yaml --set coupling.open_fit=$f
 done
+run_case open_noise_segments cases/verification/open_interface_noise.yaml --set coupling.open_inflow=segments
 # two-way coupling (issue 5): still water, the wall (against FNPF-only), the regular case
 # at DX (case 6 at 0.02, case 1 at 0.01), multi-rate against one dt on the demo flume
 run_case coupled_still cases/verification/coupled_still_water.yaml
@@ -105,10 +107,10 @@ if have open_dx02; then
   $PY tools/open_interfaces.py "$OUT/open_dx02" --interfaces 15.0,19.6 --interior 25.0 --h 0.0266 \
       --depth 0.66 --png docs/figures/open_interfaces.png
 fi
-for f in quadratic linear shepard; do
+for f in quadratic linear shepard segments; do
   if have open_noise_$f; then
     for t in 10 16 20; do
-      echo "open_fit $f:"
+      echo "open_noise_$f:"
       $PY tools/open_interfaces.py "$OUT/open_noise_$f" --interfaces 3.65,6.0 --interior 7.0 --h 0.0266 \
           --depth 0.4 --time $t
     done

@@ -17,10 +17,12 @@
 //   3. open particles (§4.2.3): u_x = u_x^F; w and p from a quadratic MLS reconstruction
 //      (P22-P30) over the relaxation particles at interpolation nodes on x = x_open, carried
 //      to each open particle with the reconstructed gradient (P31); rho from p;
-//   4. mass flux through the outer boundary (P14-P15): segments of height dx up to the
-//      far-field surface accumulate rho_s dz_s (u^F . n) dt; a particle is injected at a
+//   4. inflow through the outer boundary: by rows (default), a particle one dx behind each
+//      open particle that is a full dx in, where that place is free and the far field
+//      flows in; or by the paper's mass flux (P14-P15): segments of height dx up to the
+//      far-field surface accumulate rho_s dz_s (u^F . n) dt, a particle is injected at a
 //      segment's centre when its mass exceeds a reference particle's, the nearest open
-//      particle removed when it falls below minus one.
+//      particle removed when it falls below minus one (mass_flux.cpp).
 // Open particles are not integrated by the solver: they move with the far field's velocity
 // (docs/theory.md: the choice for their vertical motion).
 // All queries of a step are made before any particle is added or removed (the solver's
