@@ -76,14 +76,16 @@ void OpenEnd::segment_inflow(const sph::Particles& P, double t, double dt, Chang
 // Row by row (coupling.open_inflow: rows). The open particles move with the far field: a
 // lattice that keeps its rows dx apart. When an open particle near the boundary is a full
 // dx in from it and the place one dx behind it, at its height, is free (no open particle
-// within 3/4 dx), a particle joins its row there. Particles leave where they cross the outer
+// within 3/4 dx) and the far field flows in there, a particle joins its row there, with the
+// far field's velocity and the hydrostatic density. Particles leave where they cross the outer
 // boundary (classify). So the lattice stays whole and its inflow is the far field's. The
 // segments' budget (P14-P15) does the same on average, but its injections at the segment
 // centres are not in step with the rows: a particle that left through the boundary gave its
 // mass to the two segments about its height, and the crest brought it back late or in
-// another row. Under a wave the open zone lost up to five layers' worth of water within four
-// periods (the test OpenBoundary.AWaveKeepsTheOpenZoneFull), and the open particles,
-// moving with the far field, carried the gaps to the relaxation zone (docs/theory.md).
+// another row. Under a wave the open zone's water near the boundary fell by up to five
+// layers within four periods (OpenBoundary.AWaveKeepsTheOpenZoneFull: 17.6 particles missing
+// from the first 0.3 m, against 2.2 with rows), and the open particles, moving with the far
+// field, carried the gap to the relaxation zone (docs/theory.md).
 void OpenEnd::row_inflow(const sph::Particles& P, double t, Changes& ch,
                          OpenBoundaryLedger& L) const {
   const double dx = s_.dx, r2 = 0.5625 * dx * dx;

@@ -76,7 +76,7 @@ struct OpenBoundarySettings {
 // What an open boundary did (summary.json: sph.open_boundary).
 struct OpenBoundaryLedger {
   double mass_in = 0.0, mass_out = 0.0;  // by injection/addition, by removal [kg/m]
-  std::int64_t injected = 0;             // at segment centres (P14-P15)
+  std::int64_t injected = 0;             // by the inflow (rows, or segments: P14-P15)
   std::int64_t removed_segment = 0;      // nearest open particle of a segment below -m_ref
   std::int64_t removed_outside = 0;      // left through the outer boundary
   std::int64_t surface_added = 0, surface_removed = 0;  // relaxation zone (Fig. 4)
