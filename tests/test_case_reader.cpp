@@ -505,24 +505,29 @@ TEST(CaseReader, ReturnCurrentDefaultsOnWithTheWavePeriodAsItsWindow) {
   EXPECT_NE(with_key(ds, "coupling.return_current_window"), nullptr) << dump(ds);
 }
 
-TEST(CaseReader, OpenFitIsTheQuadraticMlsUnlessChosen) {
+namespace {
+
+// A choice key of the full case: its default, another value taken, an unknown one refused
+// with a diagnostic on the key.
+void expect_choice(const std::string& key, std::string hywave::io::CouplingSettings::*field,
+                   const std::string& dflt, const std::string& other, const std::string& bad) {
   Case c = read_case_text(kFullCase, "full.yaml");
-  EXPECT_EQ(c.coupling.open_fit, "quadratic");
-  c = read_case_text(kFullCase, "full.yaml", {{"coupling.open_fit", "shepard"}});
-  EXPECT_EQ(c.coupling.open_fit, "shepard");
-  const auto ds = problems_of_text(kFullCase, {{"coupling.open_fit", "cubic"}});
+  EXPECT_EQ(c.coupling.*field, dflt);
+  c = read_case_text(kFullCase, "full.yaml", {{key, other}});
+  EXPECT_EQ(c.coupling.*field, other);
+  const auto ds = problems_of_text(kFullCase, {{key, bad}});
   ASSERT_EQ(ds.size(), 1u) << dump(ds);
-  EXPECT_NE(with_key(ds, "coupling.open_fit"), nullptr) << dump(ds);
+  EXPECT_NE(with_key(ds, key), nullptr) << dump(ds);
+}
+
+}  // namespace
+
+TEST(CaseReader, OpenFitIsTheQuadraticMlsUnlessChosen) {
+  expect_choice("coupling.open_fit", &hywave::io::CouplingSettings::open_fit, "quadratic", "shepard", "cubic");
 }
 
 TEST(CaseReader, OpenInflowIsByRowsUnlessChosen) {
-  Case c = read_case_text(kFullCase, "full.yaml");
-  EXPECT_EQ(c.coupling.open_inflow, "rows");
-  c = read_case_text(kFullCase, "full.yaml", {{"coupling.open_inflow", "segments"}});
-  EXPECT_EQ(c.coupling.open_inflow, "segments");
-  const auto ds = problems_of_text(kFullCase, {{"coupling.open_inflow", "buffer"}});
-  ASSERT_EQ(ds.size(), 1u) << dump(ds);
-  EXPECT_NE(with_key(ds, "coupling.open_inflow"), nullptr) << dump(ds);
+  expect_choice("coupling.open_inflow", &hywave::io::CouplingSettings::open_inflow, "rows", "segments", "buffer");
 }
 
 TEST(CaseReaderOverrides, NewKeysAndSections) {

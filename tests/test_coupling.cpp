@@ -188,6 +188,25 @@ class OscillatingCurrent final : public FarField {
   double U_, T_;
 };
 
+// One step of an open end whose particles all move with its far field (the solver's part
+// replaced by the same motion: open particles by advect_open, the others alike), then the
+// boundary's kinds, inflow and removals.
+void step_with_the_far_field(OpenEnd& end, const FarField& far, sph::Particles& P, double t,
+                             double dt, OpenBoundaryLedger& L) {
+  end.advect_open(P, t, dt);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] != Kind::open) {
+      const auto v = far.velocity(P.x[i], P.z[i], t - 0.5 * dt);
+      P.x[i] += dt * v.u;
+      P.z[i] += dt * v.w;
+    }
+  auto ch = changes_for(P);
+  end.classify(P, ch, L);
+  end.mass_flux(P, t, dt, ch, L);
+  P.remove(std::move(ch.remove));
+  for (const auto& a : ch.add) P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
+}
+
 }  // namespace
 
 TEST(OpenBoundary, AnOscillatingCurrentKeepsTheOpenZonesLatticeWhole) {
@@ -200,47 +219,36 @@ TEST(OpenBoundary, AnOscillatingCurrentKeepsTheOpenZonesLatticeWhole) {
   const double U = 0.1, T = 2.5, dt = 1e-3;
   OscillatingCurrent far(U, T);
   for (auto inflow : {OpenBoundarySettings::Inflow::rows, OpenBoundarySettings::Inflow::segments}) {
-  OpenBoundarySettings st = settings();
-  st.inflow = inflow;
-  OpenEnd end(left_end(), st, flat_bed, far);
-  sph::Particles P = lattice(0.94, 2.5);
-  OpenBoundaryLedger L;
-  {
-    auto ch = changes_for(P);
-    end.classify(P, ch, L);
-  }
-  const int steps = static_cast<int>(std::lround(8 * T / dt));
-  for (int s = 1; s <= steps; ++s) {
-    const double t = s * dt;
-    end.advect_open(P, t, dt);
-    const double u = far.velocity(0.0, 0.0, t - 0.5 * dt).u;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.kind[i] != Kind::open) P.x[i] += dt * u;
-    auto ch = changes_for(P);
-    end.classify(P, ch, L);
-    end.mass_flux(P, t, dt, ch, L);
-    P.remove(std::move(ch.remove));
-    for (const auto& a : ch.add) P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
-  }
-  ASSERT_GT(L.injected, 100);
-  // after eight periods the lattice is back where it started: each row's particles from
-  // the outer boundary to x = 1.3 spaced dx apart
-  double worst_gap = 0.0, closest = 1.0;
-  for (int k = 0; k < 25; ++k) {
-    const double zc = -kDepth + (k + 0.5) * kDx;
-    std::vector<double> row;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (std::abs(P.z[i] - zc) < 0.5 * kDx && P.x[i] < 1.3) row.push_back(P.x[i]);
-    std::sort(row.begin(), row.end());
-    ASSERT_GE(row.size(), 2u);
-    EXPECT_LT(row.front() - 0.94, kDx) << "row " << k;  // no gap at the outer boundary
-    for (std::size_t j = 1; j < row.size(); ++j) {
-      worst_gap = std::max(worst_gap, row[j] - row[j - 1]);
-      closest = std::min(closest, row[j] - row[j - 1]);
+    OpenBoundarySettings st = settings();
+    st.inflow = inflow;
+    OpenEnd end(left_end(), st, flat_bed, far);
+    sph::Particles P = lattice(0.94, 2.5);
+    OpenBoundaryLedger L;
+    {
+      auto ch = changes_for(P);
+      end.classify(P, ch, L);
     }
-  }
-  EXPECT_LT(worst_gap, 1.05 * kDx);
-  EXPECT_GT(closest, 0.95 * kDx);
+    const int steps = static_cast<int>(std::lround(8 * T / dt));
+    for (int s = 1; s <= steps; ++s) step_with_the_far_field(end, far, P, s * dt, dt, L);
+    ASSERT_GT(L.injected, 100);
+    // after eight periods the lattice is back where it started: each row's particles from
+    // the outer boundary to x = 1.3 spaced dx apart
+    double worst_gap = 0.0, closest = 1.0;
+    for (int k = 0; k < 25; ++k) {
+      const double zc = -kDepth + (k + 0.5) * kDx;
+      std::vector<double> row;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (std::abs(P.z[i] - zc) < 0.5 * kDx && P.x[i] < 1.3) row.push_back(P.x[i]);
+      std::sort(row.begin(), row.end());
+      ASSERT_GE(row.size(), 2u);
+      EXPECT_LT(row.front() - 0.94, kDx) << "row " << k;  // no gap at the outer boundary
+      for (std::size_t j = 1; j < row.size(); ++j) {
+        worst_gap = std::max(worst_gap, row[j] - row[j - 1]);
+        closest = std::min(closest, row[j] - row[j - 1]);
+      }
+    }
+    EXPECT_LT(worst_gap, 1.05 * kDx);
+    EXPECT_GT(closest, 0.95 * kDx);
   }
 }
 
@@ -273,18 +281,7 @@ TEST(OpenBoundary, AWaveKeepsTheOpenZoneFull) {
   const int steps = static_cast<int>(std::lround(8 * T / dt));
   for (int s = 1; s <= steps; ++s) {
     const double t = s * dt;
-    end.advect_open(P, t, dt);
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.kind[i] != Kind::open) {
-        const auto v = far.velocity(P.x[i], P.z[i], t - 0.5 * dt);
-        P.x[i] += dt * v.u;
-        P.z[i] += dt * v.w;
-      }
-    auto ch = changes_for(P);
-    end.classify(P, ch, L);
-    end.mass_flux(P, t, dt, ch, L);
-    P.remove(std::move(ch.remove));
-    for (const auto& a : ch.add) P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
+    step_with_the_far_field(end, far, P, t, dt, L);
     if (t > 4 * T && s % 50 == 0) {
       int n = 0;
       for (std::size_t i = 0; i < P.size(); ++i) n += P.x[i] < x_end;
@@ -301,7 +298,6 @@ TEST(OpenBoundary, AWaveKeepsTheOpenZoneFull) {
   // ramped): about 25 x 4.3 x 7 = 750
   EXPECT_GT(L.injected, 650);
   EXPECT_LT(L.injected, 850);
-  std::printf("mean excess %.2f particles\n", excess / samples);
   EXPECT_LT(std::abs(excess / samples), 5.0);  // a fifth of a column
 }
 
