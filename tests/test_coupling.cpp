@@ -91,7 +91,9 @@ TEST(OpenBoundary, RelaxationFunctionIsOneAtTheFluidAndZeroAtTheOpenInterface) {
 
 TEST(OpenBoundary, ParticlesChangeKindByPositionAndLeaveThroughTheOuterBoundary) {
   StillWater far;
-  OpenEnd end(left_end(), settings(), flat_bed, far);
+  OpenBoundarySettings st = settings();
+  st.inflow = OpenBoundarySettings::Inflow::segments;  // which keeps the removed mass (P16-P19)
+  OpenEnd end(left_end(), st, flat_bed, far);
   sph::Particles P = lattice(0.94, 2.5);
   P.add(0.93, -0.24, -0.1, 0.0, 1000.0, 0.4, Kind::open);  // outside: removed
   auto ch = changes_for(P);

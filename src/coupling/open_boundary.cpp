@@ -88,7 +88,8 @@ void OpenEnd::classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L) {
     switch (geo_.where(P.x[i])) {
       case W::outside:
         if (!ch.marked[i]) {
-          give_to_segments(P.z[i], P.m[i]);  // (P16-P19)
+          if (s_.inflow == OpenBoundarySettings::Inflow::segments)
+            give_to_segments(P.z[i], P.m[i]);  // (P16-P19)
           ch.mark(i);
           ++L.removed_outside;
         }
