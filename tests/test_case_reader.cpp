@@ -530,6 +530,16 @@ TEST(CaseReader, OpenInflowIsByRowsUnlessChosen) {
   expect_choice("coupling.open_inflow", &hywave::io::CouplingSettings::open_inflow, "rows", "segments", "buffer");
 }
 
+TEST(CaseReader, RelaxWIsOffUnlessChosen) {
+  Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_FALSE(c.coupling.relax_w);
+  c = read_case_text(kFullCase, "full.yaml", {{"coupling.relax_w", "true"}});
+  EXPECT_TRUE(c.coupling.relax_w);
+  const auto ds = problems_of_text(kFullCase, {{"coupling.relax_w", "yes please"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(with_key(ds, "coupling.relax_w"), nullptr) << dump(ds);
+}
+
 TEST(CaseReaderOverrides, NewKeysAndSections) {
   const Case c = read_case_text(kMinimalCase, "min.yaml",
                                 {{"waves.height", "0.05"},

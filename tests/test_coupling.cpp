@@ -367,6 +367,37 @@ sph::Particles open_particles_from(const OpenBoundarySettings& s, P_of p_of, W_o
 
 }  // namespace
 
+TEST(OpenBoundary, RelaxWBlendsTheVerticalVelocityAsU) {
+  // coupling.relax_w: (P21) on w as on u_x, w <- alpha_r w + (1 - alpha_r) w^F; without it
+  // the relaxation particles keep the SPH's w (the paper)
+  waves::WaveParams wp;
+  wp.type = "linear";
+  wp.height = 0.05;
+  wp.period = 2.0;
+  TheoryFarField far(waves::make_wave_theory(wp, kDepth, 9.81), 0.0);
+  const double t = 0.3;
+  for (bool relax_w : {false, true}) {
+    OpenBoundarySettings st = settings();
+    st.relax_w = relax_w;
+    OpenEnd end(left_end(), st, flat_bed, far);
+    sph::Particles P = lattice(0.94, 2.5);
+    auto ch = changes_for(P);
+    OpenBoundaryLedger L;
+    end.classify(P, ch, L);
+    for (std::size_t i = 0; i < P.size(); ++i) P.w[i] = 0.01;
+    end.relax(P, t, ch, L);
+    int checked = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::relaxation || ch.marked[i]) continue;
+      const double a = left_end().alpha(P.x[i]);
+      const double w_far = far.velocity(P.x[i], P.z[i], t).w;
+      ASSERT_NEAR(P.w[i], relax_w ? a * 0.01 + (1.0 - a) * w_far : 0.01, 1e-9) << P.x[i];
+      checked += std::abs(w_far - 0.01) > 1e-3;  // places where the blend shows
+    }
+    EXPECT_GT(checked, 100);
+  }
+}
+
 TEST(OpenBoundary, OpenParticlesGetLinearFieldsExactlyFromTheMls) {
   // Relaxation particles carry linear p and w: the quadratic MLS (P22-P30) reproduces them
   // at the interface nodes (x = 1.0), and (P31) with the Neumann condition carries p from

@@ -11,7 +11,8 @@
 //   1. kinds by position (§4.2.1): open -> relaxation -> fluid and back; particles that
 //      left through the outer boundary are removed, their mass given to the two nearest
 //      segments (P16-P19);
-//   2. relaxation particles (§4.2.2): u_x <- alpha_r u_x + (1 - alpha_r) u_x^F (P20-P21);
+//   2. relaxation particles (§4.2.2): u_x <- alpha_r u_x + (1 - alpha_r) u_x^F (P20-P21),
+//      w too with relax_w;
 //      free-surface particles removed / added where they stand more than dx above / below
 //      the blended surface alpha_r eta^S + (1 - alpha_r) eta^F (Fig. 4);
 //   3. open particles (§4.2.3): u_x = u_x^F; w and p from a quadratic MLS reconstruction
@@ -71,6 +72,7 @@ struct OpenBoundarySettings {
   // open particle (mass_flux.cpp)
   enum class Inflow { segments, rows };
   Inflow inflow = Inflow::rows;
+  bool relax_w = false;  // (P21) on w as well as u_x (coupling.relax_w)
 };
 
 // What an open boundary did (summary.json: sph.open_boundary).

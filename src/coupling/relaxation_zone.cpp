@@ -24,7 +24,8 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
     if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
     const double a = alpha(P.x[i]);
     const waves::Velocity v = far_.velocity(P.x[i], P.z[i], t);
-    P.u[i] = a * P.u[i] + (1.0 - a) * v.u;  // (P21) on u_x
+    P.u[i] = a * P.u[i] + (1.0 - a) * v.u;                  // (P21) on u_x
+    if (s_.relax_w) P.w[i] = a * P.w[i] + (1.0 - a) * v.w;  // and on w (coupling.relax_w)
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;

@@ -63,6 +63,7 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const io::Case& c, sph::F
   s.g = c.gravity;
   s.z_top = flume.z_top();
   s.fit_terms = c.coupling.open_fit == "linear" ? 3 : c.coupling.open_fit == "shepard" ? 1 : 6;
+  s.relax_w = c.coupling.relax_w;
   s.inflow = c.coupling.open_inflow == "segments" ? OpenBoundarySettings::Inflow::segments
                                                   : OpenBoundarySettings::Inflow::rows;
   auto ob = std::make_shared<OpenBoundaries>(s, [&c](double x) { return c.bed(x); }, std::move(far));

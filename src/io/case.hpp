@@ -115,6 +115,10 @@ struct CouplingSettings {
   // P14-P15, injecting at the segment centres: under waves its injections fall out of step
   // with the rows and the open zone loses water, docs/validation.md).
   std::string open_inflow = "rows";
+  // (P21) on the relaxation particles' vertical velocity as well as on u_x (the paper
+  // relaxes u_x and eta only): w <- alpha_r w + (1 - alpha_r) w^F. On the bar's left open
+  // end it took the interface noise from 7 x the interior to 2.6-3.2 x (docs/validation.md).
+  bool relax_w = false;
   // Its averaging window W [s]: two box means of length W in cascade; < 0 (auto): the
   // wave period T, 5 T_p for JONSWAP waves (sidelobes (pi f W)^-2 below 0.5 %), 10 s
   // without waves.
