@@ -105,6 +105,10 @@ struct CouplingSettings {
   // waves' mass transport does not fill an SPH domain that ends at a wall; false: the
   // paper's boundary (the far field's velocity as it is).
   bool return_current = true;
+  // Its averaging window W [s]: two box means of length W in cascade; < 0 (auto): the
+  // wave period T, 5 T_p for JONSWAP waves (sidelobes (pi f W)^-2 below 0.5 %), 10 s
+  // without waves.
+  double return_current_window = -1.0;
   // The open particles' p and w from the interface nodes (P23-P31): quadratic (the paper's
   // MLS, six terms) | linear (three) | shepard (the kernel average carried hydrostatically
   // to the node, dp/dz = -rho0 g): fewer terms, less of the one-sided extrapolation's noise.
@@ -119,10 +123,6 @@ struct CouplingSettings {
   // relaxes u_x and eta only): w <- alpha_r w + (1 - alpha_r) w^F. On the bar's left open
   // end it took the interface noise from 7 x the interior to 2.6-3.2 x (docs/validation.md).
   bool relax_w = false;
-  // Its averaging window W [s]: two box means of length W in cascade; < 0 (auto): the
-  // wave period T, 5 T_p for JONSWAP waves (sidelobes (pi f W)^-2 below 0.5 %), 10 s
-  // without waves.
-  double return_current_window = -1.0;
 };
 
 struct Gauge {

@@ -241,12 +241,13 @@ void read_coupling(MapReader& r, Case& c) {
   m->choice("feedback_over", p.feedback_over, {"region", "sph"}, false, "feedback extent");
   m->choice("open_fit", p.open_fit, {"quadratic", "linear", "shepard"}, false, "open-boundary fit");
   m->choice("open_inflow", p.open_inflow, {"rows", "segments"}, false, "open-boundary inflow");
-  std::string rw = p.relax_w ? "true" : "false";
-  if (m->choice("relax_w", rw, {"true", "false"}, false, "relax_w (true or false)"))
-    p.relax_w = rw == "true";
-  std::string rc = p.return_current ? "true" : "false";
-  if (m->choice("return_current", rc, {"true", "false"}, false, "return_current (true or false)"))
-    p.return_current = rc == "true";
+  const auto flag = [&m](const char* key, bool& value) {  // true | false
+    std::string v = value ? "true" : "false";
+    if (m->choice(key, v, {"true", "false"}, false, std::string(key) + " (true or false)"))
+      value = v == "true";
+  };
+  flag("relax_w", p.relax_w);
+  flag("return_current", p.return_current);
   std::optional<double> window;
   if (m->number_or("return_current_window", window, "auto", Bounds::gt(0)) && window)
     p.return_current_window = *window;
