@@ -3,6 +3,7 @@
 
   open_interfaces.py RUN_DIR --interfaces X1,X2[,...] --interior X --h H [--depth D]
                      [--time T] [--png FILE] [--json]
+  open_interfaces.py RUN_DIR ... --periods T0,T
 
 Pressure noise of a particle: p_i minus its kernel average with the hydrostatic carry,
   <p>_i = sum_j W_ij V_j (p_j + rho_j g (z_j - z_i)) / sum_j W_ij V_j    (j != i, water),
@@ -14,6 +15,9 @@ integrated ones (fluid and relaxation: what the solver moves) apart.
 The script prints each interface band's noise and its ratio to the interior band at
 --interior, from the snapshot nearest to --time (default: the last), and with --png draws
 p - p_hydrostatic, u and w around each interface (kind boundaries marked).
+With --periods T0,T it reads every snapshot from T0 on instead and prints, per wave period
+T, each band's peak and mean noise over the period's snapshots (the noise is phase-locked:
+one snapshot per period sees one phase; write fields a few times per period).
 """
 import argparse
 import glob
@@ -75,6 +79,43 @@ def band_noise(d, x0, h, depth, kinds="all"):
     return float(np.sqrt(np.mean(noise ** 2))) if noise.size else float("nan"), int(noise.size)
 
 
+def snapshots(run):
+    """All (path, time) of the run's fields, in order."""
+    files = sorted(glob.glob(os.path.join(run, "fields", "sph_*.vtu")))
+    pvd = os.path.join(run, "fields", "sph.pvd")
+    times = [float(t) for t in re.findall(r'timestep="([^"]+)"', open(pvd).read())] if os.path.exists(pvd) else []
+    if not files or len(times) != len(files):
+        raise runio.RunDataError("%s: fields/sph_*.vtu and sph.pvd do not match (or are missing)" % run)
+    return list(zip(files, times))
+
+
+def period_table(run, xs, interior, h, depth, t0, period):
+    """Per period from t0: peak and mean band noise at each x (interior first)."""
+    rows = {}
+    for path, t in snapshots(run):
+        if t < t0 - 1e-6:
+            continue
+        k = int(np.floor((t - t0) / period + 1e-6))
+        d = runio.read_vtu(path)
+        rows.setdefault(k, []).append([band_noise(d, x, h, depth)[0] for x in [interior] + xs])
+    if not rows:
+        raise runio.RunDataError("%s: no snapshot from t = %g s on" % (run, t0))
+    print("band noise per period T = %g s from t = %g s: peak / mean [Pa] (snapshots)" % (period, t0))
+    print("%-20s" % "period" + "".join("%18s" % ("interior %g" % interior if c == 0 else "x = %g" % x)
+                                       for c, x in enumerate([interior] + xs)))
+    allv = []
+    for k in sorted(rows):
+        v = np.array(rows[k])
+        allv.append(v)
+        print("%-20s" % ("%.2f-%.2f s (%d)" % (t0 + k * period, t0 + (k + 1) * period, len(v)))
+              + "".join("%18s" % ("%.1f / %.1f" % (v[:, c].max(), v[:, c].mean())) for c in range(v.shape[1])))
+    v = np.concatenate(allv)
+    print("%-20s" % "all" + "".join("%18s" % ("%.1f / %.2f" % (v[:, c].max(), v[:, c].mean()))
+                                    for c in range(v.shape[1])))
+    print("mean ratio to the interior: " + ", ".join("x = %g: %.2f" % (x, v[:, c + 1].mean() / v[:, 0].mean())
+                                                     for c, x in enumerate(xs)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
@@ -85,7 +126,17 @@ def main():
     ap.add_argument("--time", type=float)
     ap.add_argument("--png")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--periods", help="T0,T: per-period peak and mean from T0 (all snapshots)")
     a = ap.parse_args()
+    if a.periods:
+        try:
+            t0, period = runio.parse_list(a.periods, float)
+            if not period > 0:
+                raise ValueError("--periods T0,T: T must be positive")
+            period_table(a.run, runio.parse_list(a.interfaces, float), a.interior, a.h, a.depth, t0, period)
+        except (OSError, KeyError, ValueError, runio.RunDataError) as err:
+            sys.exit("open_interfaces: error: %s" % err)
+        return
     try:
         path, t = snapshot(a.run, a.time)
         d = runio.read_vtu(path)

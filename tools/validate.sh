@@ -50,6 +50,10 @@ for f in quadratic linear shepard; do
   run_case open_noise_$f cases/verification/open_interface_noise.yaml --set coupling.open_fit=$f
 done
 run_case open_noise_segments cases/verification/open_interface_noise.yaml --set coupling.open_inflow=segments
+# the same with fields every 0.25 s (per-period noise), with and without (P21) on w
+run_case open_noise_periods cases/verification/open_interface_noise.yaml --set output.fields_every=0.25
+run_case open_noise_relax_w cases/verification/open_interface_noise.yaml --set output.fields_every=0.25 \
+    --set coupling.relax_w=true
 # two-way coupling (issue 5): still water, the wall (against FNPF-only), the regular case
 # at DX (case 6 at 0.02, case 1 at 0.01), multi-rate against one dt on the demo flume
 run_case coupled_still cases/verification/coupled_still_water.yaml
@@ -114,6 +118,13 @@ for f in quadratic linear shepard segments; do
       $PY tools/open_interfaces.py "$OUT/open_noise_$f" --interfaces 3.65,6.0 --interior 7.0 --h 0.0266 \
           --depth 0.4 --time $t
     done
+  fi
+done
+for f in periods relax_w; do
+  if have open_noise_$f; then
+    echo "open_noise_$f:"
+    $PY tools/open_interfaces.py "$OUT/open_noise_$f" --interfaces 3.65,6.0 --interior 7.0 --h 0.0266 \
+        --depth 0.4 --periods 5,2.5
   fi
 done
 if have coupled_still; then $PY tools/open_metrics.py "$OUT/coupled_still" --depth 0.66 --dx 0.03; fi
