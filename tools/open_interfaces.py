@@ -89,8 +89,9 @@ def snapshots(run):
     return list(zip(files, times))
 
 
-def period_table(run, xs, interior, h, depth, t0, period):
-    """Per period from t0: peak and mean band noise at each x (interior first)."""
+def period_noise(run, xs, interior, h, depth, t0, period):
+    """Band noise of every snapshot from t0 on, by wave period: a list of (t_start, array
+    of shape (snapshots, 1 + len(xs))), the interior's column first."""
     rows = {}
     for path, t in snapshots(run):
         if t < t0 - 1e-6:
@@ -100,16 +101,17 @@ def period_table(run, xs, interior, h, depth, t0, period):
         rows.setdefault(k, []).append([band_noise(d, x, h, depth)[0] for x in [interior] + xs])
     if not rows:
         raise runio.RunDataError("%s: no snapshot from t = %g s on" % (run, t0))
+    return [(t0 + k * period, np.array(rows[k])) for k in sorted(rows)]
+
+
+def print_period_table(table, xs, interior, t0, period):
     print("band noise per period T = %g s from t = %g s: peak / mean [Pa] (snapshots)" % (period, t0))
     print("%-20s" % "period" + "".join("%18s" % ("interior %g" % interior if c == 0 else "x = %g" % x)
                                        for c, x in enumerate([interior] + xs)))
-    allv = []
-    for k in sorted(rows):
-        v = np.array(rows[k])
-        allv.append(v)
-        print("%-20s" % ("%.2f-%.2f s (%d)" % (t0 + k * period, t0 + (k + 1) * period, len(v)))
+    for ts, v in table:
+        print("%-20s" % ("%.2f-%.2f s (%d)" % (ts, ts + period, len(v)))
               + "".join("%18s" % ("%.1f / %.1f" % (v[:, c].max(), v[:, c].mean())) for c in range(v.shape[1])))
-    v = np.concatenate(allv)
+    v = np.concatenate([v for _, v in table])
     print("%-20s" % "all" + "".join("%18s" % ("%.1f / %.2f" % (v[:, c].max(), v[:, c].mean()))
                                     for c in range(v.shape[1])))
     print("mean ratio to the interior: " + ", ".join("x = %g: %.2f" % (x, v[:, c + 1].mean() / v[:, 0].mean())
@@ -133,7 +135,9 @@ def main():
             t0, period = runio.parse_list(a.periods, float)
             if not period > 0:
                 raise ValueError("--periods T0,T: T must be positive")
-            period_table(a.run, runio.parse_list(a.interfaces, float), a.interior, a.h, a.depth, t0, period)
+            xs = runio.parse_list(a.interfaces, float)
+            table = period_noise(a.run, xs, a.interior, a.h, a.depth, t0, period)
+            print_period_table(table, xs, a.interior, t0, period)
         except (OSError, KeyError, ValueError, runio.RunDataError) as err:
             sys.exit("open_interfaces: error: %s" % err)
         return

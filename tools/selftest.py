@@ -341,6 +341,63 @@ def test_stokes3_lead():
     check("stokes3_lead: deep-water lead [s]", lead, expected, 1e-3 * expected)
 
 
+def write_vtu(path, x, z, arrays):
+    """A particle .vtu as hywave writes it (ASCII; points (x, 0, z))."""
+    with open(path, "w") as f:
+        f.write('<VTKFile type="UnstructuredGrid"><UnstructuredGrid><Piece NumberOfPoints="%d">\n'
+                % x.size)
+        f.write('<PointData>\n')
+        for name, a in arrays.items():
+            f.write('<DataArray type="Float64" Name="%s" format="ascii">%s</DataArray>\n'
+                    % (name, " ".join("%.10g" % v for v in a)))
+        f.write('</PointData><Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">')
+        f.write(" ".join("%.10g 0 %.10g" % (a, b) for a, b in zip(x, z)))
+        f.write('</DataArray></Points></Piece></UnstructuredGrid></VTKFile>\n')
+
+
+def test_open_interfaces(work):
+    """open_interfaces.py: the band noise of a hydrostatic lattice is zero, and a known
+    particle-to-particle disorder in one band is recovered per snapshot and per period."""
+    import open_interfaces
+    import runio
+    rng = np.random.default_rng(5)
+    dx, h, depth, x0, xi = 0.02, 0.0266, 0.4, 3.65, 7.0
+    xg, zg = np.meshgrid(np.arange(3.0, 8.0, dx) + dx / 2, np.arange(-depth, 0.0, dx) + dx / 2)
+    x, z = xg.ravel(), zg.ravel()
+    rho = np.full(x.size, 1000.0)
+    kind = np.where(x < x0, 2.0, 3.0)
+    p_hyd = 1000.0 * 9.81 * (-z)
+    run = os.path.join(work, "open_noise")
+    os.makedirs(os.path.join(run, "fields"), exist_ok=True)
+    times = np.arange(5.0, 10.0, 0.25)
+    amp = 2.0 + 8.0 * (np.sin(2 * math.pi * times / 2.5) > 0.5)  # 10 Pa twice per period
+    band = np.abs(x - x0) < 0.12
+    pvd = []
+    for k, (t, a) in enumerate(zip(times, amp)):
+        # uncorrelated noise: the measure (p_i less its neighbours' kernel mean) returns its
+        # RMS to within the neighbours' share (about 2 %), and sampling (about 7 %)
+        p = p_hyd + np.where(band, a, 0.5) * rng.standard_normal(x.size) * (k > 0)
+        name = "sph_%06d.vtu" % k
+        write_vtu(os.path.join(run, "fields", name), x, z,
+                  {"p": p, "rho": rho, "kind": kind, "u": 0 * x, "w": 0 * x})
+        pvd.append('<DataSet timestep="%.6f" file="%s"/>' % (t, name))
+    with open(os.path.join(run, "fields", "sph.pvd"), "w") as f:
+        f.write("<VTKFile><Collection>%s</Collection></VTKFile>\n" % "".join(pvd))
+    first = runio.read_vtu(os.path.join(run, "fields", "sph_000000.vtu"))
+    check("open_interfaces: hydrostatic lattice's noise [Pa]",
+          open_interfaces.band_noise(first, x0, h, depth)[0], 0.0, 1e-6)
+    table = open_interfaces.period_noise(run, [x0], xi, h, depth, 5.0, 2.5)
+    check("open_interfaces: periods from 5 s in 5 s of snapshots", len(table), 2, 0)
+    v = table[1][1]
+    check("open_interfaces: band's peak in a period [Pa]", v[:, 1].max(), 10.0, 1.5)
+    check("open_interfaces: band's mean in a period [Pa]", v[:, 1].mean(),
+          amp[times >= 7.5].mean(), 0.15 * amp[times >= 7.5].mean())
+    check("open_interfaces: interior's mean [Pa]", v[:, 0].mean(), 0.5, 0.075)
+    rc, out, err = run_tool("open_interfaces.py", run, "--interfaces", x0, "--interior", xi,
+                            "--h", h, "--depth", depth, "--periods", "5,2.5")
+    check_true("open_interfaces.py --periods runs", rc == 0 and "mean ratio" in out, err.strip())
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -353,6 +410,7 @@ def main():
         test_bar(work)
         test_plot_gauges(work, stokes_dir)
         test_irregular(work)
+        test_open_interfaces(work)
         test_validation_tables(work, stokes_dir)
         test_stokes3_lead()
     if FAILURES:
