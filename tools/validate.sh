@@ -163,8 +163,9 @@ fi
 for H in 022 042; do
   f=bar25_fnpf; [ $H = 042 ] && f=bar25_h042_fnpf
   c=bar25_coupled; [ $H = 042 ] && c=bar25_h042_coupled
+  w="20 30"; [ $H = 042 ] && w="14 23"  # FNPF-only stops at 23.2 s where the wave would break
   if have $c && have $f; then
-    $PY tools/two_way_compare.py "$OUT/$c" "$OUT/$f" --height 0.$H --window 20 30 \
+    $PY tools/two_way_compare.py "$OUT/$c" "$OUT/$f" --height 0.$H --window $w \
         --png docs/figures/bar_T25_H${H}.png
   fi
 done

@@ -39,6 +39,11 @@ sph:
 coupling:
   source: fnpf
   regions: [{x_min: 3.65, x_max: 6.0}, {x_min: 20.0, x_max: 22.35}]
+  # (P21) on w as well as u_x (beyond the paper; off by default): the paper's Fig. 18 is
+  # this case's interface pressure, and with it the left open interface's noise falls from
+  # 7 x to 2.6-3.2 x the interior, the fluid side's; it costs gauge 6 (on the crest) 5 % of
+  # H against FNPF-only (docs/validation.md)
+  relax_w: true
 gauges:
   - {name: g4, x: 10.5}
   - {name: g5, x: 12.5}
