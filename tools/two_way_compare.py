@@ -2,7 +2,7 @@
 """Compare the gauges of a coupled run with a reference run (issue 5, two-way checks).
 
   two_way_compare.py RUN REFERENCE --height H [--gauges g5,g6] [--window T0 T1]
-                     [--png FILE] [--json]
+                     [--png FILE] [--labels RUN,REFERENCE] [--json]
 
 For each gauge both runs have (or those given), over the window (default: the last
 third of the shorter record):
@@ -53,7 +53,7 @@ def compare(run, ref, height, names=None, window=None):
     return {"window": list(window), "height": height, "gauges": rows}
 
 
-def plot(run, ref, result, png):
+def plot(run, ref, result, png, labels=("run", "reference")):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -63,8 +63,8 @@ def plot(run, ref, result, png):
     fig, axes = plt.subplots(len(names), 1, figsize=(8, 1.8 * len(names) + 0.6), sharex=True)
     axes = np.atleast_1d(axes)
     for ax, n in zip(axes, names):
-        ax.plot(b.t, b[n], "k-", lw=1.2, label="reference")
-        ax.plot(a.t, a[n], "r--", lw=1.0, label="run")
+        ax.plot(b.t, b[n], "k-", lw=1.2, label=labels[1])
+        ax.plot(a.t, a[n], "r--", lw=1.0, label=labels[0])
         ax.axvspan(*result["window"], color="0.92", zorder=0)
         ax.set_ylabel("%s  eta [m]" % n)
     axes[0].legend(loc="upper left", fontsize=8)
@@ -81,6 +81,8 @@ def main(argv=None):
     p.add_argument("--gauges", type=lambda s: runio.parse_list(s), default=None)
     p.add_argument("--window", type=float, nargs=2, default=None)
     p.add_argument("--png", default=None)
+    p.add_argument("--labels", type=lambda s: runio.parse_list(s), default=["run", "reference"],
+                   help="the figure's legend: RUN,REFERENCE")
     p.add_argument("--json", action="store_true")
     args = p.parse_args(argv)
     try:
@@ -98,7 +100,9 @@ def main(argv=None):
                 r["gauge"], r["height_run"], r["height_ref"], 100 * r["height_diff"],
                 100 * r["max_diff"], 100 * r["rms_diff"]))
     if args.png:
-        plot(args.run, args.reference, res, args.png)
+        if len(args.labels) != 2:
+            p.error("--labels takes two names: RUN,REFERENCE")
+        plot(args.run, args.reference, res, args.png, args.labels)
     return 0
 
 

@@ -166,7 +166,7 @@ for H in 022 042; do
   w="20 30"; [ $H = 042 ] && w="14 23"  # FNPF-only stops at 23.2 s where the wave would break
   if have $c && have $f; then
     $PY tools/two_way_compare.py "$OUT/$c" "$OUT/$f" --height 0.$H --window $w \
-        --png docs/figures/bar_T25_H${H}.png
+        --labels "coupled,FNPF only" --png docs/figures/bar_T25_H${H}.png
   fi
 done
 if have jonswap_coupled; then
