@@ -34,14 +34,19 @@ import runio  # noqa: E402
 G = 9.81
 
 
-def snapshot(run, time):
+def fields_and_times(run):
+    """The run's fields/sph_*.vtu in order, and the times sph.pvd gives them (empty
+    without sph.pvd)."""
     files = sorted(glob.glob(os.path.join(run, "fields", "sph_*.vtu")))
     if not files:
         raise runio.RunDataError("%s: no fields/sph_*.vtu" % run)
     pvd = os.path.join(run, "fields", "sph.pvd")
-    times = None
-    if os.path.exists(pvd):
-        times = [float(t) for t in re.findall(r'timestep="([^"]+)"', open(pvd).read())]
+    times = [float(t) for t in re.findall(r'timestep="([^"]+)"', open(pvd).read())] if os.path.exists(pvd) else []
+    return files, times
+
+
+def snapshot(run, time):
+    files, times = fields_and_times(run)
     if time is None or not times or len(times) != len(files):
         return files[-1], (times[-1] if times else float("nan"))
     k = int(np.argmin(np.abs(np.array(times) - time)))
@@ -81,11 +86,9 @@ def band_noise(d, x0, h, depth, kinds="all"):
 
 def snapshots(run):
     """All (path, time) of the run's fields, in order."""
-    files = sorted(glob.glob(os.path.join(run, "fields", "sph_*.vtu")))
-    pvd = os.path.join(run, "fields", "sph.pvd")
-    times = [float(t) for t in re.findall(r'timestep="([^"]+)"', open(pvd).read())] if os.path.exists(pvd) else []
-    if not files or len(times) != len(files):
-        raise runio.RunDataError("%s: fields/sph_*.vtu and sph.pvd do not match (or are missing)" % run)
+    files, times = fields_and_times(run)
+    if len(times) != len(files):
+        raise runio.RunDataError("%s: fields/sph.pvd does not list every fields/sph_*.vtu" % run)
     return list(zip(files, times))
 
 
