@@ -9,8 +9,8 @@
 // (mirrored at a right end). w_open covers the kernel support in whole particle layers.
 // After every SPH step, in the order of the paper's Fig. 2:
 //   1. kinds by position (§4.2.1): open -> relaxation -> fluid and back; particles that
-//      left through the outer boundary are removed, their mass given to the two nearest
-//      segments (P16-P19);
+//      left through the outer boundary are removed (with the segment inflow their mass
+//      given to the two nearest segments, P16-P19);
 //   2. relaxation particles (§4.2.2): u_x <- alpha_r u_x + (1 - alpha_r) u_x^F (P20-P21),
 //      w too with relax_w;
 //      free-surface particles removed / added where they stand more than dx above / below

@@ -120,8 +120,9 @@ struct CouplingSettings {
   // with the rows and the open zone loses water, docs/validation.md).
   std::string open_inflow = "rows";
   // (P21) on the relaxation particles' vertical velocity as well as on u_x (the paper
-  // relaxes u_x and eta only): w <- alpha_r w + (1 - alpha_r) w^F. On the bar's left open
-  // end it took the interface noise from 7 x the interior to 2.6-3.2 x (docs/validation.md).
+  // relaxes u_x and eta only): w <- alpha_r w + (1 - alpha_r) w^F. It makes the left open
+  // interfaces as smooth as the fluid side (the bar 7 -> 2.6-3.2 x the interior) but takes
+  // 2-5 % of H off the wave downstream (docs/validation.md, "(P21) on w as well"): off.
   bool relax_w = false;
 };
 
