@@ -326,7 +326,7 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   for (std::size_t i = 0; i < P.size(); ++i) P.u[i] = 0.05;
   P.remove(drop);
   ch = changes_for(P);
-  end.relax(P, 0.0, ch, L);
+  end.relax(P, 0.0, 0.0, ch, L);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::relaxation) continue;
     const double a = left_end().alpha(P.x[i]);
@@ -385,7 +385,7 @@ TEST(OpenBoundary, RelaxWBlendsTheVerticalVelocityAsU) {
     OpenBoundaryLedger L;
     end.classify(P, ch, L);
     for (std::size_t i = 0; i < P.size(); ++i) P.w[i] = 0.01;
-    end.relax(P, t, ch, L);
+    end.relax(P, t, 0.0, ch, L);
     int checked = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.kind[i] != Kind::relaxation || ch.marked[i]) continue;

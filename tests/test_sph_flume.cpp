@@ -104,7 +104,7 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, surface_reading: volume}
 // 551 of the 1274 steps rose, by up to 0.04 J/m: the ghosts' Shepard-averaged normal
 // velocity compressed the near-wall fluid more than their pressure decelerated it.
 TEST(SphFlume, DamBreakCollapseNeverGainsEnergy) {
-  const io::Case c = io::read_case_text(R"(
+  io::Case c = io::read_case_text(R"(
 name: small_dam_break
 water_depth: 1.0
 tank: {x_min: 0.0, x_max: 5.366}
@@ -112,22 +112,26 @@ time: {end: 0.6, dt: auto, cfl: 0.25}
 initial: {type: water_column, x_max: 2.0}
 sph: {x_min: 0.0, x_max: 5.366, dx: 0.05, kernel: wendland_c2, c0: 31.3}
 )", "small_dam_break.yaml");
-  sph::Flume flume(c);
-  double e_prev = flume.energy().total();
-  const double e0 = e_prev, tol = 1e-10 * std::abs(e0);
-  double worst = -1e300, t_worst = 0.0;
-  int steps = 0, rises = 0;
-  while (flume.time() < 0.6) {
-    flume.step();
-    const double e = flume.energy().total();
-    if (e - e_prev > tol) ++rises;
-    if (e - e_prev > worst) worst = e - e_prev, t_worst = flume.time();
-    e_prev = e;
-    ++steps;
+  // both schemes; the dual one's energy is checked after each advection step
+  for (const char* scheme : {"paper", "dual"}) {
+    SCOPED_TRACE(scheme);
+    c.sph.scheme = scheme;
+    sph::Flume flume(c);
+    double e_prev = flume.energy().total();
+    const double e0 = e_prev, tol = 1e-10 * std::abs(e0);
+    double worst = -1e300, t_worst = 0.0;
+    int rises = 0;
+    while (flume.time() < 0.6) {
+      flume.step();
+      const double e = flume.energy().total();
+      if (e - e_prev > tol) ++rises;
+      if (e - e_prev > worst) worst = e - e_prev, t_worst = flume.time();
+      e_prev = e;
+    }
+    EXPECT_GT(flume.solver().stats().substeps, c.sph.scheme == "paper" ? 1000 : 400);
+    EXPECT_EQ(rises, 0) << "largest rise " << worst << " J/m at t = " << t_worst << " s";
+    EXPECT_LT(e_prev, e0 - 10.0);  // it did dissipate (about 60 J/m by 0.6 s)
   }
-  EXPECT_GT(steps, 1000);
-  EXPECT_EQ(rises, 0) << "largest rise " << worst << " J/m at t = " << t_worst << " s";
-  EXPECT_LT(e_prev, e0 - 10.0);  // it did dissipate (about 60 J/m by 0.6 s)
 }
 
 TEST(PistonWaveMaker, MotionDerivativesAreConsistent) {

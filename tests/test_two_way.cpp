@@ -369,7 +369,8 @@ output: {gauges_every: 0.5}
 
 TEST(TwoWay, MultiRateStepsTheFnpfAtItsOwnDtAheadOfTheSph) {
   // the still-water flume above, the FNPF at dt = 0.02 s: 1.5 s take 75 FNPF steps (the
-  // FNPF is kept one step ahead of the SPH: 76), the SPH hundreds, and nothing moves
+  // FNPF is kept one step ahead of the SPH: 76), the SPH hundreds of sub-steps, and
+  // nothing moves
   const io::Case c = io::read_case_text(R"(
 name: t
 water_depth: 0.5
@@ -387,7 +388,9 @@ output: {gauges_every: 0.5}
   const long fsteps = s["fnpf"]["steps"].get<long>();
   EXPECT_GE(fsteps, 75);
   EXPECT_LE(fsteps, 76);
-  EXPECT_GT(s["steps"].get<long>(), 10 * fsteps);
+  // the SPH's acoustic sub-steps (dual; each advection step holds several)
+  EXPECT_GT(s["sph"]["substeps"].get<long>(), 10 * fsteps);
+  EXPECT_GT(s["steps"].get<long>(), 2 * fsteps);
   EXPECT_LT(s["sph"]["max_speed"].get<double>(), 0.01 * std::sqrt(9.81 * 0.5));
   EXPECT_LT(std::abs(s["mass_by_model"]["fnpf"]["relative_error"].get<double>()), 1e-6);
 }

@@ -589,13 +589,16 @@ void Simulation::run(const RunOptions& opt) {
   }
   try {
     while (t < t_end - eps) {
+      // the SPH's next output time: its (dual) steps land on it
+      double t_stop = std::min(t_end, next_gauge);
+      if (c.fields_every > 0) t_stop = std::min(t_stop, next_field);
       if (m.two_way) {
-        m.two_way->step();  // Fig. 2; timed by the coupler per model
+        m.two_way->step(t_stop);  // Fig. 2; timed by the coupler per model
         t = m.two_way->time();
         particle_sum += static_cast<double>(m.flume->fluid_count());
       } else if (m.flume) {
         ScopedTimer st(m.t_sph);
-        m.flume->step();
+        m.flume->step(t_stop);
         t = m.flume->time();
         particle_sum += static_cast<double>(m.flume->fluid_count());
       } else {
@@ -722,6 +725,9 @@ void Simulation::run(const RunOptions& opt) {
                  {"wall_reflections", m.flume->wall_reflections()},
                  {"mean_neighbours", st.mean_neighbours},
                  {"neighbour_builds", st.neighbour_builds},
+                 {"scheme", c.sph.scheme},
+                 {"substeps", st.substeps},
+                 {"rhs_evaluations", st.rhs_evaluations},
                  {"timers", {{"neighbours", st.neighbours.seconds()},
                              {"rhs", st.rhs.seconds()},
                              {"integration", st.integration.seconds()},

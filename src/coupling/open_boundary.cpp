@@ -156,7 +156,7 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   if (return_current_) return_current_->advance(*far_, t, dt);      // the far field's mean inflow
   for (auto& e : ends_) e->advect_open(P, t, dt);                   // 0.
   for (auto& e : ends_) e->classify(P, ch, ledger_);                // 1.
-  for (auto& e : ends_) e->relax(P, t, ch, ledger_);                // 2.
+  for (auto& e : ends_) e->relax(P, t, dt, ch, ledger_);            // 2.
   for (auto& e : ends_) e->set_open(P, cells, K, t, ledger_);       // 3.
   for (auto& e : ends_) e->mass_flux(P, t, dt, ch, ledger_);        // 4.
   // apply: removals first (indices refer to the arrays as they are), then additions

@@ -29,6 +29,7 @@
 // All queries of a step are made before any particle is added or removed (the solver's
 // cell list indexes the particles as they were): OpenBoundaries::apply collects the
 // changes of every end and applies them at the end.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -73,6 +74,11 @@ struct OpenBoundarySettings {
   enum class Inflow { segments, rows };
   Inflow inflow = Inflow::rows;
   bool relax_w = false;  // (P21) on w as well as u_x (coupling.relax_w)
+  // > 0: (P21)'s weight alpha_r belongs to a step of this length [s], and a step of dt
+  // blends with alpha_r^(dt / blend_dt), the same relaxation per unit time (the dual
+  // scheme's advection step is several acoustic steps long; blend_dt is the paper
+  // scheme's step time.cfl h / c0). 0: alpha_r per step, the paper's.
+  double blend_dt = 0.0;
 };
 
 // What an open boundary did (summary.json: sph.open_boundary).
@@ -115,7 +121,7 @@ class OpenEnd {
   // 1. kinds by position; particles outside are marked for removal, their mass to segments
   void classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L);
   // 2. relaxation particles: (P21) on u_x, free-surface particles to the blended surface
-  void relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger& L) const;
+  void relax(sph::Particles& P, double t, double dt, Changes& ch, OpenBoundaryLedger& L) const;
   // 3. open particles: u_x from the far field, w and p by MLS at the interface nodes
   void set_open(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K, double t,
                 OpenBoundaryLedger& L) const;
@@ -139,6 +145,8 @@ class OpenEnd {
   double rho_at(double z, double eta) const;
   // geo_.alpha(x) from a table (the hot loop of relax())
   double alpha(double x) const;
+  // the weight of a step: alpha(x)^e, e = dt / blend_dt (1 when blend_dt is 0)
+  double alpha(double x, double e) const { return e == 1.0 ? alpha(x) : std::pow(alpha(x), e); }
   static constexpr int kAlphaTable = 16384;
   std::vector<double> alpha_table_;
 

@@ -11,8 +11,10 @@ namespace hywave::coupling {
 
 using sph::Kind;
 
-void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger& L) const {
+void OpenEnd::relax(sph::Particles& P, double t, double dt, Changes& ch,
+                    OpenBoundaryLedger& L) const {
   const double dx = s_.dx;
+  const double e = s_.blend_dt > 0.0 ? dt / s_.blend_dt : 1.0;  // OpenBoundarySettings
   // columns of width dx over the relaxation zone, from its open-side edge
   const double lo = std::min(geo_.x_open, geo_.x_fluid);
   const std::size_t ncol = static_cast<std::size_t>(std::ceil(geo_.relaxation_length() / dx));
@@ -22,7 +24,7 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
-    const double a = alpha(P.x[i]);
+    const double a = alpha(P.x[i], e);
     const waves::Velocity v = far_.velocity(P.x[i], P.z[i], t);
     P.u[i] = a * P.u[i] + (1.0 - a) * v.u;                  // (P21) on u_x
     if (s_.relax_w) P.w[i] = a * P.w[i] + (1.0 - a) * v.w;  // and on w (coupling.relax_w)
@@ -42,7 +44,7 @@ void OpenEnd::relax(sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger
     const std::size_t i = top[c];
     if (i == P.size()) continue;
     const double eta_s = P.z[i] + 0.5 * dx;
-    const double a = alpha(P.x[i]);
+    const double a = alpha(P.x[i], e);
     const double eta_t = a * eta_s + (1.0 - a) * far_.eta(P.x[i], t);  // (P21) on eta
     // For an addition the surface is the highest of this and the two neighbouring columns:
     // particles drifting through the fixed columns leave a column without its top-row

@@ -64,6 +64,8 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const io::Case& c, sph::F
   s.z_top = flume.z_top();
   s.fit_terms = c.coupling.open_fit == "linear" ? 3 : c.coupling.open_fit == "shepard" ? 1 : 6;
   s.relax_w = c.coupling.relax_w;
+  // the dual scheme's advection steps blend as the paper scheme's steps would over them
+  if (S.config().scheme == sph::Scheme::dual) s.blend_dt = c.cfl * S.config().h() / S.config().c0;
   s.inflow = c.coupling.open_inflow == "segments" ? OpenBoundarySettings::Inflow::segments
                                                   : OpenBoundarySettings::Inflow::rows;
   auto ob = std::make_shared<OpenBoundaries>(s, [&c](double x) { return c.bed(x); }, std::move(far));

@@ -18,7 +18,7 @@ TwoWayCoupling::TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks
   far_->record(t_fnpf_);
 }
 
-double TwoWayCoupling::step() {
+double TwoWayCoupling::step(double t_stop) {
   const double t = flume_.time();
   const double eps = 1e-12 * (1.0 + t);
   if (multi_rate()) {
@@ -28,7 +28,7 @@ double TwoWayCoupling::step() {
   double dt;
   {
     ScopedTimer st(t_sph_);
-    dt = flume_.step();  // 1-5: the open boundaries run in the step's after-step hook
+    dt = flume_.step(t_stop);  // 1-5: the open boundaries run in the step's after-step hook
   }
   last_sph_dt_ = dt;
   // 6: every step with one dt; multi-rate: about 8 samples per FNPF step, each weighted

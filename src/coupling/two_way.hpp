@@ -14,6 +14,7 @@
 // time between the two newest FNPF states and the feedback is the mean over the previous
 // FNPF step (sampled about 8 times per FNPF step), carried forward to the time the FNPF
 // step relaxes toward it (coupling/feedback.hpp).
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -36,7 +37,7 @@ class TwoWayCoupling {
   SurfaceFeedback& feedback() { return feedback_; }
 
   // One coupled step (Fig. 2); returns the SPH dt. Throws UnstableError from either model.
-  double step();
+  double step(double t_stop = std::numeric_limits<double>::infinity());
 
   double time() const { return flume_.time(); }
   double fnpf_time() const { return t_fnpf_; }

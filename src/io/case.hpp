@@ -58,6 +58,12 @@ struct SphSettings {  // the near field (DESIGN §3); coupled runs come with iss
   bool present = false;
   double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
   std::string kernel = "gaussian";
+  // Time stepping (sph/solver.hpp): dual (dual-criteria: advection steps of frozen
+  // geometry, acoustic kick-drift-kick sub-steps) | paper (the predictor-corrector (P5) at
+  // the acoustic dt, time.cfl)
+  std::string scheme = "dual";
+  double cfl_advection = 0.25, cfl_acoustic = 0.6;
+  std::optional<double> reference_speed;  // U_ref [m/s]; empty: c0 / 10
   std::string surface_reading = "fraction";  // fraction | volume (sph/gauge.hpp)
   std::string ghost_interpolation = "shepard";  // shepard | mls (values at the ghosts' nodes)
   std::optional<double> c0;  // empty: auto

@@ -195,6 +195,10 @@ void read_sph(MapReader& r, Case& c) {
   s->number("dx", p.dx, Bounds::gt(0), true);
   s->number("h_over_dx", p.h_over_dx, Bounds::gt(0));
   s->choice("kernel", p.kernel, {"gaussian", "wendland_c2"}, false, "kernel");
+  s->choice("scheme", p.scheme, {"dual", "paper"}, false, "time-stepping scheme");
+  s->number("cfl_advection", p.cfl_advection, Bounds::in(0, 0.5, true, false));
+  s->number("cfl_acoustic", p.cfl_acoustic, Bounds::in(0, 1, true, false));
+  s->number_or("reference_speed", p.reference_speed, "auto", Bounds::gt(0));
   s->choice("ghost_interpolation", p.ghost_interpolation, {"shepard", "mls"}, false,
             "ghost interpolation");
   s->choice("surface_reading", p.surface_reading, {"fraction", "volume"}, false,

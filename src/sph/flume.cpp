@@ -30,6 +30,10 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
   cfg.delta = s.delta;
   cfg.alpha = s.alpha;
   cfg.cfl = c.cfl;
+  cfg.scheme = s.scheme == "paper" ? Scheme::paper : Scheme::dual;
+  cfg.cfl_advection = s.cfl_advection;
+  cfg.cfl_acoustic = s.cfl_acoustic;
+  if (s.reference_speed) cfg.reference_speed = *s.reference_speed;
   if (c.dt) cfg.fixed_dt = *c.dt;
   // Geometry: the case's bed over the SPH domain, walls at the ends that are not open.
   WallGeometry geo;
@@ -100,6 +104,8 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
   GhostBoundary* gh = ghosts_.get();
   solver_->before_rhs.push_back(
       [gh](Particles& Pp, const CellList& cells, const Kernel& Kk, double) { gh->update(Pp, cells, Kk); });
+  solver_->on_configure.push_back(
+      [gh](const Particles& Pp, const CellList& cells, const Kernel& Kk) { gh->freeze(Pp, cells, Kk); });
   for (const auto& z : s.damping_zones) {
     DampingZone dz;
     dz.x_min = z[0];
@@ -120,7 +126,7 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
   });
 }
 
-double Flume::step() { return solver_->step(); }
+double Flume::step(double t_stop) { return solver_->step(t_stop); }
 
 Flume::SettleReport Flume::settle(double duration, double tau) {
   if (!(duration > 0) || !(tau > 0)) throw std::invalid_argument("Flume::settle: duration, tau > 0");

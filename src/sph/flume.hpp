@@ -2,6 +2,7 @@
 // An SPH-only numerical flume built from a case: the delta-SPH solver, fixed ghost
 // particles for the bed and both end walls, damping zones, the piston wave maker, and
 // the gauges. The time loop calls step(); outputs read the particles.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -25,8 +26,8 @@ struct FlumeEnds {
 class Flume {
  public:
   explicit Flume(const io::Case& c, const FlumeEnds& ends = {});
-  // Advances one SPH step; returns its dt.
-  double step();
+  // Advances one SPH step, not past t_stop (Solver::step); returns its dt.
+  double step(double t_stop = std::numeric_limits<double>::infinity());
   // Settles the start lattice. A lattice at rest with the hydrostatic density is not an
   // SPH equilibrium near the free surface, where the kernel is cut: the particles there
   // rearrange over the first seconds and leave a seiche (coupled still water: kinetic

@@ -135,12 +135,55 @@ void GhostBoundary::create(Particles& P) {
 void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K) {
   // the kernel type and the interpolation fixed at compile time: the Shepard-only loop
   // skips the MLS moments (it took a fifth of a flume's step when it did not)
+  // the stencil frozen for this cell-list build and layout (dual scheme): Shepard sums only
+  if (!s_.mls && frozen_build_ == cells.build_stamp() && frozen_layout_ == P.layout)
+    return update_t<KernelType::gaussian, false, true>(P, cells, K);  // (no kernel calls)
   if (K.type() == KernelType::gaussian)
-    s_.mls ? update_t<KernelType::gaussian, true>(P, cells, K)
-           : update_t<KernelType::gaussian, false>(P, cells, K);
+    s_.mls ? update_t<KernelType::gaussian, true, false>(P, cells, K)
+           : update_t<KernelType::gaussian, false, false>(P, cells, K);
   else
-    s_.mls ? update_t<KernelType::wendland_c2, true>(P, cells, K)
-           : update_t<KernelType::wendland_c2, false>(P, cells, K);
+    s_.mls ? update_t<KernelType::wendland_c2, true, false>(P, cells, K)
+           : update_t<KernelType::wendland_c2, false, false>(P, cells, K);
+}
+
+void GhostBoundary::freeze(const Particles& P, const CellList& cells, const Kernel& K) {
+  if (s_.mls) return;  // the MLS path stays live
+  if (K.type() == KernelType::gaussian)
+    freeze_t<KernelType::gaussian>(P, cells, K);
+  else
+    freeze_t<KernelType::wendland_c2>(P, cells, K);
+}
+
+// The per-pair factors of update_t's Shepard loop at the current positions: the kernel
+// weight W_j V_j (0 outside the support or for a ghost), the hydrostatic carry
+// g.(r_j - r_node) and the normal-velocity carry factor 1 - d_node / d_j.
+template <KernelType T>
+void GhostBoundary::freeze_t(const Particles& P, const CellList& cells, const Kernel& K) {
+  if (cells.build_stamp() != nb_build_ || P.layout != nb_layout_) build_node_lists(P, cells);
+  const std::size_t n = P.size();
+  const double sup2 = K.support() * K.support();
+  fz_w_.resize(nb_.size());
+  fz_c_.resize(nb_.size());
+  fz_l_.resize(nb_.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::ghost) continue;
+    const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
+    const double xn = node_x_[g] + (on_left_wall_[g] ? left_shift_ : 0.0), zn = node_z_[g];
+    const double d_node = 0.5 * std::hypot(P.x[i] - xn, P.z[i] - zn);
+    const std::size_t s = static_cast<std::size_t>(slot_[i]);
+    for (std::size_t k = nb_start_[s]; k < nb_start_[s + 1]; ++k) {
+      const std::size_t j = nb_[k];
+      const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
+      const bool in = is_water(P.kind[j]) && r2 < sup2;
+      fz_w_[k] = in ? K.W_of<T>(r2) * P.m[j] / P.rho[j] : 0.0;
+      fz_c_[k] = s_.gx * dxj + s_.gz * dzj;
+      const double d_j = std::max(d_node + dxj * nx_[g] + dzj * nz_[g], 0.25 * s_.dx);
+      fz_l_[k] = 1.0 - d_node / d_j;
+    }
+  }
+  frozen_build_ = cells.build_stamp();
+  frozen_layout_ = P.layout;
 }
 
 // Candidate neighbours of every ghost's node: the non-ghost particles within one cell size
@@ -187,8 +230,9 @@ void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) 
   nb_layout_ = P.layout;
 }
 
-template <KernelType T, bool MLS>
+template <KernelType T, bool MLS, bool FROZEN>
 void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& K) {
+  static_assert(!(MLS && FROZEN), "the frozen stencil is Shepard's");
   if (cells.build_stamp() != nb_build_ || P.layout != nb_layout_) build_node_lists(P, cells);
   const std::size_t n = P.size();
   const double sup2 = K.support() * K.support(), h = K.h();
@@ -215,6 +259,19 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     const std::size_t s = static_cast<std::size_t>(slot_[i]);
     for (std::size_t k = nb_start_[s]; k < nb_start_[s + 1]; ++k) {
       const std::size_t j = nb_[k];
+      if constexpr (FROZEN) {
+        // the stencil of freeze(): W V_j, the hydrostatic carry, the normal-velocity carry
+        const double wv = fz_w_[k];
+        if (wv == 0.0) continue;
+        const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
+        const double lose = vn_j * fz_l_[k];
+        sw += wv;
+        swf[0] += wv * (P.p[j] - P.rho[j] * fz_c_[k]);
+        swf[1] += wv * (P.u[j] - lose * nxg);
+        swf[2] += wv * (P.w[j] - lose * nzg);
+        swf[3] += wv * P.rho[j];
+        continue;
+      }
       if (!is_water(P.kind[j])) continue;
       const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
       if (r2 >= sup2) continue;

@@ -53,7 +53,13 @@ class GhostBoundary {
   void create(Particles& P);
   // Sets p, rho, u, w of every ghost from the fluid around its node. `cells` must have been
   // built on P's current positions. Wall velocity/acceleration: moving walls (piston).
+  // Uses the stencil of freeze() while the cell list and the layout are those it was
+  // frozen for (the dual scheme's advection step), else interpolates afresh.
   void update(Particles& P, const CellList& cells, const Kernel& K);
+  // Freezes the Shepard stencil of every node at the current positions (the dual scheme:
+  // once per advection step, with the fluid's frozen geometry; docs/theory.md). No effect
+  // with the MLS interpolation, which stays live.
+  void freeze(const Particles& P, const CellList& cells, const Kernel& K);
   // Translates the left wall (piston) to x_left + dx_wall, with velocity and acceleration.
   void move_left_wall(Particles& P, double displacement, double velocity, double acceleration);
 
@@ -74,8 +80,10 @@ class GhostBoundary {
   std::vector<std::array<double, 2>> fluid_lattice(double z_surface) const;
 
  private:
-  template <KernelType T, bool MLS>
+  template <KernelType T, bool MLS, bool FROZEN>
   void update_t(Particles& P, const CellList& cells, const Kernel& K);
+  template <KernelType T>
+  void freeze_t(const Particles& P, const CellList& cells, const Kernel& K);
   void build_node_lists(const Particles& P, const CellList& cells);
   // Nearest boundary point of (x, z): returns it, and whether it is a corner (vertex).
   std::array<double, 2> nearest_wall_point(double x, double z, bool& at_vertex) const;
@@ -92,6 +100,9 @@ class GhostBoundary {
   std::vector<std::int64_t> slot_;           // particle index -> ghost slot (-1: not a ghost)
   std::vector<std::uint32_t> nb_start_, nb_;  // CSR lists per slot
   std::uint64_t nb_build_ = ~std::uint64_t{0}, nb_layout_ = ~std::uint64_t{0};
+  // the frozen stencil (freeze()), per entry of nb_, and what it was frozen for
+  std::vector<double> fz_w_, fz_c_, fz_l_;
+  std::uint64_t frozen_build_ = ~std::uint64_t{0}, frozen_layout_ = ~std::uint64_t{0};
 };
 
 }  // namespace hywave::sph

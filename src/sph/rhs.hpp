@@ -61,6 +61,10 @@ class FastRhs {
   void evaluate(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
   std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
   std::size_t pairs() const { return nbr_.size(); }
+  // The candidate list (radius support + skin at the build): the neighbours of i are
+  // neighbours()[offsets()[i] .. offsets()[i + 1]).
+  const std::vector<std::size_t>& offsets() const { return offset_; }
+  const std::vector<std::uint32_t>& neighbours() const { return nbr_; }
   // mean number of neighbours within the kernel support at the last evaluate()
   double mean_neighbours() const { return mean_neighbours_; }
 

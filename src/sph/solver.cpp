@@ -23,6 +23,14 @@ RhsParams params_from(const SolverConfig& c) {
   return p;
 }
 
+// dual: the neighbour lists are rebuilt once per advection step, in which a particle moves
+// at most cfl_advection h + |a| dt_ad^2 / 2 <= (cfl_advection + 1/32) h; the ghosts' node
+// lists (cells support + skin wide) must reach that far.
+SolverConfig with_skin(SolverConfig c) {
+  if (c.scheme == Scheme::dual) c.skin_over_h = std::max(c.skin_over_h, c.cfl_advection + 0.05);
+  return c;
+}
+
 std::string describe(const Particles& P, std::size_t i) {
   std::ostringstream s;
   s << "particle id " << P.id[i] << " at (x, z) = (" << P.x[i] << ", " << P.z[i]
@@ -33,13 +41,19 @@ std::string describe(const Particles& P, std::size_t i) {
 }  // namespace
 
 Solver::Solver(const SolverConfig& config, Particles particles)
-    : cfg_(config),
+    : cfg_(with_skin(config)),
       K_(config.kernel, config.h()),
       prm_(params_from(config)),
       P_(std::move(particles)),
-      cells_(K_.support() + config.skin_over_h * config.h()) {
+      cells_(K_.support() + cfg_.skin_over_h * config.h()) {
   if (!(cfg_.dx > 0.0) || !(cfg_.h_over_dx > 0.0) || !(cfg_.c0 > 0.0) || !(cfg_.rho0 > 0.0))
     throw std::invalid_argument("sph::Solver: dx, h_over_dx, c0 and rho0 must be > 0");
+  if (cfg_.scheme == Scheme::dual &&
+      !(cfg_.cfl_advection > 0.0 && cfg_.cfl_advection <= 0.5 && cfg_.cfl_acoustic > 0.0 &&
+        cfg_.cfl_acoustic <= 1.0))
+    throw std::invalid_argument(
+        "sph::Solver: the dual scheme needs 0 < cfl_advection <= 0.5, 0 < cfl_acoustic <= 1");
+  if (!(cfg_.max_dt > 0.0)) throw std::invalid_argument("sph::Solver: max_dt must be > 0");
   if (!(cfg_.skin_over_h >= 0.0)) throw std::invalid_argument("sph::Solver: skin must be >= 0");
   rebuild_neighbours(false);  // queries (gauges at t = 0) before the first step
 }
@@ -61,7 +75,16 @@ void Solver::rebuild_neighbours(bool sort) {
     for (std::size_t k = 0; k < n && identity; ++k) identity = perm[k] == k;
     if (!identity) {
       const std::vector<std::size_t> order = perm;
+      const bool carry = D_layout_ == P_.layout && D_.du.size() == n;
       P_.permute(order);
+      if (carry) {  // the derivatives follow their particles (dual: the first kick's)
+        for (auto* a : {&D_.du, &D_.dw, &D_.drho}) {
+          scratch_.resize(n);
+          for (std::size_t k = 0; k < n; ++k) scratch_[k] = (*a)[order[k]];
+          a->swap(scratch_);
+        }
+        D_layout_ = P_.layout;
+      }
       for (auto& f : on_permute) f(order);
       cells_.build(P_.x.data(), P_.z.data(), n);
     }
@@ -71,6 +94,7 @@ void Solver::rebuild_neighbours(bool sort) {
   xb_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
   zb_.assign(P_.z.begin(), P_.z.end());
   layout_built_ = P_.layout;
+  lists_fresh_ = true;
   ++stats_.neighbour_builds;
 }
 
@@ -106,9 +130,29 @@ void Solver::evaluate(double t) {
   }
   ScopedTimer T(stats_.rhs);
   fast_.evaluate(P_, K_, prm_, D_);
+  D_layout_ = P_.layout;
+  ++stats_.rhs_evaluations;
 }
 
-double Solver::adaptive_dt(const Derivatives& D) const {
+void Solver::run_before_rhs() {
+  ScopedTimer T(stats_.hooks);
+  for (auto& f : before_rhs) f(P_, cells_, K_, t_);
+}
+
+// dual: the right-hand side with the advection step's frozen geometry
+void Solver::evaluate_frozen() {
+  {
+    ScopedTimer T(stats_.integration);
+    apply_equation_of_state();
+  }
+  run_before_rhs();
+  ScopedTimer T(stats_.rhs);
+  conf_.evaluate(P_, prm_, D_);
+  D_layout_ = P_.layout;
+  ++stats_.rhs_evaluations;
+}
+
+void Solver::max_speed_and_acceleration(const Derivatives& D, double& u, double& a) const {
   const std::size_t n = P_.size();
   double u2 = 0.0, a2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : u2, a2)
@@ -117,10 +161,38 @@ double Solver::adaptive_dt(const Derivatives& D) const {
     u2 = std::max(u2, P_.u[i] * P_.u[i] + P_.w[i] * P_.w[i]);
     a2 = std::max(a2, D.du[i] * D.du[i] + D.dw[i] * D.dw[i]);
   }
+  u = std::sqrt(u2);
+  a = std::sqrt(a2);
+}
+
+double Solver::adaptive_dt(const Derivatives& D) const {
+  double u, a;
+  max_speed_and_acceleration(D, u, a);
   const double h = cfg_.h();
-  double dt = cfg_.cfl * h / (cfg_.c0 + std::sqrt(u2));   // acoustic CFL
-  if (a2 > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2)));  // force bound
+  const double cfl = cfg_.scheme == Scheme::dual ? cfg_.cfl_acoustic : cfg_.cfl;
+  double dt = cfl * h / (cfg_.c0 + u);   // acoustic CFL
+  if (a > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / a));  // force bound
   return dt;
+}
+
+double Solver::advection_dt(const Derivatives& D) const {
+  double u, a;
+  max_speed_and_acceleration(D, u, a);
+  const double h = cfg_.h();
+  const double u_ref = cfg_.reference_speed > 0.0 ? cfg_.reference_speed : 0.1 * cfg_.c0;
+  double dt = cfg_.cfl_advection * h / std::max(u, u_ref);
+  if (a > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / a));  // force bound
+  // viscous bound: the artificial viscosity's nu = alpha h c0 / 8 (2D), dt <= h^2 / (8 nu)
+  if (cfg_.alpha > 0.0) dt = std::min(dt, h / (cfg_.alpha * cfg_.c0));
+  return dt;
+}
+
+void Solver::count_step() {
+  std::int64_t count = 0;
+  const std::size_t n = P_.size();
+  for (std::size_t i = 0; i < n; ++i) count += integrated(P_.kind[i]);
+  stats_.particle_steps += count;
+  ++stats_.steps;
 }
 
 // Monaghan (1989), J. Comput. Phys. 82:1, predictor-corrector (the variant of DualSPHysics'
@@ -130,7 +202,23 @@ double Solver::adaptive_dt(const Derivatives& D) const {
 //   final      phi^{n+1} = 2 phi^{n+1/2} - phi^n  (= phi^n + dt D(t^{n+1/2})),
 //              r^{n+1} = r^n + dt u^{n+1/2}
 // i.e. the explicit midpoint rule: second order, two RHS evaluations per step.
-double Solver::step() {
+double Solver::step(double t_stop) {
+  const double dt = cfg_.scheme == Scheme::dual ? step_dual(t_stop) : step_paper();
+  {
+    ScopedTimer T(stats_.hooks);
+    for (auto& f : after_step) f(*this, dt);
+  }
+  if (P_.layout != layout_built_) {
+    // a hook added or removed particles: the cell list must index the particles as they are
+    // now for the queries between steps (gauges, probes, the coupling's feedback); the next
+    // step finds the lists fresh, so this costs no extra rebuild
+    ScopedTimer T(stats_.neighbours);
+    rebuild_neighbours(false);
+  }
+  return dt;
+}
+
+double Solver::step_paper() {
   {
     // Rebuilt only when stale (about every skin / (2 max|u| dt) steps); particles are
     // reordered by cell at a rebuild at most every sort_every steps.
@@ -143,7 +231,7 @@ double Solver::step() {
   double dt;
   {
     ScopedTimer T(stats_.integration);
-    dt = cfg_.fixed_dt > 0.0 ? cfg_.fixed_dt : adaptive_dt(D_);
+    dt = cfg_.fixed_dt > 0.0 ? cfg_.fixed_dt : std::min(adaptive_dt(D_), cfg_.max_dt);
     x0_.assign(P_.x.begin(), P_.x.end());
     z0_.assign(P_.z.begin(), P_.z.end());
     u0_.assign(P_.u.begin(), P_.u.end());
@@ -178,23 +266,128 @@ double Solver::step() {
     check(dt);
     apply_equation_of_state();
   }
-  std::int64_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) count += integrated(P_.kind[i]);
-  stats_.particle_steps += count;
-  ++stats_.steps;
+  lists_fresh_ = false;
+  count_step();
+  ++stats_.substeps;
   stats_.mean_neighbours = fast_.mean_neighbours();
+  return dt;
+}
+
+// Dual-criteria time stepping. One advection step:
+//   1. the cell and neighbour lists at r^n (every advection step: the particles move up to
+//      about cfl_advection h in one), the frozen Configuration from them;
+//   2. dt_ad and dt_ac from |u|max and |a|max (SolverConfig), N sub-steps of dt_ad / N;
+//   3. per sub-step, the Stormer-Verlet leapfrog of the acoustic pair (rho, u) (as in
+//      SPHinXsys' two half-steps), with one right-hand side split in two passes:
+//        rho^{k+1/2} = rho^k + dt/2 D^k,    r^{k+1/2} = r^k + dt/2 u^k,   p from (P5)
+//        before_rhs hooks (ghosts); momentum(): a at rho^{k+1/2} (viscosity at u^k)
+//        u^{k+1}     = u^k + dt a,          r^{k+1} = r^{k+1/2} + dt/2 u^{k+1}
+//        before_rhs hooks; continuity(): D^{k+1} at u^{k+1}, rho^{k+1/2}
+//        rho^{k+1}   = rho^{k+1/2} + dt/2 D^{k+1}
+//      For the linear acoustic system this is symplectic (stable to omega dt < 2); the
+//      predictor-corrector's midpoint rule is not. D^0: the last sub-step's (it follows
+//      a reordering), or evaluated afresh when particles were added or removed;
+//   4. checks, p, then the after_step hooks (in step()) once, with dt_ad.
+double Solver::step_dual(double t_stop) {
+  {
+    ScopedTimer T(stats_.neighbours);
+    const bool sort = cfg_.sort_every > 0 && stats_.steps - last_sort_step_ >= cfg_.sort_every;
+    if (!lists_fresh_ || sort || P_.layout != layout_built_) rebuild_neighbours(sort);
+  }
+  {
+    ScopedTimer T(stats_.rhs);
+    conf_.form(P_, K_, prm_, fast_);
+  }
   {
     ScopedTimer T(stats_.hooks);
-    for (auto& f : after_step) f(*this, dt);
+    for (auto& f : on_configure) f(P_, cells_, K_);
   }
-  if (P_.layout != layout_built_) {
-    // a hook added or removed particles: the cell list must index the particles as they are
-    // now for the queries between steps (gauges, probes, the coupling's feedback); the next
-    // step finds the lists fresh, so this costs no extra rebuild
-    ScopedTimer T(stats_.neighbours);
-    rebuild_neighbours(false);
+  const std::size_t n = P_.size();
+  if (D_layout_ != P_.layout || D_.du.size() != n) evaluate_frozen();
+  double dt_ad, dt;
+  long substeps;
+  {
+    ScopedTimer T(stats_.integration);
+    dt_ad = std::min(advection_dt(D_), cfg_.max_dt);
+    const double left = t_stop - t_;
+    if (std::isfinite(left) && left > 1e-9 * dt_ad)
+      dt_ad = left / std::ceil(left / dt_ad * (1.0 - 1e-12));
+    if (cfg_.fixed_dt > 0.0) {
+      substeps = std::max(1L, static_cast<long>(std::floor(dt_ad / cfg_.fixed_dt + 1e-9)));
+      dt = cfg_.fixed_dt;
+      dt_ad = substeps * dt;
+    } else {
+      const double dt_ac = adaptive_dt(D_);
+      substeps = std::max(1L, static_cast<long>(std::ceil(dt_ad / dt_ac - 1e-9)));
+      dt = dt_ad / substeps;
+    }
   }
-  return dt;
+  lists_fresh_ = false;
+  const double t0 = t_;
+  const double hdt = 0.5 * dt;
+  double* __restrict x = P_.x.data();
+  double* __restrict z = P_.z.data();
+  double* __restrict u = P_.u.data();
+  double* __restrict w = P_.w.data();
+  double* __restrict rho = P_.rho.data();
+  for (long k = 0; k < substeps; ++k) {
+    {
+      ScopedTimer T(stats_.integration);
+      const double* __restrict drho = D_.drho.data();
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!integrated(P_.kind[i])) continue;
+        rho[i] += hdt * drho[i];  // rho^{k+1/2}
+        x[i] += hdt * u[i];
+        z[i] += hdt * w[i];
+      }
+      apply_equation_of_state();
+    }
+    t_ = t0 + (k + 0.5) * dt;
+    run_before_rhs();
+    {
+      ScopedTimer T(stats_.rhs);
+      conf_.momentum(P_, prm_, D_);
+    }
+    {
+      ScopedTimer T(stats_.integration);
+      const double* __restrict du = D_.du.data();
+      const double* __restrict dw = D_.dw.data();
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!integrated(P_.kind[i])) continue;
+        u[i] += dt * du[i];  // u^{k+1}
+        w[i] += dt * dw[i];
+        x[i] += hdt * u[i];
+        z[i] += hdt * w[i];
+      }
+    }
+    t_ = t0 + (k + 1) * dt;
+    run_before_rhs();
+    {
+      ScopedTimer T(stats_.rhs);
+      conf_.continuity(P_, prm_, D_);
+    }
+    {
+      ScopedTimer T(stats_.integration);
+      const double* __restrict drho = D_.drho.data();
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        if (integrated(P_.kind[i])) rho[i] += hdt * drho[i];  // rho^{k+1}
+    }
+    D_layout_ = P_.layout;
+    ++stats_.rhs_evaluations;
+    ++stats_.substeps;
+  }
+  {
+    ScopedTimer T(stats_.integration);
+    t_ = t0 + dt_ad;
+    check(dt);
+    apply_equation_of_state();
+  }
+  count_step();
+  stats_.mean_neighbours = conf_.mean_neighbours();
+  return dt_ad;
 }
 
 void Solver::check(double dt) const {

@@ -27,13 +27,27 @@
 
 #include "core/timer.hpp"
 #include "sph/cell_list.hpp"
+#include "sph/configuration.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 #include "sph/rhs.hpp"
 
 namespace hywave::sph {
 
+// How a step advances the particles:
+//   paper: Monaghan's predictor-corrector (P5) at the acoustic dt, every quantity
+//          re-evaluated at both stages (two right-hand sides per step);
+//   dual:  dual-criteria time stepping (Zhang, Rezavand & Hu 2020): one advection step
+//          dt_ad = min(cfl_advection h / max(|u|max, U_ref), 0.25 sqrt(h / |a|max),
+//          h / (alpha c0)) forms the neighbour list and the frozen Configuration once;
+//          N = ceil(dt_ad / dt_ac) acoustic sub-steps of dt_ad / N, dt_ac =
+//          cfl_acoustic h / (c0 + |u|max) (and the force bound), each a kick-drift-kick
+//          leapfrog with one right-hand side (Springel 2005, GADGET-2 §5: the
+//          velocity-dependent terms at the predicted u^n + dt a^n).
+enum class Scheme { paper, dual };
+
 struct SolverConfig {
+  Scheme scheme = Scheme::paper;
   double dx = 0.01;            // initial particle spacing [m]
   double h_over_dx = 1.33;     // smoothing length h = h_over_dx dx
   KernelType kernel = KernelType::gaussian;
@@ -42,9 +56,18 @@ struct SolverConfig {
   double gx = 0.0, gz = -9.81; // gravity [m/s^2]
   double delta = 0.1;          // delta-SPH coefficient
   double alpha = 0.01;         // artificial viscosity coefficient
-  double cfl = 0.25;           // dt <= cfl h / (c0 + max|u|)
-  double fixed_dt = 0.0;       // > 0: use this dt instead of the adaptive one
-  double skin_over_h = 0.1;    // neighbour-list skin (radius = support + skin)
+  double cfl = 0.25;           // paper: dt <= cfl h / (c0 + max|u|)
+  double cfl_advection = 0.25; // dual: particles move at most about this times h per
+                               // advection step, over which the geometry is frozen
+  double cfl_acoustic = 0.6;   // dual: the acoustic sub-step
+  double reference_speed = 0;  // dual: U_ref [m/s] (<= 0: c0 / 10, the speed c0 was
+                               // chosen for), bounds dt_ad when the flow is slower
+  double fixed_dt = 0.0;       // > 0: use this dt (dual: the sub-step) instead of the
+                               // adaptive one
+  double max_dt = std::numeric_limits<double>::infinity();  // cap of a step's dt (dual:
+                               // of the advection step), e.g. a coupled FNPF's stable dt
+  double skin_over_h = 0.1;    // neighbour-list skin (radius = support + skin); dual
+                               // takes at least the advection step's reach (0.3 h)
   double renorm_lambda_min = 0.2;
   int sort_every = 10;         // reorder particles by cell every n steps (memory locality;
                                // particles move < 0.1 h per step); 0: never
@@ -58,12 +81,14 @@ struct SolverConfig {
 
 struct SolverStats {
   Stopwatch neighbours;   // cell sort, cell list, neighbour list
-  Stopwatch rhs;          // both right-hand-side evaluations
+  Stopwatch rhs;          // right-hand-side evaluations (dual: and forming the configuration)
   Stopwatch integration;  // predictor, corrector, dt, checks, equation of state
   Stopwatch hooks;        // before_rhs and after_step hooks
   std::int64_t steps = 0;
   std::int64_t particle_steps = 0;  // sum over steps of the integrated particles
   std::int64_t neighbour_builds = 0;  // cell + neighbour list builds (only when stale)
+  std::int64_t rhs_evaluations = 0;   // right-hand sides (paper: 2 per step)
+  std::int64_t substeps = 0;          // dual: acoustic sub-steps (paper: = steps)
   double mean_neighbours = 0.0;     // at the last step (within the kernel support)
 };
 
@@ -72,11 +97,14 @@ class Solver {
   using BeforeRhs = std::function<void(Particles&, const CellList&, const Kernel&, double t)>;
   using AfterStep = std::function<void(Solver&, double dt)>;
   using OnPermute = std::function<void(const std::vector<std::size_t>& perm)>;
+  using OnConfigure = std::function<void(const Particles&, const CellList&, const Kernel&)>;
 
   Solver(const SolverConfig& config, Particles particles = {});
 
-  // Advances one step; returns the dt used. Throws UnstableError on NaN or escape.
-  double step();
+  // Advances one step (dual: one advection step); returns the dt used. Throws
+  // UnstableError on NaN or escape. dual: the step does not pass t_stop (the advection
+  // steps up to it are made equal), so that outputs fall on their times; paper: ignored.
+  double step(double t_stop = std::numeric_limits<double>::infinity());
   double time() const { return t_; }
   void set_time(double t) { t_ = t; }
 
@@ -86,22 +114,35 @@ class Solver {
   const Kernel& kernel() const { return K_; }
   const RhsParams& rhs_params() const { return prm_; }
   const CellList& cells() const { return cells_; }
-  // Derivatives of the last RHS evaluation (t + dt/2 of the last step).
+  // Derivatives of the last RHS evaluation (paper: t + dt/2 of the last step; dual: the
+  // end of the last sub-step).
   const Derivatives& derivatives() const { return D_; }
   const SolverStats& stats() const { return stats_; }
   // p = c0^2 (rho - rho0) for the integrated particles (P5)
   void apply_equation_of_state();
-  // The dt the adaptive rule gives for the given derivatives (ignores fixed_dt).
+  // The dt the adaptive rule gives for the given derivatives (ignores fixed_dt; dual:
+  // the acoustic sub-step).
   double adaptive_dt(const Derivatives& D) const;
+  // dual: the advection step's dt for the given derivatives (before max_dt).
+  double advection_dt(const Derivatives& D) const;
 
   std::vector<BeforeRhs> before_rhs;  // called before every RHS evaluation
   std::vector<AfterStep> after_step;  // called at the end of every step
   std::vector<OnPermute> on_permute;  // told when particles are reordered
+  // dual: called once per advection step, after the configuration is formed at r^n, for
+  // the boundary modules to freeze their own stencils (the ghosts')
+  std::vector<OnConfigure> on_configure;
 
  private:
+  double step_paper();
+  double step_dual(double t_stop);
   void rebuild_neighbours(bool sort);
   bool neighbours_stale() const;
   void evaluate(double t);
+  void evaluate_frozen();
+  void run_before_rhs();
+  void max_speed_and_acceleration(const Derivatives& D, double& u, double& a) const;
+  void count_step();
   void check(double dt) const;
   SolverConfig cfg_;
   Kernel K_;
@@ -109,7 +150,11 @@ class Solver {
   Particles P_;
   CellList cells_;
   FastRhs fast_;
+  Configuration conf_;  // dual: the frozen geometry of the advection step
   Derivatives D_;
+  std::uint64_t D_layout_ = ~std::uint64_t{0};  // P_.layout D_ was evaluated for
+  bool lists_fresh_ = false;  // the lists were built at the particles' current positions
+  std::vector<double> scratch_;  // for reordering the derivatives
   std::vector<double> xb_, zb_;                   // positions at the neighbour-list build
   std::vector<double> x0_, z0_, u0_, w0_, rho0_;  // state at t^n
   double t_ = 0.0;

@@ -1,0 +1,199 @@
+// The frozen configuration (configuration.hpp). The sums are those of rhs_fast.cpp with
+// the pair geometry read from the cache instead of recomputed:
+//   gradW_ij V_j = -fv r_ji,  Psi_ij.gradW_ij V_j = -fv [2 (rho_j - rho_i)
+//                                                     - (<grad rho>_i + <grad rho>_j).r_ji]
+#include "sph/configuration.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hywave::sph {
+
+void Configuration::form(const Particles& P, const Kernel& K, const RhsParams& prm,
+                         const FastRhs& pairs) {
+  if (pairs.size() != P.size()) throw std::logic_error("Configuration::form: stale pair list");
+  if (K.type() == KernelType::gaussian)
+    form_t<KernelType::gaussian>(P, K, prm, pairs);
+  else
+    form_t<KernelType::wendland_c2>(P, K, prm, pairs);
+}
+
+template <KernelType T>
+void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams& prm,
+                           const FastRhs& pairs) {
+  const std::size_t n = P.size();
+  const double* __restrict x = P.x.data();
+  const double* __restrict z = P.z.data();
+  const std::size_t* __restrict coff = pairs.offsets().data();
+  const std::uint32_t* __restrict cnb = pairs.neighbours().data();
+  const double r2_max = K.support2();
+  off_.resize(n + 1);
+  lxx_.resize(n);
+  lxz_.resize(n);
+  lzz_.resize(n);
+  lambda_.resize(n);
+  off_[0] = 0;
+#pragma omp parallel
+  {
+    // the pairs within the support, counted per particle, then placed
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = x[i], zi = z[i];
+      std::size_t c = 0;
+#pragma omp simd reduction(+ : c)
+      for (std::size_t k = coff[i]; k < coff[i + 1]; ++k) {
+        const std::uint32_t j = cnb[k];
+        const double dx = x[j] - xi, dz = z[j] - zi;
+        c += (dx * dx + dz * dz < r2_max);
+      }
+      off_[i + 1] = c;
+    }
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) off_[i + 1] += off_[i];
+      const std::size_t np = off_[n];
+      // capacity is kept between advection steps: no allocation in the steady state
+      j_.resize(np);
+      fv_.resize(np);
+      rx_.resize(np);
+      rz_.resize(np);
+      fvr2_.resize(np);
+    }
+    std::uint32_t* __restrict jj = j_.data();
+    real* __restrict fv = fv_.data();
+    real* __restrict rx = rx_.data();
+    real* __restrict rz = rz_.data();
+    real* __restrict fvr2 = fvr2_.data();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = x[i], zi = z[i];
+      double bxx = 0.0, bxz = 0.0, bzz = 0.0;
+      std::size_t q = off_[i];
+      for (std::size_t k = coff[i]; k < coff[i + 1]; ++k) {
+        const std::uint32_t j = cnb[k];
+        const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
+        if (!(r2 < r2_max)) continue;
+        const double f = K.template F_of<T>(r2) * (P.m[j] / P.rho[j]);
+        jj[q] = j;
+        fv[q] = static_cast<real>(f);
+        rx[q] = static_cast<real>(dx);
+        rz[q] = static_cast<real>(dz);
+        fvr2[q] = static_cast<real>(f / r2);
+        ++q;
+        bxx -= f * dx * dx;
+        bxz -= f * dx * dz;
+        bzz -= f * dz * dz;
+      }
+      const double mean = 0.5 * (bxx + bzz), half = 0.5 * (bxx - bzz);
+      const double lambda = mean - std::sqrt(half * half + bxz * bxz);
+      lambda_[i] = lambda;
+      if (lambda >= prm.renorm_lambda_min) {  // L = B^-1
+        const double inv_det = 1.0 / (bxx * bzz - bxz * bxz);
+        lxx_[i] = bzz * inv_det;
+        lxz_[i] = -bxz * inv_det;
+        lzz_[i] = bxx * inv_det;
+      } else {  // ill-conditioned: L = I
+        lxx_[i] = 1.0;
+        lxz_[i] = 0.0;
+        lzz_[i] = 1.0;
+      }
+    }
+  }
+}
+
+void Configuration::evaluate(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+  momentum(P, prm, D);
+  continuity(P, prm, D);
+}
+
+void Configuration::momentum(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+  const std::size_t n = P.size();
+  if (size() != n) throw std::logic_error("Configuration: formed for other particles");
+  D.resize(n);
+  const double* __restrict u = P.u.data();
+  const double* __restrict w = P.w.data();
+  const double* __restrict rho = P.rho.data();
+  const double* __restrict p = P.p.data();
+  const std::size_t* __restrict off = off_.data();
+  const std::uint32_t* __restrict nb = j_.data();
+  const real* __restrict fv = fv_.data();
+  const real* __restrict rx = rx_.data();
+  const real* __restrict rz = rz_.data();
+  const real* __restrict fvr2 = fvr2_.data();
+  double* __restrict gx = D.grad_rho_x.data();
+  double* __restrict gz = D.grad_rho_z.data();
+  const double alpha_hc = prm.alpha * prm.h * prm.c0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    // <grad rho>_i^L = L_i sum_j (rho_j - rho_i) gradW_ij V_j, every particle
+    const double ui = u[i], wi = w[i], rhoi = rho[i], pi = p[i];
+    double sx = 0.0, sz = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;
+    const std::size_t k0 = off[i], k1 = off[i + 1];
+    if (integrated(P.kind[i])) {
+#pragma omp simd reduction(+ : sx, sz, px, pz, vx, vz)
+      for (std::size_t k = k0; k < k1; ++k) {
+        const std::uint32_t j = nb[k];
+        const double dx = rx[k], dz = rz[k], f = fv[k];
+        const double fr = f * (rho[j] - rhoi);
+        sx -= fr * dx;
+        sz -= fr * dz;
+        const double fp = f * (p[j] + pi);
+        px += fp * dx;
+        pz += fp * dz;
+        const double fpi = double(fvr2[k]) * ((u[j] - ui) * dx + (w[j] - wi) * dz);
+        vx += fpi * dx;
+        vz += fpi * dz;
+      }
+      const double inv_rho = 1.0 / rhoi;
+      D.du[i] = px * inv_rho - alpha_hc * prm.rho0 * inv_rho * vx + prm.gx;
+      D.dw[i] = pz * inv_rho - alpha_hc * prm.rho0 * inv_rho * vz + prm.gz;
+    } else {
+#pragma omp simd reduction(+ : sx, sz)
+      for (std::size_t k = k0; k < k1; ++k) {
+        const double fr = double(fv[k]) * (rho[nb[k]] - rhoi);
+        sx -= fr * double(rx[k]);
+        sz -= fr * double(rz[k]);
+      }
+      D.du[i] = D.dw[i] = 0.0;
+    }
+    gx[i] = lxx_[i] * sx + lxz_[i] * sz;
+    gz[i] = lxz_[i] * sx + lzz_[i] * sz;
+    D.lambda[i] = lambda_[i];
+  }
+}
+
+void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+  const std::size_t n = P.size();
+  if (size() != n || D.grad_rho_x.size() != n)
+    throw std::logic_error("Configuration: formed for other particles");
+  const double* __restrict u = P.u.data();
+  const double* __restrict w = P.w.data();
+  const double* __restrict rho = P.rho.data();
+  const std::size_t* __restrict off = off_.data();
+  const std::uint32_t* __restrict nb = j_.data();
+  const real* __restrict fv = fv_.data();
+  const real* __restrict rx = rx_.data();
+  const real* __restrict rz = rz_.data();
+  const double* __restrict gx = D.grad_rho_x.data();
+  const double* __restrict gz = D.grad_rho_z.data();
+  const double delta_hc = prm.delta * prm.h * prm.c0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!integrated(P.kind[i])) {
+      D.drho[i] = 0.0;
+      continue;
+    }
+    const double ui = u[i], wi = w[i], rhoi = rho[i], gxi = gx[i], gzi = gz[i];
+    double continuity = 0.0, diffusion = 0.0;
+#pragma omp simd reduction(+ : continuity, diffusion)
+    for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::uint32_t j = nb[k];
+      const double dx = rx[k], dz = rz[k], f = fv[k];
+      continuity += f * ((u[j] - ui) * dx + (w[j] - wi) * dz);
+      diffusion += f * (2.0 * (rho[j] - rhoi) - ((gxi + gx[j]) * dx + (gzi + gz[j]) * dz));
+    }
+    D.drho[i] = rhoi * continuity - delta_hc * diffusion;
+  }
+}
+
+}  // namespace hywave::sph

@@ -1,0 +1,54 @@
+#pragma once
+// The frozen configuration of the dual-criteria scheme (Zhang, Rezavand & Hu 2020,
+// J. Comput. Phys. 404:109135; docs/theory.md, "Dual-criteria time stepping").
+// Formed once per advection step from the neighbour list at the positions r^n:
+//   the pairs within the kernel support (the skin's are dropped), and per pair
+//     fv_ij = F(r_ij) V_j  (<= 0),  r_ji = r_j - r_i,  fv_ij / |r_ji|^2,
+//   per particle the renormalisation L_i (B_i^-1, or I where lambda_i < lambda_min)
+//   and lambda_i.
+// Every acoustic sub-step of that advection step evaluates the delta-SPH right-hand side
+// of rhs.hpp with this geometry in two pair passes that read only the cache: momentum()
+// (pressure, viscosity and the density gradient <grad rho>^L, from rho^{k+1/2}) and, once
+// the velocities are kicked, continuity() (with the delta-term, from u^{k+1}). At the moment of forming,
+// evaluate() gives FastRhs's derivatives to the cache's float rounding (tests).
+// The pair data are float: the sums accumulate in double, and the dam break's front, the
+// hydrostatic tank's bed pressure and the standing wave agree with a double cache
+// (docs/performance.md); positions stay double.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+#include "sph/rhs.hpp"
+
+namespace hywave::sph {
+
+class Configuration {
+ public:
+  using real = float;
+  // pairs: a candidate list (FastRhs) built on P's current positions.
+  void form(const Particles& P, const Kernel& K, const RhsParams& prm, const FastRhs& pairs);
+  // The right-hand side at the current rho, p, u, w with the geometry of form(): momentum()
+  // then continuity(). Fills every entry of D.
+  void evaluate(const Particles& P, const RhsParams& prm, Derivatives& D) const;
+  // <grad rho>^L and lambda for every particle, du/dt and dw/dt for the integrated ones (0
+  // for the others): reads rho, p, u, w.
+  void momentum(const Particles& P, const RhsParams& prm, Derivatives& D) const;
+  // drho/dt for the integrated particles (0 for the others): reads rho, u, w and the
+  // <grad rho>^L that momentum() left in D.
+  void continuity(const Particles& P, const RhsParams& prm, Derivatives& D) const;
+  std::size_t size() const { return off_.empty() ? 0 : off_.size() - 1; }
+  std::size_t pairs() const { return j_.size(); }
+  double mean_neighbours() const { return size() ? double(pairs()) / double(size()) : 0.0; }
+
+ private:
+  template <KernelType T>
+  void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const FastRhs& pairs);
+  std::vector<std::size_t> off_;          // CSR offsets (n + 1)
+  std::vector<std::uint32_t> j_;          // neighbours within the support
+  std::vector<real> fv_, rx_, rz_, fvr2_;  // per pair, see above
+  std::vector<double> lxx_, lxz_, lzz_, lambda_;  // per particle
+};
+
+}  // namespace hywave::sph
