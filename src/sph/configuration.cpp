@@ -4,28 +4,34 @@
 //                                                     - (<grad rho>_i + <grad rho>_j).r_ji]
 #include "sph/configuration.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace hywave::sph {
 
 void Configuration::form(const Particles& P, const Kernel& K, const RhsParams& prm,
-                         const FastRhs& pairs) {
-  if (pairs.size() != P.size()) throw std::logic_error("Configuration::form: stale pair list");
+                         const CellList& cells) {
+  if (cells.cell() < K.support()) throw std::logic_error("Configuration::form: cells too small");
   if (K.type() == KernelType::gaussian)
-    form_t<KernelType::gaussian>(P, K, prm, pairs);
+    form_t<KernelType::gaussian>(P, K, prm, cells);
   else
-    form_t<KernelType::wendland_c2>(P, K, prm, pairs);
+    form_t<KernelType::wendland_c2>(P, K, prm, cells);
 }
 
+// One scan of the 3 x 3 cells around each particle: each thread appends the pairs of its
+// contiguous block of i to its own buffers (kept between advection steps), then copies
+// them to their place (the same cache for any thread count).
 template <KernelType T>
 void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams& prm,
-                           const FastRhs& pairs) {
+                           const CellList& cells) {
   const std::size_t n = P.size();
+  if (n >= (std::size_t(1) << 32)) throw std::invalid_argument("Configuration: too many particles");
   const double* __restrict x = P.x.data();
   const double* __restrict z = P.z.data();
-  const std::size_t* __restrict coff = pairs.offsets().data();
-  const std::uint32_t* __restrict cnb = pairs.neighbours().data();
+  const std::size_t* __restrict ord = cells.order().data();
   const double r2_max = K.support2();
   off_.resize(n + 1);
   lxx_.resize(n);
@@ -33,57 +39,35 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
   lzz_.resize(n);
   lambda_.resize(n);
   off_[0] = 0;
+  local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
   {
-    // the pairs within the support, counted per particle, then placed
-#pragma omp for schedule(static)
+    Buffer& b = local_[static_cast<std::size_t>(omp_get_thread_num())];
+    b.clear();
+    std::size_t i_begin = n;
+#pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
-      const double xi = x[i], zi = z[i];
-      std::size_t c = 0;
-#pragma omp simd reduction(+ : c)
-      for (std::size_t k = coff[i]; k < coff[i + 1]; ++k) {
-        const std::uint32_t j = cnb[k];
-        const double dx = x[j] - xi, dz = z[j] - zi;
-        c += (dx * dx + dz * dz < r2_max);
-      }
-      off_[i + 1] = c;
-    }
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < n; ++i) off_[i + 1] += off_[i];
-      const std::size_t np = off_[n];
-      // capacity is kept between advection steps: no allocation in the steady state
-      j_.resize(np);
-      fv_.resize(np);
-      rx_.resize(np);
-      rz_.resize(np);
-      fvr2_.resize(np);
-    }
-    std::uint32_t* __restrict jj = j_.data();
-    real* __restrict fv = fv_.data();
-    real* __restrict rx = rx_.data();
-    real* __restrict rz = rz_.data();
-    real* __restrict fvr2 = fvr2_.data();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+      if (i_begin == n) i_begin = i;
       const double xi = x[i], zi = z[i];
       double bxx = 0.0, bxz = 0.0, bzz = 0.0;
-      std::size_t q = off_[i];
-      for (std::size_t k = coff[i]; k < coff[i + 1]; ++k) {
-        const std::uint32_t j = cnb[k];
-        const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
-        if (!(r2 < r2_max)) continue;
-        const double f = K.template F_of<T>(r2) * (P.m[j] / P.rho[j]);
-        jj[q] = j;
-        fv[q] = static_cast<real>(f);
-        rx[q] = static_cast<real>(dx);
-        rz[q] = static_cast<real>(dz);
-        fvr2[q] = static_cast<real>(f / r2);
-        ++q;
-        bxx -= f * dx * dx;
-        bxz -= f * dx * dz;
-        bzz -= f * dz * dz;
-      }
+      const std::size_t before = b.j.size();
+      cells.for_each_near_row(xi, zi, [&](std::size_t k0, std::size_t k1) {
+        for (std::size_t k = k0; k < k1; ++k) {
+          const std::size_t j = ord[k];
+          const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
+          if (!(r2 < r2_max) || j == i) continue;
+          const double f = K.template F_of<T>(r2) * (P.m[j] / P.rho[j]);
+          b.j.push_back(static_cast<std::uint32_t>(j));
+          b.fv.push_back(static_cast<real>(f));
+          b.rx.push_back(static_cast<real>(dx));
+          b.rz.push_back(static_cast<real>(dz));
+          b.fvr2.push_back(static_cast<real>(f / r2));
+          bxx -= f * dx * dx;
+          bxz -= f * dx * dz;
+          bzz -= f * dz * dz;
+        }
+      });
+      off_[i + 1] = b.j.size() - before;
       const double mean = 0.5 * (bxx + bzz), half = 0.5 * (bxx - bzz);
       const double lambda = mean - std::sqrt(half * half + bxz * bxz);
       lambda_[i] = lambda;
@@ -97,6 +81,26 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
         lxz_[i] = 0.0;
         lzz_[i] = 1.0;
       }
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) off_[i + 1] += off_[i];
+      const std::size_t np = off_[n];
+      // capacity is kept between advection steps: no allocation in the steady state
+      j_.resize(np);
+      fv_.resize(np);
+      rx_.resize(np);
+      rz_.resize(np);
+      fvr2_.resize(np);
+    }
+    if (i_begin < n) {
+      const std::size_t o = off_[i_begin];
+      std::copy(b.j.begin(), b.j.end(), j_.begin() + o);
+      std::copy(b.fv.begin(), b.fv.end(), fv_.begin() + o);
+      std::copy(b.rx.begin(), b.rx.end(), rx_.begin() + o);
+      std::copy(b.rz.begin(), b.rz.end(), rz_.begin() + o);
+      std::copy(b.fvr2.begin(), b.fvr2.end(), fvr2_.begin() + o);
     }
   }
 }

@@ -2,7 +2,7 @@
 // The frozen configuration of the dual-criteria scheme (Zhang, Rezavand & Hu 2020,
 // J. Comput. Phys. 404:109135; docs/theory.md, "Dual-criteria time stepping").
 // Formed once per advection step from the neighbour list at the positions r^n:
-//   the pairs within the kernel support (the skin's are dropped), and per pair
+//   the pairs within the kernel support (one scan of the cell list), and per pair
 //     fv_ij = F(r_ij) V_j  (<= 0),  r_ji = r_j - r_i,  fv_ij / |r_ji|^2,
 //   per particle the renormalisation L_i (B_i^-1, or I where lambda_i < lambda_min)
 //   and lambda_i.
@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 #include "sph/rhs.hpp"
@@ -27,8 +28,8 @@ namespace hywave::sph {
 class Configuration {
  public:
   using real = float;
-  // pairs: a candidate list (FastRhs) built on P's current positions.
-  void form(const Particles& P, const Kernel& K, const RhsParams& prm, const FastRhs& pairs);
+  // cells: built on P's current positions, cells at least the kernel support wide.
+  void form(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells);
   // The right-hand side at the current rho, p, u, w with the geometry of form(): momentum()
   // then continuity(). Fills every entry of D.
   void evaluate(const Particles& P, const RhsParams& prm, Derivatives& D) const;
@@ -44,7 +45,13 @@ class Configuration {
 
  private:
   template <KernelType T>
-  void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const FastRhs& pairs);
+  void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells);
+  struct Buffer {  // one thread's pairs during form()
+    std::vector<std::uint32_t> j;
+    std::vector<real> fv, rx, rz, fvr2;
+    void clear() { j.clear(), fv.clear(), rx.clear(), rz.clear(), fvr2.clear(); }
+  };
+  std::vector<Buffer> local_;
   std::vector<std::size_t> off_;          // CSR offsets (n + 1)
   std::vector<std::uint32_t> j_;          // neighbours within the support
   std::vector<real> fv_, rx_, rz_, fvr2_;  // per pair, see above

@@ -159,28 +159,52 @@ void GhostBoundary::freeze(const Particles& P, const CellList& cells, const Kern
 // g.(r_j - r_node) and the normal-velocity carry factor 1 - d_node / d_j.
 template <KernelType T>
 void GhostBoundary::freeze_t(const Particles& P, const CellList& cells, const Kernel& K) {
-  if (cells.build_stamp() != nb_build_ || P.layout != nb_layout_) build_node_lists(P, cells);
   const std::size_t n = P.size();
   const double sup2 = K.support() * K.support();
-  fz_w_.resize(nb_.size());
-  fz_c_.resize(nb_.size());
-  fz_l_.resize(nb_.size());
+  if (cells.cell() < K.support()) throw std::logic_error("GhostBoundary::freeze: cells too small");
+  fz_slot_.assign(n, -1);
+  std::size_t ng = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::ghost) fz_slot_[i] = static_cast<std::int64_t>(ng++);
+  fz_start_.assign(ng + 1, 0);
+  // the water within the support of each node: counted, then placed
+  auto scan = [&](std::size_t i, auto&& emit) {
+    const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
+    const double xn = node_x_[g] + (on_left_wall_[g] ? left_shift_ : 0.0), zn = node_z_[g];
+    cells.for_each_near(xn, zn, [&](std::size_t j) {
+      if (!is_water(P.kind[j])) return;
+      const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
+      if (r2 < sup2) emit(j, dxj, dzj, r2);
+    });
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != Kind::ghost) continue;
+    if (fz_slot_[i] < 0) continue;
+    std::uint32_t c = 0;
+    scan(i, [&](std::size_t, double, double, double) { ++c; });
+    fz_start_[static_cast<std::size_t>(fz_slot_[i]) + 1] = c;
+  }
+  for (std::size_t s = 0; s < ng; ++s) fz_start_[s + 1] += fz_start_[s];
+  const std::size_t np = fz_start_[ng];
+  fz_j_.resize(np);
+  fz_w_.resize(np);
+  fz_c_.resize(np);
+  fz_l_.resize(np);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fz_slot_[i] < 0) continue;
     const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
     const double xn = node_x_[g] + (on_left_wall_[g] ? left_shift_ : 0.0), zn = node_z_[g];
     const double d_node = 0.5 * std::hypot(P.x[i] - xn, P.z[i] - zn);
-    const std::size_t s = static_cast<std::size_t>(slot_[i]);
-    for (std::size_t k = nb_start_[s]; k < nb_start_[s + 1]; ++k) {
-      const std::size_t j = nb_[k];
-      const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
-      const bool in = is_water(P.kind[j]) && r2 < sup2;
-      fz_w_[k] = in ? K.W_of<T>(r2) * P.m[j] / P.rho[j] : 0.0;
+    std::size_t k = fz_start_[static_cast<std::size_t>(fz_slot_[i])];
+    scan(i, [&](std::size_t j, double dxj, double dzj, double r2) {
+      fz_j_[k] = static_cast<std::uint32_t>(j);
+      fz_w_[k] = K.W_of<T>(r2) * P.m[j] / P.rho[j];
       fz_c_[k] = s_.gx * dxj + s_.gz * dzj;
       const double d_j = std::max(d_node + dxj * nx_[g] + dzj * nz_[g], 0.25 * s_.dx);
       fz_l_[k] = 1.0 - d_node / d_j;
-    }
+      ++k;
+    });
   }
   frozen_build_ = cells.build_stamp();
   frozen_layout_ = P.layout;
@@ -233,7 +257,11 @@ void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) 
 template <KernelType T, bool MLS, bool FROZEN>
 void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& K) {
   static_assert(!(MLS && FROZEN), "the frozen stencil is Shepard's");
-  if (cells.build_stamp() != nb_build_ || P.layout != nb_layout_) build_node_lists(P, cells);
+  if (!FROZEN && (cells.build_stamp() != nb_build_ || P.layout != nb_layout_))
+    build_node_lists(P, cells);
+  const std::int64_t* slot = FROZEN ? fz_slot_.data() : slot_.data();
+  const std::uint32_t* start = FROZEN ? fz_start_.data() : nb_start_.data();
+  const std::uint32_t* list = FROZEN ? fz_j_.data() : nb_.data();
   const std::size_t n = P.size();
   const double sup2 = K.support() * K.support(), h = K.h();
   const double gx = s_.gx, gz = s_.gz;
@@ -256,13 +284,12 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     double M[3][3] = {{0}}, b[4][3] = {{0}};
     double fmin[4], fmax[4];
     for (int k = 0; k < 4; ++k) fmin[k] = 1e300, fmax[k] = -1e300;
-    const std::size_t s = static_cast<std::size_t>(slot_[i]);
-    for (std::size_t k = nb_start_[s]; k < nb_start_[s + 1]; ++k) {
-      const std::size_t j = nb_[k];
+    const std::size_t s = static_cast<std::size_t>(slot[i]);
+    for (std::size_t k = start[s]; k < start[s + 1]; ++k) {
+      const std::size_t j = list[k];
       if constexpr (FROZEN) {
         // the stencil of freeze(): W V_j, the hydrostatic carry, the normal-velocity carry
         const double wv = fz_w_[k];
-        if (wv == 0.0) continue;
         const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
         const double lose = vn_j * fz_l_[k];
         sw += wv;

@@ -100,7 +100,10 @@ class GhostBoundary {
   std::vector<std::int64_t> slot_;           // particle index -> ghost slot (-1: not a ghost)
   std::vector<std::uint32_t> nb_start_, nb_;  // CSR lists per slot
   std::uint64_t nb_build_ = ~std::uint64_t{0}, nb_layout_ = ~std::uint64_t{0};
-  // the frozen stencil (freeze()), per entry of nb_, and what it was frozen for
+  // the frozen stencil (freeze()): CSR lists per ghost slot of the water within the
+  // support of its node, their factors, and what it was frozen for
+  std::vector<std::int64_t> fz_slot_;
+  std::vector<std::uint32_t> fz_start_, fz_j_;
   std::vector<double> fz_w_, fz_c_, fz_l_;
   std::uint64_t frozen_build_ = ~std::uint64_t{0}, frozen_layout_ = ~std::uint64_t{0};
 };

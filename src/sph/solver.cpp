@@ -90,9 +90,11 @@ void Solver::rebuild_neighbours(bool sort) {
     }
     last_sort_step_ = stats_.steps;
   }
-  fast_.build(P_, cells_, cells_.cell());
-  xb_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
-  zb_.assign(P_.z.begin(), P_.z.end());
+  if (cfg_.scheme == Scheme::paper) {  // (dual: the Configuration scans the cells itself)
+    fast_.build(P_, cells_, cells_.cell());
+    xb_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
+    zb_.assign(P_.z.begin(), P_.z.end());
+  }
   layout_built_ = P_.layout;
   lists_fresh_ = true;
   ++stats_.neighbour_builds;
@@ -296,7 +298,7 @@ double Solver::step_dual(double t_stop) {
   }
   {
     ScopedTimer T(stats_.rhs);
-    conf_.form(P_, K_, prm_, fast_);
+    conf_.form(P_, K_, prm_, cells_);
   }
   {
     ScopedTimer T(stats_.hooks);
