@@ -63,7 +63,7 @@ struct SphSettings {  // the near field (DESIGN §3); coupled runs come with iss
   // the acoustic dt, time.cfl)
   std::string scheme = "dual";
   double cfl_advection = 0.25, cfl_acoustic = 0.6;
-  std::optional<double> reference_speed;  // U_ref [m/s]; empty: c0 / 10
+  std::optional<double> reference_speed;  // U_ref [m/s], a floor of |u|max in dt_ad; empty: c0 / 10
   std::string surface_reading = "fraction";  // fraction | volume (sph/gauge.hpp)
   std::string ghost_interpolation = "shepard";  // shepard | mls (values at the ghosts' nodes)
   std::optional<double> c0;  // empty: auto

@@ -40,8 +40,16 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
   lambda_.resize(n);
   off_[0] = 0;
   local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  xs_.resize(n);
+  zs_.resize(n);
 #pragma omp parallel
   {
+    // the candidates' positions contiguous in cell order: the scan below streams them
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      xs_[k] = x[ord[k]];
+      zs_[k] = z[ord[k]];
+    }
     Buffer& b = local_[static_cast<std::size_t>(omp_get_thread_num())];
     b.clear();
     std::size_t i_begin = n;
@@ -51,23 +59,48 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
       const double xi = x[i], zi = z[i];
       double bxx = 0.0, bxz = 0.0, bzz = 0.0;
       const std::size_t before = b.j.size();
+      // the candidates within the support (scalar: a compaction), then their kernel values
+      // and the renormalisation sums in one vectorised loop
+      std::size_t m = 0;
       cells.for_each_near_row(xi, zi, [&](std::size_t k0, std::size_t k1) {
+        // branch-free: every candidate is written, the count advances where it is inside
+        b.j.resize(before + m + (k1 - k0));
+        std::uint32_t* __restrict out = b.j.data() + before;
+        const double* __restrict xs = xs_.data();
+        const double* __restrict zs = zs_.data();
         for (std::size_t k = k0; k < k1; ++k) {
           const std::size_t j = ord[k];
-          const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
-          if (!(r2 < r2_max) || j == i) continue;
-          const double f = K.template F_of<T>(r2) * (P.m[j] / P.rho[j]);
-          b.j.push_back(static_cast<std::uint32_t>(j));
-          b.fv.push_back(static_cast<real>(f));
-          b.rx.push_back(static_cast<real>(dx));
-          b.rz.push_back(static_cast<real>(dz));
-          b.fvr2.push_back(static_cast<real>(f / r2));
-          bxx -= f * dx * dx;
-          bxz -= f * dx * dz;
-          bzz -= f * dz * dz;
+          const double dx = xs[k] - xi, dz = zs[k] - zi;
+          out[m] = static_cast<std::uint32_t>(j);
+          m += static_cast<std::size_t>((dx * dx + dz * dz < r2_max) & (j != i));
         }
       });
-      off_[i + 1] = b.j.size() - before;
+      b.j.resize(before + m);
+      b.fv.resize(before + m);
+      b.rx.resize(before + m);
+      b.rz.resize(before + m);
+      b.fvr2.resize(before + m);
+      const std::uint32_t* __restrict jj = b.j.data() + before;
+      real* __restrict fv = b.fv.data() + before;
+      real* __restrict rx = b.rx.data() + before;
+      real* __restrict rz = b.rz.data() + before;
+      real* __restrict fvr2 = b.fvr2.data() + before;
+      const double* __restrict mass = P.m.data();
+      const double* __restrict rho = P.rho.data();
+#pragma omp simd reduction(+ : bxx, bxz, bzz)
+      for (std::size_t q = 0; q < m; ++q) {
+        const std::uint32_t j = jj[q];
+        const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
+        const double f = K.template F_of<T>(r2) * (mass[j] / rho[j]);
+        fv[q] = static_cast<real>(f);
+        rx[q] = static_cast<real>(dx);
+        rz[q] = static_cast<real>(dz);
+        fvr2[q] = static_cast<real>(f / r2);
+        bxx -= f * dx * dx;
+        bxz -= f * dx * dz;
+        bzz -= f * dz * dz;
+      }
+      off_[i + 1] = m;
       const double mean = 0.5 * (bxx + bzz), half = 0.5 * (bxx - bzz);
       const double lambda = mean - std::sqrt(half * half + bxz * bxz);
       lambda_[i] = lambda;

@@ -16,6 +16,8 @@
 // (docs/performance.md); positions stay double.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "sph/cell_list.hpp"
@@ -24,6 +26,29 @@
 #include "sph/rhs.hpp"
 
 namespace hywave::sph {
+
+// An allocator that leaves new elements uninitialised (resize() without the zero fill; the
+// pair buffers are written right after they grow).
+template <class T>
+struct NoInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = NoInitAllocator<U>;
+  };
+  NoInitAllocator() = default;
+  template <class U>
+  NoInitAllocator(const NoInitAllocator<U>&) {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+template <class T>
+using PairVector = std::vector<T, NoInitAllocator<T>>;
 
 class Configuration {
  public:
@@ -47,14 +72,15 @@ class Configuration {
   template <KernelType T>
   void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells);
   struct Buffer {  // one thread's pairs during form()
-    std::vector<std::uint32_t> j;
-    std::vector<real> fv, rx, rz, fvr2;
+    PairVector<std::uint32_t> j;
+    PairVector<real> fv, rx, rz, fvr2;
     void clear() { j.clear(), fv.clear(), rx.clear(), rz.clear(), fvr2.clear(); }
   };
   std::vector<Buffer> local_;
   std::vector<std::size_t> off_;          // CSR offsets (n + 1)
-  std::vector<std::uint32_t> j_;          // neighbours within the support
-  std::vector<real> fv_, rx_, rz_, fvr2_;  // per pair, see above
+  PairVector<std::uint32_t> j_;          // neighbours within the support
+  PairVector<real> fv_, rx_, rz_, fvr2_;  // per pair, see above
+  std::vector<double> xs_, zs_;           // positions in the cell list's order (the scan)
   std::vector<double> lxx_, lxz_, lzz_, lambda_;  // per particle
 };
 

@@ -311,6 +311,7 @@ double Solver::step_dual(double t_stop) {
   {
     ScopedTimer T(stats_.integration);
     dt_ad = std::min(advection_dt(D_), cfg_.max_dt);
+    if (!std::isfinite(dt_ad)) dt_ad = adaptive_dt(D_);  // nothing moves: one sub-step
     const double left = t_stop - t_;
     if (std::isfinite(left) && left > 1e-9 * dt_ad)
       dt_ad = left / std::ceil(left / dt_ad * (1.0 - 1e-12));

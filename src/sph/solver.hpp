@@ -39,7 +39,8 @@ namespace hywave::sph {
 //          re-evaluated at both stages (two right-hand sides per step);
 //   dual:  dual-criteria time stepping (Zhang, Rezavand & Hu 2020): one advection step
 //          dt_ad = min(cfl_advection h / max(|u|max, U_ref), 0.25 sqrt(h / |a|max),
-//          h / (alpha c0)) forms the neighbour list and the frozen Configuration once;
+//          h / (alpha c0), max_dt)
+//          forms the neighbour list and the frozen Configuration once;
 //          N = ceil(dt_ad / dt_ac) acoustic sub-steps of dt_ad / N, dt_ac =
 //          cfl_acoustic h / (c0 + |u|max) (and the force bound), each a kick-drift-kick
 //          leapfrog with one right-hand side (Springel 2005, GADGET-2 §5: the
@@ -60,8 +61,9 @@ struct SolverConfig {
   double cfl_advection = 0.25; // dual: particles move at most about this times h per
                                // advection step, over which the geometry is frozen
   double cfl_acoustic = 0.6;   // dual: the acoustic sub-step
-  double reference_speed = 0;  // dual: U_ref [m/s] (<= 0: c0 / 10, the speed c0 was
-                               // chosen for), bounds dt_ad when the flow is slower
+  double reference_speed = 0;  // dual: U_ref [m/s], a floor of |u|max in dt_ad (SPHinXsys'
+                               // U_ref); <= 0: c0 / 10, the speed c0 is chosen for (c0 =
+                               // 10 U): about 4 sub-steps per advection step
   double fixed_dt = 0.0;       // > 0: use this dt (dual: the sub-step) instead of the
                                // adaptive one
   double max_dt = std::numeric_limits<double>::infinity();  // cap of a step's dt (dual:
