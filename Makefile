@@ -26,6 +26,8 @@ test: build
 bench: build
 	@mkdir -p out
 	$(BUILD)/hywave_bench_fnpf | tee out/bench_fnpf.txt
+	OMP_WAIT_POLICY=passive $(BUILD)/hywave_bench_sph | tee out/bench_sph.txt
+	HYWAVE=$(BUILD)/hywave ./tools/bench_cases.sh | tee out/bench_cases.txt
 
 validate: build
 	./tools/validate.sh

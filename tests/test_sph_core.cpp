@@ -414,3 +414,136 @@ TEST(SphKernel, InlineExpMatchesStdExpWithinTwoUlp) {
   std::printf("exp_neg: worst %.2f ulp\n", worst);
   EXPECT_LE(worst, 2.0);
 }
+
+TEST(SphConfiguration, GivesTheFastRhsWhereItWasFormedAndIsThreadDeterministic) {
+  // The frozen configuration evaluated at the positions it was formed at is the delta-SPH
+  // right-hand side; its pair data are float, so it agrees to float rounding.
+  const double dx = 0.01;
+  for (KernelType t : kKernels) {
+    Particles P = perturbed_block(dx, 40, 20, 17);
+    Kernel K(t, 1.33 * dx);
+    const RhsParams prm = params(K.h());
+    CellList cells(K.support() + 0.3 * K.h());
+    cells.build(P.x.data(), P.z.data(), P.size());
+    FastRhs fast;
+    fast.build(P, cells, cells.cell());
+    Derivatives ref, d1, d2;
+    fast.evaluate(P, K, prm, ref);
+    Configuration conf;
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    conf.form(P, K, prm, cells);
+    conf.evaluate(P, prm, d1);
+    omp_set_num_threads(2);
+    Configuration conf2;
+    conf2.form(P, K, prm, cells);
+    conf2.evaluate(P, prm, d2);
+    omp_set_num_threads(threads);
+    EXPECT_NEAR(conf.mean_neighbours(), fast.mean_neighbours(), 1e-12);
+    auto agree = [&](const std::vector<double>& a, const std::vector<double>& b, const char* w) {
+      const double scale = max_abs(b);
+      ASSERT_GT(scale, 0.0) << w;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        ASSERT_NEAR(a[i], b[i], 2e-6 * scale) << Kernel::name(t) << " " << w << " i=" << i;
+    };
+    agree(d1.drho, ref.drho, "drho");
+    agree(d1.du, ref.du, "du");
+    agree(d1.dw, ref.dw, "dw");
+    agree(d1.grad_rho_x, ref.grad_rho_x, "grad_rho_x");
+    agree(d1.grad_rho_z, ref.grad_rho_z, "grad_rho_z");
+    agree(d1.lambda, ref.lambda, "lambda");
+    EXPECT_EQ(d1.drho, d2.drho);  // bitwise, any thread count
+    EXPECT_EQ(d1.du, d2.du);
+    EXPECT_EQ(d1.dw, d2.dw);
+  }
+}
+
+TEST(SphSolver, DualSchemeKeepsRestAndMomentumAndTakesSeveralSubSteps) {
+  for (KernelType t : kKernels) {
+    SolverConfig c;
+    c.scheme = Scheme::dual;
+    c.dx = 0.01;
+    c.kernel = t;
+    c.gz = 0.0;
+    {
+      Particles P;
+      add_fluid_block(P, 0.0, 0.3, 0.0, 0.2, c.dx, c.rho0, c.c0, 0.0);
+      Solver S(c, std::move(P));
+      for (int s = 0; s < 5; ++s) S.step();
+      const Particles& Q = S.particles();
+      EXPECT_EQ(max_abs(Q.u), 0.0);
+      EXPECT_EQ(max_abs(Q.w), 0.0);
+      for (std::size_t i = 0; i < Q.size(); ++i) ASSERT_EQ(Q.rho[i], c.rho0);
+      // at rest U_ref = c0/10 bounds the advection step: cfl_advection / (0.1 c0) against
+      // cfl_acoustic / c0, so ceil(10 x 0.25 / 0.6) = 5 sub-steps each
+      EXPECT_EQ(S.stats().substeps, 25);
+      EXPECT_EQ(S.stats().steps, 5);
+    }
+    c.alpha = 0.1;
+    Solver S(c, perturbed_block(c.dx, 30, 20, 5, false));
+    const Particles& P = S.particles();
+    auto momentum = [&] {
+      double mx = 0.0, mz = 0.0, mu = 0.0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        mx += P.m[i] * P.u[i];
+        mz += P.m[i] * P.w[i];
+        mu += P.m[i] * std::hypot(P.u[i], P.w[i]);
+      }
+      return std::array<double, 3>{mx, mz, mu};
+    };
+    for (int s = 0; s < 3; ++s) {
+      const auto a = momentum();
+      S.step();
+      const auto b = momentum();
+      EXPECT_LT(std::hypot(b[0] - a[0], b[1] - a[1]), 1e-13 * a[2]) << Kernel::name(t);
+    }
+    EXPECT_GT(S.stats().substeps, 3 * S.stats().steps);
+  }
+}
+
+TEST(SphSolver, DualSubStepsKeepTheEnergyOfSoundWherePredictorCorrectorGainsIt) {
+  // An acoustic oscillation (a density bump in a block at rest, no gravity, no viscosity,
+  // no delta-term) at the dual scheme's sub-step cfl_acoustic = 0.6: its Stormer-Verlet
+  // sub-steps keep the energy (kinetic + compressible) bounded; the predictor-corrector
+  // (the explicit midpoint rule, whose amplification is > 1 for every oscillation) run at
+  // the same dt gains it.
+  auto energy_growth = [](Scheme scheme) {
+    SolverConfig c;
+    c.scheme = scheme;
+    c.dx = 0.02;
+    c.kernel = KernelType::wendland_c2;
+    c.gz = 0.0;
+    c.c0 = 20.0;
+    c.alpha = 0.0;
+    c.delta = 0.0;
+    c.cfl = 0.6;
+    c.cfl_acoustic = 0.6;
+    Particles P;
+    add_fluid_block(P, -0.3, 0.3, -0.3, 0.3, c.dx, c.rho0, c.c0, 0.0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      P.rho[i] = c.rho0 * (1.0 + 2e-3 * std::exp(-(P.x[i] * P.x[i] + P.z[i] * P.z[i]) / 0.01));
+      P.m[i] = P.rho[i] * c.dx * c.dx;
+    }
+    Solver S(c, std::move(P));
+    const Particles& Q = S.particles();
+    auto energy = [&] {
+      double e = 0.0;
+      for (std::size_t i = 0; i < Q.size(); ++i) {
+        const double r = Q.rho[i] / c.rho0;
+        e += 0.5 * Q.m[i] * (Q.u[i] * Q.u[i] + Q.w[i] * Q.w[i]) +
+             Q.m[i] * c.c0 * c.c0 * (std::log(r) + 1.0 / r - 1.0);
+      }
+      return e;
+    };
+    const double e0 = energy();
+    double e_max = e0;
+    while (S.stats().substeps < 400) {
+      S.step();
+      e_max = std::max(e_max, energy());
+    }
+    return e_max / e0;
+  };
+  const double dual = energy_growth(Scheme::dual), paper = energy_growth(Scheme::paper);
+  EXPECT_LT(dual, 1.02) << "paper " << paper;
+  EXPECT_GT(paper, 1.1) << "dual " << dual;
+}

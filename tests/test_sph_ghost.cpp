@@ -193,3 +193,45 @@ TEST(GhostBoundary, CachedNodeListsMatchAFreshScanAfterSmallMotion) {
     }
   }
 }
+
+TEST(GhostBoundary, FrozenStencilGivesTheLiveInterpolationWhereItWasFrozen) {
+  // The dual scheme freezes each node's Shepard stencil once per advection step; at the
+  // positions it was frozen for, it must give what the live interpolation gives (a bar
+  // bed, so that sloped walls and corners are in), with disturbed fluid values.
+  Tank a = make_tank({{0.0, -0.5}, {0.4, -0.5}, {0.6, -0.3}, {1.0, -0.3}});
+  for (std::size_t i = 0; i < a.P.size(); ++i) {
+    if (a.P.kind[i] == Kind::ghost) continue;
+    a.P.u[i] = 0.1 * std::sin(7.0 * a.P.x[i]);
+    a.P.w[i] = 0.05 * std::cos(5.0 * a.P.z[i]);
+    a.P.rho[i] = 1000.0 + 2.0 * std::sin(3.0 * a.P.x[i] + a.P.z[i]);
+    a.P.p[i] = 625.0 * (a.P.rho[i] - 1000.0);
+  }
+  Tank b = a;
+  CellList cells(a.K.support() + 0.3 * a.K.h());
+  cells.build(a.P.x.data(), a.P.z.data(), a.P.size());
+  a.ghosts.update(a.P, cells, a.K);  // live
+  b.ghosts.freeze(b.P, cells, b.K);
+  b.ghosts.update(b.P, cells, b.K);  // frozen
+  std::size_t ghosts = 0;
+  for (std::size_t i = 0; i < a.P.size(); ++i) {
+    if (a.P.kind[i] != Kind::ghost) continue;
+    ++ghosts;
+    ASSERT_NEAR(a.P.p[i], b.P.p[i], 1e-9 * (1.0 + std::abs(a.P.p[i]))) << i;
+    ASSERT_NEAR(a.P.u[i], b.P.u[i], 1e-12) << i;
+    ASSERT_NEAR(a.P.w[i], b.P.w[i], 1e-12) << i;
+    ASSERT_NEAR(a.P.rho[i], b.P.rho[i], 1e-9) << i;
+  }
+  EXPECT_GT(ghosts, 100u);
+  // a new cell-list build (the next advection step) is not the frozen one: live again
+  CellList next(a.K.support() + 0.3 * a.K.h());
+  next.build(b.P.x.data(), b.P.z.data(), b.P.size());
+  for (std::size_t i = 0; i < b.P.size(); ++i)
+    if (b.P.kind[i] != Kind::ghost) b.P.p[i] += 10.0;
+  b.ghosts.update(b.P, next, b.K);
+  a.ghosts.update(a.P, cells, a.K);
+  for (std::size_t i = 0; i < a.P.size(); ++i)
+    if (a.P.kind[i] == Kind::ghost && a.P.p[i] > 100.0) {
+      ASSERT_GT(b.P.p[i], a.P.p[i] + 5.0) << i;  // the new fluid pressure is seen
+      break;
+    }
+}

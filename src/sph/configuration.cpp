@@ -38,6 +38,8 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
   lxz_.resize(n);
   lzz_.resize(n);
   lambda_.resize(n);
+  inv_rho_.resize(n);
+  vol_.resize(n);
   off_[0] = 0;
   local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   xs_.resize(n);
@@ -91,16 +93,18 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
       for (std::size_t q = 0; q < m; ++q) {
         const std::uint32_t j = jj[q];
         const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
-        const double f = K.template F_of<T>(r2) * (mass[j] / rho[j]);
-        fv[q] = static_cast<real>(f);
+        const double F = K.template F_of<T>(r2), f = F * (mass[j] / rho[j]);
+        fv[q] = static_cast<real>(F);
         rx[q] = static_cast<real>(dx);
         rz[q] = static_cast<real>(dz);
-        fvr2[q] = static_cast<real>(f / r2);
+        fvr2[q] = static_cast<real>(F / r2);
         bxx -= f * dx * dx;
         bxz -= f * dx * dz;
         bzz -= f * dz * dz;
       }
       off_[i + 1] = m;
+      inv_rho_[i] = 1.0 / P.rho[i];
+      vol_[i] = P.m[i] / P.rho[i];
       const double mean = 0.5 * (bxx + bzz), half = 0.5 * (bxx - bzz);
       const double lambda = mean - std::sqrt(half * half + bxz * bxz);
       lambda_[i] = lambda;
@@ -157,6 +161,7 @@ void Configuration::momentum(const Particles& P, const RhsParams& prm, Derivativ
   const real* __restrict rx = rx_.data();
   const real* __restrict rz = rz_.data();
   const real* __restrict fvr2 = fvr2_.data();
+  const double* __restrict V = vol_.data();
   double* __restrict gx = D.grad_rho_x.data();
   double* __restrict gz = D.grad_rho_z.data();
   const double alpha_hc = prm.alpha * prm.h * prm.c0;
@@ -170,24 +175,27 @@ void Configuration::momentum(const Particles& P, const RhsParams& prm, Derivativ
 #pragma omp simd reduction(+ : sx, sz, px, pz, vx, vz)
       for (std::size_t k = k0; k < k1; ++k) {
         const std::uint32_t j = nb[k];
-        const double dx = rx[k], dz = rz[k], f = fv[k];
+        const double dx = rx[k], dz = rz[k], f = double(fv[k]) * V[j];
         const double fr = f * (rho[j] - rhoi);
         sx -= fr * dx;
         sz -= fr * dz;
         const double fp = f * (p[j] + pi);
         px += fp * dx;
         pz += fp * dz;
-        const double fpi = double(fvr2[k]) * ((u[j] - ui) * dx + (w[j] - wi) * dz);
+        const double fpi = double(fvr2[k]) * V[j] * ((u[j] - ui) * dx + (w[j] - wi) * dz);
         vx += fpi * dx;
         vz += fpi * dz;
       }
-      const double inv_rho = 1.0 / rhoi;
+      // 1/rho_i of the forming, as V_j: m_i du_i/dt is then antisymmetric in the pair
+      // (momentum exact over the sub-steps)
+      const double inv_rho = inv_rho_[i];
       D.du[i] = px * inv_rho - alpha_hc * prm.rho0 * inv_rho * vx + prm.gx;
       D.dw[i] = pz * inv_rho - alpha_hc * prm.rho0 * inv_rho * vz + prm.gz;
     } else {
 #pragma omp simd reduction(+ : sx, sz)
       for (std::size_t k = k0; k < k1; ++k) {
-        const double fr = double(fv[k]) * (rho[nb[k]] - rhoi);
+        const std::uint32_t j = nb[k];
+        const double fr = double(fv[k]) * V[j] * (rho[j] - rhoi);
         sx -= fr * double(rx[k]);
         sz -= fr * double(rz[k]);
       }
@@ -211,6 +219,7 @@ void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivat
   const real* __restrict fv = fv_.data();
   const real* __restrict rx = rx_.data();
   const real* __restrict rz = rz_.data();
+  const double* __restrict V = vol_.data();
   const double* __restrict gx = D.grad_rho_x.data();
   const double* __restrict gz = D.grad_rho_z.data();
   const double delta_hc = prm.delta * prm.h * prm.c0;
@@ -225,7 +234,7 @@ void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivat
 #pragma omp simd reduction(+ : continuity, diffusion)
     for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
-      const double dx = rx[k], dz = rz[k], f = fv[k];
+      const double dx = rx[k], dz = rz[k], f = double(fv[k]) * V[j];
       continuity += f * ((u[j] - ui) * dx + (w[j] - wi) * dz);
       diffusion += f * (2.0 * (rho[j] - rhoi) - ((gxi + gx[j]) * dx + (gzi + gz[j]) * dz));
     }

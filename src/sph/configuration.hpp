@@ -3,17 +3,19 @@
 // J. Comput. Phys. 404:109135; docs/theory.md, "Dual-criteria time stepping").
 // Formed once per advection step from the neighbour list at the positions r^n:
 //   the pairs within the kernel support (one scan of the cell list), and per pair
-//     fv_ij = F(r_ij) V_j  (<= 0),  r_ji = r_j - r_i,  fv_ij / |r_ji|^2,
-//   per particle the renormalisation L_i (B_i^-1, or I where lambda_i < lambda_min)
-//   and lambda_i.
+//     F(r_ij)  (<= 0),  r_ji = r_j - r_i,  F(r_ij) / |r_ji|^2,
+//   per particle the renormalisation L_i (B_i^-1, or I where lambda_i < lambda_min),
+//   lambda_i, V_i = m_i/rho_i and 1/rho_i for the momentum equation: the pair factor
+//   V_i F_ij V_j (r_ji as float, the same value with the sign changed for the pair's other
+//   order) is then exactly antisymmetric in i, j, and momentum is exact to the double
+//   round-off of the sums over the sub-steps.
 // Every acoustic sub-step of that advection step evaluates the delta-SPH right-hand side
 // of rhs.hpp with this geometry in two pair passes that read only the cache: momentum()
 // (pressure, viscosity and the density gradient <grad rho>^L, from rho^{k+1/2}) and, once
 // the velocities are kicked, continuity() (with the delta-term, from u^{k+1}). At the moment of forming,
 // evaluate() gives FastRhs's derivatives to the cache's float rounding (tests).
-// The pair data are float: the sums accumulate in double, and the dam break's front, the
-// hydrostatic tank's bed pressure and the standing wave agree with a double cache
-// (docs/performance.md); positions stay double.
+// The pair data are float, the sums accumulate in double (docs/performance.md: what float
+// costs); positions stay double.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -79,9 +81,10 @@ class Configuration {
   std::vector<Buffer> local_;
   std::vector<std::size_t> off_;          // CSR offsets (n + 1)
   PairVector<std::uint32_t> j_;          // neighbours within the support
-  PairVector<real> fv_, rx_, rz_, fvr2_;  // per pair, see above
+  PairVector<real> fv_, rx_, rz_, fvr2_;  // per pair: F, r_ji, F / r^2
   std::vector<double> xs_, zs_;           // positions in the cell list's order (the scan)
   std::vector<double> lxx_, lxz_, lzz_, lambda_;  // per particle
+  std::vector<double> inv_rho_, vol_;              // 1 / rho_i, V_i at the forming
 };
 
 }  // namespace hywave::sph

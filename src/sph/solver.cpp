@@ -136,6 +136,32 @@ void Solver::evaluate(double t) {
   ++stats_.rhs_evaluations;
 }
 
+// dual: the hooks removed particles (a stable compaction) and appended new ones (the open
+// boundaries, the relaxation zones' surface): the survivors keep their derivatives, the
+// new particles start with none (their first half-kick of rho is skipped), so that the
+// next advection step needs no extra right-hand side. Any other change of the order: the
+// next step evaluates afresh.
+void Solver::carry_derivatives() {
+  const std::size_t n = P_.size(), n0 = ids_before_hooks_.size();
+  if (D_.du.size() != n0) return;
+  // old index of each particle, -1 for the new ones (ids from next_id on)
+  std::vector<std::int64_t>& from = from_scratch_;
+  from.assign(n, -1);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P_.id[i] >= next_id_before_hooks_) continue;
+    while (k < n0 && ids_before_hooks_[k] != P_.id[i]) ++k;
+    if (k == n0) return;  // not a stable compaction: evaluate afresh
+    from[i] = static_cast<std::int64_t>(k++);
+  }
+  for (auto* a : {&D_.du, &D_.dw, &D_.drho}) {
+    scratch_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) scratch_[i] = from[i] >= 0 ? (*a)[from[i]] : 0.0;
+    a->swap(scratch_);
+  }
+  D_layout_ = P_.layout;
+}
+
 void Solver::run_before_rhs() {
   ScopedTimer T(stats_.hooks);
   for (auto& f : before_rhs) f(P_, cells_, K_, t_);
@@ -206,10 +232,17 @@ void Solver::count_step() {
 // i.e. the explicit midpoint rule: second order, two RHS evaluations per step.
 double Solver::step(double t_stop) {
   const double dt = cfg_.scheme == Scheme::dual ? step_dual(t_stop) : step_paper();
+  const std::uint64_t layout = P_.layout;
+  if (cfg_.scheme == Scheme::dual && !after_step.empty()) {
+    ids_before_hooks_ = P_.id;
+    next_id_before_hooks_ = P_.next_id;
+  }
   {
     ScopedTimer T(stats_.hooks);
     for (auto& f : after_step) f(*this, dt);
   }
+  if (cfg_.scheme == Scheme::dual && P_.layout != layout && D_layout_ == layout)
+    carry_derivatives();
   if (P_.layout != layout_built_) {
     // a hook added or removed particles: the cell list must index the particles as they are
     // now for the queries between steps (gauges, probes, the coupling's feedback); the next
