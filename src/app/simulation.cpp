@@ -51,7 +51,12 @@ std::vector<std::string> Derived::lines() const {
     s.push_back(fmt::format("SPH sound speed    c0  = {:.3f} m/s", c0));
     s.push_back(fmt::format("SPH smoothing      h   = {:.5g} m", h));
     if (height_over_dx > 0) s.push_back(fmt::format("SPH resolution     H/dx = {:.1f}", height_over_dx));
-    s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (CFL h / c0; adaptive when dt: auto)", sph_dt));
+    if (sph_dt_advection > 0)
+      s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (advection step, cfl_advection h / U_ref; "
+                              "{} sub-steps of {:.3g} s; adaptive)",
+                              sph_dt_advection, std::lround(sph_dt_advection / sph_dt), sph_dt));
+    else
+      s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (CFL h / c0; adaptive when dt: auto)", sph_dt));
     if (settle_time > 0)
       s.push_back(fmt::format("SPH settling           {:.4g} s before t = 0 (sph.settle_time)", settle_time));
     if (return_current > 0)
@@ -61,7 +66,8 @@ std::vector<std::string> Derived::lines() const {
   s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
   s.push_back(fmt::format("steps                  = {}", steps));
   s.push_back(fmt::format("FNPF nodes             = {}", fnpf_nodes));
-  s.push_back(fmt::format("estimated run time     ~ {:.0f} s (one thread)", estimated_seconds));
+  s.push_back(fmt::format("estimated run time     ~ {:.0f} s ({})", estimated_seconds,
+                          particles > 0 ? "two threads" : "one thread"));
   return s;
 }
 
@@ -95,7 +101,14 @@ Derived derive(const io::Case& c) {
     const double hs = c.max_depth(sp.x_min, sp.x_max);
     d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
     d.h = sp.h_over_dx * sp.dx;
-    d.sph_dt = c.cfl * d.h / d.c0;
+    if (sp.scheme == "dual") {  // sph/solver.hpp: at rest, where |u| <= U_ref
+      const double u_ref = sp.reference_speed ? *sp.reference_speed : 0.1 * d.c0;
+      d.sph_dt_advection = sp.cfl_advection * d.h / u_ref;
+      const double n = std::ceil(d.sph_dt_advection / (sp.cfl_acoustic * d.h / d.c0) - 1e-9);
+      d.sph_dt = d.sph_dt_advection / n;
+    } else {
+      d.sph_dt = c.cfl * d.h / d.c0;
+    }
     if (H > 0) d.height_over_dx = H / sp.dx;
     // one open end (the other a wall or a sponge): all the transport is returned there
     if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != "jonswap" &&
@@ -111,7 +124,8 @@ Derived derive(const io::Case& c) {
       area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
     }
     d.particles = static_cast<long>(area / (sp.dx * sp.dx));
-    if (!c.dt) dt = std::min(dt, d.sph_dt);
+    if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
+    d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
   }
   if (dt >= 1e30) dt = 0.01;
   d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-6));  // tolerate a rounded dt
@@ -124,11 +138,16 @@ Derived derive(const io::Case& c) {
     d.estimated_seconds = fnpf_steps * static_cast<double>(d.fnpf_nodes) *
                           fnpf_seconds_per_node_step(c.fnpf->order);
   }
-  // SPH: about 1e6 particle-steps per second on two threads (docs/performance.md)
-  if (d.particles > 0) d.estimated_seconds += static_cast<double>(d.steps) * d.particles / 1.0e6;
-  // the settling before t = 0 (sph.settle_time) at the SPH's dt
-  if (d.particles > 0 && c.sph.settle_time > 0)
-    d.estimated_seconds += c.sph.settle_time / d.sph_dt * d.particles / 1.0e6;
+  // SPH: fluid-particle (sub-)steps per second on two threads, measured on regular case 6
+  // (Gaussian) and scaled by the kernels' cost in the 200 000-particle bench
+  // (docs/performance.md)
+  if (d.particles > 0) {
+    const bool gauss = c.sph.kernel == "gaussian", dual = c.sph.scheme == "dual";
+    const double rate = dual ? (gauss ? 3.2e6 : 4.8e6) : (gauss ? 0.8e6 : 1.25e6);
+    d.estimated_seconds += static_cast<double>(d.sph_substeps) * d.particles / rate;
+    // the settling before t = 0 (sph.settle_time) at the SPH's dt
+    if (c.sph.settle_time > 0) d.estimated_seconds += c.sph.settle_time / d.sph_dt * d.particles / rate;
+  }
   return d;
 }
 

@@ -21,6 +21,10 @@ struct Derived {
   // SPH (when the case has an sph: section)
   long particles = 0;        // fluid particles of the still-water state
   double c0 = 0.0, h = 0.0, sph_dt = 0.0, height_over_dx = 0.0;
+  // dual scheme: the advection step in slow flow (|u| <= U_ref) and the acoustic sub-step
+  // (sph_dt); paper scheme: sph_dt is its step and sph_dt_advection 0
+  double sph_dt_advection = 0.0;
+  long sph_substeps = 0;  // acoustic (sub-)steps over the run
   double settle_time = 0.0;  // sph.settle_time (s before t = 0)
   // coupling.return_current with regular waves and one open end: the Stokes transport
   // g H^2 / (8 c) over the depth there, about what the current comes to (summary.json
