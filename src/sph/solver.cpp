@@ -162,6 +162,36 @@ void Solver::carry_derivatives() {
   D_layout_ = P_.layout;
 }
 
+// Forms the Configuration and the boundary modules' stencils (on_configure) at the
+// predicted positions r + tau u of the integrated particles (the others where they are),
+// then puts the positions back. The cells, built at r, reach them: |tau u| <= cfl_advection
+// h / 2 is within the skin.
+void Solver::form_configuration(double tau) {
+  const std::size_t n = P_.size();
+  if (tau > 0.0) {
+    xr_.assign(P_.x.begin(), P_.x.end());
+    zr_.assign(P_.z.begin(), P_.z.end());
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (integrated(P_.kind[i])) {
+        P_.x[i] += tau * P_.u[i];
+        P_.z[i] += tau * P_.w[i];
+      }
+  }
+  {
+    ScopedTimer T(stats_.rhs);
+    conf_.form(P_, K_, prm_, cells_);
+  }
+  {
+    ScopedTimer T(stats_.hooks);
+    for (auto& f : on_configure) f(P_, cells_, K_);
+  }
+  if (tau > 0.0) {
+    P_.x.swap(xr_);
+    P_.z.swap(zr_);
+  }
+}
+
 void Solver::run_before_rhs() {
   ScopedTimer T(stats_.hooks);
   for (auto& f : before_rhs) f(P_, cells_, K_, t_);
@@ -329,16 +359,13 @@ double Solver::step_dual(double t_stop) {
     const bool sort = cfg_.sort_every > 0 && stats_.steps - last_sort_step_ >= cfg_.sort_every;
     if (!lists_fresh_ || sort || P_.layout != layout_built_) rebuild_neighbours(sort);
   }
-  {
-    ScopedTimer T(stats_.rhs);
-    conf_.form(P_, K_, prm_, cells_);
-  }
-  {
-    ScopedTimer T(stats_.hooks);
-    for (auto& f : on_configure) f(P_, cells_, K_);
-  }
   const std::size_t n = P_.size();
-  if (D_layout_ != P_.layout || D_.du.size() != n) evaluate_frozen();
+  if (D_layout_ != P_.layout || D_.du.size() != n) {
+    // no derivatives to start from (the first step, or particles added or removed that
+    // could not be matched): the right-hand side at r^n, for a^n, D^n and dt
+    form_configuration(0.0);
+    evaluate_frozen();
+  }
   double dt_ad, dt;
   long substeps;
   {
@@ -358,6 +385,8 @@ double Solver::step_dual(double t_stop) {
       dt = dt_ad / substeps;
     }
   }
+  // the geometry frozen at the advection step's midpoint, r^n + dt_ad/2 u^n
+  form_configuration(0.5 * dt_ad);
   lists_fresh_ = false;
   const double t0 = t_;
   const double hdt = 0.5 * dt;

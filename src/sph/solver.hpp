@@ -146,6 +146,7 @@ class Solver {
   void max_speed_and_acceleration(const Derivatives& D, double& u, double& a) const;
   void count_step();
   void carry_derivatives();
+  void form_configuration(double tau);
   void check(double dt) const;
   SolverConfig cfg_;
   Kernel K_;
@@ -158,6 +159,7 @@ class Solver {
   std::uint64_t D_layout_ = ~std::uint64_t{0};  // P_.layout D_ was evaluated for
   bool lists_fresh_ = false;  // the lists were built at the particles' current positions
   std::vector<double> scratch_;  // for reordering the derivatives
+  std::vector<double> xr_, zr_;  // dual: the positions while forming at the midpoint
   std::vector<std::int64_t> ids_before_hooks_;  // dual: P_.id before the after_step hooks
   std::int64_t next_id_before_hooks_ = 0;
   std::vector<std::int64_t> from_scratch_;
