@@ -148,3 +148,36 @@ TEST(PistonWaveMaker, MotionDerivativesAreConsistent) {
   }
   EXPECT_DOUBLE_EQ(pm.displacement(0.0), 0.0);
 }
+
+// The dual scheme freezes the geometry over an advection step. Frozen at the step's start,
+// the geometry lags the motion by half a step on average, which acts on a standing wave as
+// a negative damping of about omega^2 dt_ad / 4 (docs/theory.md): here the wave then keeps
+// 0.47 of its kinetic energy from the first to the last 1.2 s, against the paper scheme's
+// 0.37. Frozen at the predicted midpoint the two schemes damp the wave alike (0.37).
+TEST(SphFlume, DualSchemeDampsAStandingWaveAsThePaperScheme) {
+  io::Case c = io::read_case_text(R"(
+name: small_standing_wave
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 1.0}
+time: {end: 4.0, dt: auto, cfl: 0.25}
+initial: {type: standing_wave, amplitude: 0.04, wavelength: 2.0}
+sph: {x_min: 0.0, x_max: 1.0, dx: 0.05, kernel: wendland_c2, alpha: 0.01}
+)", "small_standing_wave.yaml");
+  auto kinetic_ratio = [&](const char* scheme) {
+    c.sph.scheme = scheme;
+    sph::Flume flume(c);
+    double early = 0.0, late = 0.0;
+    int ne = 0, nl = 0;
+    while (flume.time() < 4.0) {
+      flume.step(std::floor(flume.time() / 0.01 + 1.0 + 1e-9) * 0.01);
+      const double ke = flume.energy().kinetic, t = flume.time();
+      if (t < 1.2) early += ke, ++ne;
+      if (t > 2.8) late += ke, ++nl;
+    }
+    return (late / nl) / (early / ne);
+  };
+  const double paper = kinetic_ratio("paper"), dual = kinetic_ratio("dual");
+  std::printf("kinetic energy late / early: paper %.4f, dual %.4f\n", paper, dual);
+  EXPECT_LT(paper, 0.9);  // the viscosity did damp the wave
+  EXPECT_NEAR(dual, paper, 0.1 * (1.0 - paper));
+}

@@ -13,6 +13,8 @@ them:
     shift recovered within 5 ms and nRMS ~ 0
   * plot_gauges.py writes a figure, and fails cleanly on missing/empty data
   * an irregular sea 4 % too high and 0.1 s late: Hs ratio 1.04, r_max = 1 at lag 0.1 s
+  * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
+    hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
 Exits 1 when any check fails.
 """
 
@@ -398,6 +400,57 @@ def test_open_interfaces(work):
     check_true("open_interfaces.py --periods runs", rc == 0 and "mean ratio" in out, err.strip())
 
 
+def test_sph_standing_wave(work):
+    """sph_standing_wave.py: a damped oscillation of known period and decay."""
+    import sph_standing_wave
+    t = np.arange(0.0, 10.0, 0.01)
+    T, rate = 1.2, 0.02
+    eta = 0.04 * np.exp(-rate * t) * np.cos(2 * math.pi * t / T)
+    Tm, rm, _ = sph_standing_wave.period_and_decay(t, eta)
+    check("sph_standing_wave: period [s]", Tm, T, 1e-4)
+    check("sph_standing_wave: decay [1/s]", rm, rate, 1e-3)
+    run = os.path.join(work, "standing")
+    write_run(run, t, {"g_left": eta, "g_right": -eta}, summary={"sph": {"c0": 22.0}})
+    rc, out, err = run_tool("sph_standing_wave.py", run)
+    import re
+    m = re.search(r"g_right: T = ([0-9.]+) s", out)
+    check_true("sph_standing_wave.py runs", rc == 0 and m is not None, err.strip())
+    if m:
+        check("sph_standing_wave.py: period of the other gauge [s]", float(m.group(1)), T, 1e-3)
+
+
+def test_sph_hydrostatic(work):
+    """sph_hydrostatic.py: the exact hydrostatic pressure of the weakly compressible column
+    gives +g d / 2 c0^2 against rho0 g d and 0 against itself; a corner 1 % high is found."""
+    c0, g, d, dx = 20.0, 9.81, 0.5, 0.01
+    xg, zg = np.meshgrid(np.arange(0.0, 1.0, dx) + dx / 2, np.arange(-d, 0.0, dx) + dx / 2)
+    x, z = xg.ravel(), zg.ravel()
+    rho = 1000.0 * np.exp(g * (0.0 - z) / c0 ** 2)
+    p = c0 ** 2 * (rho - 1000.0)
+    run = os.path.join(work, "hydrostatic")
+    os.makedirs(os.path.join(run, "fields"), exist_ok=True)
+    zero = 0 * x
+    write_vtu(os.path.join(run, "fields", "sph_000000.vtu"), x, z,
+              {"p": p, "rho": rho, "kind": zero, "u": zero, "w": zero})
+    # the bed pressure 1 % of rho0 g d higher in the bed layer's first two particles
+    p1 = p + np.where((z < -d + dx) & (x < 2 * dx), 0.01 * 1000.0 * g * d, 0.0)
+    write_vtu(os.path.join(run, "fields", "sph_000001.vtu"), x, z,
+              {"p": p1, "rho": rho, "kind": zero, "u": zero, "w": zero})
+    with open(os.path.join(run, "summary.json"), "w") as f:
+        json.dump({"sph": {"c0": c0}}, f)
+    rc, out, err = run_tool("sph_hydrostatic.py", run, "--depth", d)
+    own = 100.0 * (c0 ** 2 / (g * d) * (math.exp(g * d / c0 ** 2) - 1.0) - 1.0)
+    lines = out.splitlines()
+    ok = rc == 0 and len(lines) == 2
+    check_true("sph_hydrostatic.py runs", ok, err.strip())
+    if ok:
+        import re
+        mx = float(re.search(r"to ([+-][0-9.]+) %, corners", lines[0]).group(1))
+        check("sph_hydrostatic: corner against rho0 g d [%]", mx, own + 1.0, 0.01)
+        mn = float(re.search(r"mean [+-][0-9.]+ %, ([+-][0-9.]+) to", lines[1]).group(1))
+        check("sph_hydrostatic: against the column's own, least [%]", mn, 0.0, 0.01)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -411,6 +464,8 @@ def main():
         test_plot_gauges(work, stokes_dir)
         test_irregular(work)
         test_open_interfaces(work)
+        test_sph_standing_wave(work)
+        test_sph_hydrostatic(work)
         test_validation_tables(work, stokes_dir)
         test_stokes3_lead()
     if FAILURES:

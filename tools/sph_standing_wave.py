@@ -28,6 +28,22 @@ def crossings(t, eta):
     return np.array(out)
 
 
+def period_and_decay(t, eta, periods=8):
+    """Mean period of the up-crossings, and the decay rate of a log-linear fit of the half
+    crest-to-trough heights over periods 2 to `periods` (nan with fewer than 3)."""
+    tc = crossings(t, eta)
+    if len(tc) < 3:
+        return float("nan"), float("nan"), 0
+    T = float(np.mean(np.diff(tc)))
+    amps, times = [], []
+    for p in range(1, min(periods, len(tc) - 1)):
+        sel = (t >= tc[p]) & (t < tc[p + 1])
+        amps.append(0.5 * (np.nanmax(eta[sel]) - np.nanmin(eta[sel])))
+        times.append(0.5 * (tc[p] + tc[p + 1]))
+    rate = -np.polyfit(times, np.log(amps), 1)[0] if len(amps) > 2 else float("nan")
+    return T, float(rate), len(amps) + 1
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
@@ -53,20 +69,12 @@ def main():
     print("linear theory: T = %.4f s; viscous decay 2 nu k^2 = %.4f /s (nu = %.3g m^2/s)"
           % (T_lin, decay_visc, nu))
     for name, eta in cols.items():
-        tc = crossings(t, eta)
-        if len(tc) < 3:
+        T, rate, last = period_and_decay(t, eta)
+        if not math.isfinite(T):
             print("%s: fewer than 3 up-crossings" % name)
             continue
-        T = np.mean(np.diff(tc))
-        amps, times = [], []
-        for p in range(1, min(8, len(tc) - 1)):
-            sel = (t >= tc[p]) & (t < tc[p + 1])
-            amps.append(0.5 * (np.nanmax(eta[sel]) - np.nanmin(eta[sel])))
-            times.append(0.5 * (tc[p] + tc[p + 1]))
-        rate = -np.polyfit(times, np.log(amps), 1)[0] if len(amps) > 2 else float("nan")
         print("%s: T = %.4f s (%+.3f %% of theory), decay %.4f /s = %.2f x the viscous prediction "
-              "(periods 2-%d)" % (name, T, 100.0 * (T / T_lin - 1.0), rate, rate / decay_visc,
-                                  len(amps) + 1))
+              "(periods 2-%d)" % (name, T, 100.0 * (T / T_lin - 1.0), rate, rate / decay_visc, last))
     return 0
 
 

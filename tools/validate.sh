@@ -37,6 +37,12 @@ run_case sph_hydrostatic cases/verification/sph_hydrostatic.yaml
 run_case sph_standing_wave cases/verification/sph_standing_wave.yaml
 run_case dam05 cases/verification/sph_dam_break.yaml --set sph.dx=0.05
 run_case dam025 cases/verification/sph_dam_break.yaml
+# the SPH's two schemes (docs/validation.md, "SPH time stepping"): the paper's predictor-
+# corrector beside the default dual scheme
+run_case dam025_paper cases/verification/sph_dam_break.yaml --set sph.scheme=paper
+run_case sph_standing_wave_dx02 cases/verification/sph_standing_wave.yaml --set sph.dx=0.02
+run_case sph_standing_wave_dx02_paper cases/verification/sph_standing_wave.yaml --set sph.dx=0.02 \
+    --set sph.scheme=paper
 run_case open_still cases/verification/open_still_water.yaml
 run_case open_current cases/verification/open_uniform_current.yaml
 run_case c11_dx02 cases/paper/regular_case11_sph.yaml --set sph.dx=0.02 --set sph.kernel=wendland_c2 --set time.end=26 --set output.fields_every=2
@@ -96,6 +102,14 @@ fi
 if have case10_sf; then $PY tools/wavemetrics.py "$OUT/case10_sf" --gauge g25 --period 2.0; fi
 if have bar; then $PY tools/bar_compare.py "$OUT/bar" --png docs/figures/fnpf_bar_T202.png; fi
 $PY tools/validation_figures.py "$OUT" docs/figures || echo "validate: validation_figures.py needs runs not present"
+if have dam025 && have dam025_paper; then
+  $PY tools/sph_dam_break.py "$OUT/dam025_paper" "$OUT/dam025" --png docs/figures/sph_dam_break_schemes.png
+fi
+for r in sph_standing_wave sph_standing_wave_dx02 sph_standing_wave_dx02_paper; do
+  dx=0.01; [[ $r == *dx02* ]] && dx=0.02
+  if have $r; then $PY tools/sph_standing_wave.py "$OUT/$r" --dx $dx; fi
+done
+if have sph_hydrostatic; then $PY tools/sph_hydrostatic.py "$OUT/sph_hydrostatic"; fi
 if have dam05 && have dam025; then
   $PY tools/sph_dam_break.py "$OUT/dam05" "$OUT/dam025" --png docs/figures/sph_dam_break.png
 fi
