@@ -1,8 +1,13 @@
 #pragma once
 // The SPH model: particles, kernel, neighbour search, the delta-SPH right-hand side and
-// Monaghan's (1989) predictor-corrector, with hooks for boundary modules.
+// its two time-stepping schemes (Scheme below), with hooks for boundary modules.
 //
-// One step (Solver::step):
+// One step of the dual scheme (Solver::step_dual; docs/theory.md): the lists at r^n, the
+// frozen Configuration and the on_configure hooks (ghost stencils) at the step's predicted
+// midpoint, N acoustic sub-steps each calling the before_rhs hooks twice, checks, p, the
+// after_step hooks once.
+//
+// One step of the paper scheme (Solver::step_paper):
 //   1. if a particle moved more than skin/2 since the last build, or particles were added,
 //      removed or reordered: sort the particles by cell (at most every sort_every steps;
 //      Particles::permute, on_permute hooks are told), build the cell list (cells support +
@@ -15,8 +20,9 @@
 //   solver.before_rhs.push_back([&](Particles& P, const CellList& c, const Kernel& K, double t)
 //                               { ghosts.update(P, c, K); });
 // The CellList given to hooks holds every particle; it stays valid for queries within the
-// kernel support during the whole step (cells are support + skin wide and no particle
-// moves more than skin/2 between builds: checked before every RHS). Hooks must not add or
+// kernel support during the whole step (cells are support + skin wide; paper: no particle
+// moves more than skin/2 between builds, checked before every RHS; dual: rebuilt every
+// advection step, the skin at least the step's reach). Hooks must not add or
 // remove particles; only after_step hooks may (Particles::layout changes, and the lists
 // are rebuilt before step() returns, so that cells() indexes the particles as they are).
 #include <cstdint>
