@@ -339,8 +339,8 @@ double Solver::step_paper() {
 }
 
 // Dual-criteria time stepping. One advection step:
-//   1. the cell and neighbour lists at r^n (every advection step: the particles move up to
-//      about cfl_advection h in one), the frozen Configuration from them;
+//   1. the cell list at r^n (every advection step: the particles move up to about
+//      cfl_advection h in one); the frozen Configuration at the predicted midpoint;
 //   2. dt_ad and dt_ac from |u|max and |a|max (SolverConfig), N sub-steps of dt_ad / N;
 //   3. per sub-step, the Stormer-Verlet leapfrog of the acoustic pair (rho, u) (as in
 //      SPHinXsys' two half-steps), with one right-hand side split in two passes:
@@ -349,6 +349,8 @@ double Solver::step_paper() {
 //        u^{k+1}     = u^k + dt a,          r^{k+1} = r^{k+1/2} + dt/2 u^{k+1}
 //        before_rhs hooks; continuity(): D^{k+1} at u^{k+1}, rho^{k+1/2}
 //        rho^{k+1}   = rho^{k+1/2} + dt/2 D^{k+1}
+//      (between sub-steps the two half-kicks of rho are one, rho^{k+3/2} = rho^{k+1/2} +
+//      dt D^{k+1}, in the loop that also applies (P5): fewer parallel regions);
 //      For the linear acoustic system this is symplectic (stable to omega dt < 2); the
 //      predictor-corrector's midpoint rule is not. D^0: the last sub-step's (it follows
 //      a reordering), or evaluated afresh when particles were added or removed;
@@ -395,18 +397,23 @@ double Solver::step_dual(double t_stop) {
   double* __restrict u = P_.u.data();
   double* __restrict w = P_.w.data();
   double* __restrict rho = P_.rho.data();
+  double* __restrict p = P_.p.data();
+  const double c2 = cfg_.c0 * cfg_.c0, rho_ref = cfg_.rho0;
   for (long k = 0; k < substeps; ++k) {
     {
       ScopedTimer T(stats_.integration);
       const double* __restrict drho = D_.drho.data();
+      // rho^{k+1/2}: from rho^k by a half step on the first sub-step, from rho^{k-1/2} by a
+      // whole one after (the previous sub-step's closing half-kick merged with this one's)
+      const double kick = k == 0 ? hdt : dt;
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         if (!integrated(P_.kind[i])) continue;
-        rho[i] += hdt * drho[i];  // rho^{k+1/2}
+        rho[i] += kick * drho[i];
+        p[i] = c2 * (rho[i] - rho_ref);  // (P5)
         x[i] += hdt * u[i];
         z[i] += hdt * w[i];
       }
-      apply_equation_of_state();
     }
     t_ = t0 + (k + 0.5) * dt;
     run_before_rhs();
@@ -433,22 +440,21 @@ double Solver::step_dual(double t_stop) {
       ScopedTimer T(stats_.rhs);
       conf_.continuity(P_, prm_, D_);
     }
-    {
-      ScopedTimer T(stats_.integration);
-      const double* __restrict drho = D_.drho.data();
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
-        if (integrated(P_.kind[i])) rho[i] += hdt * drho[i];  // rho^{k+1}
-    }
     D_layout_ = P_.layout;
     ++stats_.rhs_evaluations;
     ++stats_.substeps;
   }
   {
     ScopedTimer T(stats_.integration);
+    const double* __restrict drho = D_.drho.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (integrated(P_.kind[i])) {
+        rho[i] += hdt * drho[i];  // rho^N, the last sub-step's closing half-kick
+        p[i] = c2 * (rho[i] - rho_ref);
+      }
     t_ = t0 + dt_ad;
     check(dt);
-    apply_equation_of_state();
   }
   count_step();
   stats_.mean_neighbours = conf_.mean_neighbours();
