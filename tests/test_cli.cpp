@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -108,6 +109,24 @@ TEST(Cli, ShortRunWritesTheContractOutputs) {
   const std::string summary = read_text(out + "/summary.json");
   for (const char* key : {"\"sph\":", "\"fnpf\":", "\"coupling\":", "\"output\":", "\"mass_by_model\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
+}
+
+TEST(Cli, RunsWithThePassiveWaitPolicyUnlessTheUserSetsOne) {
+  // libgomp's spinning threads slow a run that shares the machine (docs/performance.md)
+  const std::string out = "/tmp/hywave_cli_wait";
+  const std::string args = "run --quiet " + src("cases/verification/sph_dam_break.yaml") +
+                           " --out " + out + " --set time.end=0.01 --set output.fields_every=0";
+  for (const auto& [env, expected] :
+       {std::pair<std::string, std::string>{"env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT ", "passive"},
+        {"env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=active ", "active"},
+        {"env -u OMP_WAIT_POLICY GOMP_SPINCOUNT=1000 ", "GOMP_SPINCOUNT=1000"}}) {
+    std::filesystem::remove_all(out);
+    const std::string cmd = env + std::string(HYWAVE_EXE) + " " + args + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const std::string summary = read_text(out + "/summary.json");
+    EXPECT_NE(summary.find("\"omp_wait_policy\": \"" + expected + "\""), std::string::npos)
+        << env << summary.substr(0, 400);
+  }
 }
 
 TEST(Cli, UnstableRunExitsThreeAndKeepsOutputs) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <optional>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -704,6 +705,13 @@ void Simulation::run(const RunOptions& opt) {
   js["simulated_time"] = t;
   js["wall_seconds"] = wall;
   js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
+  {
+    // the wait policy libgomp read at start (hywave sets passive unless the user chose)
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    const char* spin = std::getenv("GOMP_SPINCOUNT");
+    js["omp_wait_policy"] = policy ? std::string(policy)
+                                   : spin ? "GOMP_SPINCOUNT=" + std::string(spin) : "default";
+  }
   const std::size_t particles1 = m.flume ? m.flume->fluid_count() : 0;
   js["particles"] = {{"initial", particles0}, {"final", particles1},
                      {"mean", step > 0 ? particle_sum / step : double(particles0)}};
