@@ -75,7 +75,8 @@ void Solver::rebuild_neighbours(bool sort) {
     for (std::size_t k = 0; k < n && identity; ++k) identity = perm[k] == k;
     if (!identity) {
       const std::vector<std::size_t> order = perm;
-      const bool carry = D_layout_ == P_.layout && D_.du.size() == n;
+      const bool carry =
+          cfg_.scheme == Scheme::dual && D_layout_ == P_.layout && D_.du.size() == n;
       P_.permute(order);
       if (carry) {  // the derivatives follow their particles (dual: the first kick's)
         for (auto* a : {&D_.du, &D_.dw, &D_.drho}) {
@@ -226,6 +227,17 @@ void Solver::max_speed_and_acceleration(const Derivatives& D, double& u, double&
 double Solver::adaptive_dt(const Derivatives& D) const {
   double u, a;
   max_speed_and_acceleration(D, u, a);
+  return acoustic_dt(u, a);
+}
+
+double Solver::advection_dt(const Derivatives& D) const {
+  double u, a;
+  max_speed_and_acceleration(D, u, a);
+  return advection_dt(u, a);
+}
+
+// u, a: |u|max and |a|max of the integrated particles
+double Solver::acoustic_dt(double u, double a) const {
   const double h = cfg_.h();
   const double cfl = cfg_.scheme == Scheme::dual ? cfg_.cfl_acoustic : cfg_.cfl;
   double dt = cfl * h / (cfg_.c0 + u);   // acoustic CFL
@@ -233,9 +245,7 @@ double Solver::adaptive_dt(const Derivatives& D) const {
   return dt;
 }
 
-double Solver::advection_dt(const Derivatives& D) const {
-  double u, a;
-  max_speed_and_acceleration(D, u, a);
+double Solver::advection_dt(double u, double a) const {
   const double h = cfg_.h();
   const double u_ref = cfg_.reference_speed > 0.0 ? cfg_.reference_speed : 0.1 * cfg_.c0;
   double dt = cfg_.cfl_advection * h / std::max(u, u_ref);
@@ -253,13 +263,6 @@ void Solver::count_step() {
   ++stats_.steps;
 }
 
-// Monaghan (1989), J. Comput. Phys. 82:1, predictor-corrector (the variant of DualSPHysics'
-// "Verlet-free" PC and Gomez-Gesteira et al. 2012): with phi = (u, rho) and D = dphi/dt,
-//   predictor  phi^{n+1/2} = phi^n + dt/2 D(t^n),        r^{n+1/2} = r^n + dt/2 u^n
-//   corrector  phi^{n+1/2} = phi^n + dt/2 D(t^{n+1/2}),  r^{n+1/2} = r^n + dt/2 u^{n+1/2}
-//   final      phi^{n+1} = 2 phi^{n+1/2} - phi^n  (= phi^n + dt D(t^{n+1/2})),
-//              r^{n+1} = r^n + dt u^{n+1/2}
-// i.e. the explicit midpoint rule: second order, two RHS evaluations per step.
 double Solver::step(double t_stop) {
   const double dt = cfg_.scheme == Scheme::dual ? step_dual(t_stop) : step_paper();
   const std::uint64_t layout = P_.layout;
@@ -283,6 +286,13 @@ double Solver::step(double t_stop) {
   return dt;
 }
 
+// Monaghan (1989), J. Comput. Phys. 82:1, predictor-corrector (the variant of DualSPHysics'
+// "Verlet-free" PC and Gomez-Gesteira et al. 2012): with phi = (u, rho) and D = dphi/dt,
+//   predictor  phi^{n+1/2} = phi^n + dt/2 D(t^n),        r^{n+1/2} = r^n + dt/2 u^n
+//   corrector  phi^{n+1/2} = phi^n + dt/2 D(t^{n+1/2}),  r^{n+1/2} = r^n + dt/2 u^{n+1/2}
+//   final      phi^{n+1} = 2 phi^{n+1/2} - phi^n  (= phi^n + dt D(t^{n+1/2})),
+//              r^{n+1} = r^n + dt u^{n+1/2}
+// i.e. the explicit midpoint rule: second order, two RHS evaluations per step.
 double Solver::step_paper() {
   {
     // Rebuilt only when stale (about every skin / (2 max|u| dt) steps); particles are
@@ -372,8 +382,11 @@ double Solver::step_dual(double t_stop) {
   long substeps;
   {
     ScopedTimer T(stats_.integration);
-    dt_ad = std::min(advection_dt(D_), cfg_.max_dt);
-    if (!std::isfinite(dt_ad)) dt_ad = adaptive_dt(D_);  // nothing moves: one sub-step
+    double u_max, a_max;  // one reduction for both criteria
+    max_speed_and_acceleration(D_, u_max, a_max);
+    const double dt_ac = acoustic_dt(u_max, a_max);
+    dt_ad = std::min(advection_dt(u_max, a_max), cfg_.max_dt);
+    if (!std::isfinite(dt_ad)) dt_ad = dt_ac;  // nothing moves: one sub-step
     const double left = t_stop - t_;
     if (std::isfinite(left) && left > 1e-9 * dt_ad)
       dt_ad = left / std::ceil(left / dt_ad * (1.0 - 1e-12));
@@ -382,7 +395,6 @@ double Solver::step_dual(double t_stop) {
       dt = cfg_.fixed_dt;
       dt_ad = substeps * dt;
     } else {
-      const double dt_ac = adaptive_dt(D_);
       substeps = std::max(1L, static_cast<long>(std::ceil(dt_ad / dt_ac - 1e-9)));
       dt = dt_ad / substeps;
     }

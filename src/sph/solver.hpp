@@ -150,6 +150,8 @@ class Solver {
   void evaluate_frozen();
   void run_before_rhs();
   void max_speed_and_acceleration(const Derivatives& D, double& u, double& a) const;
+  double acoustic_dt(double u_max, double a_max) const;
+  double advection_dt(double u_max, double a_max) const;
   void count_step();
   void carry_derivatives();
   void form_configuration(double tau);
