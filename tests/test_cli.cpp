@@ -9,31 +9,12 @@
 #include <fstream>
 #include <string>
 
-namespace {
+#include "cli_run.hpp"
 
-struct Result {
-  int code;
-  std::string output;  // stdout + stderr
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(HYWAVE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string src(const std::string& rel) { return std::string(HYWAVE_SOURCE_DIR) + "/" + rel; }
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-}  // namespace
+using hywave_test::read_text;
+using hywave_test::Result;
+using hywave_test::run;
+using hywave_test::src;
 
 TEST(Cli, EveryInvalidCaseExitsTwoWithALocatedMessage) {
   int n = 0;

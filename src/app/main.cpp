@@ -1,6 +1,7 @@
-// The hywave command: `hywave run CASE [--out DIR] [--set k.p=v]... [--threads N]`
-// and `hywave check CASE`. Exit codes: 0 ok, 1 internal error, 2 invalid input,
-// 3 the run went unstable.
+// The hywave command: `hywave run CASE [--out DIR] [--set k.p=v]... [--threads N] [--resume]`
+// and `hywave check CASE`. Exit codes: 0 ok, 1 internal error, 2 invalid input (a refused
+// checkpoint included), 3 the run went unstable, 128 + the signal when stopped by SIGTERM
+// (143) or SIGINT (130) after writing a checkpoint.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -48,13 +49,15 @@ int main(int argc, char** argv) {
   std::string case_path, out_dir;
   std::vector<std::string> sets;
   int threads = 0;
-  bool quiet = false;
+  bool quiet = false, resume = false;
   auto* run = app.add_subcommand("run", "run a case");
   run->add_option("CASE", case_path, "case file (YAML)")->required();
   run->add_option("--out", out_dir, "output directory (default out/<case name>)");
   run->add_option("--set", sets, "override a case key, e.g. --set fnpf.domains.0.nx=900");
-  run->add_option("--threads", threads, "OpenMP threads (default: all)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "no progress line");
+  run->add_flag("--resume", resume,
+                "go on from the checkpoint in --out DIR (the same case; time.end may be raised)");
   auto* check = app.add_subcommand("check", "validate a case and print derived quantities");
   check->add_option("CASE", case_path, "case file (YAML)")->required();
   check->add_option("--set", sets, "override a case key");
@@ -72,13 +75,18 @@ int main(int argc, char** argv) {
       for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
       return 0;
     }
+    const std::string out = out_dir.empty() ? "out/" + c.name : out_dir;
     hywave::Simulation sim(std::move(c));
     hywave::RunOptions opt;
     opt.out_dir = out_dir;
     opt.threads = threads;
     opt.progress = !quiet;
-    sim.run(opt);
-    return 0;
+    opt.resume = resume;
+    const int signal = sim.run(opt);
+    if (signal != 0)
+      std::cerr << fmt::format("hywave: stopped by signal {}; go on with: hywave run {} --out {} --resume\n",
+                               signal, case_path, out);
+    return signal != 0 ? 128 + signal : 0;
   } catch (const hywave::InputError& e) {
     for (const auto& d : e.diagnostics()) {
       hywave::Diagnostic dd = d;

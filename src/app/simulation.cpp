@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <csignal>
 #include <optional>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/checkpoint.hpp"
+#include "app/stop_signal.hpp"
+#include "core/archive.hpp"
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "io/vtk.hpp"
@@ -454,129 +458,213 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
 
 Simulation::~Simulation() = default;
 
-void Simulation::run(const RunOptions& opt) {
+namespace {
+
+// One CSV output: the header on a fresh run; on resume the file cut back to its size at
+// the checkpoint and appended to, so that no row is missing or written twice.
+class CsvOut {
+ public:
+  void open(const std::string& dir, const std::string& name, const std::string& header,
+            const std::vector<std::pair<std::string, std::uint64_t>>* resume) {
+    name_ = name;
+    path_ = dir + "/" + name;
+    if (!resume) {
+      f_.open(path_, std::ios::trunc);
+      f_ << header;
+    } else {
+      std::uint64_t size = 0;
+      bool found = false;
+      for (const auto& [n, sz] : *resume)
+        if (n == name) size = sz, found = true;
+      std::error_code ec;
+      const auto have = fs::file_size(path_, ec);
+      if (!found || ec || have < size)
+        throw InputError(std::vector<Diagnostic>{
+            {path_, 0, 0, "--resume",
+             fmt::format("the output is {} than at the checkpoint ({} bytes): the run's outputs "
+                         "were changed or lost; resume into the run's own directory, or start "
+                         "afresh",
+                         ec ? "missing, or other" : "shorter", size)}});
+      fs::resize_file(path_, size);
+      f_.open(path_, std::ios::app);
+    }
+    if (!f_) throw std::runtime_error("cannot write " + path_);
+  }
+  bool is_open() const { return f_.is_open(); }
+  std::ofstream& out() { return f_; }
+  void flush() {
+    if (f_.is_open()) f_.flush();
+  }
+  // name and size after a flush (for the checkpoint)
+  std::pair<std::string, std::uint64_t> extent() {
+    f_.flush();
+    return {name_, static_cast<std::uint64_t>(fs::file_size(path_))};
+  }
+
+ private:
+  std::string name_, path_;
+  std::ofstream f_;
+};
+
+}  // namespace
+
+// What a run carries besides the models' states: the output schedule, the ledgers'
+// starting values, the counts and the outputs' extents (checkpointed with the models).
+struct RunState {
+  std::int64_t step = 0;
+  double t = 0.0, next_gauge = 0.0, next_field = 0.0, next_checkpoint = 0.0, last_field_t = -1.0;
+  std::int32_t field_index = 0;
+  double particle_sum = 0.0;
+  double M0 = 0.0, M0_sph = 0.0, M0_fnpf = 0.0;
+  std::uint64_t particles0 = 0;
+  double wall = 0.0;         // wall seconds of the run up to the checkpoint
+  std::int32_t resumes = 0;  // how often the run was resumed
+  bool settled = false;
+  std::int64_t settle_steps = 0;
+  double settle_kinetic_peak = 0.0, settle_kinetic_end = 0.0, settle_wall = 0.0, open_settle = 0.0;
+  std::vector<std::pair<std::string, std::uint64_t>> files;  // CSV name, size
+  std::vector<std::pair<double, std::string>> pvd_sph, pvd_fnpf;
+  void serialize(Archive& a) {
+    a.section("run");
+    a(step), a(t), a(next_gauge), a(next_field), a(next_checkpoint), a(last_field_t);
+    a(field_index), a(particle_sum), a(M0), a(M0_sph), a(M0_fnpf), a(particles0), a(wall);
+    a(resumes), a(settled), a(settle_steps), a(settle_kinetic_peak), a(settle_kinetic_end);
+    a(settle_wall), a(open_settle), a(files), a(pvd_sph), a(pvd_fnpf);
+  }
+};
+
+int Simulation::run(const RunOptions& opt) {
   Impl& m = *impl_;
   const io::Case& c = m.c;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
+  RunState rs;
+  // --resume: the checkpoint is read (and refused) before anything in DIR is touched
+  std::optional<Archive> resumed;
+  if (opt.resume) resumed = Archive::for_loading(read_checkpoint(dir, c.physics_hash));
+  // the models' states, in one order for saving and loading
+  auto states = [&](Archive& a) {
+    a(rs);
+    a.expect(static_cast<std::uint64_t>(m.tanks.size()), "the FNPF domains");
+    for (auto& k : m.tanks) a(*k);
+    a.expect(static_cast<std::uint8_t>(m.flume != nullptr), "the SPH section");
+    if (m.flume) a(*m.flume);
+    a.expect(static_cast<std::uint8_t>(m.open != nullptr), "the open boundaries");
+    if (m.open) a(*m.open);
+    a.expect(static_cast<std::uint8_t>(m.two_way != nullptr), "the coupling");
+    if (m.two_way) a(*m.two_way);
+    a(m.t_fnpf), a(m.t_sph), a(m.t_output);
+  };
+  if (resumed) {
+    try {
+      states(*resumed);
+      if (!resumed->at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
+    } catch (const ArchiveError& e) {
+      throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
+    }
+    ++rs.resumes;
+  }
   fs::create_directories(dir + "/fields");
-  m.log.open(dir + "/log.txt");
+  m.log.open(dir + "/log.txt", resumed ? std::ios::app : std::ios::trunc);
   if (!m.log) throw std::runtime_error("cannot write to output directory " + dir);
   const Derived& d = m.derived;
-  m.log << "hywave run " << c.file << "\ncase " << c.name << "\n";
-  for (const auto& l : d.lines()) m.log << l << "\n";
+  if (resumed) {
+    m.log << fmt::format("resumed at t = {:.6g} s, step {}, from {}\n", rs.t, rs.step, checkpoint_path(dir));
+  } else {
+    m.log << "hywave run " << c.file << "\ncase " << c.name << "\n";
+    for (const auto& l : d.lines()) m.log << l << "\n";
+  }
   m.log.flush();
 
   const double dt_fnpf = d.dt;
   const double t_end = m.flume ? c.t_end : d.steps * dt_fnpf;
 
-  std::ofstream gauges(dir + "/gauges.csv");
-  std::ofstream theory_csv;
-  std::ofstream probes;
-  gauges << "t";
-  for (const auto& g : c.gauges) gauges << "," << g.name;
-  gauges << "\n";
-  if (m.theory) {
-    theory_csv.open(dir + "/theory.csv");
-    theory_csv << "t";
-    for (const auto& g : c.gauges) theory_csv << "," << g.name;
-    theory_csv << "\n";
+  const auto* resume_files = resumed ? &rs.files : nullptr;
+  CsvOut gauges, theory_csv, probes, energy_csv, open_csv;
+  {
+    std::string h = "t";
+    for (const auto& g : c.gauges) h += "," + g.name;
+    h += "\n";
+    gauges.open(dir, "gauges.csv", h, resume_files);
+    if (m.theory) theory_csv.open(dir, "theory.csv", h, resume_files);
   }
   if (!c.probes.empty()) {
-    probes.open(dir + "/probes.csv");
-    probes << "t";
-    for (const auto& p : c.probes) probes << "," << p.name << ".p," << p.name << ".u," << p.name << ".w";
-    probes << "\n";
+    std::string h = "t";
+    for (const auto& p : c.probes) h += "," + p.name + ".p," + p.name + ".u," + p.name + ".w";
+    probes.open(dir, "probes.csv", h + "\n", resume_files);
   }
-  std::ofstream energy_csv;  // SPH: energy budget (kinetic, potential, compressible)
-  if (m.flume) {
-    energy_csv.open(dir + "/energy.csv");
-    energy_csv << "t,kinetic,potential,compressible,total,particles,mass\n";
-  }
+  // SPH: energy budget (kinetic, potential, compressible)
+  if (m.flume)
+    energy_csv.open(dir, "energy.csv", "t,kinetic,potential,compressible,total,particles,mass\n", resume_files);
   // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
   // return current (docs/case-format.md, open_boundary.csv)
-  std::ofstream open_csv;
   if (m.open && !m.open->empty()) {
-    open_csv.open(dir + "/open_boundary.csv");
-    open_csv << "t";
+    std::string h = "t";
     for (const auto& e : m.open->ends()) {
-      const char* side = e->geometry().side > 0 ? "left" : "right";
-      open_csv << "," << side << "_q_below," << side << "_q_above," << side << "_mass_in";
+      const std::string side = e->geometry().side > 0 ? "left" : "right";
+      h += "," + side + "_q_below," + side + "_q_above," + side + "_mass_in";
     }
-    open_csv << ",U_r\n";
+    open_csv.open(dir, "open_boundary.csv", h + ",U_r\n", resume_files);
   }
+  std::vector<CsvOut*> csvs = {&gauges, &theory_csv, &probes, &energy_csv, &open_csv};
+  auto flush_all = [&] {
+    for (CsvOut* f : csvs) f->flush();
+  };
   // ParaView collections: the particles (sph.pvd) and the FNPF grids (fnpf.pvd)
   std::unique_ptr<io::PvdCollection> pvd_sph, pvd_fnpf;
   if (m.flume) pvd_sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
   if (!m.tanks.empty()) pvd_fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
-  int field_index = 0;
-  double last_field_t = -1.0;  // the time of the fields last written
+  if (resumed) {
+    if (pvd_sph) pvd_sph->restore(rs.pvd_sph);
+    if (pvd_fnpf) pvd_fnpf->restore(rs.pvd_fnpf);
+  }
   auto write_fields = [&](double t) {
-    if (pvd_sph) m.write_particles(dir, *pvd_sph, field_index, t);
-    if (pvd_fnpf) m.write_fields(dir, *pvd_fnpf, field_index, t);
-    ++field_index;
-    last_field_t = t;
+    if (pvd_sph) m.write_particles(dir, *pvd_sph, rs.field_index, t);
+    if (pvd_fnpf) m.write_fields(dir, *pvd_fnpf, rs.field_index, t);
+    ++rs.field_index;
+    rs.last_field_t = t;
   };
 
   auto sample = [&](double t) {
     ScopedTimer st(m.t_output);
-    gauges << fmt::format("{:.6f}", t);
-    for (const auto& g : c.gauges) gauges << fmt::format(",{:.8e}", m.eta_at(g.x, t));
-    gauges << "\n";
-    if (m.theory) {
-      theory_csv << fmt::format("{:.6f}", t);
-      for (const auto& g : c.gauges) theory_csv << fmt::format(",{:.8e}", m.theory->eta(g.x, t));
-      theory_csv << "\n";
+    auto& g_out = gauges.out();
+    g_out << fmt::format("{:.6f}", t);
+    for (const auto& g : c.gauges) g_out << fmt::format(",{:.8e}", m.eta_at(g.x, t));
+    g_out << "\n";
+    if (theory_csv.is_open()) {
+      auto& o = theory_csv.out();
+      o << fmt::format("{:.6f}", t);
+      for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", m.theory->eta(g.x, t));
+      o << "\n";
     }
     if (energy_csv.is_open()) {
       const auto e = m.flume->energy();
-      energy_csv << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
-                                e.potential, e.compressible, e.total(), m.flume->fluid_count(),
-                                m.flume->fluid_mass());
+      energy_csv.out() << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t,
+                                      e.kinetic, e.potential, e.compressible, e.total(),
+                                      m.flume->fluid_count(), m.flume->fluid_mass());
     }
     if (open_csv.is_open()) {
-      open_csv << fmt::format("{:.6f}", t);
+      auto& o = open_csv.out();
+      o << fmt::format("{:.6f}", t);
       const std::vector<coupling::EndInflow> q = m.open->far_inflow_per_end(t);
       const std::vector<double>& net = m.open->net_inflow_per_end();
       for (std::size_t k = 0; k < q.size(); ++k)
-        open_csv << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
+        o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
       const auto* rc = m.open->return_current();
-      open_csv << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
+      o << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
     }
     if (probes.is_open()) {
-      probes << fmt::format("{:.6f}", t);
+      auto& o = probes.out();
+      o << fmt::format("{:.6f}", t);
       for (const auto& p : c.probes) {
         double pp, u, w;
         m.probe(p.x, p.z, t, pp, u, w);
-        probes << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
+        o << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
       }
-      probes << "\n";
+      o << "\n";
     }
   };
 
-  // sph.settle_time: the SPH settles before t = 0 (sph::Flume::settle); the run, its
-  // ledger and its outputs start after it
-  std::optional<sph::Flume::SettleReport> settled;
-  double settle_wall = 0.0, open_settle = 0.0;  // wall time of the settling, its open-boundary part
-  if (m.flume && c.sph.settle_time > 0) {
-    // default: about the critical damping 1 / (2 omega_1) of the SPH domain's gravest
-    // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
-    // damping lets the seiche ring, faster freezes the particles' rearrangement
-    const double depth = c.max_depth(c.sph.x_min, c.sph.x_max);
-    const double tau = c.sph.settle_damping_time > 0
-                           ? c.sph.settle_damping_time
-                           : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
-    const double w0 = wall_now();
-    settled = m.flume->settle(c.sph.settle_time, tau);  // timed apart from the run
-    settle_wall = wall_now() - w0;
-    if (m.open) open_settle = m.open->timer().seconds();
-    if (m.open) m.open->reset_ledger();
-    m.log << fmt::format("settled the SPH over {:.4g} s (damping time {:.3g} s): {} steps, kinetic "
-                         "energy peak {:.3e} J/m, {:.3e} J/m at the end, {:.1f} s wall\n",
-                         c.sph.settle_time, tau, settled->steps, settled->kinetic_peak,
-                         settled->kinetic_end, settle_wall);
-    m.log.flush();
-  }
   // FNPF: rho * water volume; SPH: the fluid particles' mass; coupled: both (the ledger
   // holds for their sum, and summary.json gives each)
   auto fnpf_mass = [&] {
@@ -586,41 +674,96 @@ void Simulation::run(const RunOptions& opt) {
   };
   auto sph_mass = [&] { return m.flume ? m.flume->fluid_mass() : 0.0; };
   auto mass_now = [&] { return fnpf_mass() + sph_mass(); };
-  const double M0 = mass_now(), M0_sph = sph_mass(), M0_fnpf = fnpf_mass();
-  const std::size_t particles0 = m.flume ? m.flume->fluid_count() : 0;
-  double particle_sum = 0.0;
+  const double eps = 1e-9 * std::max(1.0, t_end);
   const double wall0 = wall_now();
+  // a checkpoint of the run as it stands (between steps): the outputs flushed, their extents
+  // and the wall time so far saved with the models
+  double last_checkpoint_wall = wall0;
+  auto checkpoint = [&] {
+    rs.files.clear();
+    for (CsvOut* f : csvs)
+      if (f->is_open()) rs.files.push_back(f->extent());
+    if (pvd_sph) rs.pvd_sph = pvd_sph->entries();
+    if (pvd_fnpf) rs.pvd_fnpf = pvd_fnpf->entries();
+    const double wall_before = rs.wall;
+    rs.wall = wall_before + (wall_now() - wall0);
+    Archive a = Archive::for_saving();
+    states(a);
+    rs.wall = wall_before;
+    write_checkpoint(dir, c.physics_hash, a.bytes());
+    last_checkpoint_wall = wall_now();
+    m.log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB)\n", rs.t, rs.step,
+                         a.bytes().size() / 1e6);
+    m.log.flush();
+  };
+
+  if (!resumed) {
+    // sph.settle_time: the SPH settles before t = 0 (sph::Flume::settle); the run, its
+    // ledger and its outputs start after it
+    if (m.flume && c.sph.settle_time > 0) {
+      // default: about the critical damping 1 / (2 omega_1) of the SPH domain's gravest
+      // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
+      // damping lets the seiche ring, faster freezes the particles' rearrangement
+      const double depth = c.max_depth(c.sph.x_min, c.sph.x_max);
+      const double tau = c.sph.settle_damping_time > 0
+                             ? c.sph.settle_damping_time
+                             : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
+      const double w0 = wall_now();
+      const sph::Flume::SettleReport settled = m.flume->settle(c.sph.settle_time, tau);  // timed apart
+      rs.settled = true;
+      rs.settle_steps = settled.steps;
+      rs.settle_kinetic_peak = settled.kinetic_peak;
+      rs.settle_kinetic_end = settled.kinetic_end;
+      rs.settle_wall = wall_now() - w0;
+      if (m.open) rs.open_settle = m.open->timer().seconds();
+      if (m.open) m.open->reset_ledger();
+      m.log << fmt::format("settled the SPH over {:.4g} s (damping time {:.3g} s): {} steps, kinetic "
+                           "energy peak {:.3e} J/m, {:.3e} J/m at the end, {:.1f} s wall\n",
+                           c.sph.settle_time, tau, settled.steps, settled.kinetic_peak,
+                           settled.kinetic_end, rs.settle_wall);
+      m.log.flush();
+    }
+    rs.M0 = mass_now();
+    rs.M0_sph = sph_mass();
+    rs.M0_fnpf = fnpf_mass();
+    rs.particles0 = m.flume ? m.flume->fluid_count() : 0;
+    sample(0.0);
+    rs.next_gauge = c.gauges_every;
+    if (c.fields_every > 0) {
+      write_fields(0.0);
+      rs.next_field = c.fields_every;
+    }
+    rs.next_checkpoint = c.checkpoint_every;
+  }
+  const double M0 = rs.M0, M0_sph = rs.M0_sph, M0_fnpf = rs.M0_fnpf;
+  const std::size_t particles0 = rs.particles0;
+  const std::int64_t step0 = rs.step;  // this part of the run starts here
+  const double t0 = rs.t;
   double last_progress = wall0;
-  long step = 0;
-  double t = 0.0;
+  double& t = rs.t;
+  std::int64_t& step = rs.step;
   std::string status = "completed";
   std::string failure;
   std::exception_ptr failure_ptr;
   std::vector<std::pair<std::vector<double>, std::vector<double>>> last_good(m.tanks.size());
-  // time-based sampling: the SPH step is adaptive
-  const double eps = 1e-9 * std::max(1.0, t_end);
-  double next_gauge = 0.0, next_field = 0.0;
+  install_stop_handlers();
+  int stopped_by = 0;
 
-  sample(0.0);
-  next_gauge = c.gauges_every;
-  if (c.fields_every > 0) {
-    write_fields(0.0);
-    next_field = c.fields_every;
-  }
   try {
     while (t < t_end - eps) {
       // the SPH's next output time: its (dual) steps land on it
-      double t_stop = std::min(t_end, next_gauge);
-      if (c.fields_every > 0) t_stop = std::min(t_stop, next_field);
+      double t_stop = std::min(t_end, rs.next_gauge);
+      if (c.fields_every > 0) t_stop = std::min(t_stop, rs.next_field);
+      if (c.checkpoint_every > 0) t_stop = std::min(t_stop, rs.next_checkpoint);
       if (m.two_way) {
         m.two_way->step(t_stop);  // Fig. 2; timed by the coupler per model
         t = m.two_way->time();
-        particle_sum += static_cast<double>(m.flume->fluid_count());
+        rs.particle_sum += static_cast<double>(m.flume->fluid_count());
       } else if (m.flume) {
         ScopedTimer st(m.t_sph);
         m.flume->step(t_stop);
         t = m.flume->time();
-        particle_sum += static_cast<double>(m.flume->fluid_count());
+        rs.particle_sum += static_cast<double>(m.flume->fluid_count());
       } else {
         for (std::size_t k = 0; k < m.tanks.size(); ++k)
           last_good[k] = {m.tanks[k]->eta(), m.tanks[k]->phi_s()};
@@ -629,30 +772,36 @@ void Simulation::run(const RunOptions& opt) {
         t = (step + 1) * dt_fnpf;
       }
       ++step;
-      if (t >= next_gauge - eps) {
+      if (t >= rs.next_gauge - eps) {
         sample(t);
-        while (next_gauge <= t + eps) next_gauge += c.gauges_every;
+        while (rs.next_gauge <= t + eps) rs.next_gauge += c.gauges_every;
       }
-      if (c.fields_every > 0 && t >= next_field - eps) {
+      if (c.fields_every > 0 && t >= rs.next_field - eps) {
         write_fields(t);
-        while (next_field <= t + eps) next_field += c.fields_every;
+        while (rs.next_field <= t + eps) rs.next_field += c.fields_every;
       }
       const double now = wall_now();
-      if (now - last_progress > c.progress_every) {
-        // keep the files current for long runs (and for runs that are killed)
-        gauges.flush();
-        if (probes.is_open()) probes.flush();
-        if (theory_csv.is_open()) theory_csv.flush();
-        if (open_csv.is_open()) open_csv.flush();
+      bool due = c.checkpoint_wall > 0 && now - last_checkpoint_wall >= 60.0 * c.checkpoint_wall;
+      if (c.checkpoint_every > 0 && t >= rs.next_checkpoint - eps) {
+        due = true;
+        while (rs.next_checkpoint <= t + eps) rs.next_checkpoint += c.checkpoint_every;
       }
+      if (due && t < t_end - eps) checkpoint();  // (the end writes its own)
+      if ((stopped_by = stop_signal()) != 0) {
+        status = "stopped";
+        break;
+      }
+      if (now - last_progress > c.progress_every) flush_all();  // current files for long runs
       if (opt.progress && now - last_progress > c.progress_every) {
-        const double rate = step / (now - wall0), sim_rate = t / (now - wall0);
+        const double el = now - wall0;
+        const double rate = (step - step0) / el, sim_rate = (t - t0) / el;
         std::string split;  // coupled: the wall time per model (the paper's Table 2)
         if (m.two_way) {
-          const double el = now - wall0, tc = m.open->timer().seconds() + m.two_way->exchange_timer().seconds();
+          const double tw = rs.wall + el;
+          const double tc = m.open->timer().seconds() + m.two_way->exchange_timer().seconds();
           split = fmt::format(" SPH {:.0f}% FNPF {:.0f}% coupling {:.0f}%",
-                              100 * (m.two_way->sph_timer().seconds() - m.open->timer().seconds()) / el,
-                              100 * m.two_way->fnpf_timer().seconds() / el, 100 * tc / el);
+                              100 * (m.two_way->sph_timer().seconds() - m.open->timer().seconds()) / tw,
+                              100 * m.two_way->fnpf_timer().seconds() / tw, 100 * tc / tw);
         }
         std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ",
                                  t, t_end, rate, (t_end - t) / sim_rate, split)
@@ -671,8 +820,7 @@ void Simulation::run(const RunOptions& opt) {
         m.tanks[k]->set_state(last_good[k].first, last_good[k].second);
     if (opt.progress) std::cerr << "\n";
   }
-  const double wall = wall_now() - wall0;
-  if (status != "completed") {
+  if (status == "unstable") {
     // FNPF: the last good state; SPH and coupled: the state where it failed (which may be
     // too broken to write: the FNPF's kinematics need a solve; the run's failure is what
     // is reported either way)
@@ -681,10 +829,15 @@ void Simulation::run(const RunOptions& opt) {
     } catch (const std::exception& e) {
       m.log << "could not write the fields of the failed state: " << e.what() << "\n";
     }
-  } else if (c.fields_every > 0 && t != last_field_t) {
+  } else if (status == "completed" && c.fields_every > 0 && t != rs.last_field_t) {
     write_fields(t);  // the final state, unless the last step's fields were it
   }
-  gauges.flush();
+  // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
+  // an unstable state is not one, and the last good checkpoint stays
+  if (status != "unstable") checkpoint();
+  flush_all();
+  const double wall = rs.wall + (wall_now() - wall0);
+  const double settle_wall = rs.settle_wall, open_settle = rs.open_settle;
 
   const double M1 = mass_now();
   double inflow = 0;
@@ -701,9 +854,12 @@ void Simulation::run(const RunOptions& opt) {
   js["case"] = c.name;
   js["status"] = status;
   if (!failure.empty()) js["failure"] = failure;
+  if (stopped_by) js["stopped_by"] = stopped_by == SIGTERM ? "SIGTERM" : stopped_by == SIGINT ? "SIGINT" : "signal";
   js["steps"] = step;
   js["simulated_time"] = t;
-  js["wall_seconds"] = wall;
+  js["wall_seconds"] = wall;  // all parts of the run (resumes included)
+  js["resumes"] = rs.resumes;
+  if (status != "unstable") js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", t}, {"step", step}};
   js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
   {
     // the wait policy libgomp read at start (hywave sets passive unless the user chose)
@@ -714,14 +870,14 @@ void Simulation::run(const RunOptions& opt) {
   }
   const std::size_t particles1 = m.flume ? m.flume->fluid_count() : 0;
   js["particles"] = {{"initial", particles0}, {"final", particles1},
-                     {"mean", step > 0 ? particle_sum / step : double(particles0)}};
+                     {"mean", step > 0 ? rs.particle_sum / step : double(particles0)}};
   // the open boundaries run inside the SPH step (after_step hooks): their time is moved
   // from the SPH timer to the coupling timer
   const double t_open = m.open ? m.open->timer().seconds() - open_settle : 0.0;
   const double t_sph_all = m.two_way ? m.two_way->sph_timer().seconds() : m.t_sph.seconds();
   const double t_coupling = t_open + (m.two_way ? m.two_way->exchange_timer().seconds() : 0.0);
   const double t_fnpf_all = m.two_way ? m.two_way->fnpf_timer().seconds() : m.t_fnpf.seconds();
-  js["particle_steps_per_second"] = t_sph_all > 0 ? particle_sum / t_sph_all : 0.0;
+  js["particle_steps_per_second"] = t_sph_all > 0 ? rs.particle_sum / t_sph_all : 0.0;
   js["timers"] = {{"sph", t_sph_all - t_open}, {"fnpf", t_fnpf_all}, {"coupling", t_coupling},
                   {"output", m.t_output.seconds()}};
   const double inflow_fnpf = inflow;
@@ -759,11 +915,11 @@ void Simulation::run(const RunOptions& opt) {
                              {"rhs", st.rhs.seconds()},
                              {"integration", st.integration.seconds()},
                              {"boundaries", st.hooks.seconds() - t_open}}}};
-    if (settled)
+    if (rs.settled)
       js["sph"]["settle"] = {{"time", c.sph.settle_time},
-                             {"steps", settled->steps},
-                             {"kinetic_peak", settled->kinetic_peak},
-                             {"kinetic_end", settled->kinetic_end},
+                             {"steps", rs.settle_steps},
+                             {"kinetic_peak", rs.settle_kinetic_peak},
+                             {"kinetic_end", rs.settle_kinetic_end},
                              {"wall_seconds", settle_wall}};
     if (m.open) {
       const auto& L = m.open->ledger();
@@ -806,6 +962,7 @@ void Simulation::run(const RunOptions& opt) {
     m.log << failure << "\n";
     std::rethrow_exception(failure_ptr);
   }
+  return stopped_by;
 }
 
 }  // namespace hywave

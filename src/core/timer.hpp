@@ -2,6 +2,8 @@
 // Wall-clock timers for the per-model split of the run time (paper Table 2).
 #include <chrono>
 
+#include "core/archive.hpp"
+
 namespace hywave {
 
 class Stopwatch {
@@ -9,6 +11,7 @@ class Stopwatch {
   void start() { t0_ = clock::now(); }
   void stop() { total_ += std::chrono::duration<double>(clock::now() - t0_).count(); }
   double seconds() const { return total_; }
+  void serialize(Archive& a) { a(total_); }  // the accumulated time (checkpoints)
 
  private:
   using clock = std::chrono::steady_clock;

@@ -138,4 +138,19 @@ void SurfaceFeedback::deliver(double t_relax) {
   }
 }
 
+void SurfaceFeedback::serialize(Archive& a) {
+  a.section("coupling.feedback");
+  a.expect(static_cast<std::uint64_t>(zones_.size()), "the feedback zones");
+  for (Zone& z : zones_) {
+    a.expect(static_cast<std::uint64_t>(z.x.size()), "a feedback zone's nodes");
+    a(z.eta_last), a(z.u_last), a(z.w_last), a(z.eta_sum), a(z.u_sum), a(z.w_sum);
+    a(z.weight), a(z.t_sum), a(z.t2_sum);
+    std::uint64_t n = z.history.size();
+    a(n);
+    if (a.loading()) z.history.resize(n);
+    for (auto& m : z.history) a(m.eta), a(m.u), a(m.w), a(m.t), a(m.var);
+  }
+  a(dry_);
+}
+
 }  // namespace hywave::coupling

@@ -85,6 +85,8 @@ class SurfaceFeedback {
   // Nodes where the SPH was dry at the last sample (they keep their previous value).
   std::size_t dry_nodes() const { return dry_; }
   FeedbackKind kind() const { return kind_; }
+  // Checkpoint: each zone's last sample, running sums and delivered means
+  void serialize(Archive& a);
 
   // phi~ at nodes x (increasing) from eta, u, w there: the trapezoidal integral of
   // u + w d eta/dx, zero at the first node (d eta/dx: centred, one-sided at the ends).

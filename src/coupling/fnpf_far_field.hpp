@@ -25,6 +25,15 @@ class FnpfFarField final : public FarField {
   double eta(double x, double t) const override;
   waves::Velocity velocity(double x, double z, double t) const override;
   void prepare(double t) const override;
+  // Checkpoint: the two records (the blend cache is rebuilt on demand)
+  void serialize(Archive& a) {
+    a.section("coupling.far_field");
+    a.expect(static_cast<std::uint64_t>(tanks_.size()), "the FNPF domains");
+    for (auto* v : {&older_, &newer_}) {
+      a(*v);
+    }
+    if (a.loading()) at_valid_.assign(at_valid_.size(), 0);
+  }
 
  private:
   int tank_of(double x) const;  // the first tank whose domain holds x; throws if none

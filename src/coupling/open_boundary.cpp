@@ -173,4 +173,19 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   }
 }
 
+void OpenBoundaries::serialize(Archive& a) {
+  a.section("coupling.open_boundaries");
+  a.expect(static_cast<std::uint64_t>(ends_.size()), "the open ends");
+  a(ledger_.mass_in), a(ledger_.mass_out), a(ledger_.injected), a(ledger_.removed_segment);
+  a(ledger_.removed_outside), a(ledger_.surface_added), a(ledger_.surface_removed);
+  a(ledger_.mls_fallbacks);
+  a(end_net_), a(timer_);
+  for (auto& e : ends_) a(*e);
+  bool current = return_current_ != nullptr;
+  a(current);
+  if (current != (return_current_ != nullptr))
+    throw ArchiveError("checkpoint: coupling.return_current differs from the case's");
+  if (current) a(*return_current_);
+}
+
 }  // namespace hywave::coupling

@@ -131,6 +131,7 @@ class OpenEnd {
 
   // Segment bookkeeping (tests): accumulated mass per segment, bottom up.
   const std::vector<double>& segment_mass() const { return m_s_; }
+  void serialize(Archive& a) { a(m_s_); }  // checkpoint: the segments' masses (P15)
 
  private:
   // which particles belong to this end: every non-ghost particle within the open and
@@ -190,6 +191,8 @@ class OpenBoundaries {
   }
   const FarField& far_field() const { return *far_; }  // without the return current
   const Stopwatch& timer() const { return timer_; }  // wall time in apply()
+  // Checkpoint: the ledger, the segments and the return current's means
+  void serialize(Archive& a);
 
  private:
   Stopwatch timer_;

@@ -32,6 +32,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "coupling/far_field.hpp"
 
 namespace hywave::coupling {
@@ -71,6 +72,11 @@ class ReturnCurrent {
   double window() const { return window_; }
   // Which end x belongs to: the side of the nearer end's outer boundary.
   int side_at(double x) const;
+  // Checkpoint: the bins of the two box means and the bin being filled
+  void serialize(Archive& a) {
+    a.section("coupling.return_current");
+    a(first_), a(second_), a(head_), a(open_volume_), a(open_time_), a(u_r_), a(last_q_);
+  }
 
  private:
   void close_bin();

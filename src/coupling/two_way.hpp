@@ -48,6 +48,13 @@ class TwoWayCoupling {
   const Stopwatch& sph_timer() const { return t_sph_; }
   const Stopwatch& fnpf_timer() const { return t_fnpf_watch_; }
   const Stopwatch& exchange_timer() const { return t_exchange_; }
+  // Checkpoint: the far-field records, the feedback, the FNPF's clock and the timers (the
+  // flume and the tanks are saved by their owner)
+  void serialize(Archive& a) {
+    a.section("coupling.two_way");
+    a(*far_), a(feedback_), a(t_fnpf_), a(last_sph_dt_), a(last_feedback_), a(fnpf_steps_);
+    a(t_sph_), a(t_fnpf_watch_), a(t_exchange_);
+  }
 
  private:
   void advance_fnpf(double dt);  // step 7, with the feedback gathered since the last one

@@ -29,6 +29,7 @@ LaplaceSolver::LaplaceSolver(const SigmaGrid& grid, std::vector<double> h, std::
 
 void LaplaceSolver::set_surface(const double* eta) {
   const int nx = g_.nx, nz = g_.nz, a = g_.a;
+  surface_.assign(eta, eta + nx);
   std::vector<double> e(g_.columns());
   for (int i = 0; i < nx; ++i) e[i + a] = eta[i];
   g_.fill_halo(e.data(), 1);
@@ -111,6 +112,23 @@ void LaplaceSolver::apply_full(const std::vector<double>& Fin, std::vector<doubl
 
 // Second-order (3-point) discretisation of the operator, about still water (linearised)
 // or about the current surface (used only when GMRES stalls).
+void LaplaceSolver::serialize(Archive& a) {
+  a.section("fnpf.laplace");
+  a.expect(static_cast<std::int64_t>(n_), "the FNPF unknowns");
+  a(surface_), a(pre_eta_);
+  a(stats_.solves), a(stats_.iterations), a(stats_.max_iterations), a(stats_.refactorisations);
+  if (!a.loading()) return;
+  if ((!surface_.empty() && static_cast<int>(surface_.size()) != g_.nx) ||
+      (!pre_eta_.empty() && static_cast<int>(pre_eta_.size()) != g_.nx))
+    throw ArchiveError("checkpoint: an FNPF surface has the wrong node count");
+  const std::vector<double> last = surface_;
+  if (!pre_eta_.empty()) {
+    set_surface(pre_eta_.data());
+    factorise_preconditioner(false);
+  }
+  if (!last.empty()) set_surface(last.data());
+}
+
 void LaplaceSolver::factorise_preconditioner(bool linearised) {
   const int nx = g_.nx, nz = g_.nz;
   std::vector<Eigen::Triplet<double>> t;
@@ -180,6 +198,7 @@ bool LaplaceSolver::solve(const double* phi_s, std::vector<double>& Phi) {
   };
   GmresResult r = gmres_->solve(A, Minv, b_, x_, s_.tolerance, s_.max_iterations);
   if (!r.converged) {
+    pre_eta_ = surface_;
     factorise_preconditioner(false);
     ++stats_.refactorisations;
     r = gmres_->solve(A, Minv, b_, x_, s_.tolerance, s_.max_iterations);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "fnpf/banded_lu.hpp"
 #include "fnpf/gmres.hpp"
 #include "fnpf/sigma_grid.hpp"
@@ -56,6 +57,9 @@ class LaplaceSolver {
   const SigmaGrid& grid() const { return g_; }
   const std::vector<double>& depth_total() const { return D_; }  // D = eta + h
   const std::vector<double>& eta_x() const { return eta_x_; }
+  // Checkpoint: the last surface set and the one the preconditioner was factorised on
+  // (none: the linearised still-water operator); loading rebuilds both from them.
+  void serialize(Archive& a);
 
  private:
   void factorise_preconditioner(bool linearised);
@@ -77,6 +81,8 @@ class LaplaceSolver {
   bool use_band_ = false;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   SolveStats stats_;
+  std::vector<double> surface_;  // the eta of the last set_surface
+  std::vector<double> pre_eta_;  // the eta the preconditioner was factorised on (empty: linearised)
 };
 
 }  // namespace hywave::fnpf

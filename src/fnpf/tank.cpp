@@ -96,6 +96,20 @@ Tank::Tank(const TankConfig& cfg, const std::function<double(double)>& depth, do
     }
 }
 
+void Tank::serialize(Archive& a) {
+  a.section("fnpf.tank");
+  a.expect(static_cast<std::int64_t>(grid_.nx), "an FNPF domain's nx");
+  a.expect(static_cast<std::uint64_t>(zones_.size()), "an FNPF domain's relaxation zones");
+  a(eta_), a(phi_s_), a(Phi_), a(phi_present_);
+  for (int s = 0; s < 4; ++s) a(phi_prev_[s]), a(phi_prev2_[s]);
+  a(history_), a(u_nodes_), a(w_nodes_), a(kin_valid_);
+  a(relax_inflow_), a(t_), a(blend_flux_), a(steps_);
+  for (RelaxationZone& z : zones_) a(z.eta_feedback), a(z.w_feedback), a(z.phi_feedback), a(z.has_feedback);
+  a(*solver_);
+  if (a.loading() && (static_cast<int>(eta_.size()) != grid_.nx || phi_s_.size() != eta_.size()))
+    throw ArchiveError("checkpoint: an FNPF state has the wrong node count");
+}
+
 void Tank::add_zone(RelaxationZone z) {
   z.nodes.clear();
   z.gamma.clear();
@@ -151,9 +165,12 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
                std::vector<double>& deta, std::vector<double>& dphi, int stage) {
   const int nx = grid_.nx, a = grid_.a;
   solver_->set_surface(eta.data());
-  // the first stage's state is the present one: its Phi may be solved already
+  // The first stage's state is the present one. Its Phi is the present solve, from the last
+  // stage's Phi as the guess (solve_present): the same whether an output (fields, probes,
+  // the coupling's record) has solved it already or not, so that outputs never change the
+  // run (a resumed run writes other outputs at its first step).
   const bool solved = stage == 0 && phi_present_;
-  if (!solved && stage >= 0 && history_ >= 1) {
+  if (stage > 0 && history_ >= 1) {
     const auto& p1 = phi_prev_[stage];
     if (history_ >= 2) {
       const auto& p2 = phi_prev2_[stage];
@@ -173,7 +190,8 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
                         "a smaller time step, fnpf.filter (Savitzky-Golay), or a finer grid; the "
                         "wave may be breaking, which the potential-flow model cannot represent");
   }
-  if (stage >= 0) {
+  if (stage == 0) phi_present_ = true;
+  if (stage > 0) {
     std::swap(phi_prev2_[stage], phi_prev_[stage]);
     phi_prev_[stage] = Phi_;
   }

@@ -53,6 +53,7 @@ class Tank {
   struct Kinematics {
     double t = 0.0;
     std::vector<double> eta, u, w;
+    void serialize(Archive& a) { a(t), a(eta), a(u), a(w); }
   };
   Kinematics kinematics(double t) const;
 
@@ -77,6 +78,9 @@ class Tank {
     return Phi_;
   }
   const std::vector<double>& depth() const { return h_; }
+  // Checkpoint: the state, the solver's guesses and caches, the coupling zones' feedback
+  // and the ledger, so that a resumed run takes the same steps
+  void serialize(Archive& a);
   // Nodal velocities of the current state (computed on demand, cached).
   const std::vector<double>& nodal_u() const;
   const std::vector<double>& nodal_w() const;
@@ -91,7 +95,8 @@ class Tank {
 
  private:
   // Right-hand side of (P6, P7) for the state (eta, phi_s); uses and updates Phi_.
-  // stage: RK4 stage 0..3 (selects the initial-guess history), or -1 (no history).
+  // stage: RK4 stage 0 (the present state: solve_present), 1..3 (selects the
+  // initial-guess history), or -1 (no history).
   void rhs(const std::vector<double>& eta, const std::vector<double>& phi_s, double t,
            std::vector<double>& deta, std::vector<double>& dphi, int stage);
   void relax(double t, double dt);
@@ -117,8 +122,9 @@ class Tank {
   std::vector<double> k_eta_[4], k_phi_[4], e_tmp_, p_tmp_, w_s_, ex_, px_, halo_;
   std::vector<double> sg_weights_;
   std::vector<double> sigma_inv_den_;  // 1 / prod (sigma_m - sigma_q) per window start j0
-  // Phi of each RK4 stage at the last two steps: the initial guess of a stage is their
-  // linear extrapolation in time, which roughly halves the GMRES iterations per solve.
+  // Phi of RK4 stages 1-3 at the last two steps: the initial guess of a stage is their
+  // linear extrapolation in time, which roughly halves the GMRES iterations per solve
+  // (stage 0 starts from the last stage's Phi).
   std::vector<double> phi_prev_[4], phi_prev2_[4];
   int history_ = 0;
   mutable std::vector<double> u_nodes_, w_nodes_;

@@ -2,6 +2,7 @@
 // The case file as data (DESIGN §5). io::read_case fills it and validates it;
 // every later stage can rely on what is checked there.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -170,6 +171,15 @@ struct Case {
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
   double progress_every = 2.0;  // wall seconds between progress lines
+  // Checkpoints (DIR/checkpoint/state.bin): every this many simulated seconds (0: off),
+  // and every this many minutes of wall time (0: off); one is always written at the end
+  // and when the run is stopped by SIGTERM or SIGINT.
+  double checkpoint_every = 0.0;
+  double checkpoint_wall = 30.0;
+  // Hash of everything in the case that changes the run's steps or outputs (the case
+  // after the overrides, without time.end and the checkpoint and progress settings): a
+  // checkpoint is resumed only by the case it was written for.
+  std::uint64_t physics_hash = 0;
 
   // Bed elevation z_bed(x) (negative below still water), from water_depth or bathymetry.
   double bed(double x) const;

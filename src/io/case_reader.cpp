@@ -13,6 +13,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/archive.hpp"
 #include "io/case.hpp"
 #include "io/case_checks.hpp"
 #include "io/case_overrides.hpp"
@@ -275,6 +276,8 @@ void read_points(MapReader& r, Case& c) {
     o->number("gauges_every", c.gauges_every, Bounds::gt(0));
     o->number("fields_every", c.fields_every, Bounds::ge(0));
     o->number("progress_every", c.progress_every, Bounds::gt(0));
+    o->number("checkpoint_every", c.checkpoint_every, Bounds::ge(0));
+    o->number("checkpoint_wall", c.checkpoint_wall, Bounds::ge(0));
   }
 }
 
@@ -346,6 +349,18 @@ void resolve_relaxation_defaults(Case& c) {
 }
 }  // namespace
 
+// The case as it runs (after the overrides), less what may change between a run and its
+// resumption: time.end (raised to go on) and output.checkpoint_*, output.progress_every.
+static std::uint64_t physics_hash(const YAML::Node& root) {
+  YAML::Node r = YAML::Clone(root);
+  if (r["time"] && r["time"].IsMap()) r["time"].remove("end");
+  if (r["output"] && r["output"].IsMap())
+    for (const char* k : {"checkpoint_every", "checkpoint_wall", "progress_every"}) r["output"].remove(k);
+  YAML::Emitter e;
+  e << r;
+  return fnv1a64(e.c_str(), e.size());
+}
+
 Case read_case_text(const std::string& text, const std::string& file,
                     const std::vector<Override>& overrides) {
   YAML::Node root;
@@ -382,6 +397,7 @@ Case read_case_text(const std::string& text, const std::string& file,
   diags.insert(diags.end(), found.begin(), found.end());
   if (diags.empty()) {
     resolve_relaxation_defaults(c);
+    c.physics_hash = physics_hash(root);
     return c;
   }
   // File order; command-line and unlocated problems last.

@@ -47,8 +47,17 @@ void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces) {
   f << "</UnstructuredGrid>\n</VTKFile>\n";
 }
 
+void PvdCollection::restore(std::vector<std::pair<double, std::string>> entries) {
+  entries_ = std::move(entries);
+  write();
+}
+
 void PvdCollection::add(double time, const std::string& relative_file) {
   entries_.emplace_back(time, relative_file);
+  write();
+}
+
+void PvdCollection::write() const {
   std::ofstream f = open_out(path_);
   f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (const auto& [t, file] : entries_)

@@ -20,8 +20,13 @@ class PvdCollection {
  public:
   explicit PvdCollection(std::string path) : path_(std::move(path)) {}
   void add(double time, const std::string& relative_file);
+  // The collection's data sets (time, file), and a collection resumed with them (rewrites
+  // the .pvd file)
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void restore(std::vector<std::pair<double, std::string>> entries);
 
  private:
+  void write() const;
   std::string path_;
   std::vector<std::pair<double, std::string>> entries_;
 };

@@ -66,6 +66,11 @@ class Flume {
   double c0() const { return solver_->config().c0; }
   double z_top() const { return ghosts_->geometry().z_top; }  // top of the side walls
   std::size_t wall_reflections() const { return reflections_; }
+  // Checkpoint: the solver's state, the walls' and the safeguard's count
+  void serialize(Archive& a) {
+    a.section("sph.flume");
+    a(*solver_), a(*ghosts_), a(reflections_);
+  }
 
  private:
   io::Case c_;

@@ -16,6 +16,7 @@
 #include <array>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
@@ -78,6 +79,12 @@ class GhostBoundary {
   // Lattice points of the fluid region below the surface z_surface (one per dx^2 cell,
   // at least dx/2 from the walls): where a fluid block of this tank starts.
   std::vector<std::array<double, 2>> fluid_lattice(double z_surface) const;
+  // Checkpoint: the moving wall's state (the ghosts themselves are particles)
+  void serialize(Archive& a) {
+    a.section("sph.ghosts");
+    a.expect(static_cast<std::uint64_t>(node_x_.size()), "the ghost count");
+    a(wall_u_), a(wall_a_), a(left_shift_);
+  }
 
  private:
   template <KernelType T, bool MLS, bool FROZEN>

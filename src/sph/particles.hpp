@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/archive.hpp"
+
 namespace hywave::sph {
 
 enum class Kind : std::uint8_t {
@@ -42,6 +44,11 @@ struct Particles {
   void permute(const std::vector<std::size_t>& perm);
   // Reserves capacity for n particles in every array.
   void reserve(std::size_t n);
+  void serialize(Archive& a) {
+    a.section("sph.particles");
+    a(x), a(z), a(u), a(w), a(rho), a(p), a(m), a(kind), a(free_surface), a(id);
+    a(next_id), a(layout);
+  }
 };
 
 }  // namespace hywave::sph

@@ -66,6 +66,28 @@ void Solver::apply_equation_of_state() {
     if (integrated(P_.kind[i])) P_.p[i] = c2 * (P_.rho[i] - rho0);  // (P5)
 }
 
+void Solver::serialize(Archive& a) {
+  a.section("sph.solver");
+  a(P_);
+  a(t_);
+  a(D_.drho), a(D_.du), a(D_.dw), a(D_.grad_rho_x), a(D_.grad_rho_z), a(D_.lambda);
+  a(D_layout_), a(lists_fresh_), a(layout_built_), a(last_sort_step_);
+  a(xb_), a(zb_);
+  a(stats_.neighbours), a(stats_.rhs), a(stats_.integration), a(stats_.hooks);
+  a(stats_.steps), a(stats_.particle_steps), a(stats_.neighbour_builds);
+  a(stats_.rhs_evaluations), a(stats_.substeps), a(stats_.mean_neighbours);
+  if (!a.loading()) return;
+  if (xb_.size() != P_.size() || zb_.size() != P_.size())
+    throw ArchiveError("checkpoint: the SPH's list positions do not match its particles");
+  // the lists as they were built: the same cells give the same order of every sum
+  P_.x.swap(xb_);
+  P_.z.swap(zb_);
+  cells_.build(P_.x.data(), P_.z.data(), P_.size());
+  if (cfg_.scheme == Scheme::paper) fast_.build(P_, cells_, cells_.cell());
+  P_.x.swap(xb_);
+  P_.z.swap(zb_);
+}
+
 void Solver::rebuild_neighbours(bool sort) {
   const std::size_t n = P_.size();
   cells_.build(P_.x.data(), P_.z.data(), n);
@@ -91,11 +113,11 @@ void Solver::rebuild_neighbours(bool sort) {
     }
     last_sort_step_ = stats_.steps;
   }
-  if (cfg_.scheme == Scheme::paper) {  // (dual: the Configuration scans the cells itself)
+  if (cfg_.scheme == Scheme::paper)  // (dual: the Configuration scans the cells itself)
     fast_.build(P_, cells_, cells_.cell());
-    xb_.assign(P_.x.begin(), P_.x.end());  // positions at build, for the skin check
-    zb_.assign(P_.z.begin(), P_.z.end());
-  }
+  // positions at build: the skin check (paper), and a checkpoint's rebuild (serialize)
+  xb_.assign(P_.x.begin(), P_.x.end());
+  zb_.assign(P_.z.begin(), P_.z.end());
   layout_built_ = P_.layout;
   lists_fresh_ = true;
   ++stats_.neighbour_builds;

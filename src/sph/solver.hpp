@@ -133,6 +133,10 @@ class Solver {
   double adaptive_dt(const Derivatives& D) const;
   // dual: the advection step's dt for the given derivatives (before max_dt).
   double advection_dt(const Derivatives& D) const;
+  // Checkpoint: the particles, the time, the carried derivatives and the statistics. On
+  // loading, the cell list (and the paper scheme's pair list) is rebuilt at the positions
+  // it was built at, so that every later sum runs in the same order.
+  void serialize(Archive& a);
 
   std::vector<BeforeRhs> before_rhs;  // called before every RHS evaluation
   std::vector<AfterStep> after_step;  // called at the end of every step
