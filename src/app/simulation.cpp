@@ -751,10 +751,13 @@ int Simulation::run(const RunOptions& opt) {
 
   try {
     while (t < t_end - eps) {
-      // the SPH's next output time: its (dual) steps land on it
-      double t_stop = std::min(t_end, rs.next_gauge);
+      // the SPH's next output time: its (dual) steps land on it. An end within eps of an
+      // output time lands on that time, so that a run ended there and resumed with a
+      // raised time.end takes the steps of the longer run.
+      double t_stop = rs.next_gauge;
       if (c.fields_every > 0) t_stop = std::min(t_stop, rs.next_field);
       if (c.checkpoint_every > 0) t_stop = std::min(t_stop, rs.next_checkpoint);
+      if (t_stop > t_end + eps) t_stop = t_end;
       if (m.two_way) {
         m.two_way->step(t_stop);  // Fig. 2; timed by the coupler per model
         t = m.two_way->time();
