@@ -141,3 +141,15 @@ TEST(Cli, SettlingRunsBeforeTheStartAndIsReported) {
   const std::string summary = read_text(out + "/summary.json");
   EXPECT_NE(summary.find("\"settle\":"), std::string::npos);
 }
+
+TEST(Cli, UnusableOutputDirectoryOrThreadCountExitsTwoBeforeRunning) {
+  const std::string file = "/tmp/hywave_cli_out_is_a_file";
+  std::ofstream(file) << "x";
+  Result r = run("run --quiet " + src("cases/demo.yaml") + " --out " + file);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("it is a file"), std::string::npos) << r.output;
+  r = run("run --quiet " + src("cases/demo.yaml") + " --out /tmp/hywave_cli_threads --threads -1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+}

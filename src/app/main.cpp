@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "app/simulation.hpp"
@@ -40,6 +42,26 @@ static void use_passive_wait_policy(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;
   execv("/proc/self/exe", argv);  // returns only on failure: then the default policy stays
+}
+
+// The output directory must be a directory we can write (exit 2 before anything runs).
+static void check_output_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const std::string probe = dir + "/.hywave_write_test";
+  if (!ec && fs::is_directory(dir)) {
+    std::ofstream f(probe);
+    if (f << "ok" && f.flush()) {
+      f.close();
+      fs::remove(probe, ec);
+      return;
+    }
+  }
+  throw hywave::InputError(std::vector<hywave::Diagnostic>{
+      {"--out", 0, 0, "",
+       fmt::format("cannot write the output directory '{}'{}: give --out a writable directory",
+                   dir, fs::exists(dir) && !fs::is_directory(dir) ? " (it is a file)" : "")}});
 }
 
 int main(int argc, char** argv) {
@@ -76,6 +98,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const std::string out = out_dir.empty() ? "out/" + c.name : out_dir;
+    check_output_directory(out);  // before the models are built
     hywave::Simulation sim(std::move(c));
     hywave::RunOptions opt;
     opt.out_dir = out_dir;

@@ -133,7 +133,12 @@ Derived derive(const io::Case& c) {
     d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
   }
   if (dt >= 1e30) dt = 0.01;
-  d.steps = static_cast<long>(std::ceil(c.t_end / dt - 1e-6));  // tolerate a rounded dt
+  const double steps = std::ceil(c.t_end / dt - 1e-6);  // tolerate a rounded dt
+  if (!(steps <= 1e10))
+    throw InputError("time.end", fmt::format("time.end = {} s at dt = {:.3g} s gives {:.3g} steps (at "
+                                             "most 1e10): check the value and its unit",
+                                             c.t_end, dt, steps));
+  d.steps = static_cast<long>(steps);
   d.dt = dt;
   if (c.fnpf) {
     // coupled multi-rate: the FNPF at its own dt; else at the run's
@@ -524,12 +529,14 @@ struct RunState {
   double settle_kinetic_peak = 0.0, settle_kinetic_end = 0.0, settle_wall = 0.0, open_settle = 0.0;
   std::vector<std::pair<std::string, std::uint64_t>> files;  // CSV name, size
   std::vector<std::pair<double, std::string>> pvd_sph, pvd_fnpf;
+  std::vector<std::int64_t> probe_dry;  // per probe: samples above the surface (NaN rows)
+  std::int64_t samples = 0;             // rows written
   void serialize(Archive& a) {
     a.section("run");
     a(step), a(t), a(next_gauge), a(next_field), a(next_checkpoint), a(last_field_t);
     a(field_index), a(particle_sum), a(M0), a(M0_sph), a(M0_fnpf), a(particles0), a(wall);
     a(resumes), a(settled), a(settle_steps), a(settle_kinetic_peak), a(settle_kinetic_end);
-    a(settle_wall), a(open_settle), a(files), a(pvd_sph), a(pvd_fnpf);
+    a(settle_wall), a(open_settle), a(files), a(pvd_sph), a(pvd_fnpf), a(probe_dry), a(samples);
   }
 };
 
@@ -625,8 +632,10 @@ int Simulation::run(const RunOptions& opt) {
     rs.last_field_t = t;
   };
 
+  rs.probe_dry.resize(c.probes.size(), 0);
   auto sample = [&](double t) {
     ScopedTimer st(m.t_output);
+    ++rs.samples;
     auto& g_out = gauges.out();
     g_out << fmt::format("{:.6f}", t);
     for (const auto& g : c.gauges) g_out << fmt::format(",{:.8e}", m.eta_at(g.x, t));
@@ -656,9 +665,10 @@ int Simulation::run(const RunOptions& opt) {
     if (probes.is_open()) {
       auto& o = probes.out();
       o << fmt::format("{:.6f}", t);
-      for (const auto& p : c.probes) {
+      for (std::size_t k = 0; k < c.probes.size(); ++k) {
         double pp, u, w;
-        m.probe(p.x, p.z, t, pp, u, w);
+        m.probe(c.probes[k].x, c.probes[k].z, t, pp, u, w);
+        if (std::isnan(u)) ++rs.probe_dry[k];
         o << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
       }
       o << "\n";
@@ -955,6 +965,18 @@ int Simulation::run(const RunOptions& opt) {
   nlohmann::json gj = nlohmann::json::array();
   for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
   js["gauges"] = gj;
+  // a probe above the water (or outside every model) writes NaN: how often, and the log says so
+  nlohmann::json pj = nlohmann::json::array();
+  for (std::size_t k = 0; k < c.probes.size(); ++k) {
+    const auto& p = c.probes[k];
+    pj.push_back({{"name", p.name}, {"x", p.x}, {"z", p.z}, {"dry_samples", rs.probe_dry[k]},
+                  {"samples", rs.samples}});
+    if (rs.probe_dry[k] > 0)
+      m.log << fmt::format("probe {} at (x, z) = ({}, {}) m was above the water (NaN in probes.csv) "
+                           "in {} of {} samples\n",
+                           p.name, p.x, p.z, rs.probe_dry[k], rs.samples);
+  }
+  if (!c.probes.empty()) js["probes"] = pj;
   if (m.theory)
     js["waves"] = {{"type", m.theory->name()}, {"height", m.theory->height()},
                    {"period", m.theory->period()}, {"wavelength", m.theory->wavelength()},

@@ -48,6 +48,9 @@ class Checker {
     probe_depths();
     needs();
     wave_theory();
+    name();
+    overlapping_domains();
+    counts();
   }
 
  private:
@@ -338,6 +341,61 @@ class Checker {
       if (pr.z < zb)
         rd_.error(p + ".z", fmt::format("probe '{}' at z = {} is below the bed (z = {} at x = {})",
                                         pr.name, pr.z, zb, pr.x));
+    }
+  }
+
+  // The case name becomes the default output directory out/<name> and summary.json's
+  // "case": plain letters, so that it stays inside out/ and is valid UTF-8.
+  void name() {
+    if (!clean("name") || c_.name.empty()) return;
+    const bool good = std::all_of(c_.name.begin(), c_.name.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
+    }) && c_.name.find("..") == std::string::npos;
+    if (!good)
+      rd_.error("name", fmt::format("case name '{}' is not allowed: use letters, digits, '_', '.' "
+                                    "and '-' (it names the output directory out/<name>)",
+                                    c_.name));
+  }
+
+  // Two FNPF domains over the same x would both count its water (and both be sampled).
+  void overlapping_domains() {
+    if (!domains_ok_) return;
+    for (std::size_t i = 0; i < domains_.size(); ++i)
+      for (std::size_t j = i + 1; j < domains_.size(); ++j)
+        if (domains_[i].lo < domains_[j].hi - eps_ && domains_[j].lo < domains_[i].hi - eps_)
+          rd_.error(index_path("fnpf.domains", j),
+                    fmt::format("FNPF domain {} overlaps domain {} ({}): the domains must not "
+                                "overlap",
+                                show(domains_[j]), i, show(domains_[i])));
+  }
+
+  // Counts a run could not hold or finish: rows and fields written, steps, particles and
+  // nodes (each far beyond what a run on one machine does; the check stops the overflow of
+  // a count, or an output schedule that never advances).
+  void counts() {
+    const double t_end = c_.t_end;
+    if (!(t_end > 0) || !clean("time.end")) return;
+    auto too_many = [&](const std::string& key, double n, double limit, const std::string& what) {
+      if (n > limit)
+        rd_.error(key, fmt::format("{} would be {:.3g} (at most {:.0e}): {}", what, n, limit,
+                                   "check the value and its unit"));
+    };
+    if (clean("output.gauges_every"))
+      too_many("output.gauges_every", t_end / c_.gauges_every, 1e8, "the gauge rows over time.end");
+    if (clean("output.fields_every") && c_.fields_every > 0)
+      too_many("output.fields_every", t_end / c_.fields_every, 1e6, "the field files over time.end");
+    if (c_.dt && clean("time.dt")) too_many("time.dt", t_end / *c_.dt, 1e10, "the time steps");
+    if (c_.checkpoint_every > 0 && clean("output.checkpoint_every"))
+      too_many("output.checkpoint_every", t_end / c_.checkpoint_every, 1e6, "the checkpoints");
+    if (c_.fnpf)
+      for (std::size_t i = 0; i < c_.fnpf->domains.size(); ++i) {
+        const auto& d = c_.fnpf->domains[i];
+        too_many(index_path("fnpf.domains", i), static_cast<double>(d.nx) * d.nz, 1e9, "the FNPF nodes");
+      }
+    if (c_.sph.present && c_.sph.dx > 0 && clean("sph.dx")) {
+      const double depth = c_.max_depth(c_.sph.x_min, c_.sph.x_max);
+      too_many("sph.dx", (c_.sph.x_max - c_.sph.x_min) * depth / (c_.sph.dx * c_.sph.dx), 1e9,
+               "the SPH particles");
     }
   }
 
