@@ -81,7 +81,7 @@ tank: {x_min: 0.0, x_max: 40.0}
 time: {end: 30.0, dt: 0.001, cfl: 0.2}
 initial: {type: still}
 waves:
-  type: stokes2
+  type: stream_function
   height: 0.1
   period: 2.0
   x_ref: 1.0
@@ -96,7 +96,7 @@ fnpf:
   sigma_stretch: 2.0
   relaxation_zones:
     - {x_min: 0.0, x_max: 4.0, kind: generate}
-    - {x_min: 15.0, x_max: 19.6, kind: coupling, beta: 3.0}
+    - {x_min: 15.0, x_max: 19.6, kind: coupling, relaxation_time: 0.1}
   solver: {tolerance: 1.0e-9, max_iterations: 40, restart: 15}
   time_step: 0.004
   courant: 0.8
@@ -151,7 +151,7 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   EXPECT_EQ(c.initial, "still");
 
   ASSERT_TRUE(c.waves.has_value());
-  EXPECT_EQ(c.waves->type, "stokes2");
+  EXPECT_EQ(c.waves->type, "stream_function");
   EXPECT_DOUBLE_EQ(c.waves->height, 0.1);
   EXPECT_DOUBLE_EQ(c.waves->period, 2.0);
   EXPECT_DOUBLE_EQ(c.waves->x_ref, 1.0);
@@ -173,7 +173,7 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   EXPECT_EQ(f.relaxation_zones[0].kind, "generate");
   EXPECT_DOUBLE_EQ(f.relaxation_zones[0].beta, 3.5);  // default
   EXPECT_EQ(f.relaxation_zones[1].kind, "coupling");
-  EXPECT_DOUBLE_EQ(f.relaxation_zones[1].beta, 3.0);
+  EXPECT_DOUBLE_EQ(f.relaxation_zones[1].relaxation_time, 0.1);
   EXPECT_DOUBLE_EQ(f.tolerance, 1e-9);
   EXPECT_EQ(f.max_iterations, 40);
   EXPECT_EQ(f.restart, 15);

@@ -142,7 +142,15 @@ class Checker {
         rd_.error(p + ".kind", "a generate zone needs a waves: section (the incident wave)");
       if (clean(p + ".kind") && z.kind == "coupling" && !present("coupling"))
         rd_.error(p + ".kind", "a coupling zone needs a coupling: section (and sph:)");
+      // a coupling zone's weight is 1 - alpha_r of its SPH open end (P20): coupling.beta
+      if (clean(p + ".kind") && z.kind == "coupling" && present(p + ".beta"))
+        rd_.error(p + ".beta", "a coupling zone's weight is that of the SPH's open end, 1 - alpha_r "
+                               "(P20): set its exponent with coupling.beta, not here");
     }
+    if (present("fnpf.time_step") && !present("sph"))
+      rd_.error("fnpf.time_step", "fnpf.time_step is the FNPF's own step beside the SPH's in a "
+                                  "coupled run; an FNPF-only run steps at time.dt (or its "
+                                  "fnpf.courant when dt: auto)");
   }
 
   void sph() {
@@ -400,6 +408,12 @@ class Checker {
   }
 
   void needs() {
+    if (present("waves.current") && clean("waves.type") && c_.waves &&
+        c_.waves->type != "stream_function")
+      rd_.error("waves.current", fmt::format("waves.current is the stream-function wave's current "
+                                             "(Rienecker & Fenton); the '{}' wave has none: use "
+                                             "type: stream_function, or drop it",
+                                             c_.waves->type));
     if (!present("fnpf") && !present("sph"))
       rd_.error("", "nothing to run: add an fnpf: or sph: section");
     if (clean("initial.type") && c_.initial == "waves" && !present("waves"))

@@ -1,0 +1,24 @@
+# FNPF-only flume, one mistake: fnpf.time_step, the coupled run's FNPF step, in an FNPF-only case.
+name: flume_fnpf
+gravity: 9.81
+water_depth: 0.66
+tank: {x_min: 0.0, x_max: 40.0}
+time: {end: 30.0, dt: auto}
+waves:
+  type: stokes2
+  height: 0.1
+  period: 2.0
+  ramp_time: 4.0
+fnpf:
+  domains:
+    - {x_min: 0.0, x_max: 40.0, nx: 2400, nz: 10, sides: walls}
+  order: 6
+  time_step: 0.02
+  relaxation_zones:
+    - {x_min: 0.0, x_max: 4.0, kind: generate}
+    - {x_min: 32.0, x_max: 40.0, kind: absorb}
+  solver: {tolerance: 1.0e-8, max_iterations: 50}
+gauges:
+  - {name: g10, x: 10.0}
+  - {name: g25, x: 25.0}
+output: {gauges_every: 0.01}
