@@ -153,3 +153,17 @@ TEST(Cli, UnusableOutputDirectoryOrThreadCountExitsTwoBeforeRunning) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
 }
+
+TEST(Cli, CaseBeyondTheLimitsIsRefusedUnlessForced) {
+  // the demo needs about 36 MB and 6500 particles: a limit below each refuses it
+  for (const char* lim : {"--max-memory 0.01", "--max-particles 1000", "--max-nodes 100", "--max-steps 10"}) {
+    Result r = run("check " + src("cases/demo.yaml") + " " + lim);
+    EXPECT_EQ(r.code, 2) << lim << "\n" << r.output;
+    EXPECT_NE(r.output.find(std::string(lim).substr(0, std::string(lim).find(' '))), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+    r = run("check " + src("cases/demo.yaml") + " " + lim + " --force");
+    EXPECT_EQ(r.code, 0) << lim << "\n" << r.output;
+  }
+  const Result r = run("run --quiet " + src("cases/demo.yaml") + " --out /tmp/hywave_cli_limits --max-steps 10");
+  EXPECT_EQ(r.code, 2) << r.output;
+}

@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
   std::string case_path, out_dir;
   std::vector<std::string> sets;
   int threads = 0;
-  bool quiet = false, resume = false;
+  bool quiet = false, resume = false, force = false;
+  hywave::RunLimits limits;
+  double max_memory_gb = 0.0;
   auto* run = app.add_subcommand("run", "run a case");
   run->add_option("CASE", case_path, "case file (YAML)")->required();
   run->add_option("--out", out_dir, "output directory (default out/<case name>)");
@@ -83,6 +85,13 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a case and print derived quantities");
   check->add_option("CASE", case_path, "case file (YAML)")->required();
   check->add_option("--set", sets, "override a case key");
+  for (CLI::App* sub : {run, check}) {
+    sub->add_flag("--force", force, "run (or pass) a case beyond the limits below");
+    sub->add_option("--max-particles", limits.particles, "refuse more SPH particles (default 2e7)");
+    sub->add_option("--max-nodes", limits.nodes, "refuse more FNPF nodes (default 2e7)");
+    sub->add_option("--max-steps", limits.steps, "refuse more time steps (default 1e8)");
+    sub->add_option("--max-memory", max_memory_gb, "refuse more memory, GB (default 80 % of this machine's)");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -91,13 +100,16 @@ int main(int argc, char** argv) {
   }
   try {
     hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(sets));
+    limits.memory_bytes = max_memory_gb * 1e9;
     if (check->parsed()) {
       const hywave::Derived d = hywave::derive(c);
+      if (!force) hywave::check_limits(d, limits);
       std::cout << fmt::format("{}: valid case '{}'\n", case_path, c.name);
       for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
       return 0;
     }
     const std::string out = out_dir.empty() ? "out/" + c.name : out_dir;
+    if (!force) hywave::check_limits(hywave::derive(c), limits);
     check_output_directory(out);  // before the models are built
     hywave::Simulation sim(std::move(c));
     hywave::RunOptions opt;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <csignal>
@@ -73,7 +74,30 @@ std::vector<std::string> Derived::lines() const {
   s.push_back(fmt::format("FNPF nodes             = {}", fnpf_nodes));
   s.push_back(fmt::format("estimated run time     ~ {:.0f} s ({})", estimated_seconds,
                           particles > 0 ? "two threads" : "one thread"));
+  s.push_back(fmt::format("estimated memory       ~ {:.0f} MB", estimated_bytes / 1e6));
   return s;
+}
+
+void check_limits(const Derived& d, const RunLimits& limits) {
+  double memory = limits.memory_bytes;
+  if (!(memory > 0)) {
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+    memory = pages > 0 && size > 0 ? 0.8 * static_cast<double>(pages) * static_cast<double>(size) : 1e18;
+  }
+  std::vector<Diagnostic> over;
+  auto limit = [&](double value, double max, const char* what, const char* option, double unit,
+                   const char* unit_name) {
+    if (value > max)
+      over.push_back({"", 0, 0, option,
+                      fmt::format("the case needs {:.4g}{} {}, above the limit {:.4g}{}: check dx, nx, "
+                                  "dt and time.end; raise the limit with {} or run it anyway with --force",
+                                  value / unit, unit_name, what, max / unit, unit_name, option)});
+  };
+  limit(static_cast<double>(d.particles), limits.particles, "SPH particles", "--max-particles", 1, "");
+  limit(static_cast<double>(d.fnpf_nodes), limits.nodes, "FNPF nodes", "--max-nodes", 1, "");
+  limit(static_cast<double>(std::max(d.steps, d.sph_substeps)), limits.steps, "time steps", "--max-steps", 1, "");
+  limit(d.estimated_bytes, memory, "of memory", "--max-memory", 1e9, " GB");
+  if (!over.empty()) throw InputError(over);
 }
 
 Derived derive(const io::Case& c) {
@@ -151,6 +175,10 @@ Derived derive(const io::Case& c) {
   // SPH: fluid-particle (sub-)steps per second on two threads, measured on regular case 6
   // (Gaussian) and scaled by the kernels' cost in the 200 000-particle bench
   // (docs/performance.md)
+  // peak memory, measured on the dam break at dx 0.02 and 0.01 and on case 10 at nx 2400
+  // and 24 000 (/usr/bin/time -v): about 1.8 kB per fluid particle there and 3 kB in the
+  // coupled case 1 (ghosts, open boundary), 0.94 kB per FNPF node
+  d.estimated_bytes = 15e6 + 3000.0 * static_cast<double>(d.particles) + 1000.0 * static_cast<double>(d.fnpf_nodes);
   if (d.particles > 0) {
     const bool gauss = c.sph.kernel == "gaussian", dual = c.sph.scheme == "dual";
     const double rate = dual ? (gauss ? 3.2e6 : 4.8e6) : (gauss ? 0.8e6 : 1.25e6);

@@ -31,10 +31,19 @@ struct Derived {
   // reports the value reached)
   double return_current = 0.0, return_window = 0.0;
   double estimated_seconds = 0.0;
+  double estimated_bytes = 0.0;  // peak memory (docs/performance.md: per particle, per node)
   std::vector<std::string> lines() const;
 };
 
 Derived derive(const io::Case& c);
+
+// What `check` and `run` refuse to start unless --force: a case beyond these is most often
+// a unit or a digit wrong (docs/case-format.md). memory_bytes 0: 80 % of this machine's.
+struct RunLimits {
+  double particles = 2e7, nodes = 2e7, steps = 1e8, memory_bytes = 0.0;
+};
+// Throws InputError naming each estimate over its limit and the option that raises it.
+void check_limits(const Derived& d, const RunLimits& limits);
 
 struct RunOptions {
   std::string out_dir;
