@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/checkpoint.hpp"
+#include "app/recorders.hpp"
+#include "app/stepper.hpp"
 #include "app/stop_signal.hpp"
 #include "core/archive.hpp"
 #include "core/error.hpp"
@@ -189,6 +191,8 @@ Derived derive(const io::Case& c) {
   return d;
 }
 
+struct RunState;
+
 struct Simulation::Impl {
   io::Case c;
   Derived derived;
@@ -198,8 +202,38 @@ struct Simulation::Impl {
   std::shared_ptr<coupling::OpenBoundaries> open;  // its open ends (coupling: section)
   std::unique_ptr<coupling::TwoWayCoupling> two_way;  // SPH + FNPF (coupling.source fnpf)
   std::shared_ptr<coupling::FnpfFarField> far;  // the FNPF's states in time (coupled runs)
-  Stopwatch t_fnpf, t_sph, t_output;
+  std::unique_ptr<Stepper> stepper;  // the models above, one step at a time
+  Stopwatch t_output;
   std::ofstream log;
+
+  CsvRecorders csv_recorders(const std::string& dir, RunState& rs, const Extents* resume);
+  void settle(RunState& rs);
+  double fnpf_mass() const;
+  double sph_mass() const;
+  std::string split(double wall) const;
+  void write_summary(const std::string& dir, const RunState& rs, const std::string& status,
+                     const std::string& failure, int stopped_by, double wall);
+  // The models' states from DIR's checkpoint (refused: InputError, exit 2)
+  template <class States>
+  void load(const std::string& dir, States&& states) {
+    Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash));
+    try {
+      states(a);
+      if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
+    } catch (const ArchiveError& e) {
+      throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
+    }
+  }
+  void make_stepper() {
+    std::vector<fnpf::Tank*> mtanks;
+    for (auto& k : tanks) mtanks.push_back(k.get());
+    if (two_way)
+      stepper = make_coupled_stepper(*two_way, *flume, mtanks, *open);
+    else if (flume)
+      stepper = make_sph_stepper(*flume, open.get());
+    else
+      stepper = make_fnpf_stepper(mtanks, derived.dt);
+  }
 
   // index of the FNPF domain that samples x (the first that contains it)
   int tank_of(double x) const {
@@ -487,59 +521,10 @@ struct Simulation::Impl {
 Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   impl_->c = std::move(c);
   impl_->build();
+  impl_->make_stepper();
 }
 
 Simulation::~Simulation() = default;
-
-namespace {
-
-// One CSV output: the header on a fresh run; on resume the file cut back to its size at
-// the checkpoint and appended to, so that no row is missing or written twice.
-class CsvOut {
- public:
-  void open(const std::string& dir, const std::string& name, const std::string& header,
-            const std::vector<std::pair<std::string, std::uint64_t>>* resume) {
-    name_ = name;
-    path_ = dir + "/" + name;
-    if (!resume) {
-      f_.open(path_, std::ios::trunc);
-      f_ << header;
-    } else {
-      std::uint64_t size = 0;
-      bool found = false;
-      for (const auto& [n, sz] : *resume)
-        if (n == name) size = sz, found = true;
-      std::error_code ec;
-      const auto have = fs::file_size(path_, ec);
-      if (!found || ec || have < size)
-        throw InputError(std::vector<Diagnostic>{
-            {path_, 0, 0, "--resume",
-             fmt::format("the output is {} than at the checkpoint ({} bytes): the run's outputs "
-                         "were changed or lost; resume into the run's own directory, or start "
-                         "afresh",
-                         ec ? "missing, or other" : "shorter", size)}});
-      fs::resize_file(path_, size);
-      f_.open(path_, std::ios::app);
-    }
-    if (!f_) throw std::runtime_error("cannot write " + path_);
-  }
-  bool is_open() const { return f_.is_open(); }
-  std::ofstream& out() { return f_; }
-  void flush() {
-    if (f_.is_open()) f_.flush();
-  }
-  // name and size after a flush (for the checkpoint)
-  std::pair<std::string, std::uint64_t> extent() {
-    f_.flush();
-    return {name_, static_cast<std::uint64_t>(fs::file_size(path_))};
-  }
-
- private:
-  std::string name_, path_;
-  std::ofstream f_;
-};
-
-}  // namespace
 
 // What a run carries besides the models' states: the output schedule, the ledgers'
 // starting values, the counts and the outputs' extents (checkpointed with the models).
@@ -555,7 +540,7 @@ struct RunState {
   bool settled = false;
   std::int64_t settle_steps = 0;
   double settle_kinetic_peak = 0.0, settle_kinetic_end = 0.0, settle_wall = 0.0, open_settle = 0.0;
-  std::vector<std::pair<std::string, std::uint64_t>> files;  // CSV name, size
+  Extents files;  // the CSVs' extents
   std::vector<std::pair<double, std::string>> pvd_sph, pvd_fnpf;
   std::vector<std::int64_t> probe_dry;  // per probe: samples above the surface (NaN rows)
   std::int64_t samples = 0;             // rows written
@@ -568,159 +553,232 @@ struct RunState {
   }
 };
 
+// The CSV recorders of the case's outputs, each with its row
+CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& rs, const Extents* resume) {
+  CsvRecorders out;
+  std::string names;
+  for (const auto& g : c.gauges) names += "," + g.name;
+  out.add(std::make_unique<CsvRecorder>(dir, "gauges.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
+    o << fmt::format("{:.6f}", t);
+    for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", eta_at(g.x, t));
+    o << "\n";
+  }, resume));
+  if (theory)
+    out.add(std::make_unique<CsvRecorder>(dir, "theory.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
+      o << fmt::format("{:.6f}", t);
+      for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", theory->eta(g.x, t));
+      o << "\n";
+    }, resume));
+  if (!c.probes.empty()) {
+    std::string h = "t";
+    for (const auto& p : c.probes) h += "," + p.name + ".p," + p.name + ".u," + p.name + ".w";
+    rs.probe_dry.resize(c.probes.size(), 0);
+    out.add(std::make_unique<CsvRecorder>(dir, "probes.csv", h + "\n", [this, &rs](std::ostream& o, double t) {
+      o << fmt::format("{:.6f}", t);
+      for (std::size_t k = 0; k < c.probes.size(); ++k) {
+        double pp, u, w;
+        probe(c.probes[k].x, c.probes[k].z, t, pp, u, w);
+        if (std::isnan(u)) ++rs.probe_dry[k];
+        o << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
+      }
+      o << "\n";
+    }, resume));
+  }
+  // SPH: energy budget (kinetic, potential, compressible)
+  if (flume)
+    out.add(std::make_unique<CsvRecorder>(
+        dir, "energy.csv", "t,kinetic,potential,compressible,total,particles,mass\n",
+        [this](std::ostream& o, double t) {
+          const auto e = flume->energy();
+          o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
+                           e.potential, e.compressible, e.total(), flume->fluid_count(), flume->fluid_mass());
+        }, resume));
+  // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
+  // return current (docs/case-format.md, open_boundary.csv)
+  if (open && !open->empty()) {
+    std::string h = "t";
+    for (const auto& e : open->ends()) {
+      const std::string side = e->geometry().side > 0 ? "left" : "right";
+      h += "," + side + "_q_below," + side + "_q_above," + side + "_mass_in";
+    }
+    out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
+      o << fmt::format("{:.6f}", t);
+      const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);
+      const std::vector<double>& net = open->net_inflow_per_end();
+      for (std::size_t k = 0; k < q.size(); ++k)
+        o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
+      const auto* rc = open->return_current();
+      o << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
+    }, resume));
+  }
+  return out;
+}
+
+// sph.settle_time: the SPH settles before t = 0 (sph::Flume::settle); the run, its ledger
+// and its outputs start after it
+void Simulation::Impl::settle(RunState& rs) {
+  // default: about the critical damping 1 / (2 omega_1) of the SPH domain's gravest
+  // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
+  // damping lets the seiche ring, faster freezes the particles' rearrangement
+  const double depth = c.max_depth(c.sph.x_min, c.sph.x_max);
+  const double tau = c.sph.settle_damping_time > 0
+                         ? c.sph.settle_damping_time
+                         : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
+  const double w0 = wall_now();
+  const sph::Flume::SettleReport settled = flume->settle(c.sph.settle_time, tau);  // timed apart
+  rs.settled = true;
+  rs.settle_steps = settled.steps;
+  rs.settle_kinetic_peak = settled.kinetic_peak;
+  rs.settle_kinetic_end = settled.kinetic_end;
+  rs.settle_wall = wall_now() - w0;
+  if (open) rs.open_settle = open->timer().seconds();
+  if (open) open->reset_ledger();
+  log << fmt::format("settled the SPH over {:.4g} s (damping time {:.3g} s): {} steps, kinetic "
+                     "energy peak {:.3e} J/m, {:.3e} J/m at the end, {:.1f} s wall\n",
+                     c.sph.settle_time, tau, settled.steps, settled.kinetic_peak, settled.kinetic_end,
+                     rs.settle_wall);
+  log.flush();
+}
+
+// FNPF: rho * water volume; SPH: the fluid particles' mass; coupled: both (the ledger
+// holds for their sum, and summary.json gives each)
+double Simulation::Impl::fnpf_mass() const {
+  double v = 0;
+  for (const auto& t : tanks) v += t->volume();
+  return c.rho0 * v;
+}
+double Simulation::Impl::sph_mass() const { return flume ? flume->fluid_mass() : 0.0; }
+
+// coupled: the wall time per model (the paper's Table 2), for the progress line
+std::string Simulation::Impl::split(double wall) const {
+  if (!two_way) return "";
+  const double tc = open->timer().seconds() + two_way->exchange_timer().seconds();
+  return fmt::format(" SPH {:.0f}% FNPF {:.0f}% coupling {:.0f}%",
+                     100 * (two_way->sph_timer().seconds() - open->timer().seconds()) / wall,
+                     100 * two_way->fnpf_timer().seconds() / wall, 100 * tc / wall);
+}
+
+void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs, const std::string& status,
+                                     const std::string& failure, int stopped_by, double wall) {
+  const double t = rs.t;
+  const std::int64_t step = rs.step;
+  nlohmann::json js;
+  js["case"] = c.name;
+  js["status"] = status;
+  if (!failure.empty()) js["failure"] = failure;
+  if (stopped_by) js["stopped_by"] = stopped_by == SIGTERM ? "SIGTERM" : stopped_by == SIGINT ? "SIGINT" : "signal";
+  js["steps"] = step;
+  js["simulated_time"] = t;
+  js["wall_seconds"] = wall;  // all parts of the run (resumes included)
+  js["resumes"] = rs.resumes;
+  if (status != "unstable") js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", t}, {"step", step}};
+  js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
+  {
+    // the wait policy libgomp read at start (hywave sets passive unless the user chose)
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    const char* spin = std::getenv("GOMP_SPINCOUNT");
+    js["omp_wait_policy"] = policy ? std::string(policy)
+                                   : spin ? "GOMP_SPINCOUNT=" + std::string(spin) : "default";
+  }
+  const std::size_t particles1 = flume ? flume->fluid_count() : 0;
+  js["particles"] = {{"initial", rs.particles0}, {"final", particles1},
+                     {"mean", step > 0 ? rs.particle_sum / step : double(rs.particles0)}};
+  stepper->report(js, step, rs.open_settle);  // dt, timers, sph, fnpf
+  js["timers"]["output"] = t_output.seconds();
+  const double t_sph = js["timers"]["sph"].get<double>() + js["timers"]["coupling"].get<double>() -
+                       (two_way ? two_way->exchange_timer().seconds() : 0.0);
+  js["particle_steps_per_second"] = t_sph > 0 ? rs.particle_sum / t_sph : 0.0;
+  if (rs.settled)
+    js["sph"]["settle"] = {{"time", c.sph.settle_time},
+                           {"steps", rs.settle_steps},
+                           {"kinetic_peak", rs.settle_kinetic_peak},
+                           {"kinetic_end", rs.settle_kinetic_end},
+                           {"wall_seconds", rs.settle_wall}};
+  // net_inflow: what the FNPF relaxation zones or the SPH open boundaries added (SPH
+  // flumes with walls are closed)
+  double inflow_fnpf = 0.0;
+  for (const auto& tank : tanks) inflow_fnpf += c.rho0 * tank->relaxation_inflow();
+  const double in_sph = open ? open->net_inflow() : 0.0, inflow = inflow_fnpf + in_sph;
+  const double M1_sph = sph_mass(), M1_fnpf = fnpf_mass(), M1 = M1_sph + M1_fnpf;
+  js["mass"] = {{"initial", rs.M0}, {"final", M1}, {"net_inflow", inflow},
+                {"relative_error", (M1 - rs.M0 - inflow) / rs.M0}};
+  if (two_way)
+    js["mass_by_model"] = {
+        {"sph", {{"initial", rs.M0_sph}, {"final", M1_sph}, {"net_inflow", in_sph},
+                 {"relative_error", (M1_sph - rs.M0_sph - in_sph) / rs.M0_sph}}},
+        {"fnpf", {{"initial", rs.M0_fnpf}, {"final", M1_fnpf}, {"net_inflow", inflow_fnpf},
+                  {"relative_error", (M1_fnpf - rs.M0_fnpf - inflow_fnpf) / rs.M0_fnpf}}}};
+  if (!tanks.empty()) js["fnpf"]["nodes"] = derived.fnpf_nodes;
+  nlohmann::json gj = nlohmann::json::array();
+  for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
+  js["gauges"] = gj;
+  // a probe above the water (or outside every model) writes NaN: how often, and the log says so
+  nlohmann::json pj = nlohmann::json::array();
+  for (std::size_t k = 0; k < c.probes.size(); ++k) {
+    const auto& p = c.probes[k];
+    pj.push_back({{"name", p.name}, {"x", p.x}, {"z", p.z}, {"dry_samples", rs.probe_dry[k]},
+                  {"samples", rs.samples}});
+    if (rs.probe_dry[k] > 0)
+      log << fmt::format("probe {} at (x, z) = ({}, {}) m was above the water (NaN in probes.csv) "
+                         "in {} of {} samples\n",
+                         p.name, p.x, p.z, rs.probe_dry[k], rs.samples);
+  }
+  if (!c.probes.empty()) js["probes"] = pj;
+  if (theory)
+    js["waves"] = {{"type", theory->name()}, {"height", theory->height()},
+                   {"period", theory->period()}, {"wavelength", theory->wavelength()},
+                   {"depth", theory->depth()}};
+  std::ofstream(dir + "/summary.json") << js.dump(2) << "\n";
+  log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
+}
+
 int Simulation::run(const RunOptions& opt) {
   Impl& m = *impl_;
   const io::Case& c = m.c;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
   RunState rs;
+  auto states = [&](Archive& a) { a(rs), a(*m.stepper), a(m.t_output); };  // one order, both ways
   // --resume: the checkpoint is read (and refused) before anything in DIR is touched
-  std::optional<Archive> resumed;
-  if (opt.resume) resumed = Archive::for_loading(read_checkpoint(dir, c.physics_hash));
-  // the models' states, in one order for saving and loading
-  auto states = [&](Archive& a) {
-    a(rs);
-    a.expect(static_cast<std::uint64_t>(m.tanks.size()), "the FNPF domains");
-    for (auto& k : m.tanks) a(*k);
-    a.expect(static_cast<std::uint8_t>(m.flume != nullptr), "the SPH section");
-    if (m.flume) a(*m.flume);
-    a.expect(static_cast<std::uint8_t>(m.open != nullptr), "the open boundaries");
-    if (m.open) a(*m.open);
-    a.expect(static_cast<std::uint8_t>(m.two_way != nullptr), "the coupling");
-    if (m.two_way) a(*m.two_way);
-    a(m.t_fnpf), a(m.t_sph), a(m.t_output);
-  };
-  if (resumed) {
-    try {
-      states(*resumed);
-      if (!resumed->at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
-    } catch (const ArchiveError& e) {
-      throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
-    }
-    ++rs.resumes;
-  }
+  const bool resumed = opt.resume;
+  if (resumed) m.load(dir, states), ++rs.resumes;
   fs::create_directories(dir + "/fields");
   m.log.open(dir + "/log.txt", resumed ? std::ios::app : std::ios::trunc);
   if (!m.log) throw std::runtime_error("cannot write to output directory " + dir);
-  const Derived& d = m.derived;
   if (resumed) {
     m.log << fmt::format("resumed at t = {:.6g} s, step {}, from {}\n", rs.t, rs.step, checkpoint_path(dir));
   } else {
     m.log << "hywave run " << c.file << "\ncase " << c.name << "\n";
-    for (const auto& l : d.lines()) m.log << l << "\n";
+    for (const auto& l : m.derived.lines()) m.log << l << "\n";
   }
   m.log.flush();
+  const double t_end = m.flume ? c.t_end : m.derived.steps * m.derived.dt;
+  const double eps = 1e-9 * std::max(1.0, t_end);
 
-  const double dt_fnpf = d.dt;
-  const double t_end = m.flume ? c.t_end : d.steps * dt_fnpf;
-
-  const auto* resume_files = resumed ? &rs.files : nullptr;
-  CsvOut gauges, theory_csv, probes, energy_csv, open_csv;
-  {
-    std::string h = "t";
-    for (const auto& g : c.gauges) h += "," + g.name;
-    h += "\n";
-    gauges.open(dir, "gauges.csv", h, resume_files);
-    if (m.theory) theory_csv.open(dir, "theory.csv", h, resume_files);
-  }
-  if (!c.probes.empty()) {
-    std::string h = "t";
-    for (const auto& p : c.probes) h += "," + p.name + ".p," + p.name + ".u," + p.name + ".w";
-    probes.open(dir, "probes.csv", h + "\n", resume_files);
-  }
-  // SPH: energy budget (kinetic, potential, compressible)
-  if (m.flume)
-    energy_csv.open(dir, "energy.csv", "t,kinetic,potential,compressible,total,particles,mass\n", resume_files);
-  // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
-  // return current (docs/case-format.md, open_boundary.csv)
-  if (m.open && !m.open->empty()) {
-    std::string h = "t";
-    for (const auto& e : m.open->ends()) {
-      const std::string side = e->geometry().side > 0 ? "left" : "right";
-      h += "," + side + "_q_below," + side + "_q_above," + side + "_mass_in";
-    }
-    open_csv.open(dir, "open_boundary.csv", h + ",U_r\n", resume_files);
-  }
-  std::vector<CsvOut*> csvs = {&gauges, &theory_csv, &probes, &energy_csv, &open_csv};
-  auto flush_all = [&] {
-    for (CsvOut* f : csvs) f->flush();
+  CsvRecorders csv = m.csv_recorders(dir, rs, resumed ? &rs.files : nullptr);
+  auto sample = [&](double t) {
+    ScopedTimer st(m.t_output);
+    ++rs.samples;
+    csv.sample(t);
   };
   // ParaView collections: the particles (sph.pvd) and the FNPF grids (fnpf.pvd)
   std::unique_ptr<io::PvdCollection> pvd_sph, pvd_fnpf;
   if (m.flume) pvd_sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
   if (!m.tanks.empty()) pvd_fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
-  if (resumed) {
-    if (pvd_sph) pvd_sph->restore(rs.pvd_sph);
-    if (pvd_fnpf) pvd_fnpf->restore(rs.pvd_fnpf);
-  }
+  if (resumed && pvd_sph) pvd_sph->restore(rs.pvd_sph);
+  if (resumed && pvd_fnpf) pvd_fnpf->restore(rs.pvd_fnpf);
   auto write_fields = [&](double t) {
     if (pvd_sph) m.write_particles(dir, *pvd_sph, rs.field_index, t);
     if (pvd_fnpf) m.write_fields(dir, *pvd_fnpf, rs.field_index, t);
     ++rs.field_index;
     rs.last_field_t = t;
   };
-
-  rs.probe_dry.resize(c.probes.size(), 0);
-  auto sample = [&](double t) {
-    ScopedTimer st(m.t_output);
-    ++rs.samples;
-    auto& g_out = gauges.out();
-    g_out << fmt::format("{:.6f}", t);
-    for (const auto& g : c.gauges) g_out << fmt::format(",{:.8e}", m.eta_at(g.x, t));
-    g_out << "\n";
-    if (theory_csv.is_open()) {
-      auto& o = theory_csv.out();
-      o << fmt::format("{:.6f}", t);
-      for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", m.theory->eta(g.x, t));
-      o << "\n";
-    }
-    if (energy_csv.is_open()) {
-      const auto e = m.flume->energy();
-      energy_csv.out() << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t,
-                                      e.kinetic, e.potential, e.compressible, e.total(),
-                                      m.flume->fluid_count(), m.flume->fluid_mass());
-    }
-    if (open_csv.is_open()) {
-      auto& o = open_csv.out();
-      o << fmt::format("{:.6f}", t);
-      const std::vector<coupling::EndInflow> q = m.open->far_inflow_per_end(t);
-      const std::vector<double>& net = m.open->net_inflow_per_end();
-      for (std::size_t k = 0; k < q.size(); ++k)
-        o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
-      const auto* rc = m.open->return_current();
-      o << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
-    }
-    if (probes.is_open()) {
-      auto& o = probes.out();
-      o << fmt::format("{:.6f}", t);
-      for (std::size_t k = 0; k < c.probes.size(); ++k) {
-        double pp, u, w;
-        m.probe(c.probes[k].x, c.probes[k].z, t, pp, u, w);
-        if (std::isnan(u)) ++rs.probe_dry[k];
-        o << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
-      }
-      o << "\n";
-    }
-  };
-
-  // FNPF: rho * water volume; SPH: the fluid particles' mass; coupled: both (the ledger
-  // holds for their sum, and summary.json gives each)
-  auto fnpf_mass = [&] {
-    double v = 0;
-    for (auto& t : m.tanks) v += t->volume();
-    return c.rho0 * v;
-  };
-  auto sph_mass = [&] { return m.flume ? m.flume->fluid_mass() : 0.0; };
-  auto mass_now = [&] { return fnpf_mass() + sph_mass(); };
-  const double eps = 1e-9 * std::max(1.0, t_end);
   const double wall0 = wall_now();
-  // a checkpoint of the run as it stands (between steps): the outputs flushed, their extents
-  // and the wall time so far saved with the models
   double last_checkpoint_wall = wall0;
+  // the run as it stands, between steps: the outputs flushed, their extents and the wall
+  // time so far saved with the models
   auto checkpoint = [&] {
-    rs.files.clear();
-    for (CsvOut* f : csvs)
-      if (f->is_open()) rs.files.push_back(f->extent());
+    rs.files = csv.extents();
     if (pvd_sph) rs.pvd_sph = pvd_sph->entries();
     if (pvd_fnpf) rs.pvd_fnpf = pvd_fnpf->entries();
     const double wall_before = rs.wall;
@@ -730,89 +788,41 @@ int Simulation::run(const RunOptions& opt) {
     rs.wall = wall_before;
     write_checkpoint(dir, c.physics_hash, a.bytes());
     last_checkpoint_wall = wall_now();
-    m.log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB)\n", rs.t, rs.step,
-                         a.bytes().size() / 1e6);
+    m.log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB)\n", rs.t, rs.step, a.bytes().size() / 1e6);
     m.log.flush();
   };
 
   if (!resumed) {
-    // sph.settle_time: the SPH settles before t = 0 (sph::Flume::settle); the run, its
-    // ledger and its outputs start after it
-    if (m.flume && c.sph.settle_time > 0) {
-      // default: about the critical damping 1 / (2 omega_1) of the SPH domain's gravest
-      // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
-      // damping lets the seiche ring, faster freezes the particles' rearrangement
-      const double depth = c.max_depth(c.sph.x_min, c.sph.x_max);
-      const double tau = c.sph.settle_damping_time > 0
-                             ? c.sph.settle_damping_time
-                             : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
-      const double w0 = wall_now();
-      const sph::Flume::SettleReport settled = m.flume->settle(c.sph.settle_time, tau);  // timed apart
-      rs.settled = true;
-      rs.settle_steps = settled.steps;
-      rs.settle_kinetic_peak = settled.kinetic_peak;
-      rs.settle_kinetic_end = settled.kinetic_end;
-      rs.settle_wall = wall_now() - w0;
-      if (m.open) rs.open_settle = m.open->timer().seconds();
-      if (m.open) m.open->reset_ledger();
-      m.log << fmt::format("settled the SPH over {:.4g} s (damping time {:.3g} s): {} steps, kinetic "
-                           "energy peak {:.3e} J/m, {:.3e} J/m at the end, {:.1f} s wall\n",
-                           c.sph.settle_time, tau, settled.steps, settled.kinetic_peak,
-                           settled.kinetic_end, rs.settle_wall);
-      m.log.flush();
-    }
-    rs.M0 = mass_now();
-    rs.M0_sph = sph_mass();
-    rs.M0_fnpf = fnpf_mass();
+    if (m.flume && c.sph.settle_time > 0) m.settle(rs);
+    rs.M0_sph = m.sph_mass();
+    rs.M0_fnpf = m.fnpf_mass();
+    rs.M0 = rs.M0_fnpf + rs.M0_sph;
     rs.particles0 = m.flume ? m.flume->fluid_count() : 0;
     sample(0.0);
     rs.next_gauge = c.gauges_every;
-    if (c.fields_every > 0) {
-      write_fields(0.0);
-      rs.next_field = c.fields_every;
-    }
+    if (c.fields_every > 0) write_fields(0.0), rs.next_field = c.fields_every;
     rs.next_checkpoint = c.checkpoint_every;
   }
-  const double M0 = rs.M0, M0_sph = rs.M0_sph, M0_fnpf = rs.M0_fnpf;
-  const std::size_t particles0 = rs.particles0;
   const std::int64_t step0 = rs.step;  // this part of the run starts here
   const double t0 = rs.t;
   double last_progress = wall0;
-  double& t = rs.t;
-  std::int64_t& step = rs.step;
-  std::string status = "completed";
-  std::string failure;
+  std::string status = "completed", failure;
   std::exception_ptr failure_ptr;
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> last_good(m.tanks.size());
   install_stop_handlers();
   int stopped_by = 0;
-
   try {
-    while (t < t_end - eps) {
-      // the SPH's next output time: its (dual) steps land on it. An end within eps of an
+    while (rs.t < t_end - eps) {
+      // the next output time: the SPH's (dual) steps land on it. An end within eps of an
       // output time lands on that time, so that a run ended there and resumed with a
       // raised time.end takes the steps of the longer run.
       double t_stop = rs.next_gauge;
       if (c.fields_every > 0) t_stop = std::min(t_stop, rs.next_field);
       if (c.checkpoint_every > 0) t_stop = std::min(t_stop, rs.next_checkpoint);
       if (t_stop > t_end + eps) t_stop = t_end;
-      if (m.two_way) {
-        m.two_way->step(t_stop);  // Fig. 2; timed by the coupler per model
-        t = m.two_way->time();
-        rs.particle_sum += static_cast<double>(m.flume->fluid_count());
-      } else if (m.flume) {
-        ScopedTimer st(m.t_sph);
-        m.flume->step(t_stop);
-        t = m.flume->time();
-        rs.particle_sum += static_cast<double>(m.flume->fluid_count());
-      } else {
-        for (std::size_t k = 0; k < m.tanks.size(); ++k)
-          last_good[k] = {m.tanks[k]->eta(), m.tanks[k]->phi_s()};
-        ScopedTimer st(m.t_fnpf);
-        for (auto& tank : m.tanks) tank->step(t, dt_fnpf);
-        t = (step + 1) * dt_fnpf;
-      }
-      ++step;
+      m.stepper->step(t_stop);
+      const double t = rs.t = m.stepper->time();
+      ++rs.step;
+      if (m.flume) rs.particle_sum += static_cast<double>(m.flume->fluid_count());
       if (t >= rs.next_gauge - eps) {
         sample(t);
         while (rs.next_gauge <= t + eps) rs.next_gauge += c.gauges_every;
@@ -832,185 +842,40 @@ int Simulation::run(const RunOptions& opt) {
         status = "stopped";
         break;
       }
-      if (now - last_progress > c.progress_every) flush_all();  // current files for long runs
-      if (opt.progress && now - last_progress > c.progress_every) {
+      if (now - last_progress > c.progress_every) {
+        csv.flush();  // current files for long runs
         const double el = now - wall0;
-        const double rate = (step - step0) / el, sim_rate = (t - t0) / el;
-        std::string split;  // coupled: the wall time per model (the paper's Table 2)
-        if (m.two_way) {
-          const double tw = rs.wall + el;
-          const double tc = m.open->timer().seconds() + m.two_way->exchange_timer().seconds();
-          split = fmt::format(" SPH {:.0f}% FNPF {:.0f}% coupling {:.0f}%",
-                              100 * (m.two_way->sph_timer().seconds() - m.open->timer().seconds()) / tw,
-                              100 * m.two_way->fnpf_timer().seconds() / tw, 100 * tc / tw);
-        }
-        std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ",
-                                 t, t_end, rate, (t_end - t) / sim_rate, split)
-                  << std::flush;
+        if (opt.progress)
+          std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ",
+                                   t, t_end, (rs.step - step0) / el, (t_end - t) / ((t - t0) / el),
+                                   m.split(rs.wall + el))
+                    << std::flush;
         last_progress = now;
       }
-      if (!opt.progress && now - last_progress > c.progress_every) last_progress = now;
     }
-    if (opt.progress) std::cerr << "\n";
   } catch (const UnstableError& e) {
     status = "unstable";
     failure = e.what();
     failure_ptr = std::current_exception();
-    if (!m.flume)  // FNPF-only: back to the last good state (coupled: where it failed)
-      for (std::size_t k = 0; k < m.tanks.size(); ++k)
-        m.tanks[k]->set_state(last_good[k].first, last_good[k].second);
-    if (opt.progress) std::cerr << "\n";
   }
+  if (opt.progress) std::cerr << "\n";
   if (status == "unstable") {
     // FNPF: the last good state; SPH and coupled: the state where it failed (which may be
     // too broken to write: the FNPF's kinematics need a solve; the run's failure is what
     // is reported either way)
     try {
-      write_fields(t);
+      write_fields(rs.t);
     } catch (const std::exception& e) {
       m.log << "could not write the fields of the failed state: " << e.what() << "\n";
     }
-  } else if (status == "completed" && c.fields_every > 0 && t != rs.last_field_t) {
-    write_fields(t);  // the final state, unless the last step's fields were it
+  } else if (status == "completed" && c.fields_every > 0 && rs.t != rs.last_field_t) {
+    write_fields(rs.t);  // the final state, unless the last step's fields were it
   }
   // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
   // an unstable state is not one, and the last good checkpoint stays
   if (status != "unstable") checkpoint();
-  flush_all();
-  const double wall = rs.wall + (wall_now() - wall0);
-  const double settle_wall = rs.settle_wall, open_settle = rs.open_settle;
-
-  const double M1 = mass_now();
-  double inflow = 0;
-  long solves = 0, iters = 0;
-  int max_it = 0, refac = 0;
-  for (auto& tank : m.tanks) {
-    inflow += c.rho0 * tank->relaxation_inflow();
-    solves += tank->solver_stats().solves;
-    iters += tank->solver_stats().iterations;
-    max_it = std::max(max_it, tank->solver_stats().max_iterations);
-    refac += tank->solver_stats().refactorisations;
-  }
-  nlohmann::json js;
-  js["case"] = c.name;
-  js["status"] = status;
-  if (!failure.empty()) js["failure"] = failure;
-  if (stopped_by) js["stopped_by"] = stopped_by == SIGTERM ? "SIGTERM" : stopped_by == SIGINT ? "SIGINT" : "signal";
-  js["steps"] = step;
-  js["simulated_time"] = t;
-  js["wall_seconds"] = wall;  // all parts of the run (resumes included)
-  js["resumes"] = rs.resumes;
-  if (status != "unstable") js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", t}, {"step", step}};
-  js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
-  {
-    // the wait policy libgomp read at start (hywave sets passive unless the user chose)
-    const char* policy = std::getenv("OMP_WAIT_POLICY");
-    const char* spin = std::getenv("GOMP_SPINCOUNT");
-    js["omp_wait_policy"] = policy ? std::string(policy)
-                                   : spin ? "GOMP_SPINCOUNT=" + std::string(spin) : "default";
-  }
-  const std::size_t particles1 = m.flume ? m.flume->fluid_count() : 0;
-  js["particles"] = {{"initial", particles0}, {"final", particles1},
-                     {"mean", step > 0 ? rs.particle_sum / step : double(particles0)}};
-  // the open boundaries run inside the SPH step (after_step hooks): their time is moved
-  // from the SPH timer to the coupling timer
-  const double t_open = m.open ? m.open->timer().seconds() - open_settle : 0.0;
-  const double t_sph_all = m.two_way ? m.two_way->sph_timer().seconds() : m.t_sph.seconds();
-  const double t_coupling = t_open + (m.two_way ? m.two_way->exchange_timer().seconds() : 0.0);
-  const double t_fnpf_all = m.two_way ? m.two_way->fnpf_timer().seconds() : m.t_fnpf.seconds();
-  js["particle_steps_per_second"] = t_sph_all > 0 ? rs.particle_sum / t_sph_all : 0.0;
-  js["timers"] = {{"sph", t_sph_all - t_open}, {"fnpf", t_fnpf_all}, {"coupling", t_coupling},
-                  {"output", m.t_output.seconds()}};
-  const double inflow_fnpf = inflow;
-  if (m.open) inflow += m.open->net_inflow();
-  // net_inflow: what the FNPF relaxation zones or the SPH open boundaries added (SPH
-  // flumes with walls are closed)
-  js["mass"] = {{"initial", M0},
-                {"final", M1},
-                {"net_inflow", inflow},
-                {"relative_error", (M1 - M0 - inflow) / M0}};
-  if (m.two_way) {
-    const double M1_sph = sph_mass(), M1_fnpf = fnpf_mass(), in_sph = m.open->net_inflow();
-    js["mass_by_model"] = {
-        {"sph", {{"initial", M0_sph}, {"final", M1_sph}, {"net_inflow", in_sph},
-                 {"relative_error", (M1_sph - M0_sph - in_sph) / M0_sph}}},
-        {"fnpf", {{"initial", M0_fnpf}, {"final", M1_fnpf}, {"net_inflow", inflow_fnpf},
-                  {"relative_error", (M1_fnpf - M0_fnpf - inflow_fnpf) / M0_fnpf}}}};
-  }
-  if (m.flume) {
-    const auto& st = m.flume->solver().stats();
-    js["dt"] = step > 0 ? t / step : 0.0;
-    const sph::Particles& P = m.flume->particles();
-    double vmax = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (sph::is_water(P.kind[i])) vmax = std::max(vmax, std::hypot(P.u[i], P.w[i]));
-    js["sph"] = {{"c0", m.flume->c0()},
-                 {"max_speed", vmax},
-                 {"wall_reflections", m.flume->wall_reflections()},
-                 {"mean_neighbours", st.mean_neighbours},
-                 {"neighbour_builds", st.neighbour_builds},
-                 {"scheme", c.sph.scheme},
-                 {"substeps", st.substeps},
-                 {"rhs_evaluations", st.rhs_evaluations},
-                 {"timers", {{"neighbours", st.neighbours.seconds()},
-                             {"rhs", st.rhs.seconds()},
-                             {"integration", st.integration.seconds()},
-                             {"boundaries", st.hooks.seconds() - t_open}}}};
-    if (rs.settled)
-      js["sph"]["settle"] = {{"time", c.sph.settle_time},
-                             {"steps", rs.settle_steps},
-                             {"kinetic_peak", rs.settle_kinetic_peak},
-                             {"kinetic_end", rs.settle_kinetic_end},
-                             {"wall_seconds", settle_wall}};
-    if (m.open) {
-      const auto& L = m.open->ledger();
-      js["sph"]["open_boundary"] = {{"mass_in", L.mass_in},
-                                    {"mass_out", L.mass_out},
-                                    {"injected", L.injected},
-                                    {"removed_segment", L.removed_segment},
-                                    {"removed_outside", L.removed_outside},
-                                    {"surface_added", L.surface_added},
-                                    {"surface_removed", L.surface_removed},
-                                    {"mls_fallbacks", L.mls_fallbacks}};
-      if (const auto* rc = m.open->return_current())
-        js["sph"]["open_boundary"]["return_current"] = {{"window", rc->window()},
-                                                        {"velocity", rc->velocity()},
-                                                        {"inflow", rc->last_inflow()}};
-    }
-  } else {
-    js["dt"] = dt_fnpf;
-  }
-  if (!m.tanks.empty()) {
-    const long fsteps = m.two_way ? m.two_way->fnpf_steps() : step;
-    js["fnpf"] = {{"nodes", d.fnpf_nodes},
-                  {"steps", fsteps},
-                  {"ms_per_step", fsteps > 0 ? 1e3 * t_fnpf_all / fsteps : 0.0},
-                  {"gmres_solves", solves},
-                  {"gmres_iterations_per_solve", solves ? double(iters) / solves : 0.0},
-                  {"gmres_max_iterations", max_it},
-                  {"preconditioner_refactorisations", refac}};
-  }
-  nlohmann::json gj = nlohmann::json::array();
-  for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
-  js["gauges"] = gj;
-  // a probe above the water (or outside every model) writes NaN: how often, and the log says so
-  nlohmann::json pj = nlohmann::json::array();
-  for (std::size_t k = 0; k < c.probes.size(); ++k) {
-    const auto& p = c.probes[k];
-    pj.push_back({{"name", p.name}, {"x", p.x}, {"z", p.z}, {"dry_samples", rs.probe_dry[k]},
-                  {"samples", rs.samples}});
-    if (rs.probe_dry[k] > 0)
-      m.log << fmt::format("probe {} at (x, z) = ({}, {}) m was above the water (NaN in probes.csv) "
-                           "in {} of {} samples\n",
-                           p.name, p.x, p.z, rs.probe_dry[k], rs.samples);
-  }
-  if (!c.probes.empty()) js["probes"] = pj;
-  if (m.theory)
-    js["waves"] = {{"type", m.theory->name()}, {"height", m.theory->height()},
-                   {"period", m.theory->period()}, {"wavelength", m.theory->wavelength()},
-                   {"depth", m.theory->depth()}};
-  std::ofstream(dir + "/summary.json") << js.dump(2) << "\n";
-  m.log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
+  csv.flush();
+  m.write_summary(dir, rs, status, failure, stopped_by, rs.wall + (wall_now() - wall0));
   if (!failure.empty()) {
     m.log << failure << "\n";
     std::rethrow_exception(failure_ptr);

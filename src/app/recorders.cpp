@@ -1,0 +1,45 @@
+#include "app/recorders.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include "core/error.hpp"
+
+namespace hywave {
+
+namespace fs = std::filesystem;
+
+CsvRecorder::CsvRecorder(const std::string& dir, std::string name, const std::string& header, Row row,
+                         const Extents* resume)
+    : name_(std::move(name)), path_(dir + "/" + name_), row_(std::move(row)) {
+  if (!resume) {
+    f_.open(path_, std::ios::trunc);
+    f_ << header;
+  } else {
+    std::uint64_t size = 0;
+    bool found = false;
+    for (const auto& [n, sz] : *resume)
+      if (n == name_) size = sz, found = true;
+    std::error_code ec;
+    const auto have = fs::file_size(path_, ec);
+    if (!found || ec || have < size)
+      throw InputError(std::vector<Diagnostic>{
+          {path_, 0, 0, "--resume",
+           fmt::format("the output is {} than at the checkpoint ({} bytes): the run's outputs "
+                       "were changed or lost; resume into the run's own directory, or start afresh",
+                       ec ? "missing, or other" : "shorter", size)}});
+    fs::resize_file(path_, size);
+    f_.open(path_, std::ios::app);
+  }
+  if (!f_) throw std::runtime_error("cannot write " + path_);
+}
+
+std::pair<std::string, std::uint64_t> CsvRecorder::extent() {
+  f_.flush();
+  return {name_, static_cast<std::uint64_t>(fs::file_size(path_))};
+}
+
+}  // namespace hywave
