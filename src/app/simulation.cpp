@@ -213,17 +213,14 @@ struct Simulation::Impl {
   std::string split(double wall) const;
   void write_summary(const std::string& dir, const RunState& rs, const std::string& status,
                      const std::string& failure, int stopped_by, double wall);
-  // The models' states from DIR's checkpoint (refused: InputError, exit 2)
-  template <class States>
-  void load(const std::string& dir, States&& states) {
-    Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash));
-    try {
-      states(a);
-      if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
-    } catch (const ArchiveError& e) {
-      throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
-    }
-  }
+  struct Fields;
+  void write_fields(const std::string& dir, Fields& f, RunState& rs, double t);
+  void checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
+  double next_stop(const RunState& rs, double t_end, double eps) const;
+  void states(Archive& a, RunState& rs);  // the run's state, in one order both ways
+  void load(const std::string& dir, RunState& rs);
+  void open_log(const std::string& dir, const RunState& rs, bool resumed);
+  void start(RunState& rs);
   void make_stepper() {
     std::vector<fnpf::Tank*> mtanks;
     for (auto& k : tanks) mtanks.push_back(k.get());
@@ -486,7 +483,7 @@ struct Simulation::Impl {
     pvd.add(t, name);
   }
 
-  void write_fields(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
+  void write_grids(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
     ScopedTimer st(t_output);
     std::vector<io::VtuPiece> pieces;
     for (const auto& tank : tanks) {
@@ -552,6 +549,44 @@ struct RunState {
     a(settle_wall), a(open_settle), a(files), a(pvd_sph), a(pvd_fnpf), a(probe_dry), a(samples);
   }
 };
+
+void Simulation::Impl::states(Archive& a, RunState& rs) { a(rs), a(*stepper), a(t_output); }
+
+// The run's state from DIR's checkpoint (refused: InputError, exit 2)
+void Simulation::Impl::load(const std::string& dir, RunState& rs) {
+  Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash));
+  try {
+    states(a, rs);
+    if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
+  } catch (const ArchiveError& e) {
+    throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
+  }
+}
+
+void Simulation::Impl::open_log(const std::string& dir, const RunState& rs, bool resumed) {
+  fs::create_directories(dir + "/fields");
+  log.open(dir + "/log.txt", resumed ? std::ios::app : std::ios::trunc);
+  if (!log) throw std::runtime_error("cannot write to output directory " + dir);
+  if (resumed) {
+    log << fmt::format("resumed at t = {:.6g} s, step {}, from {}\n", rs.t, rs.step, checkpoint_path(dir));
+  } else {
+    log << "hywave run " << c.file << "\ncase " << c.name << "\n";
+    for (const auto& l : derived.lines()) log << l << "\n";
+  }
+  log.flush();
+}
+
+// A fresh run: the settling, the ledger's start and the output schedule
+void Simulation::Impl::start(RunState& rs) {
+  if (flume && c.sph.settle_time > 0) settle(rs);
+  rs.M0_sph = sph_mass();
+  rs.M0_fnpf = fnpf_mass();
+  rs.M0 = rs.M0_fnpf + rs.M0_sph;
+  rs.particles0 = flume ? flume->fluid_count() : 0;
+  rs.next_gauge = c.gauges_every;
+  if (c.fields_every > 0) rs.next_field = c.fields_every;
+  rs.next_checkpoint = c.checkpoint_every;
+}
 
 // The CSV recorders of the case's outputs, each with its row
 CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& rs, const Extents* resume) {
@@ -732,112 +767,102 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
   log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
 }
 
+// The fields (fields/sph_*.vtu, fnpf_*.vtu) and their ParaView collections
+struct Simulation::Impl::Fields {
+  std::unique_ptr<io::PvdCollection> sph, fnpf;
+  Fields(Impl& m, const std::string& dir, const RunState* resumed) {
+    if (m.flume) sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
+    if (!m.tanks.empty()) fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
+    if (resumed && sph) sph->restore(resumed->pvd_sph);
+    if (resumed && fnpf) fnpf->restore(resumed->pvd_fnpf);
+  }
+};
+
+void Simulation::Impl::write_fields(const std::string& dir, Fields& f, RunState& rs, double t) {
+  if (f.sph) write_particles(dir, *f.sph, rs.field_index, t);
+  if (f.fnpf) write_grids(dir, *f.fnpf, rs.field_index, t);
+  ++rs.field_index;
+  rs.last_field_t = t;
+}
+
+// The run as it stands, between steps: the outputs flushed, their extents and the wall
+// time so far saved with the models.
+void Simulation::Impl::checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f,
+                                  double wall) {
+  rs.files = csv.extents();
+  if (f.sph) rs.pvd_sph = f.sph->entries();
+  if (f.fnpf) rs.pvd_fnpf = f.fnpf->entries();
+  const double wall_before = rs.wall;
+  rs.wall = wall;
+  Archive a = Archive::for_saving();
+  states(a, rs);
+  rs.wall = wall_before;
+  write_checkpoint(dir, c.physics_hash, a.bytes());
+  log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB)\n", rs.t, rs.step, a.bytes().size() / 1e6);
+  log.flush();
+}
+
+// The next output time: the SPH's (dual) steps land on it. An end within eps of an output
+// time lands on that time, so that a run ended there and resumed with a raised time.end
+// takes the steps of the longer run.
+double Simulation::Impl::next_stop(const RunState& rs, double t_end, double eps) const {
+  double t_stop = rs.next_gauge;
+  if (c.fields_every > 0) t_stop = std::min(t_stop, rs.next_field);
+  if (c.checkpoint_every > 0) t_stop = std::min(t_stop, rs.next_checkpoint);
+  return t_stop > t_end + eps ? t_end : t_stop;
+}
+
+// Whether a scheduled output (at `next`, every `every` s) is due at t; moves `next` on.
+static bool due(double t, double& next, double every, double eps) {
+  if (!(every > 0) || t < next - eps) return false;
+  while (next <= t + eps) next += every;
+  return true;
+}
+
 int Simulation::run(const RunOptions& opt) {
   Impl& m = *impl_;
   const io::Case& c = m.c;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
   RunState rs;
-  auto states = [&](Archive& a) { a(rs), a(*m.stepper), a(m.t_output); };  // one order, both ways
-  // --resume: the checkpoint is read (and refused) before anything in DIR is touched
-  const bool resumed = opt.resume;
-  if (resumed) m.load(dir, states), ++rs.resumes;
-  fs::create_directories(dir + "/fields");
-  m.log.open(dir + "/log.txt", resumed ? std::ios::app : std::ios::trunc);
-  if (!m.log) throw std::runtime_error("cannot write to output directory " + dir);
-  if (resumed) {
-    m.log << fmt::format("resumed at t = {:.6g} s, step {}, from {}\n", rs.t, rs.step, checkpoint_path(dir));
-  } else {
-    m.log << "hywave run " << c.file << "\ncase " << c.name << "\n";
-    for (const auto& l : m.derived.lines()) m.log << l << "\n";
-  }
-  m.log.flush();
+  if (opt.resume) m.load(dir, rs), ++rs.resumes;  // refused before anything in DIR is touched
+  m.open_log(dir, rs, opt.resume);
   const double t_end = m.flume ? c.t_end : m.derived.steps * m.derived.dt;
   const double eps = 1e-9 * std::max(1.0, t_end);
-
-  CsvRecorders csv = m.csv_recorders(dir, rs, resumed ? &rs.files : nullptr);
+  CsvRecorders csv = m.csv_recorders(dir, rs, opt.resume ? &rs.files : nullptr);
+  Impl::Fields fields(m, dir, opt.resume ? &rs : nullptr);
   auto sample = [&](double t) {
     ScopedTimer st(m.t_output);
     ++rs.samples;
     csv.sample(t);
   };
-  // ParaView collections: the particles (sph.pvd) and the FNPF grids (fnpf.pvd)
-  std::unique_ptr<io::PvdCollection> pvd_sph, pvd_fnpf;
-  if (m.flume) pvd_sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
-  if (!m.tanks.empty()) pvd_fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
-  if (resumed && pvd_sph) pvd_sph->restore(rs.pvd_sph);
-  if (resumed && pvd_fnpf) pvd_fnpf->restore(rs.pvd_fnpf);
-  auto write_fields = [&](double t) {
-    if (pvd_sph) m.write_particles(dir, *pvd_sph, rs.field_index, t);
-    if (pvd_fnpf) m.write_fields(dir, *pvd_fnpf, rs.field_index, t);
-    ++rs.field_index;
-    rs.last_field_t = t;
-  };
-  const double wall0 = wall_now();
-  double last_checkpoint_wall = wall0;
-  // the run as it stands, between steps: the outputs flushed, their extents and the wall
-  // time so far saved with the models
-  auto checkpoint = [&] {
-    rs.files = csv.extents();
-    if (pvd_sph) rs.pvd_sph = pvd_sph->entries();
-    if (pvd_fnpf) rs.pvd_fnpf = pvd_fnpf->entries();
-    const double wall_before = rs.wall;
-    rs.wall = wall_before + (wall_now() - wall0);
-    Archive a = Archive::for_saving();
-    states(a);
-    rs.wall = wall_before;
-    write_checkpoint(dir, c.physics_hash, a.bytes());
-    last_checkpoint_wall = wall_now();
-    m.log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB)\n", rs.t, rs.step, a.bytes().size() / 1e6);
-    m.log.flush();
-  };
-
-  if (!resumed) {
-    if (m.flume && c.sph.settle_time > 0) m.settle(rs);
-    rs.M0_sph = m.sph_mass();
-    rs.M0_fnpf = m.fnpf_mass();
-    rs.M0 = rs.M0_fnpf + rs.M0_sph;
-    rs.particles0 = m.flume ? m.flume->fluid_count() : 0;
+  if (!opt.resume) {
+    m.start(rs);
     sample(0.0);
-    rs.next_gauge = c.gauges_every;
-    if (c.fields_every > 0) write_fields(0.0), rs.next_field = c.fields_every;
-    rs.next_checkpoint = c.checkpoint_every;
+    if (c.fields_every > 0) m.write_fields(dir, fields, rs, 0.0);
   }
+  const double wall0 = wall_now(), t0 = rs.t;
   const std::int64_t step0 = rs.step;  // this part of the run starts here
-  const double t0 = rs.t;
-  double last_progress = wall0;
+  double last_progress = wall0, last_checkpoint = wall0;
   std::string status = "completed", failure;
   std::exception_ptr failure_ptr;
   install_stop_handlers();
   int stopped_by = 0;
   try {
     while (rs.t < t_end - eps) {
-      // the next output time: the SPH's (dual) steps land on it. An end within eps of an
-      // output time lands on that time, so that a run ended there and resumed with a
-      // raised time.end takes the steps of the longer run.
-      double t_stop = rs.next_gauge;
-      if (c.fields_every > 0) t_stop = std::min(t_stop, rs.next_field);
-      if (c.checkpoint_every > 0) t_stop = std::min(t_stop, rs.next_checkpoint);
-      if (t_stop > t_end + eps) t_stop = t_end;
-      m.stepper->step(t_stop);
+      m.stepper->step(m.next_stop(rs, t_end, eps));
       const double t = rs.t = m.stepper->time();
       ++rs.step;
       if (m.flume) rs.particle_sum += static_cast<double>(m.flume->fluid_count());
-      if (t >= rs.next_gauge - eps) {
-        sample(t);
-        while (rs.next_gauge <= t + eps) rs.next_gauge += c.gauges_every;
-      }
-      if (c.fields_every > 0 && t >= rs.next_field - eps) {
-        write_fields(t);
-        while (rs.next_field <= t + eps) rs.next_field += c.fields_every;
-      }
+      if (due(t, rs.next_gauge, c.gauges_every, eps)) sample(t);
+      if (due(t, rs.next_field, c.fields_every, eps)) m.write_fields(dir, fields, rs, t);
       const double now = wall_now();
-      bool due = c.checkpoint_wall > 0 && now - last_checkpoint_wall >= 60.0 * c.checkpoint_wall;
-      if (c.checkpoint_every > 0 && t >= rs.next_checkpoint - eps) {
-        due = true;
-        while (rs.next_checkpoint <= t + eps) rs.next_checkpoint += c.checkpoint_every;
+      const bool by_time = due(t, rs.next_checkpoint, c.checkpoint_every, eps);
+      if ((by_time || (c.checkpoint_wall > 0 && now - last_checkpoint >= 60.0 * c.checkpoint_wall)) &&
+          t < t_end - eps) {  // (the end writes its own)
+        m.checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
+        last_checkpoint = wall_now();
       }
-      if (due && t < t_end - eps) checkpoint();  // (the end writes its own)
       if ((stopped_by = stop_signal()) != 0) {
         status = "stopped";
         break;
@@ -864,18 +889,19 @@ int Simulation::run(const RunOptions& opt) {
     // too broken to write: the FNPF's kinematics need a solve; the run's failure is what
     // is reported either way)
     try {
-      write_fields(rs.t);
+      m.write_fields(dir, fields, rs, rs.t);
     } catch (const std::exception& e) {
       m.log << "could not write the fields of the failed state: " << e.what() << "\n";
     }
   } else if (status == "completed" && c.fields_every > 0 && rs.t != rs.last_field_t) {
-    write_fields(rs.t);  // the final state, unless the last step's fields were it
+    m.write_fields(dir, fields, rs, rs.t);  // the final state, unless the last step's fields were it
   }
   // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
   // an unstable state is not one, and the last good checkpoint stays
-  if (status != "unstable") checkpoint();
+  const double wall = rs.wall + (wall_now() - wall0);
+  if (status != "unstable") m.checkpoint(dir, rs, csv, fields, wall);
   csv.flush();
-  m.write_summary(dir, rs, status, failure, stopped_by, rs.wall + (wall_now() - wall0));
+  m.write_summary(dir, rs, status, failure, stopped_by, wall);
   if (!failure.empty()) {
     m.log << failure << "\n";
     std::rethrow_exception(failure_ptr);
