@@ -263,13 +263,12 @@ struct Simulation::Impl {
           c, *flume, layout, coupling::make_analytic_far_field(c, io::generation_depth(c)));
       return;
     }
-    std::vector<const fnpf::Tank*> ctanks;
     std::vector<fnpf::Tank*> mtanks;
-    for (auto& k : tanks) ctanks.push_back(k.get()), mtanks.push_back(k.get());
+    for (auto& k : tanks) mtanks.push_back(k.get());
     if (c.initial != "still")
       throw InputError("initial.type", "a coupled run starts from still water (initial: {type: "
                                        "still}); the waves come in through the generation zone");
-    far = std::make_shared<coupling::FnpfFarField>(ctanks);
+    far = std::make_shared<coupling::FnpfFarField>(mtanks);
     const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
     const double smoothing = c.coupling.feedback_smoothing >= 0 ? c.coupling.feedback_smoothing
                                                                  : c.sph.h_over_dx * c.sph.dx;

@@ -8,7 +8,7 @@
 
 namespace hywave::coupling {
 
-FnpfFarField::FnpfFarField(std::vector<const fnpf::Tank*> tanks) : tanks_(std::move(tanks)) {
+FnpfFarField::FnpfFarField(std::vector<fnpf::Tank*> tanks) : tanks_(std::move(tanks)) {
   if (tanks_.empty()) throw std::invalid_argument("FnpfFarField: no FNPF tank");
 }
 
@@ -17,7 +17,7 @@ void FnpfFarField::record(double t) {
     throw std::logic_error("FnpfFarField::record: time must increase");
   older_ = std::move(newer_);
   newer_.clear();
-  for (const fnpf::Tank* k : tanks_) newer_.push_back(k->kinematics(t));
+  for (fnpf::Tank* k : tanks_) newer_.push_back(k->kinematics(t));
   at_.resize(tanks_.size());
   at_valid_.assign(tanks_.size(), 0);
 }

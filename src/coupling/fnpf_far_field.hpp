@@ -18,7 +18,7 @@ namespace hywave::coupling {
 
 class FnpfFarField final : public FarField {
  public:
-  explicit FnpfFarField(std::vector<const fnpf::Tank*> tanks);
+  explicit FnpfFarField(std::vector<fnpf::Tank*> tanks);
   // The tanks' present states become the newest record, at time t.
   void record(double t);
   double newest_time() const { return newer_.empty() ? 0.0 : newer_.front().t; }
@@ -40,7 +40,7 @@ class FnpfFarField final : public FarField {
   double theta(double t) const;  // weight of the newest record at time t
   const fnpf::Tank::Kinematics& state_at(int k, double t) const;  // tank k at time t
 
-  std::vector<const fnpf::Tank*> tanks_;
+  std::vector<fnpf::Tank*> tanks_;
   std::vector<fnpf::Tank::Kinematics> older_, newer_;  // per tank
   mutable std::vector<fnpf::Tank::Kinematics> at_;      // per tank, blended at at_[k].t
   mutable std::vector<char> at_valid_;

@@ -151,7 +151,7 @@ void Tank::set_state(const std::vector<double>& eta, const std::vector<double>& 
   kin_valid_ = false;
 }
 
-void Tank::solve_present() const {
+void Tank::solve_present() {
   if (phi_present_) return;
   solver_->set_surface(eta_.data());
   if (!solver_->solve(phi_s_.data(), Phi_))  // from the last stage's Phi: a close guess
@@ -348,7 +348,7 @@ double Tank::eta_at(double x, const std::vector<double>& eta) const {
   return s;
 }
 
-const std::vector<double>& Tank::nodal_u() const {
+const std::vector<double>& Tank::nodal_u() {
   if (!kin_valid_) {
     solve_present();
     solver_->set_surface(eta_.data());
@@ -358,16 +358,16 @@ const std::vector<double>& Tank::nodal_u() const {
   return u_nodes_;
 }
 
-const std::vector<double>& Tank::nodal_w() const {
+const std::vector<double>& Tank::nodal_w() {
   nodal_u();
   return w_nodes_;
 }
 
-Tank::Kinematics Tank::kinematics(double t) const {
+Tank::Kinematics Tank::kinematics(double t) {
   return {t, eta_, nodal_u(), nodal_w()};
 }
 
-void Tank::velocity_at(double x, double z, double& u, double& w) const {
+void Tank::velocity_at(double x, double z, double& u, double& w) {
   sample_velocity(x, z, eta_.data(), nodal_u().data(), nodal_w().data(), u, w);
 }
 

@@ -55,7 +55,9 @@ class Tank {
     std::vector<double> eta, u, w;
     void serialize(Archive& a) { a(t), a(eta), a(u), a(w); }
   };
-  Kinematics kinematics(double t) const;
+  // (solves the present state's Laplace problem if it is not yet: non-const, like every
+  // query of the present kinematics below)
+  Kinematics kinematics(double t);
 
   // Surface elevation at x (5-point Lagrange interpolation of the nodal eta).
   double eta_at(double x) const { return eta_at(x, eta_); }
@@ -64,7 +66,7 @@ class Tank {
   // velocities on the 5 x 5 nodes around the point (= the paper's Taylor series (P33) with
   // 2a + 1 = 5 terms per direction built from the 5-point stencils). Above the computed
   // surface the surface value is used (sigma clamped to 1), as the paper does.
-  void velocity_at(double x, double z, double& u, double& w) const;
+  void velocity_at(double x, double z, double& u, double& w);
   // The same for a kept state
   void velocity_at(double x, double z, const Kinematics& k, double& u, double& w) const;
 
@@ -72,8 +74,9 @@ class Tank {
   const SigmaGrid& grid() const { return grid_; }
   const std::vector<double>& eta() const { return eta_; }
   const std::vector<double>& phi_s() const { return phi_s_; }
-  // Phi of the present state, with halo, (i + a)*nz + j
-  const std::vector<double>& Phi() const {
+  // Phi of the present state, with halo, (i + a)*nz + j (one GMRES solve when the state
+  // changed since the last; the run's next step starts from it either way)
+  const std::vector<double>& Phi() {
     solve_present();
     return Phi_;
   }
@@ -82,8 +85,8 @@ class Tank {
   // and the ledger, so that a resumed run takes the same steps
   void serialize(Archive& a);
   // Nodal velocities of the current state (computed on demand, cached).
-  const std::vector<double>& nodal_u() const;
-  const std::vector<double>& nodal_w() const;
+  const std::vector<double>& nodal_u();
+  const std::vector<double>& nodal_w();
   // Water volume per unit width, integral of (eta + h) dx (trapezoidal; periodic: sum).
   double volume() const;
   // Volume added by the relaxation zones so far (the ledger's inflow; coupling zones: their
@@ -106,7 +109,7 @@ class Tank {
   // Phi of the present (eta, phi_s), solved when the last solve was of another state (the
   // last RK stage): the kinematics are those of the state, and the next step's first stage
   // reuses the solve.
-  void solve_present() const;
+  void solve_present();
   void sample_velocity(double x, double z, const double* eta, const double* U, const double* W,
                        double& u, double& w) const;
 
@@ -115,8 +118,8 @@ class Tank {
   std::vector<double> h_, hx_, hxx_;
   std::unique_ptr<LaplaceSolver> solver_;
   std::vector<double> eta_, phi_s_;
-  mutable std::vector<double> Phi_;
-  mutable bool phi_present_ = false;  // Phi_ is the solution for (eta_, phi_s_)
+  std::vector<double> Phi_;
+  bool phi_present_ = false;  // Phi_ is the solution for (eta_, phi_s_)
   std::vector<RelaxationZone> zones_;
   // RK4 work
   std::vector<double> k_eta_[4], k_phi_[4], e_tmp_, p_tmp_, w_s_, ex_, px_, halo_;
@@ -127,8 +130,8 @@ class Tank {
   // (stage 0 starts from the last stage's Phi).
   std::vector<double> phi_prev_[4], phi_prev2_[4];
   int history_ = 0;
-  mutable std::vector<double> u_nodes_, w_nodes_;
-  mutable bool kin_valid_ = false;
+  std::vector<double> u_nodes_, w_nodes_;
+  bool kin_valid_ = false;
   double relax_inflow_ = 0.0;
   double t_ = 0.0;           // time of the present state (for messages)
   double blend_flux_ = 0.0;  // volume flux of the coupling zones' w~ blend in the last rhs()

@@ -26,6 +26,9 @@ struct FlumeEnds {
 class Flume {
  public:
   explicit Flume(const io::Case& c, const FlumeEnds& ends = {});
+  // The solver's hooks hold pointers to this flume's members: neither copied nor moved.
+  Flume(const Flume&) = delete;
+  Flume& operator=(const Flume&) = delete;
   // Advances one SPH step, not past t_stop (Solver::step); returns its dt.
   double step(double t_stop = std::numeric_limits<double>::infinity());
   // Settles the start lattice. A lattice at rest with the hydrostatic density is not an
