@@ -31,7 +31,7 @@ find_package(CLI11 QUIET)
 file(GLOB HYWAVE_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/waves/*.cpp src/fnpf/*.cpp src/sph/*.cpp src/coupling/*.cpp src/io/*.cpp
   src/app/simulation.cpp src/app/checkpoint.cpp src/app/stop_signal.cpp
-  src/app/stepper.cpp src/app/recorders.cpp)
+  src/app/stepper.cpp src/app/recorders.cpp src/app/assemble.cpp)
 add_library(hywave_lib STATIC ${HYWAVE_SOURCES})
 target_include_directories(hywave_lib PUBLIC src)
 target_link_libraries(hywave_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -11,6 +11,7 @@
 #include "coupling/far_field.hpp"
 #include "coupling/open_boundary.hpp"
 #include "coupling/sph_open.hpp"
+#include "app/assemble.hpp"
 #include "io/case.hpp"
 #include "sph/flume.hpp"
 #include "sph/cell_list.hpp"
@@ -478,11 +479,11 @@ sph: {x_min: 0.5, x_max: 2.5, dx: 0.05, kernel: gaussian}
 coupling: {source: current, current: 0.1, ramp_time: 0.5,
            regions: [{x_min: 0.5, x_max: 1.0}, {x_min: 2.0, x_max: 2.5}]}
 )", "inline");
-  const OpenLayout layout = open_layout(c);
+  const OpenLayout layout = hywave::open_layout(c);
   ASSERT_TRUE(layout.ends.left_outer && layout.ends.right_outer);
   EXPECT_NEAR(*layout.ends.left_outer, 0.5 - 0.2, 1e-12);  // 3h = 0.1995: four layers
-  sph::Flume flume(c, layout.ends);
-  auto ob = attach_open_boundaries(c, flume, layout, make_analytic_far_field(c, 0.5));
+  sph::Flume flume(flume_config(c), layout.ends);
+  auto ob = hywave::attach_open_boundaries(c, flume, layout, analytic_far_field(c, 0.5));
   const double m0 = flume.fluid_mass();
   double worst = 0.0, sum = 0.0;
   int n = 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/assemble.hpp"
 #include "io/case.hpp"
 #include "sph/flume.hpp"
 #include "sph/wave_maker.hpp"
@@ -20,7 +21,7 @@ tank: {x_min: 0.0, x_max: 0.4}
 time: {end: 1.0}
 sph: {x_min: 0.0, x_max: 0.4, dx: 0.02}
 )", "small_hydrostatic.yaml");
-  sph::Flume flume(c);
+  sph::Flume flume(flume_config(c));
   const double m0 = flume.fluid_mass();
   while (flume.time() < 0.6) flume.step();
   const sph::Particles& P = flume.particles();
@@ -66,7 +67,7 @@ tank: {x_min: 0.0, x_max: 0.4}
 time: {end: 1.0}
 sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, surface_reading: volume}
 )", "small_settle.yaml");
-  sph::Flume plain(c), settled(c);
+  sph::Flume plain(flume_config(c)), settled(flume_config(c));
   const double m0 = settled.fluid_mass();
   const auto report = settled.settle(1.0, 0.1);
   EXPECT_EQ(settled.time(), 0.0);
@@ -116,7 +117,7 @@ sph: {x_min: 0.0, x_max: 5.366, dx: 0.05, kernel: wendland_c2, c0: 31.3}
   for (const char* scheme : {"paper", "dual"}) {
     SCOPED_TRACE(scheme);
     c.sph.scheme = scheme;
-    sph::Flume flume(c);
+    sph::Flume flume(flume_config(c));
     double e_prev = flume.energy().total();
     const double e0 = e_prev, tol = 1e-10 * std::abs(e0);
     double worst = -1e300, t_worst = 0.0;
@@ -165,7 +166,7 @@ sph: {x_min: 0.0, x_max: 1.0, dx: 0.05, kernel: wendland_c2, alpha: 0.01}
 )", "small_standing_wave.yaml");
   auto kinetic_ratio = [&](const char* scheme) {
     c.sph.scheme = scheme;
-    sph::Flume flume(c);
+    sph::Flume flume(flume_config(c));
     double early = 0.0, late = 0.0;
     int ne = 0, nl = 0;
     while (flume.time() < 4.0) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "app/assemble.hpp"
 #include "io/case.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/flume.hpp"
@@ -114,7 +115,7 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, surface_reading: volume}
   const io::Case c = io::read_case_text(text, "small_still.yaml");
   io::Case cf = c;
   cf.sph.surface_reading = "fraction";
-  Flume volume(c), fraction(cf);
+  Flume volume(hywave::flume_config(c)), fraction(hywave::flume_config(cf));
   auto tank_mean = [](const Flume& f) {
     double s = 0.0;
     for (int k = 0; k <= 40; ++k) s += ((k == 0 || k == 40) ? 0.5 : 1.0) * f.eta_at(0.01 * k) / 40;

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/assemble.hpp"
 #include "app/checkpoint.hpp"
 #include "app/recorders.hpp"
 #include "app/stepper.hpp"
@@ -253,14 +254,13 @@ struct Simulation::Impl {
     if (c.waves && !theory)
       theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
     if (!c.coupling.present) {
-      flume = std::make_unique<sph::Flume>(c);
+      flume = std::make_unique<sph::Flume>(flume_config(c));
       return;
     }
-    const coupling::OpenLayout layout = coupling::open_layout(c);
-    flume = std::make_unique<sph::Flume>(c, layout.ends);
+    const coupling::OpenLayout layout = open_layout(c);
+    flume = std::make_unique<sph::Flume>(flume_config(c), layout.ends);
     if (!coupled) {
-      open = coupling::attach_open_boundaries(
-          c, *flume, layout, coupling::make_analytic_far_field(c, io::generation_depth(c)));
+      open = attach_open_boundaries(c, *flume, layout, analytic_far_field(c, io::generation_depth(c)));
       return;
     }
     std::vector<fnpf::Tank*> mtanks;
@@ -277,7 +277,7 @@ struct Simulation::Impl {
                                                          : coupling::FeedbackKind::eta;
     two_way = std::make_unique<coupling::TwoWayCoupling>(*flume, mtanks, far, fnpf_dt, smoothing,
                                                          kind);  // records t = 0
-    open = coupling::attach_open_boundaries(c, *flume, layout, far);
+    open = attach_open_boundaries(c, *flume, layout, far);
     for (auto& k : tanks)
       for (std::size_t z = 0; z < k->zones().size(); ++z)
         if (k->zones()[z].kind == "coupling") two_way->feedback().add_zone(*k, z, *flume);
@@ -330,7 +330,7 @@ struct Simulation::Impl {
     // coupled: the open ends' geometry gives the coupling zones
     std::vector<coupling::OpenEndGeometry> ends;
     if (c.sph.present && c.coupling.present && c.coupling.source == "fnpf")
-      ends = coupling::open_layout(c).zones;
+      ends = open_layout(c).zones;
     std::vector<bool> end_has_zone(ends.size(), false);
     // coupling.feedback_over: sph, each zone's far end: the SPH's other end, or half-way
     // to the other region's fluid side; within the FNPF domain holding the region

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "io/case.hpp"
 #include "waves/ramp.hpp"
 
 namespace hywave::coupling {
@@ -25,20 +24,6 @@ waves::Velocity TheoryFarField::velocity(double x, double z, double t) const {
 
 waves::Velocity UniformCurrent::velocity(double, double, double t) const {
   return {waves::ramp(t, ramp_time_) * U_, 0.0};
-}
-
-std::unique_ptr<FarField> make_analytic_far_field(const io::Case& c, double depth) {
-  const std::string& s = c.coupling.source;
-  const double ramp = c.coupling.ramp_time;
-  if (s == "still") return std::make_unique<StillWater>();
-  if (s == "current") return std::make_unique<UniformCurrent>(c.coupling.current, std::max(0.0, ramp));
-  if (s == "theory") {
-    if (!c.waves) throw InputError("coupling.source", "source 'theory' needs a waves: section");
-    return std::make_unique<TheoryFarField>(waves::make_wave_theory(*c.waves, depth, c.gravity),
-                                            ramp >= 0.0 ? ramp : c.ramp_time);
-  }
-  throw InputError("coupling.source",
-                   "source '" + s + "' is not an analytic far field (theory, still or current)");
 }
 
 }  // namespace hywave::coupling

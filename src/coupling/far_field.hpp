@@ -63,9 +63,4 @@ class TheoryFarField final : public FarField {
   double ramp_time_;
 };
 
-// The analytic far field of a case's coupling: section (source theory | still | current);
-// depth: the still-water depth at the coupling regions. Throws InputError for source fnpf
-// (that far field is the FNPF tank, built by the simulation).
-std::unique_ptr<FarField> make_analytic_far_field(const io::Case& c, double depth);
-
 }  // namespace hywave::coupling

@@ -1,13 +1,14 @@
 #pragma once
-// An SPH domain's open ends from a case's coupling: section. A coupling region [L_a, L_b]
-// that starts at sph.x_min makes the left end open (relaxation zone [L_a, L_b], open zone
-// [L_a - w_open, L_a]); one that ends at sph.x_max makes the right end open (mirrored).
-// w_open: the kernel support rounded up to whole particle layers.
+// An SPH domain's open ends. A coupling region [L_a, L_b] that starts at the SPH domain's
+// x_min makes the left end open (relaxation zone [L_a, L_b], open zone [L_a - w_open,
+// L_a]); one that ends at its x_max makes the right end open (mirrored). w_open: the
+// kernel support rounded up to whole particle layers (open_width).
+#include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "coupling/open_boundary.hpp"
-#include "io/case.hpp"
 #include "sph/flume.hpp"
 
 namespace hywave::coupling {
@@ -17,12 +18,18 @@ struct OpenLayout {
   std::vector<OpenEndGeometry> zones;  // one per open end
 };
 
-// Throws InputError when a region touches neither end of the SPH domain.
-OpenLayout open_layout(const io::Case& c);
-
+// The open zone's width: the kernel support in whole layers of dx.
+double open_width(const sph::Kernel& K, double dx);
+// Throws std::invalid_argument (with the region's index in `index`) when a region touches
+// neither end, or two touch one end.
+OpenLayout open_layout(double x_min, double x_max, const std::vector<std::array<double, 2>>& regions,
+                       double beta, double w_open, std::size_t* index = nullptr);
 // Builds the open boundaries of `flume` (made with layout.ends), sets the initial kinds
-// and hooks their update after every SPH step. The flume must outlive the result.
-std::shared_ptr<OpenBoundaries> attach_open_boundaries(const io::Case& c, sph::Flume& flume,
+// and hooks their update after every SPH step. return_current_window > 0: with the return
+// current. The flume must outlive the result.
+std::shared_ptr<OpenBoundaries> attach_open_boundaries(const OpenBoundarySettings& s,
+                                                       std::function<double(double)> bed,
+                                                       double return_current_window, sph::Flume& flume,
                                                        const OpenLayout& layout,
                                                        std::shared_ptr<const FarField> far);
 

@@ -7,97 +7,88 @@
 #include "core/error.hpp"
 #include "sph/free_surface.hpp"
 #include "sph/gauge.hpp"
-#include "waves/wave_theory.hpp"
 
 namespace hywave::sph {
 
-Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
-  const io::SphSettings& s = c.sph;
-  const double d = c.max_depth(s.x_min, s.x_max);
-  double H = 0.0;
-  std::unique_ptr<waves::WaveTheory> theory;
-  if (c.waves) {
-    theory = waves::make_wave_theory(*c.waves, d, c.gravity);
-    H = theory->height();
-  }
-  SolverConfig cfg;
-  cfg.dx = s.dx;
-  cfg.h_over_dx = s.h_over_dx;
-  cfg.kernel = Kernel::parse(s.kernel);
-  cfg.rho0 = c.rho0;
-  cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + H));  // DESIGN §3
-  cfg.gz = -c.gravity;
-  cfg.delta = s.delta;
-  cfg.alpha = s.alpha;
-  cfg.cfl = c.cfl;
-  cfg.scheme = s.scheme == "paper" ? Scheme::paper : Scheme::dual;
-  cfg.cfl_advection = s.cfl_advection;
-  cfg.cfl_acoustic = s.cfl_acoustic;
-  if (s.reference_speed) cfg.reference_speed = *s.reference_speed;
-  if (c.dt) cfg.fixed_dt = *c.dt;
-  // Geometry: the case's bed over the SPH domain, walls at the ends that are not open.
+double FlumeConfig::bed_z(double x) const {
+  WallGeometry g;
+  g.bed = bed;
+  return g.bed_z(x);
+}
+
+double FlumeConfig::max_depth() const {
+  double h = std::max(-bed_z(x_min), -bed_z(x_max));
+  for (const auto& p : bed)
+    if (p[0] > x_min && p[0] < x_max) h = std::max(h, -p[1]);  // (a flat bed's point: the same)
+  return h;
+}
+
+Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
+  if (cfg_.bed.empty()) throw std::invalid_argument("sph::Flume: the bed needs a point");
+  const double d = cfg_.max_depth(), H = cfg_.wave_height, g = -cfg_.solver.gz;
+  SolverConfig cfg = cfg_.solver;
+  const double dx = cfg.dx;
+  // Geometry: the bed over the SPH domain, walls at the ends that are not open.
   WallGeometry geo;
   geo.wall_left = !ends.left_outer;
   geo.wall_right = !ends.right_outer;
-  geo.x_left = ends.left_outer.value_or(s.x_min);
-  geo.x_right = ends.right_outer.value_or(s.x_max);
-  geo.bed.push_back({geo.x_left, c.bed(geo.x_left)});
-  if (c.bathymetry)
-    for (const auto& p : c.bathymetry->points)
+  geo.x_left = ends.left_outer.value_or(cfg_.x_min);
+  geo.x_right = ends.right_outer.value_or(cfg_.x_max);
+  geo.bed.push_back({geo.x_left, cfg_.bed_z(geo.x_left)});
+  if (cfg_.bed.size() > 1)  // (one point: a flat bed)
+    for (const auto& p : cfg_.bed)
       if (p[0] > geo.x_left && p[0] < geo.x_right) geo.bed.push_back(p);
-  geo.bed.push_back({geo.x_right, c.bed(geo.x_right)});
+  geo.bed.push_back({geo.x_right, cfg_.bed_z(geo.x_right)});
   z_bottom_ = -d;
-  reading_ = parse_surface_reading(s.surface_reading);
-  const double amp = c.initial == "standing_wave" ? c.standing_amplitude : 0.0;
-  geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * s.h_over_dx * s.dx;
+  reading_ = cfg_.surface_reading;
+  using Start = FlumeConfig::Start;
+  const double amp = cfg_.start == Start::standing_wave ? cfg_.standing_amplitude : 0.0;
+  geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * cfg.h();
   // dam break: a square tank (walls as high as the tank is long); the surge runs up the far wall
-  if (c.initial == "water_column") geo.z_top = (s.x_max - s.x_min) - d;
+  if (cfg_.start == Start::water_column) geo.z_top = (cfg_.x_max - cfg_.x_min) - d;
   // the wave maker's stroke moves the left wall: keep it clear of the ghosts' reach
-  if (s.wave_maker) {
-    if (!theory)
-      throw InputError("sph.wave_maker", "a wave maker needs a waves: section (height, period)");
-    piston_ = std::make_unique<PistonWaveMaker>(theory->height(), theory->period(), d, c.gravity,
-                                                s.wave_maker_order, c.ramp_time);
-  }
+  if (cfg_.piston)
+    piston_ = std::make_unique<PistonWaveMaker>(cfg_.piston->height, cfg_.piston->period, d, g,
+                                                cfg_.piston->order, cfg_.piston->ramp_time);
   GhostSettings gs;
   if (piston_) {
     // the paddle's largest retraction behind x_left (sampled over a period, plus a layer)
     double back = 0.0;
-    const double T = theory->period(), t0 = c.ramp_time + T;
+    const double T = cfg_.piston->period, t0 = cfg_.piston->ramp_time + T;
     for (int k = 0; k < 200; ++k) back = std::max(back, -piston_->displacement(t0 + k * T / 200));
-    gs.left_wall_travel = back + s.dx;
+    gs.left_wall_travel = back + dx;
   }
-  gs.dx = s.dx;
+  gs.dx = dx;
   Kernel K(cfg.kernel, cfg.h());
   gs.support = K.support();
-  gs.rho0 = c.rho0;
+  gs.rho0 = cfg.rho0;
   gs.c0 = cfg.c0;
-  gs.gz = -c.gravity;
-  gs.mls = s.ghost_interpolation == "mls";
-  gs.x_origin = s.x_min;
+  gs.gz = cfg.gz;
+  gs.mls = cfg_.ghost_mls;
+  gs.x_origin = cfg_.x_min;
   gs.z_origin = -d;
   ghosts_ = std::make_unique<GhostBoundary>(geo, gs);
   // Fluid: the lattice below the initial surface, hydrostatic density (exact for the
   // equation of state, as sph::add_fluid_block).
   Particles P;
   auto surface = [&](double x) {
-    if (c.initial == "standing_wave")
-      return c.standing_amplitude * std::cos(2 * M_PI * x / c.standing_wavelength);
+    if (cfg_.start == Start::standing_wave)
+      return cfg_.standing_amplitude * std::cos(2 * M_PI * x / cfg_.standing_wavelength);
     return 0.0;
   };
   const double top = amp;
   for (const auto& q : ghosts_->fluid_lattice(top)) {
     const double eta = surface(q[0]);
     if (q[1] > eta) continue;
-    if (c.initial == "water_column" && q[0] > c.column_x_max) continue;
-    const double rho = c.rho0 * std::exp(c.gravity * (eta - q[1]) / (cfg.c0 * cfg.c0));
-    P.add(q[0], q[1], 0.0, 0.0, rho, rho * s.dx * s.dx, Kind::fluid);
+    if (cfg_.start == Start::water_column && q[0] > cfg_.column_x_max) continue;
+    const double rho = cfg.rho0 * std::exp(g * (eta - q[1]) / (cfg.c0 * cfg.c0));
+    P.add(q[0], q[1], 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
   ghosts_->create(P);
-  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - c.rho0);
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - cfg.rho0);
   const double margin = 2.0 * d + 1.0;
-  cfg.x_min = s.x_min - margin;
-  cfg.x_max = s.x_max + margin;
+  cfg.x_min = cfg_.x_min - margin;
+  cfg.x_max = cfg_.x_max + margin;
   cfg.z_min = -d - margin;
   cfg.z_max = geo.z_top + margin;
   solver_ = std::make_unique<Solver>(cfg, std::move(P));
@@ -106,11 +97,11 @@ Flume::Flume(const io::Case& c, const FlumeEnds& ends) : c_(c) {
       [gh](Particles& Pp, const CellList& cells, const Kernel& Kk, double) { gh->update(Pp, cells, Kk); });
   solver_->on_configure.push_back(
       [gh](const Particles& Pp, const CellList& cells, const Kernel& Kk) { gh->freeze(Pp, cells, Kk); });
-  for (const auto& z : s.damping_zones) {
+  for (const auto& z : cfg_.damping_zones) {
     DampingZone dz;
     dz.x_min = z[0];
     dz.x_max = z[1];
-    dz.interior_at_max = (z[0] - s.x_min) <= (s.x_max - z[1]);
+    dz.interior_at_max = (z[0] - cfg_.x_min) <= (cfg_.x_max - z[1]);
     damping_.push_back(dz);
   }
   std::vector<DampingZone>* dmp = &damping_;
@@ -157,7 +148,7 @@ Flume::SettleReport Flume::settle(double duration, double tau) {
 double Flume::eta_at(double x) const {
   if (reading_ == SurfaceReading::fraction)
     return surface_elevation(solver_->particles(), solver_->cells(), solver_->kernel(), x,
-                             c_.sph.dx, z_bottom_);
+                             cfg_.solver.dx, z_bottom_);
   // the water spans the walls (the paddle where it has moved) or an open zone's outer edge
   const WallGeometry& geo = ghosts_->geometry();
   const double x_left = geo.x_left + (piston_ ? piston_->displacement(time()) : 0.0);
@@ -185,7 +176,8 @@ double Flume::fluid_mass() const {
 
 Flume::Energy Flume::energy() const {
   const Particles& P = solver_->particles();
-  const double rho0 = c_.rho0, c2 = solver_->config().c0 * solver_->config().c0, g = c_.gravity;
+  const double rho0 = cfg_.solver.rho0, c2 = solver_->config().c0 * solver_->config().c0,
+               g = -cfg_.solver.gz;
   Energy e;
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!is_water(P.kind[i])) continue;

@@ -1,13 +1,14 @@
 #pragma once
-// An SPH-only numerical flume built from a case: the delta-SPH solver, fixed ghost
-// particles for the bed and both end walls, damping zones, the piston wave maker, and
-// the gauges. The time loop calls step(); outputs read the particles.
+// An SPH numerical flume: the delta-SPH solver, fixed ghost particles for the bed and
+// both end walls, damping zones, the piston wave maker, and the gauges. Built from its
+// FlumeConfig (app/assemble.cpp fills it from a case); the time loop calls step(); outputs
+// read the particles.
+#include <array>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include "io/case.hpp"
 #include "sph/damping.hpp"
 #include "sph/gauge.hpp"
 #include "sph/ghost_boundary.hpp"
@@ -23,9 +24,31 @@ struct FlumeEnds {
   std::optional<double> left_outer, right_outer;
 };
 
+// What a flume is built from.
+struct FlumeConfig {
+  SolverConfig solver;                     // c0 resolved; gz = -g; the domain bounds are the flume's
+  double x_min = 0.0, x_max = 1.0;         // the SPH domain [m]
+  std::vector<std::array<double, 2>> bed;  // bed polyline (x increasing; constant beyond; one point: flat)
+  double wave_height = 0.0;                // the incident waves' H (the side walls' height)
+  enum class Start { still, standing_wave, water_column };
+  Start start = Start::still;
+  double standing_amplitude = 0.0, standing_wavelength = 1.0;  // Start::standing_wave
+  double column_x_max = 0.0;                                   // Start::water_column
+  struct Piston {
+    double height = 0.0, period = 1.0, ramp_time = 0.0;
+    int order = 2;  // 1: linear, 2: second order (wave_maker.hpp)
+  };
+  std::optional<Piston> piston;
+  std::vector<std::array<double, 2>> damping_zones;  // [x_min, x_max] each
+  SurfaceReading surface_reading = SurfaceReading::fraction;
+  bool ghost_mls = false;  // GhostSettings::mls
+  double bed_z(double x) const;      // the polyline, constant beyond its ends
+  double max_depth() const;          // the largest still-water depth over [x_min, x_max]
+};
+
 class Flume {
  public:
-  explicit Flume(const io::Case& c, const FlumeEnds& ends = {});
+  explicit Flume(const FlumeConfig& config, const FlumeEnds& ends = {});
   // The solver's hooks hold pointers to this flume's members: neither copied nor moved.
   Flume(const Flume&) = delete;
   Flume& operator=(const Flume&) = delete;
@@ -76,7 +99,7 @@ class Flume {
   }
 
  private:
-  io::Case c_;
+  FlumeConfig cfg_;
   std::unique_ptr<GhostBoundary> ghosts_;
   std::unique_ptr<Solver> solver_;
   std::vector<DampingZone> damping_;
