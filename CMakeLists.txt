@@ -28,13 +28,25 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 QUIET)
 
-file(GLOB HYWAVE_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/waves/*.cpp src/fnpf/*.cpp src/sph/*.cpp src/coupling/*.cpp src/io/*.cpp
-  src/app/simulation.cpp src/app/checkpoint.cpp src/app/stop_signal.cpp
-  src/app/stepper.cpp src/app/recorders.cpp src/app/assemble.cpp)
-add_library(hywave_lib STATIC ${HYWAVE_SOURCES})
-target_include_directories(hywave_lib PUBLIC src)
-target_link_libraries(hywave_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+# One library per model. The layering is a link rule: the models (waves, fnpf, sph,
+# coupling) do not link io, so none of them can read a case; app/assemble.cpp translates
+# the case into their configurations.
+function(hywave_library name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS src/${dir}/*.cpp)
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC src)
+  target_link_libraries(${name} PUBLIC ${ARGN})
+endfunction()
+hywave_library(hywave_core core fmt::fmt OpenMP::OpenMP_CXX)
+hywave_library(hywave_waves waves hywave_core Eigen3::Eigen)
+hywave_library(hywave_fnpf fnpf hywave_core Eigen3::Eigen)
+hywave_library(hywave_sph sph hywave_core hywave_waves)
+hywave_library(hywave_coupling coupling hywave_sph hywave_fnpf hywave_waves)
+hywave_library(hywave_io io hywave_core hywave_waves yaml-cpp)
+file(GLOB HYWAVE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+list(FILTER HYWAVE_APP_SOURCES EXCLUDE REGEX "main\\.cpp$")
+add_library(hywave_lib STATIC ${HYWAVE_APP_SOURCES})
+target_link_libraries(hywave_lib PUBLIC hywave_coupling hywave_io nlohmann_json::nlohmann_json)
 target_compile_definitions(hywave_lib PUBLIC HYWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(hywave src/app/main.cpp)
