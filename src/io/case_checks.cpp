@@ -274,6 +274,36 @@ class Checker {
         }
       }
     }
+    // one region per open end
+    for (std::size_t i = 0; i < k.regions.size() && sph_ok_; ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const Span a{k.regions[j][0], k.regions[j][1]}, b{k.regions[i][0], k.regions[i][1]};
+        const bool left_a = std::abs(a.lo - sph_.lo) <= eps_, left_b = std::abs(b.lo - sph_.lo) <= eps_;
+        const bool right_a = std::abs(a.hi - sph_.hi) <= eps_, right_b = std::abs(b.hi - sph_.hi) <= eps_;
+        if ((left_a && left_b) || (right_a && right_b && !(left_a || left_b)))
+          rd_.error(index_path("coupling.regions", i),
+                    fmt::format("coupling region {} is at the same end of the SPH domain as "
+                                "coupling.regions[{}] {}: one region per open end",
+                                show(b), j, show(a)));
+      }
+    if (clean("coupling.source") && k.source == "fnpf" && clean("initial.type") && c_.initial != "still")
+      rd_.error("initial.type", "a coupled run starts from still water (initial: {type: still}); "
+                                "the waves come in through the generation zone");
+    // an explicit coupling zone is one of the regions (each region makes its own otherwise)
+    if (c_.fnpf && k.source == "fnpf")
+      for (std::size_t j = 0; j < c_.fnpf->relaxation_zones.size(); ++j) {
+        const auto& z = c_.fnpf->relaxation_zones[j];
+        if (z.kind != "coupling") continue;
+        const bool region = std::any_of(k.regions.begin(), k.regions.end(), [&](const auto& r) {
+          return std::abs(r[0] - z.x_min) <= eps_ && std::abs(r[1] - z.x_max) <= eps_;
+        });
+        if (!region)
+          rd_.error(index_path("fnpf.relaxation_zones", j),
+                    fmt::format("coupling zone [{}, {}] is not one of coupling.regions: a coupling "
+                                "zone is a coupling region (and may be left out: each region makes "
+                                "its own)",
+                                z.x_min, z.x_max));
+      }
   }
 
   // The bed over a coupling region and its open zone (three smoothing lengths beyond the
@@ -408,6 +438,15 @@ class Checker {
   }
 
   void needs() {
+    if (present("fnpf") && present("sph") && !present("coupling"))
+      rd_.error("", "a case with both fnpf: and sph: sections couples them: add coupling: "
+                    "{source: fnpf, regions: [...]}");
+    if (present("fnpf") && present("sph") && present("coupling") && clean("coupling.source") &&
+        c_.coupling.source != "fnpf")
+      rd_.error("coupling.source", fmt::format("a case with both fnpf: and sph: sections couples "
+                                               "them: source fnpf (got '{}'); without fnpf: use "
+                                               "the analytic far field",
+                                               c_.coupling.source));
     if (present("waves.current") && clean("waves.type") && c_.waves &&
         c_.waves->type != "stream_function")
       rd_.error("waves.current", fmt::format("waves.current is the stream-function wave's current "
