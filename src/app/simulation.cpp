@@ -788,6 +788,7 @@ void Simulation::Impl::write_fields(const std::string& dir, Fields& f, RunState&
 // time so far saved with the models.
 void Simulation::Impl::checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f,
                                   double wall) {
+  const double w0 = wall_now();
   rs.files = csv.extents();
   if (f.sph) rs.pvd_sph = f.sph->entries();
   if (f.fnpf) rs.pvd_fnpf = f.fnpf->entries();
@@ -797,7 +798,8 @@ void Simulation::Impl::checkpoint(const std::string& dir, RunState& rs, CsvRecor
   states(a, rs);
   rs.wall = wall_before;
   write_checkpoint(dir, c.physics_hash, a.bytes());
-  log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB)\n", rs.t, rs.step, a.bytes().size() / 1e6);
+  log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB, {:.2f} s)\n", rs.t, rs.step,
+                     a.bytes().size() / 1e6, wall_now() - w0);
   log.flush();
 }
 
