@@ -1,4 +1,4 @@
-"""Reading a hywave run directory (DESIGN.md section 5, output contract).
+"""Reading a hywave run directory (docs/design.md section 5, output contract).
 
 A run directory DIR holds
   gauges.csv    header ``t,<gauge names>``, one row per sample, eta in m

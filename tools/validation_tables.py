@@ -5,7 +5,7 @@
 
 OUT is make validate's run directory (runs/validate). For every regular-wave run found
 there (the coupled case 6 layout at any dx, FNPF-only case 10, SPH-only case 11) it
-computes MAE_a and MAE_p at x = 25 m over 18-30 s (DESIGN §6; the window of
+computes MAE_a and MAE_p at x = 25 m over 18-30 s (docs/design.md §6; the window of
 docs/validation.md) with tools/wavemetrics.py, and takes the per-model times from its
 summary.json. Runs not present in OUT are listed as such (docs/validation.md keeps the
 earlier sessions' numbers). The paper's numbers are its

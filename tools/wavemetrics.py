@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Wave metrics for hywave gauge records (DESIGN.md section 6).
+"""Wave metrics for hywave gauge records (docs/design.md section 6).
 
 Library
   zero_upcrossings, split_waves      individual waves of a record
@@ -43,7 +43,7 @@ def zero_upcrossings(t, eta, level=0.0):
     """Times where eta crosses ``level`` upwards, linearly interpolated.
 
     A crossing lies between samples i and i+1 when eta[i] < level <= eta[i+1].
-    The still water level (0) is the reference, as DESIGN section 6 asks.
+    The still water level (0) is the reference, as docs/design.md section 6 asks.
     """
     t = np.asarray(t, float)
     e = np.asarray(eta, float) - level
@@ -117,7 +117,7 @@ def _in_window(waves, window):
 # Regular-wave errors against theory
 
 def regular_wave_errors(t, eta, t_theory, eta_theory, period, window=None):
-    """DESIGN section 6 metrics of a numerical record against its theory.
+    """docs/design.md section 6 metrics of a numerical record against its theory.
 
     Over the whole numerical waves whose crest lies in ``window`` (default: the
     last 5 periods), each numerical crest is paired with the nearest crest of

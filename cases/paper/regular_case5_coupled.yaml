@@ -1,4 +1,4 @@
-# The paper's regular case 5 (Zhu et al. 2023, Table 1; DESIGN §6): the coupled flume.
+# The paper's regular case 5 (Zhu et al. 2023, Table 1; docs/design.md §6): the coupled flume.
 # 40 m tank, d = 0.66 m, second-order Stokes waves H = 0.1 m, T = 2.0 s generated in a 4 m
 # relaxation zone of the FNPF (0-19.6 m, 900 x 5); the SPH from 15 m (dx = 0.01 m) to the
 # wall at 40 m with a 5 m sponge; coupling region L_a = 15.0 m, L_b = 19.6 m. The paper

@@ -32,7 +32,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   cfg.h_over_dx = s.h_over_dx;
   cfg.kernel = sph::Kernel::parse(s.kernel);
   cfg.rho0 = c.rho0;
-  cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + f.wave_height));  // DESIGN §3
+  cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + f.wave_height));  // docs/design.md §3
   cfg.gz = -c.gravity;
   cfg.delta = s.delta;
   cfg.alpha = s.alpha;

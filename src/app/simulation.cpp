@@ -284,7 +284,7 @@ struct Simulation::Impl {
   }
 
   // The FNPF coupling zone of an open end: the region [L_a, L_b] itself, weighted
-  // gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (DESIGN §4).
+  // gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (docs/design.md §4).
   // The FNPF domain ends at L_b (io/case_checks.cpp), so the zone ends at its wall.
   // With coupling.feedback_over: sph the zone goes on from L_b to x_far, where the weight
   // is 0 (the FNPF relaxed toward the SPH alone).

@@ -1,5 +1,5 @@
 #pragma once
-// The far field seen by the SPH near field (DESIGN §1, §4): surface elevation eta(x, t)
+// The far field seen by the SPH near field (docs/design.md §1, §4): surface elevation eta(x, t)
 // and velocity (u, w)(x, z, t). Two uses, one code path: an analytic wave theory (one-way:
 // SPH flumes that generate and absorb waves through open relaxation boundaries, no paddle)
 // and, later, the FNPF tank (two-way: it also receives the SPH free surface as feedback).

@@ -1,5 +1,5 @@
 #pragma once
-// SPH -> FNPF (paper §4.2.4, DESIGN §4 step 6): at the FNPF surface nodes of each coupling
+// SPH -> FNPF (paper §4.2.4, docs/design.md §4 step 6): at the FNPF surface nodes of each coupling
 // zone, the SPH free surface eta^S and surface velocity (u~^S, w~^S (P32)), averaged over
 // the SPH steps since the last FNPF step (weights dt: the time mean over the FNPF step in
 // multi-rate stepping; one SPH step, so the value itself, in one-dt stepping). A mean is

@@ -1,5 +1,5 @@
 #pragma once
-// The FNPF tanks as the far field of the SPH (paper §4.3, DESIGN §4 step 1): eta^F and
+// The FNPF tanks as the far field of the SPH (paper §4.3, docs/design.md §4 step 1): eta^F and
 // (u^F, w^F) at particle positions with the tanks' fourth-order kinematics (P33-P36; above
 // the computed surface the surface value). The coupler records the tanks' state after each
 // FNPF step; between the last two records the far field is linear in time, so that the SPH

@@ -1,5 +1,5 @@
 #pragma once
-// The open relaxation boundary of an SPH domain (paper §4.2, DESIGN §4 steps 1-4): at an
+// The open relaxation boundary of an SPH domain (paper §4.2, docs/design.md §4 steps 1-4): at an
 // open end the SPH domain takes eta, u and w from a FarField through
 //
 //   outer boundary | open zone (w_open) | relaxation zone (L_r) | fluid zone ...

@@ -1,5 +1,5 @@
 #pragma once
-// Two-way SPH-FNPF coupling: the coupled step of the paper's Fig. 2 (DESIGN §4).
+// Two-way SPH-FNPF coupling: the coupled step of the paper's Fig. 2 (docs/design.md §4).
 //
 //   1-4  FNPF -> SPH: the open and relaxation particles take eta^F, u^F, w^F from the FNPF
 //        far field (open-boundary hook, coupling/open_boundary.hpp)

@@ -41,7 +41,7 @@ void LaplaceSolver::set_surface(const double* eta) {
     const double inv_D = 1.0 / D_[i];
     for (int j = 0; j < nz; ++j) {
       const double s = g_.sigma[j];
-      // sigma = (z + h)/D: derivatives at fixed z (DESIGN §2)
+      // sigma = (z + h)/D: derivatives at fixed z (docs/design.md §2)
       const double sx = ((1.0 - s) * hx_[i] - s * eta_x_[i]) * inv_D;
       sig_x_[i * nz + j] = sx;
       sig_xx_[i * nz + j] =

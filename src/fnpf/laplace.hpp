@@ -1,5 +1,5 @@
 #pragma once
-// The sigma-transformed Laplace problem of one FNPF domain (DESIGN §2, 2D form of P10-P12):
+// The sigma-transformed Laplace problem of one FNPF domain (docs/design.md §2, 2D form of P10-P12):
 //   Phi_xx + 2 sigma_x Phi_xs + (sigma_x^2 + sigma_z^2) Phi_ss + sigma_xx Phi_s = 0, 0 < sigma < 1
 //   Phi = phi_s at sigma = 1;  (sigma_z + h_x sigma_x) Phi_s + h_x Phi_x = 0 at sigma = 0.
 // Applied matrix-free with the flexible-order stencils of SigmaGrid, solved by GMRES

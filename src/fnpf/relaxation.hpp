@@ -25,7 +25,7 @@ struct RelaxationZone {
   double tau = 0.0;
   SurfaceTarget target;    // empty: still water (absorb)
   // Optional weight gamma(x) replacing the chi-based one (coupling zones use 1 - alpha_r of
-  // the SPH relaxation zone, so that both sides of the exchange blend alike, DESIGN §4).
+  // the SPH relaxation zone, so that both sides of the exchange blend alike, docs/design.md §4).
   std::function<double(double)> weight;
   // Coupling zones (kind "coupling", paper §4.2.4): the SPH surface eta^S, vertical
   // surface velocity w~^S (P32) and surface potential phi~^S (up to a constant) at the

@@ -1,5 +1,5 @@
 #pragma once
-// The case file as data (DESIGN §5). io::read_case fills it and validates it;
+// The case file as data (docs/design.md §5). io::read_case fills it and validates it;
 // every later stage can rely on what is checked there.
 #include <array>
 #include <cstdint>
@@ -55,7 +55,7 @@ struct FnpfSettings {
   int filter_order = 4;                  // polynomial order
 };
 
-struct SphSettings {  // the near field (DESIGN §3); coupled runs come with issues 4-5
+struct SphSettings {  // the near field (docs/design.md §3); coupled runs come with issues 4-5
   bool present = false;
   double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
   std::string kernel = "gaussian";

@@ -1,4 +1,4 @@
-// io::read_case: YAML case file -> Case (DESIGN §5). Reads every section with a
+// io::read_case: YAML case file -> Case (docs/design.md §5). Reads every section with a
 // MapReader (which reports wrong types, bad choices, missing and unknown keys), then
 // runs the cross-section checks of case_checks.cpp, and throws one InputError that
 // lists every problem found.

@@ -1,5 +1,5 @@
 #pragma once
-// The delta-SPH right-hand side (DESIGN §3, paper eqs. 2-5), in gather form:
+// The delta-SPH right-hand side (docs/design.md §3, paper eqs. 2-5), in gather form:
 //   drho_i/dt = -rho_i sum_j (u_j - u_i).gradW_ij V_j                    continuity
 //               + delta h c0 sum_j Psi_ij.gradW_ij V_j                    delta-term (P3)
 //   du_i/dt   = -(1/rho_i) sum_j (p_j + p_i) gradW_ij V_j                 pressure
@@ -51,7 +51,7 @@ struct Derivatives {
 // value in each pass; builds its own cell list. Kept for the tests.
 void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
 
-// Fast version (DESIGN §7): one neighbour list (radius support + skin) built per step and
+// Fast version (docs/design.md §7): one neighbour list (radius support + skin) built per step and
 // reused by both passes of both stages; the pass-1 kernel values F_ij are stored and
 // reused in pass 2. Requires that no particle moved more than skin/2 since build().
 class FastRhs {

@@ -1,4 +1,4 @@
-// The fast delta-SPH right-hand side (DESIGN §7). Same equations as rhs_reference.cpp
+// The fast delta-SPH right-hand side (docs/design.md §7). Same equations as rhs_reference.cpp
 // (see rhs.hpp), rearranged per pair with F_ij <= 0, r_ji = r_j - r_i, fv = F_ij V_j:
 //   gradW_ij V_j = -fv r_ji,   r_ji.gradW_ij = -F r^2, so
 //   continuity   -rho_i sum (u_ji.gradW) V_j      = rho_i sum fv (u_ji.r_ji)

@@ -59,7 +59,7 @@ struct SolverConfig {
   double h_over_dx = 1.33;     // smoothing length h = h_over_dx dx
   KernelType kernel = KernelType::gaussian;
   double rho0 = 1000.0;        // [kg/m^3]
-  double c0 = 20.0;            // numerical speed of sound [m/s]; DESIGN: 10 sqrt(g (d + H))
+  double c0 = 20.0;            // numerical speed of sound [m/s]; docs/design.md §3: 10 sqrt(g (d + H))
   double gx = 0.0, gz = -9.81; // gravity [m/s^2]
   double delta = 0.1;          // delta-SPH coefficient
   double alpha = 0.01;         // artificial viscosity coefficient

@@ -1,5 +1,5 @@
 #pragma once
-// Wave theories behind one interface. Phase convention (DESIGN §5):
+// Wave theories behind one interface. Phase convention (docs/design.md §5):
 //   eta = H/2 cos(k (x - x_ref) - omega t) + higher harmonics,
 // z up, still water at z = 0, flat bed at z = -depth, velocities u = dphi/dx, w = dphi/dz.
 #include <memory>
