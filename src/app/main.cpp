@@ -34,10 +34,9 @@ std::vector<hywave::io::Override> parse_overrides(const std::vector<std::string>
 }  // namespace
 
 // OpenMP's wait policy. libgomp reads OMP_WAIT_POLICY and GOMP_SPINCOUNT once, when it is
-// loaded, and by default its idle threads spin: beside one other busy process a two-thread
-// dam break took 37.7 s against 14.0 s passive (10.6 / 13.5 s on an idle machine;
-// docs/performance.md). Unless the user set either variable, hywave sets the passive
-// policy and starts itself again, so that it takes effect.
+// loaded, and by default its idle threads spin, which slows a run that shares the machine
+// with other work several times over (docs/performance.md). Unless the user set either
+// variable, hywave sets the passive policy and starts itself again, so that it takes effect.
 static void use_passive_wait_policy(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;

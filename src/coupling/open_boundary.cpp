@@ -61,13 +61,11 @@ double OpenEnd::rho_at(double z, double eta) const {
 }
 
 // Open particles move with the far field's velocity, (u^F, w^F) at mid-step (docs/theory.md).
-// Horizontally that is the paper's u_x^F. Vertically the paper is ambiguous; two choices
-// failed: with the MLS-reconstructed w (their w value) the open columns rose and sank with
-// the relaxation side's noise and fed it back (still water: 0.09 m/s after 3 s, growing);
-// without vertical motion the open zone could not follow the waves' surface, particles
-// piled up in it and the regular-wave case blew up at its top (dx = 0.04, t = 6.2 s). The
-// far field's w is smooth, zero in still water, and carries the open particles with the
-// wave's orbital motion.
+// Horizontally that is the paper's u_x^F. Vertically the paper is ambiguous. The
+// MLS-reconstructed w would move the open columns with the relaxation side's noise and
+// feed it back; no vertical motion would keep the open zone from following the waves'
+// surface, so that particles pile up in it (docs/theory.md). The far field's w is smooth,
+// zero in still water, and carries the open particles with the wave's orbital motion.
 void OpenEnd::advect_open(sph::Particles& P, double t, double dt) const {
   const std::size_t n = P.size();
   const double tm = t - 0.5 * dt;

@@ -30,9 +30,8 @@ struct NodeFit {
 // zero gradient, where G is singular (few or collinear neighbours: next to the surface).
 // A fit is accepted only where it is plausible: its values within the neighbours' range
 // and |grad p| <= 2 rho0 g (a pressure gradient balances gravity plus an acceleration below
-// g in waves that do not break). One-sided fits next to the surface passed the condition
-// test yet extrapolated wildly (open particles at 74 kPa, 0.14 m deep, in the regular-wave
-// case at dx = 0.04, which then blew up).
+// g in waves that do not break). One-sided fits next to the surface can pass the condition
+// test and still extrapolate far beyond the neighbours' values (docs/theory.md).
 struct Plausible {
   double pmin, pmax, wmin, wmax, grad_p_max;
   bool operator()(const NodeFit& f) const {
@@ -77,10 +76,9 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
                        double t, OpenBoundaryLedger& L) const {
   // The weight W_q (P24): the renormalised Gaussian with the run's h (the paper's), whatever
   // the run's kernel: Wendland C2's 2h support holds too few particles on the node's one
-  // (relaxation) side for six coefficients; the quadratic fit then fell back to linear at
-  // about half the nodes and the open boundary amplified the start-up noise until the run
-  // blew up (open_still_water, t = 2.4 s). The query is wider than the cell list's cells,
-  // hence for_each_within (valid: particles moved < skin/2 since the build).
+  // (relaxation) side for six coefficients, and the fit falls back to linear at about half
+  // the nodes (docs/theory.md). The query is wider than the cell list's cells, hence
+  // for_each_within (valid: particles moved < skin/2 since the build).
   const double dx = s_.dx, h = K.h();
   const sph::Kernel Wq(sph::KernelType::gaussian, h);
   const double sup2 = Wq.support2();

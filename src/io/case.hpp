@@ -55,7 +55,7 @@ struct FnpfSettings {
   int filter_order = 4;                  // polynomial order
 };
 
-struct SphSettings {  // the near field (docs/design.md §3); coupled runs come with issues 4-5
+struct SphSettings {  // the near field (docs/design.md §3)
   bool present = false;
   double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
   std::string kernel = "gaussian";
@@ -99,8 +99,8 @@ struct CouplingSettings {
   // of explicit ones): < 0 (not given): T/10 (0.2 s without waves).
   double relaxation_time = -1.0;
   // What the FNPF receives (paper §4.2.4): eta (eta^S, relaxed into its coupling zone) |
-  // eta_w (also w~^S (P32) blended into the kinematic condition, the paper's; it made the
-  // FNPF blow up at its wall at L_b here: docs/theory.md).
+  // eta_w (also w~^S (P32) blended into the kinematic condition, the paper's; unstable at
+  // an FNPF wall at L_b: docs/theory.md).
   std::string feedback = "eta";
   // Where the FNPF is relaxed toward the SPH: region (the coupling region [L_a, L_b], the
   // paper's) | sph (on from L_b over the SPH's fluid zone, with the SPH's weight 1 there,

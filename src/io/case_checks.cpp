@@ -237,9 +237,8 @@ class Checker {
       else if (sph_ok_ && c_.sph.dx > 0 && !flat_bed(r))
         rd_.error(p, fmt::format("coupling region {} and its open zone lie over a sloping bed "
                                  "(z from {:.4f} to {:.4f} m): the open boundary fills its open "
-                                 "zone from one bed level, and a run with a region on the bar's "
-                                 "slope blew up at the bed; move the region (and the SPH "
-                                 "domain's end) onto flat bed",
+                                 "zone from one bed level, which is unstable at a sloping bed; "
+                                 "move the region (and the SPH domain's end) onto flat bed",
                                  show(r), bed_lo_, bed_hi_));
       else if (k.source == "fnpf" && c_.fnpf && domains_ok_ &&
                std::none_of(domains_.begin(), domains_.end(),
@@ -248,9 +247,8 @@ class Checker {
                                  show_all(domains_)));
       else if (k.source == "fnpf" && c_.fnpf && domains_ok_ && sph_ok_) {
         // the FNPF domain ends where the SPH takes over, at L_b (the paper's layouts): an
-        // FNPF stretch beyond it, under the SPH's fluid zone, rang against its wall and
-        // blew up (docs/theory.md)
-        // ... unless it goes on to an absorbing zone at its end
+        // FNPF stretch beyond it, under the SPH's fluid zone, rings against its wall and
+        // goes unstable (docs/theory.md) ... unless it goes on to an absorbing zone
         const bool left = std::abs(r.lo - sph_.lo) <= 1e-9 * std::max(1.0, sph_.hi - sph_.lo);
         for (const auto& d : domains_) {
           if (!inside(r, d)) continue;

@@ -18,7 +18,7 @@
 namespace hywave::sph {
 
 // The ends of the SPH domain: walls at sph.x_min / sph.x_max by default; an open end
-// (coupling, issue 4) has no wall, and its water (the open zone included) reaches out to
+// (coupling) has no wall, and its water (the open zone included) reaches out to
 // the given outer boundary.
 struct FlumeEnds {
   std::optional<double> left_outer, right_outer;

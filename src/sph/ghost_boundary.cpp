@@ -101,9 +101,9 @@ void GhostBoundary::create(Particles& P) {
       if (travel > 0.0 && x < geo_.x_left) {
         // A piston (moving left wall): its ghosts (x < x_left, above the bed level) move with
         // it and mirror across its plane; the bed's ghosts beneath it stay and mirror across
-        // the bed, so that neither overlaps nor uncovers the other as the paddle moves (with
-        // one corner set moving, a retracting paddle left the fluid above an uncovered bed:
-        // particles leaked there and the flume blew up at dx = 0.02, t = 3.45 s).
+        // the bed, so that neither overlaps nor uncovers the other as the paddle moves (one
+        // corner set moving with the paddle would uncover the bed behind a retracting
+        // paddle, and particles would leak there; docs/theory.md).
         const double zb = geo_.bed_z(geo_.x_left);
         const bool wall = z >= zb;
         if (wall ? x < geo_.x_left - sup : z < zb - sup) continue;

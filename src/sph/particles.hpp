@@ -13,8 +13,8 @@ namespace hywave::sph {
 enum class Kind : std::uint8_t {
   fluid = 0,       // ordinary fluid particle
   ghost = 1,       // fixed ghost particle inside a solid wall (Marrone et al. 2011)
-  open = 2,        // open-boundary particle (coupling, issue 4)
-  relaxation = 3,  // relaxation-zone particle (coupling, issue 4)
+  open = 2,        // open-boundary particle (coupling)
+  relaxation = 3,  // relaxation-zone particle (coupling)
 };
 
 // Water of any kind (everything but the ghosts inside the walls): what gauges, probes,
