@@ -1,16 +1,180 @@
 #include "app/assemble.hpp"
 
 #include <algorithm>
+#include <unistd.h>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "coupling/fnpf_far_field.hpp"
+#include "coupling/two_way.hpp"
+#include "fnpf/tank.hpp"
+#include "io/case_checks.hpp"
+#include "waves/ramp.hpp"
 #include "sph/kernel.hpp"
 #include "waves/wave_theory.hpp"
 
 namespace hywave {
+
+namespace {
+
+// Cost model of one FNPF time step, from `make bench` on the development machine
+// (docs/performance.md): seconds per node per step, by stencil order.
+double fnpf_seconds_per_node_step(int order) { return (0.2 + 0.075 * (order + 1)) * 1e-6; }
+
+}  // namespace
+
+std::vector<std::string> Derived::lines() const {
+  std::vector<std::string> s;
+  if (period > 0) {
+    s.push_back(fmt::format("wave period        T   = {:.4f} s", period));
+    s.push_back(fmt::format("wave length        L   = {:.4f} m", wavelength));
+    s.push_back(fmt::format("relative depth     kh  = {:.4f}", kh));
+    s.push_back(fmt::format("steepness          H/L = {:.4f}", steepness));
+    for (std::size_t d = 0; d < points_per_wavelength.size(); ++d)
+      s.push_back(fmt::format("FNPF domain {}: points per wavelength L/dx = {:.1f}", d,
+                              points_per_wavelength[d]));
+  }
+  if (particles > 0) {
+    s.push_back(fmt::format("SPH particles          ~ {} (fluid, still water)", particles));
+    s.push_back(fmt::format("SPH sound speed    c0  = {:.3f} m/s", c0));
+    s.push_back(fmt::format("SPH smoothing      h   = {:.5g} m", h));
+    if (height_over_dx > 0) s.push_back(fmt::format("SPH resolution     H/dx = {:.1f}", height_over_dx));
+    if (sph_dt_advection > 0)
+      s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (advection step, cfl_advection h / U_ref; "
+                              "{} sub-steps of {:.3g} s; adaptive)",
+                              sph_dt_advection, std::lround(sph_dt_advection / sph_dt), sph_dt));
+    else
+      s.push_back(fmt::format("SPH time step      dt ~ {:.3g} s (CFL h / c0; adaptive when dt: auto)", sph_dt));
+    if (settle_time > 0)
+      s.push_back(fmt::format("SPH settling           {:.4g} s before t = 0 (sph.settle_time)", settle_time));
+    if (return_current > 0)
+      s.push_back(fmt::format("return current     U_r ~ {:.3g} m/s (g H^2 / (8 c d); mean over {:.3g} s)",
+                              return_current, return_window));
+  }
+  s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
+  s.push_back(fmt::format("steps                  = {}", steps));
+  s.push_back(fmt::format("FNPF nodes             = {}", fnpf_nodes));
+  s.push_back(fmt::format("estimated run time     ~ {:.0f} s ({})", estimated_seconds,
+                          particles > 0 ? "two threads" : "one thread"));
+  s.push_back(fmt::format("estimated memory       ~ {:.0f} MB", estimated_bytes / 1e6));
+  return s;
+}
+
+void check_limits(const Derived& d, const RunLimits& limits) {
+  double memory = limits.memory_bytes;
+  if (!(memory > 0)) {
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+    memory = pages > 0 && size > 0 ? 0.8 * static_cast<double>(pages) * static_cast<double>(size) : 1e18;
+  }
+  std::vector<Diagnostic> over;
+  auto limit = [&](double value, double max, const char* what, const char* option, double unit,
+                   const char* unit_name) {
+    if (value > max)
+      over.push_back({"", 0, 0, option,
+                      fmt::format("the case needs {:.4g}{} {}, above the limit {:.4g}{}: check dx, nx, "
+                                  "dt and time.end; raise the limit with {} or run it anyway with --force",
+                                  value / unit, unit_name, what, max / unit, unit_name, option)});
+  };
+  limit(static_cast<double>(d.particles), limits.particles, "SPH particles", "--max-particles", 1, "");
+  limit(static_cast<double>(d.fnpf_nodes), limits.nodes, "FNPF nodes", "--max-nodes", 1, "");
+  limit(static_cast<double>(std::max(d.steps, d.sph_substeps)), limits.steps, "time steps", "--max-steps", 1, "");
+  limit(d.estimated_bytes, memory, "of memory", "--max-memory", 1e9, " GB");
+  if (!over.empty()) throw InputError(over);
+}
+
+Derived derive(const io::Case& c) {
+  Derived d;
+  std::unique_ptr<waves::WaveTheory> theory;
+  const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
+  if (c.waves) {
+    theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
+    d.period = theory->period();
+    d.wavelength = theory->wavelength();
+    d.kh = 2 * M_PI / d.wavelength * theory->depth();
+    d.steepness = theory->height() / d.wavelength;
+  }
+  const double c_wave = theory ? d.wavelength / d.period : std::sqrt(c.gravity * h_max);
+  double dt = c.dt ? *c.dt : 1e30;
+  if (c.fnpf) {
+    const auto& f = *c.fnpf;
+    for (const auto& dom : f.domains) {
+      const bool periodic = dom.sides == "periodic";
+      const double dx = (dom.x_max - dom.x_min) / (periodic ? dom.nx : dom.nx - 1);
+      if (!c.dt) dt = std::min(dt, f.courant * dx / c_wave);
+      if (theory) d.points_per_wavelength.push_back(d.wavelength / dx);
+      d.fnpf_nodes += static_cast<long>(dom.nx) * dom.nz;
+    }
+  }
+  if (c.sph.present) {
+    const auto& sp = c.sph;
+    d.settle_time = sp.settle_time;
+    const double H = theory ? theory->height() : 0.0;
+    const double hs = c.max_depth(sp.x_min, sp.x_max);
+    d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
+    d.h = sp.h_over_dx * sp.dx;
+    if (sp.scheme == "dual") {  // sph/solver.hpp: at rest, where |u| <= U_ref
+      const double u_ref = sp.reference_speed ? *sp.reference_speed : 0.1 * d.c0;
+      d.sph_dt_advection = sp.cfl_advection * d.h / u_ref;
+      const double n = std::ceil(d.sph_dt_advection / (sp.cfl_acoustic * d.h / d.c0) - 1e-9);
+      d.sph_dt = d.sph_dt_advection / n;
+    } else {
+      d.sph_dt = c.cfl * d.h / d.c0;
+    }
+    if (H > 0) d.height_over_dx = H / sp.dx;
+    // one open end (the other a wall or a sponge): all the transport is returned there
+    if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != "jonswap" &&
+        c.coupling.regions.size() == 1) {
+      const double depth = -c.bed(c.coupling.regions.front()[0]);
+      d.return_current = c.gravity * H * H / (8.0 * c_wave * depth);
+      d.return_window = c.coupling.return_current_window;
+    }
+    double area = 0.0;  // still-water area of the SPH domain
+    for (int k = 0; k < 400; ++k) {
+      const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;
+      if (c.initial == "water_column" && x > c.column_x_max) continue;  // dry part
+      area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
+    }
+    d.particles = static_cast<long>(area / (sp.dx * sp.dx));
+    if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
+    d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
+  }
+  if (dt >= 1e30) dt = 0.01;
+  const double steps = std::ceil(c.t_end / dt - 1e-6);  // tolerate a rounded dt
+  if (!(steps <= 1e10))
+    throw InputError("time.end", fmt::format("time.end = {} s at dt = {:.3g} s gives {:.3g} steps (at "
+                                             "most 1e10): check the value and its unit",
+                                             c.t_end, dt, steps));
+  d.steps = static_cast<long>(steps);
+  d.dt = dt;
+  if (c.fnpf) {
+    // coupled multi-rate: the FNPF at its own dt; else at the run's
+    const bool own = c.sph.present && c.fnpf->time_step_seconds;
+    const double fnpf_steps = own ? std::ceil(c.t_end / *c.fnpf->time_step_seconds)
+                                  : static_cast<double>(d.steps);
+    d.estimated_seconds = fnpf_steps * static_cast<double>(d.fnpf_nodes) *
+                          fnpf_seconds_per_node_step(c.fnpf->order);
+  }
+  // SPH: fluid-particle (sub-)steps per second on two threads, measured on regular case 6
+  // (Gaussian) and scaled by the kernels' cost in the 200 000-particle bench
+  // (docs/performance.md)
+  // peak memory, measured on the dam break at dx 0.02 and 0.01 and on case 10 at nx 2400
+  // and 24 000 (/usr/bin/time -v): about 1.8 kB per fluid particle there and 3 kB in the
+  // coupled case 1 (ghosts, open boundary), 0.94 kB per FNPF node
+  d.estimated_bytes = 15e6 + 3000.0 * static_cast<double>(d.particles) + 1000.0 * static_cast<double>(d.fnpf_nodes);
+  if (d.particles > 0) {
+    const bool gauss = c.sph.kernel == "gaussian", dual = c.sph.scheme == "dual";
+    const double rate = dual ? (gauss ? 3.2e6 : 4.8e6) : (gauss ? 0.8e6 : 1.25e6);
+    d.estimated_seconds += static_cast<double>(d.sph_substeps) * d.particles / rate;
+    // the settling before t = 0 (sph.settle_time) at the SPH's dt
+    if (c.sph.settle_time > 0) d.estimated_seconds += c.sph.settle_time / d.sph_dt * d.particles / rate;
+  }
+  return d;
+}
+
 
 sph::FlumeConfig flume_config(const io::Case& c) {
   const io::SphSettings& s = c.sph;
@@ -104,6 +268,200 @@ std::shared_ptr<coupling::OpenBoundaries> attach_open_boundaries(const io::Case&
   return coupling::attach_open_boundaries(s, [fc](double x) { return fc.bed_z(x); },
                                           c.coupling.return_current ? c.coupling.return_current_window : 0.0,
                                           flume, layout, std::move(far));
+}
+
+// index of the FNPF domain that samples x (the first that contains it)
+int Models::tank_of(double x) const {
+  for (std::size_t d = 0; d < tanks.size(); ++d)
+    if (tanks[d]->contains(x)) return static_cast<int>(d);
+  return -1;
+}
+
+// The FNPF coupling zone of an open end: the region [L_a, L_b] itself, weighted
+// gamma = 1 - alpha_r (P20) so that the FNPF and the SPH blend alike (docs/design.md §4).
+// The FNPF domain ends at L_b (io/case_checks.cpp), so the zone ends at its wall.
+// With coupling.feedback_over: sph the zone goes on from L_b to x_far, where the weight
+// is 0 (the FNPF relaxed toward the SPH alone).
+static fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, double beta, double tau,
+                                          std::optional<double> x_far = {}) {
+  fnpf::RelaxationZone rz;
+  rz.x_min = std::min(g.x_open, x_far.value_or(g.x_fluid));
+  rz.x_max = std::max(g.x_open, x_far.value_or(g.x_fluid));
+  rz.kind = "coupling";
+  rz.beta = beta;
+  rz.tau = tau;
+  rz.interior_at_max = g.side < 0;  // the FNPF's own side: L_a
+  rz.weight = [g](double x) { return 1.0 - g.alpha(x); };
+  return rz;
+}
+
+static void build_tanks(Models& m, const io::Case& c) {
+  const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
+  if (c.waves) m.theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
+  const auto& f = *c.fnpf;
+  for (const auto& dom : f.domains) {
+    fnpf::TankConfig tc;
+    tc.x_min = dom.x_min;
+    tc.x_max = dom.x_max;
+    tc.nx = dom.nx;
+    tc.nz = dom.nz;
+    tc.periodic = dom.sides == "periodic";
+    tc.order = f.order;
+    tc.clustered = f.sigma == "clustered";
+    tc.stretch = f.sigma_stretch;
+    tc.gravity = c.gravity;
+    tc.solver = {f.tolerance, f.max_iterations, f.restart};
+    tc.filter_every = f.filter_every;
+    tc.filter_half_width = f.filter_half_width;
+    tc.filter_order = f.filter_order;
+    const double dx = (dom.x_max - dom.x_min) / (tc.periodic ? dom.nx : dom.nx - 1);
+    double smoothing = 0.0;
+    if (c.bathymetry) smoothing = c.bathymetry->smoothing > 0 ? c.bathymetry->smoothing : 2 * dx;
+    const io::Case* cp = &c;
+    m.tanks.push_back(std::make_unique<fnpf::Tank>(
+        tc, [cp](double x) { return -cp->bed(x); }, smoothing));
+  }
+  // coupled: the open ends' geometry gives the coupling zones
+  std::vector<coupling::OpenEndGeometry> ends;
+  if (c.sph.present && c.coupling.present && c.coupling.source == "fnpf")
+    ends = open_layout(c).zones;
+  std::vector<bool> end_has_zone(ends.size(), false);
+  // coupling.feedback_over: sph, each zone's far end: the SPH's other end, or half-way
+  // to the other region's fluid side; within the FNPF domain holding the region
+  auto far_of = [&](std::size_t e) -> std::optional<double> {
+    if (c.coupling.feedback_over != "sph") return std::nullopt;
+    const auto& g = ends[e];
+    double x = g.side > 0 ? c.sph.x_max : c.sph.x_min;
+    if (ends.size() == 2) x = 0.5 * (ends[0].x_fluid + ends[1].x_fluid);
+    const int d = m.tank_of(0.5 * (g.x_open + g.x_fluid));
+    if (d >= 0) x = std::clamp(x, m.tanks[d]->config().x_min, m.tanks[d]->config().x_max);
+    return x;
+  };
+  auto end_of = [&](double x0, double x1) {
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      const double lo = std::min(ends[e].x_open, ends[e].x_fluid);
+      const double hi = std::max(ends[e].x_open, ends[e].x_fluid);
+      if (std::abs(lo - x0) < 1e-9 * (1 + std::abs(lo)) && std::abs(hi - x1) < 1e-9 * (1 + std::abs(hi)))
+        return static_cast<int>(e);
+    }
+    return -1;
+  };
+  for (std::size_t zi = 0; zi < f.relaxation_zones.size(); ++zi) {
+    const auto& z = f.relaxation_zones[zi];
+    const int d = m.tank_of(0.5 * (z.x_min + z.x_max));
+    fnpf::Tank& tank = *m.tanks[d];
+    if (z.kind == "coupling") {
+      const int e = end_of(z.x_min, z.x_max);
+      if (e < 0)
+        throw InputError(fmt::format("fnpf.relaxation_zones[{}]", zi),
+                         fmt::format("coupling zone [{}, {}] is not one of coupling.regions: a "
+                                     "coupling zone is a coupling region (and may be left out: "
+                                     "each region makes its own)",
+                                     z.x_min, z.x_max));
+      end_has_zone[e] = true;
+      tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time, far_of(e)));
+      continue;
+    }
+    fnpf::RelaxationZone rz;
+    rz.x_min = z.x_min;
+    rz.x_max = z.x_max;
+    rz.kind = z.kind;
+    rz.beta = z.beta;                 // defaults resolved by the case reader
+    rz.tau = z.relaxation_time;
+    // the interior is on the side away from the nearer end of the domain
+    rz.interior_at_max =
+        (z.x_min - tank.config().x_min) <= (tank.config().x_max - z.x_max);
+    if (z.kind == "generate") {
+      const waves::WaveTheory* th = m.theory.get();
+      const double tr = c.ramp_time;
+      rz.target = [th, tr](double x, double t, double& eta, double& phi) {
+        const double r = waves::ramp(t, tr);
+        const double e = th->eta(x, t);
+        eta = r * e;
+        phi = r * th->potential(x, e, t);
+      };
+    }
+    tank.add_zone(std::move(rz));
+  }
+  for (std::size_t e = 0; e < ends.size(); ++e) {
+    if (end_has_zone[e]) continue;
+    const double xm = 0.5 * (ends[e].x_open + ends[e].x_fluid);
+    const int d = m.tank_of(xm);
+    if (d < 0)
+      throw InputError("coupling.regions",
+                       fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
+    m.tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time, far_of(e)));
+  }
+  // an extended coupling zone must not run into the FNPF's own zones
+  if (c.coupling.feedback_over == "sph")
+    for (const auto& tank : m.tanks)
+      for (const auto& a : tank->zones()) {
+        if (a.kind != "coupling") continue;
+        for (const auto& b : tank->zones())
+          if (&a != &b && b.kind != "coupling" && b.x_min < a.x_max - 1e-9 && b.x_max > a.x_min + 1e-9)
+            throw InputError("coupling.feedback_over",
+                             fmt::format("with feedback_over: sph the FNPF coupling zone covers "
+                                         "[{}, {}] m, which the FNPF {} zone [{}, {}] overlaps; "
+                                         "start that zone at or beyond {} m",
+                                         a.x_min, a.x_max, b.kind, b.x_min, b.x_max,
+                                         b.x_min > a.x_min ? a.x_max : a.x_min));
+      }
+  for (auto& tank : m.tanks) {
+    const int nx = tank->grid().nx;
+    std::vector<double> eta(nx, 0.0), phi(nx, 0.0);
+    for (int i = 0; i < nx; ++i) {
+      const double x = tank->grid().x(i);
+      if (c.initial == "waves") {
+        eta[i] = m.theory->eta(x, 0.0);
+        phi[i] = m.theory->potential(x, eta[i], 0.0);
+      } else if (c.initial == "standing_wave") {
+        eta[i] = c.standing_amplitude * std::cos(2 * M_PI * x / c.standing_wavelength);
+      }
+    }
+    tank->set_state(eta, phi);
+  }
+}
+
+void assemble_into(Models& m, const io::Case& c) {
+  const bool coupled = c.sph.present && c.fnpf;
+  if (c.sph.present && c.fnpf && !(c.coupling.present && c.coupling.source == "fnpf"))
+    throw InputError("coupling.source", "a case with both fnpf: and sph: sections couples them: "
+                                        "add coupling: {source: fnpf, regions: [...]}");
+  if (c.fnpf) build_tanks(m, c);
+  if (!c.sph.present) {
+    if (!c.fnpf) throw InputError("fnpf", "nothing to run: add an fnpf: section");
+    return;
+  }
+  if (c.waves && !m.theory)
+    m.theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
+  if (!c.coupling.present) {
+    m.flume = std::make_unique<sph::Flume>(flume_config(c));
+    return;
+  }
+  const coupling::OpenLayout layout = open_layout(c);
+  m.flume = std::make_unique<sph::Flume>(flume_config(c), layout.ends);
+  if (!coupled) {
+    m.open = attach_open_boundaries(c, *m.flume, layout, analytic_far_field(c, io::generation_depth(c)));
+    return;
+  }
+  std::vector<fnpf::Tank*> mtanks;
+  for (auto& k : m.tanks) mtanks.push_back(k.get());
+  if (c.initial != "still")
+    throw InputError("initial.type", "a coupled run starts from still water (initial: {type: "
+                                     "still}); the waves come in through the generation zone");
+  m.far = std::make_shared<coupling::FnpfFarField>(mtanks);
+  const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
+  const double smoothing = c.coupling.feedback_smoothing >= 0 ? c.coupling.feedback_smoothing
+                                                               : c.sph.h_over_dx * c.sph.dx;
+  const auto kind = c.coupling.feedback == "eta_w"     ? coupling::FeedbackKind::eta_w
+                    : c.coupling.feedback == "eta_phi" ? coupling::FeedbackKind::eta_phi
+                                                       : coupling::FeedbackKind::eta;
+  m.two_way = std::make_unique<coupling::TwoWayCoupling>(*m.flume, mtanks, m.far, fnpf_dt, smoothing,
+                                                       kind);  // records t = 0
+  m.open = attach_open_boundaries(c, *m.flume, layout, m.far);
+  for (auto& k : m.tanks)
+    for (std::size_t z = 0; z < k->zones().size(); ++z)
+      if (k->zones()[z].kind == "coupling") m.two_way->feedback().add_zone(*k, z, *m.flume);
 }
 
 }  // namespace hywave
