@@ -287,6 +287,37 @@ class Checker {
     if (clean("coupling.source") && k.source == "fnpf" && clean("initial.type") && c_.initial != "still")
       rd_.error("initial.type", "a coupled run starts from still water (initial: {type: still}); "
                                 "the waves come in through the generation zone");
+    // feedback_over: sph extends each coupling zone from its open end to the SPH's far end
+    // (two regions: half-way between their fluid sides), within its FNPF domain; no FNPF
+    // zone of its own may lie there
+    if (c_.fnpf && k.source == "fnpf" && k.feedback_over == "sph" && sph_ok_ && domains_ok_)
+      for (std::size_t i = 0; i < k.regions.size(); ++i) {
+        const Span r{k.regions[i][0], k.regions[i][1]};
+        const bool left = std::abs(r.lo - sph_.lo) <= eps_;
+        double x_far = left ? sph_.hi : sph_.lo;
+        if (k.regions.size() == 2) {
+          const auto& o = k.regions[1 - i];
+          const double fluid_o = std::abs(o[0] - sph_.lo) <= eps_ ? o[1] : o[0];
+          x_far = 0.5 * ((left ? r.hi : r.lo) + fluid_o);
+        }
+        const double mid = 0.5 * (r.lo + r.hi);
+        const auto d = std::find_if(domains_.begin(), domains_.end(), [&](const Span& s) { return contains(s, mid); });
+        if (d == domains_.end()) continue;
+        x_far = std::clamp(x_far, d->lo, d->hi);
+        const double x_open = left ? r.lo : r.hi;
+        const Span zone{std::min(x_open, x_far), std::max(x_open, x_far)};
+        for (std::size_t j = 0; j < c_.fnpf->relaxation_zones.size(); ++j) {
+          const auto& z = c_.fnpf->relaxation_zones[j];
+          if (z.kind == "coupling" || !contains(*d, 0.5 * (z.x_min + z.x_max))) continue;
+          if (z.x_min < zone.hi - eps_ && z.x_max > zone.lo + eps_)
+            rd_.error("coupling.feedback_over",
+                      fmt::format("with feedback_over: sph the FNPF coupling zone covers {} m, which "
+                                  "the FNPF {} zone fnpf.relaxation_zones[{}] [{}, {}] overlaps; start "
+                                  "that zone at or beyond {} m",
+                                  show(zone), z.kind, j, z.x_min, z.x_max,
+                                  z.x_min > zone.lo ? zone.hi : zone.lo));
+        }
+      }
     // an explicit coupling zone is one of the regions (each region makes its own otherwise)
     if (c_.fnpf && k.source == "fnpf")
       for (std::size_t j = 0; j < c_.fnpf->relaxation_zones.size(); ++j) {
