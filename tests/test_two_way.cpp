@@ -507,9 +507,8 @@ output: {gauges_every: 0.5}
   const std::string dom = "nz: 6}], ";
   bad_text.insert(bad_text.find(dom) + dom.size(),
                   "relaxation_zones: [{x_min: 4.0, x_max: 5.0, kind: absorb}], ");
-  const io::Case bad = io::read_case_text(bad_text, "inline");
-  try {
-    Simulation sim(bad);
+  try {  // refused with the case (check and run alike)
+    const io::Case bad = io::read_case_text(bad_text, "inline");
     FAIL() << "an absorbing zone inside the extended coupling zone was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("start that zone at or beyond 5 m"), std::string::npos)
