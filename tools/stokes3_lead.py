@@ -7,7 +7,7 @@ At a fixed period, third-order Stokes theory (Stokes' first definition of the ph
 has  omega^2 = g k tanh(kd) [1 + (kA)^2 (9 - 10 s^2 + 9 s^4) / (8 s^4)],  s = tanh(kd),
 A = H/2, while Stokes-2 keeps the linear k. A wave that leaves a generation zone at X0 with
 Stokes-2's phase then runs ahead of Stokes-2 by (k2 - k3)(X - X0)/omega seconds at X.
-Used in docs/validation.md (regular case 6 and the FNPF-only case 10 against Stokes-2).
+Used in docs/validation/regular_cases_coupled.md (case 6) and fnpf_regular_case10.md (case 10).
 """
 import argparse
 import math

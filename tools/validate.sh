@@ -37,7 +37,7 @@ run_case sph_hydrostatic cases/verification/sph_hydrostatic.yaml
 run_case sph_standing_wave cases/verification/sph_standing_wave.yaml
 run_case dam05 cases/verification/sph_dam_break.yaml --set sph.dx=0.05
 run_case dam025 cases/verification/sph_dam_break.yaml
-# the SPH's two schemes (docs/validation.md, "SPH time stepping"): the paper's predictor-
+# the SPH's two schemes (docs/validation/sph_time_stepping.md): the paper's predictor-
 # corrector beside the default dual scheme
 run_case dam025_paper cases/verification/sph_dam_break.yaml --set sph.scheme=paper
 run_case sph_standing_wave_dx02 cases/verification/sph_standing_wave.yaml --set sph.dx=0.02

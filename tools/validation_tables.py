@@ -6,9 +6,9 @@
 OUT is make validate's run directory (runs/validate). For every regular-wave run found
 there (the coupled case 6 layout at any dx, FNPF-only case 10, SPH-only case 11) it
 computes MAE_a and MAE_p at x = 25 m over 18-30 s (docs/design.md §6; the window of
-docs/validation.md) with tools/wavemetrics.py, and takes the per-model times from its
-summary.json. Runs not present in OUT are listed as such (docs/validation.md keeps the
-earlier sessions' numbers). The paper's numbers are its
+docs/validation/regular_cases_coupled.md) with tools/wavemetrics.py, and takes the per-model times from its
+summary.json. Runs not present in OUT are listed as such (docs/validation/ has the
+measured results). The paper's numbers are its
 published values (Table 1: errors; Table 2: hours on 49 cores); ours are seconds on the
 machine that ran them, with the thread count summary.json records.
 """
@@ -77,7 +77,7 @@ def main(argv):
         p = PAPER_T1[case]
         paper = "%.1f / %.1f" % (p[3], p[4])
         if not os.path.isfile(os.path.join(run, "gauges.csv")):
-            rows1.append("| %d | %s | %s | no run in OUT | | see docs/validation.md for earlier runs |" % (case, what, paper))
+            rows1.append("| %d | %s | %s | no run in OUT | | see docs/validation/ for measured results |" % (case, what, paper))
             continue
         s = runio.read_summary(run)
         try:

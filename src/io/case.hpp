@@ -29,7 +29,7 @@ struct RelaxationZone {
   double x_min = 0.0, x_max = 0.0;
   std::string kind;  // generate | absorb | coupling
   // Exponent of the relaxation function (P20). 0 (not given): 3.5 (the paper) for
-  // generate and coupling zones, 2.0 for absorb zones (least reflection, docs/validation.md).
+  // generate and coupling zones, 2.0 for absorb zones (least reflection, docs/validation/fnpf_absorbing_zone.md).
   double beta = 0.0;
   // Relaxation time tau [s]: > 0 relaxes at the rate (1 - gamma)/tau, independent of dt;
   // 0 applies gamma once per step (Larsen & Dancy 1983, the paper). Negative (not given):
@@ -124,12 +124,12 @@ struct CouplingSettings {
   // particle one dx behind each row's outermost open particle once it has moved a dx in:
   // the open zone's lattice stays whole) | segments (the paper's mass budget per segment,
   // P14-P15, injecting at the segment centres: under waves its injections fall out of step
-  // with the rows and the open zone loses water, docs/validation.md).
+  // with the rows and the open zone loses water, docs/validation/open_interface_noise.md).
   std::string open_inflow = "rows";
   // (P21) on the relaxation particles' vertical velocity as well as on u_x (the paper
   // relaxes u_x and eta only): w <- alpha_r w + (1 - alpha_r) w^F. It makes the left open
   // interfaces as smooth as the fluid side (the bar 7 -> 2.6-3.2 x the interior) but takes
-  // 2-5 % of H off the wave downstream (docs/validation.md, "(P21) on w as well"): off.
+  // 2-5 % of H off the wave downstream (docs/validation/open_relax_w.md): off.
   bool relax_w = false;
 };
 

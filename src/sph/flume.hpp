@@ -57,7 +57,7 @@ class Flume {
   // Settles the start lattice. A lattice at rest with the hydrostatic density is not an
   // SPH equilibrium near the free surface, where the kernel is cut: the particles there
   // rearrange over the first seconds and leave a seiche (coupled still water: kinetic
-  // energy 0.056 J/m at 3 s, +-2e-4 m in the FNPF; docs/validation.md). settle() runs the
+  // energy 0.056 J/m at 3 s, +-2e-4 m in the FNPF; docs/validation/coupled_still_water.md). settle() runs the
   // SPH from t = -duration to 0 with all its hooks (walls, open boundaries, whose drive is
   // still before t = 0), relaxes the fluid velocities after each step by exp(-dt / tau)
   // (a damped dynamics that decays toward the nearest equilibrium), then sets them to 0 and

@@ -365,7 +365,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     // ghost gets no pressure. Carrying the few neighbours' pressure (plus the hydrostatic
     // term) there made the walls push splash particles away: the dam break's total energy
     // rose by up to 103 J/m in one sample and particles flew out over the walls; with this
-    // rule (and the two velocity rules here) the run completes (docs/validation.md).
+    // rule (and the two velocity rules here) the run completes (docs/validation/sph_dam_break.md).
     const bool splash = sw < 0.3;
     const double p = splash ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
     double un = val[1] - ux_wall, wn = val[2];
