@@ -697,3 +697,17 @@ sph: {x_min: 6.0, x_max: 12.0, dx: 0.03, settle_time: 2.0}
   EXPECT_NE(dc[0].message.find("coupling.ramp_time"), std::string::npos) << dump(dc);
   EXPECT_NO_THROW(read_case_text(current, "t.yaml", {{"coupling.ramp_time", "1.0"}}));
 }
+
+TEST(CaseReader, PhysicsHashIgnoresKeyOrderEndTimeAndCheckpointKeysOnly) {
+  const std::string a = "name: h\nwater_depth: 0.5\ntank: {x_min: 0.0, x_max: 2.0}\ntime: {end: 1.0}\n"
+                        "fnpf: {domains: [{x_min: 0.0, x_max: 2.0, nx: 41, nz: 6}]}\n";
+  const std::string b = "tank: {x_max: 2.0, x_min: 0.0}\nname: h\nfnpf: {domains: [{nz: 6, nx: 41, "
+                        "x_min: 0.0, x_max: 2.0}]}\ntime: {end: 3.0}\nwater_depth: 0.5\n";
+  const auto h = [](const std::string& text, std::vector<hywave::io::Override> o = {}) {
+    return hywave::io::read_case_text(text, "inline", o).physics_hash;
+  };
+  EXPECT_EQ(h(a), h(b));  // key order and time.end
+  EXPECT_EQ(h(a), h(a, {{"output.checkpoint_wall", "5"}, {"output.progress_every", "1"}}));
+  EXPECT_NE(h(a), h(a, {{"fnpf.order", "4"}}));
+  EXPECT_NE(h(a), h(a, {{"output.gauges_every", "0.02"}}));  // the steps land on output times
+}

@@ -103,6 +103,21 @@ TEST(Restart, RaisedEndTimeGoesOnFromTheEndAsOneRun) {
   }
 }
 
+TEST(Restart, CheckpointsDoNotChangeTheRun) {
+  const std::string plain = "/tmp/hywave_restart_plain", often = "/tmp/hywave_restart_often";
+  fs::remove_all(plain);
+  fs::remove_all(often);
+  const std::string base = "run " + src("cases/verification/sph_dam_break.yaml") +
+                           " --quiet --set sph.dx=0.05 --set time.end=0.3";
+  ASSERT_EQ(run(base + " --out " + plain).code, 0);
+  ASSERT_EQ(run(base + " --out " + often + " --set output.checkpoint_every=0.013").code, 0);
+  expect_same_csvs(plain, often, {"gauges.csv", "probes.csv", "energy.csv"});
+  const std::string log = read_bytes(often + "/log.txt");
+  std::size_t n = 0;
+  for (std::size_t at = log.find("checkpoint at"); at != std::string::npos; at = log.find("checkpoint at", at + 1)) ++n;
+  EXPECT_GE(n, 20u) << log;  // every 0.013 s over 0.3 s, and the end
+}
+
 TEST(Restart, FnpfOnlyRunResumesByteForByte) {
   // outputs must not change the run: the end of the first part writes fields (a GMRES
   // solve of the present state) where the uninterrupted run does not

@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "app/simulation.hpp"
+#include "app/stop_signal.hpp"
 #include "core/error.hpp"
 #include "io/case.hpp"
 
@@ -65,6 +66,7 @@ static void check_output_directory(const std::string& dir) {
 
 int main(int argc, char** argv) {
   use_passive_wait_policy(argv);
+  hywave::install_stop_handlers();  // before the case is read and the models are built
   CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
   app.require_subcommand(1);
   std::string case_path, out_dir;
@@ -117,9 +119,11 @@ int main(int argc, char** argv) {
     opt.progress = !quiet;
     opt.resume = resume;
     const int signal = sim.run(opt);
-    if (signal != 0)
-      std::cerr << fmt::format("hywave: stopped by signal {}; go on with: hywave run {} --out {} --resume\n",
-                               signal, case_path, out);
+    if (signal != 0) {
+      std::string again = "hywave run " + case_path + " --out " + out;
+      for (const auto& s : sets) again += " --set '" + s + "'";  // the same case, or it is refused
+      std::cerr << fmt::format("hywave: stopped by signal {}; go on with: {} --resume\n", signal, again);
+    }
     return signal != 0 ? 128 + signal : 0;
   } catch (const hywave::InputError& e) {
     for (const auto& d : e.diagnostics()) {

@@ -23,22 +23,41 @@ CsvRecorder::CsvRecorder(const std::string& dir, std::string name, const std::st
     bool found = false;
     for (const auto& [n, sz] : *resume)
       if (n == name_) size = sz, found = true;
-    std::error_code ec;
-    const auto have = fs::file_size(path_, ec);
-    if (!found || ec || have < size)
+    if (!found)
       throw InputError(std::vector<Diagnostic>{
-          {path_, 0, 0, "--resume",
-           fmt::format("the output is {} than at the checkpoint ({} bytes): the run's outputs "
-                       "were changed or lost; resume into the run's own directory, or start afresh",
-                       ec ? "missing, or other" : "shorter", size)}});
+          {path_, 0, 0, "--resume", "the checkpoint has no record of this output: it was written by a "
+                                    "run with other outputs; start afresh"}});
     fs::resize_file(path_, size);
     f_.open(path_, std::ios::app);
   }
   if (!f_) throw std::runtime_error("cannot write " + path_);
 }
 
+void CsvRecorder::check_extents(const std::string& dir, const Extents& resume) {
+  for (const auto& [name, size] : resume) {
+    const std::string path = dir + "/" + name;
+    std::error_code ec;
+    const auto have = fs::file_size(path, ec);
+    if (ec || have < size)
+      throw InputError(std::vector<Diagnostic>{
+          {path, 0, 0, "--resume",
+           fmt::format("the output is {} ({} bytes at the checkpoint): the run's outputs were "
+                       "changed or lost; resume into the run's own directory, or start afresh",
+                       ec ? "missing" : fmt::format("shorter than at the checkpoint ({} bytes now)", have),
+                       size)}});
+  }
+}
+
+void CsvRecorder::check() {
+  if (!f_)
+    throw std::runtime_error(fmt::format("cannot write {} (disk full?): the rows after the last "
+                                         "checkpoint are lost; resume from it with --resume",
+                                         path_));
+}
+
 std::pair<std::string, std::uint64_t> CsvRecorder::extent() {
   f_.flush();
+  check();
   return {name_, static_cast<std::uint64_t>(fs::file_size(path_))};
 }
 

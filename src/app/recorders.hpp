@@ -23,11 +23,22 @@ class CsvRecorder {
   // InputError when the file is missing or shorter than at the checkpoint)
   CsvRecorder(const std::string& dir, std::string name, const std::string& header, Row row,
               const Extents* resume);
-  void sample(double t) { row_(f_, t); }
-  void flush() { f_.flush(); }
+  void sample(double t) {
+    row_(f_, t);
+    check();
+  }
+  void flush() {
+    f_.flush();
+    check();
+  }
   std::pair<std::string, std::uint64_t> extent();  // after a flush
 
+  // Resume: each file of `resume` is there and at least as long as its extent (else
+  // InputError, before any file is cut)
+  static void check_extents(const std::string& dir, const Extents& resume);
+
  private:
+  void check();  // throws when a write failed (disk full, I/O error)
   std::string name_, path_;
   std::ofstream f_;
   Row row_;

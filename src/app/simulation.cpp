@@ -182,12 +182,14 @@ struct RunState {
   std::vector<std::pair<double, std::string>> pvd_sph, pvd_fnpf;
   std::vector<std::int64_t> probe_dry;  // per probe: samples above the surface (NaN rows)
   std::int64_t samples = 0;             // rows written
+  double eps = 0.0;  // time tolerance of the output schedule, fixed at the run's start
+  bool end_off_grid = false;  // the run completed at a time.end between output times
   void serialize(Archive& a) {
     a.section("run");
     a(step), a(t), a(next_gauge), a(next_field), a(next_checkpoint), a(last_field_t);
     a(field_index), a(particle_sum), a(M0), a(M0_sph), a(M0_fnpf), a(particles0), a(wall);
     a(resumes), a(settled), a(settle_steps), a(settle_kinetic_peak), a(settle_kinetic_end);
-    a(settle_wall), a(open_settle), a(files), a(pvd_sph), a(pvd_fnpf), a(probe_dry), a(samples);
+    a(settle_wall), a(open_settle), a(files), a(pvd_sph), a(pvd_fnpf), a(probe_dry), a(samples), a(eps), a(end_off_grid);
   }
 };
 
@@ -199,7 +201,7 @@ void Simulation::Impl::load(const std::string& dir, RunState& rs) {
   try {
     states(a, rs);
     if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
-  } catch (const ArchiveError& e) {
+  } catch (const std::exception& e) {  // a layout of another build, or a state that cannot be rebuilt
     throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
   }
 }
@@ -210,6 +212,12 @@ void Simulation::Impl::open_log(const std::string& dir, const RunState& rs, bool
   if (!log) throw std::runtime_error("cannot write to output directory " + dir);
   if (resumed) {
     log << fmt::format("resumed at t = {:.6g} s, step {}, from {}\n", rs.t, rs.step, checkpoint_path(dir));
+    if (rs.end_off_grid)
+      log << fmt::format("the earlier part ended at t = {:.6g} s, between two gauge times: its last "
+                         "step landed there, so the steps from here differ from those of a run "
+                         "that never ended (a raised time.end continues a run exactly when the "
+                         "earlier end is a gauge time)\n",
+                         rs.t);
   } else {
     log << "hywave run " << c.file << "\ncase " << c.name << "\n";
     for (const auto& l : derived.lines()) log << l << "\n";
@@ -445,13 +453,13 @@ void Simulation::Impl::checkpoint(const std::string& dir, RunState& rs, CsvRecor
   log.flush();
 }
 
-// The next output time: the SPH's (dual) steps land on it. An end within eps of an output
-// time lands on that time, so that a run ended there and resumed with a raised time.end
-// takes the steps of the longer run.
+// The next output time: the SPH's (dual) steps land on it (checkpoints do not: one is
+// taken at the first step at or after its time, so that checkpoints never change a run).
+// An end within eps of an output time lands on that time, so that a run ended there and
+// resumed with a raised time.end takes the steps of the longer run.
 double Simulation::Impl::next_stop(const RunState& rs, double t_end, double eps) const {
   double t_stop = rs.next_gauge;
   if (c.fields_every > 0) t_stop = std::min(t_stop, rs.next_field);
-  if (c.checkpoint_every > 0) t_stop = std::min(t_stop, rs.next_checkpoint);
   return t_stop > t_end + eps ? t_end : t_stop;
 }
 
@@ -468,10 +476,17 @@ int Simulation::run(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
   RunState rs;
-  if (opt.resume) m.load(dir, rs), ++rs.resumes;  // refused before anything in DIR is touched
-  m.open_log(dir, rs, opt.resume);
   const double t_end = m.flume ? c.t_end : m.derived.steps * m.derived.dt;
-  const double eps = 1e-9 * std::max(1.0, t_end);
+  if (opt.resume) {  // refused before anything in DIR is touched
+    m.load(dir, rs), ++rs.resumes;
+    CsvRecorder::check_extents(dir, rs.files);
+  } else {
+    rs.eps = 1e-9 * std::max(1.0, t_end);
+    std::error_code ec;
+    fs::remove_all(dir + "/checkpoint", ec);  // another run's: never to be resumed into this one
+  }
+  const double eps = rs.eps;
+  m.open_log(dir, rs, opt.resume);
   CsvRecorders csv = m.csv_recorders(dir, rs, opt.resume ? &rs.files : nullptr);
   Impl::Fields fields(m, dir, opt.resume ? &rs : nullptr);
   auto sample = [&](double t) {
@@ -489,7 +504,6 @@ int Simulation::run(const RunOptions& opt) {
   double last_progress = wall0, last_checkpoint = wall0;
   std::string status = "completed", failure;
   std::exception_ptr failure_ptr;
-  install_stop_handlers();
   int stopped_by = 0;
   try {
     while (rs.t < t_end - eps) {
@@ -503,7 +517,12 @@ int Simulation::run(const RunOptions& opt) {
       const bool by_time = due(t, rs.next_checkpoint, c.checkpoint_every, eps);
       if ((by_time || (c.checkpoint_wall > 0 && now - last_checkpoint >= 60.0 * c.checkpoint_wall)) &&
           t < t_end - eps) {  // (the end writes its own)
-        m.checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
+        try {
+          m.checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
+        } catch (const std::exception& e) {  // (disk full): the run goes on, the last one stays
+          m.log << "could not write the checkpoint: " << e.what() << "\n";
+          std::cerr << "\nhywave: could not write the checkpoint: " << e.what() << "\n";
+        }
         last_checkpoint = wall_now();
       }
       if ((stopped_by = stop_signal()) != 0) {
@@ -537,12 +556,27 @@ int Simulation::run(const RunOptions& opt) {
       m.log << "could not write the fields of the failed state: " << e.what() << "\n";
     }
   } else if (status == "completed" && c.fields_every > 0 && rs.t != rs.last_field_t) {
-    m.write_fields(dir, fields, rs, rs.t);  // the final state, unless the last step's fields were it
+    try {
+      m.write_fields(dir, fields, rs, rs.t);  // the final state, unless the last step's fields were it
+    } catch (const UnstableError& e) {  // (the FNPF's present state did not solve)
+      status = "unstable";
+      failure = e.what();
+      failure_ptr = std::current_exception();
+    }
   }
   // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
   // an unstable state is not one, and the last good checkpoint stays
   const double wall = rs.wall + (wall_now() - wall0);
-  if (status != "unstable") m.checkpoint(dir, rs, csv, fields, wall);
+  rs.end_off_grid = status == "completed" && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > eps &&
+                    !(c.fields_every > 0 && std::abs(rs.t - (rs.next_field - c.fields_every)) <= eps);
+  if (status != "unstable") {
+    try {
+      m.checkpoint(dir, rs, csv, fields, wall);
+    } catch (const std::exception& e) {  // (disk full): the outputs and summary still get written
+      m.log << "could not write the checkpoint: " << e.what() << "\n";
+      std::cerr << "hywave: could not write the checkpoint: " << e.what() << "\n";
+    }
+  }
   csv.flush();
   m.write_summary(dir, rs, status, failure, stopped_by, wall);
   if (!failure.empty()) {

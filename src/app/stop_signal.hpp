@@ -4,7 +4,7 @@
 // with 128 + the signal.
 namespace hywave {
 
-void install_stop_handlers();
-int stop_signal();  // the first signal received since install_stop_handlers(), or 0
+void install_stop_handlers();  // at the start of the process (main)
+int stop_signal();  // the first signal received, or 0
 
 }  // namespace hywave

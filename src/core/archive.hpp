@@ -57,7 +57,10 @@ class Archive {
       }
       if (n > 0) raw(v.data(), n * sizeof(T));
     } else {
-      if (loading_) v.resize(n);
+      if (loading_) {
+        count(n);
+        v.resize(n);
+      }
       for (auto& e : v) (*this)(e);
     }
   }
@@ -71,6 +74,11 @@ class Archive {
     requires(!std::is_arithmetic_v<T> && !std::is_enum_v<T>)
   void operator()(T& t) {
     t.serialize(*this);
+  }
+  // Loading: a stored count of elements of at least one byte each must fit in what is left
+  // (a damaged count must not allocate without bound).
+  void count(std::uint64_t n) const {
+    if (loading_) need(n);
   }
   // A named mark: saving writes it, loading requires the same name here.
   void section(const char* name) {

@@ -147,6 +147,7 @@ void SurfaceFeedback::serialize(Archive& a) {
     a(z.weight), a(z.t_sum), a(z.t2_sum);
     std::uint64_t n = z.history.size();
     a(n);
+    a.count(n);
     if (a.loading()) z.history.resize(n);
     for (auto& m : z.history) a(m.eta), a(m.u), a(m.w), a(m.t), a(m.var);
   }

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <vector>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -349,6 +350,34 @@ void resolve_relaxation_defaults(Case& c) {
 }
 }  // namespace
 
+// A node as text with its maps' keys sorted: the same case whatever the order of its keys
+static void canonical(const YAML::Node& n, std::string& out) {
+  if (n.IsMap()) {
+    // (each value's text taken while its iterator is current: the iterator's nodes alias)
+    std::vector<std::pair<std::string, std::string>> kv;
+    for (const auto& it : n) {
+      std::string v;
+      canonical(it.second, v);
+      kv.emplace_back(it.first.as<std::string>(), std::move(v));
+    }
+    std::sort(kv.begin(), kv.end());
+    out += "{";
+    for (const auto& [k, v] : kv) out += k + ":" + v + ",";
+    out += "}";
+  } else if (n.IsSequence()) {
+    out += "[";
+    for (const auto& v : n) {
+      canonical(v, out);
+      out += ",";
+    }
+    out += "]";
+  } else if (n.IsScalar()) {
+    out += std::to_string(n.Scalar().size()) + "'" + n.Scalar();
+  } else {
+    out += "~";
+  }
+}
+
 // The case as it runs (after the overrides), less what may change between a run and its
 // resumption: time.end (raised to go on) and output.checkpoint_*, output.progress_every.
 static std::uint64_t physics_hash(const YAML::Node& root) {
@@ -356,9 +385,11 @@ static std::uint64_t physics_hash(const YAML::Node& root) {
   if (r["time"] && r["time"].IsMap()) r["time"].remove("end");
   if (r["output"] && r["output"].IsMap())
     for (const char* k : {"checkpoint_every", "checkpoint_wall", "progress_every"}) r["output"].remove(k);
-  YAML::Emitter e;
-  e << r;
-  return fnv1a64(e.c_str(), e.size());
+  for (const char* k : {"time", "output"})  // (a section of only those keys: as if not given)
+    if (r[k] && r[k].IsMap() && r[k].size() == 0) r.remove(k);
+  std::string text;
+  canonical(r, text);
+  return fnv1a64(text);
 }
 
 Case read_case_text(const std::string& text, const std::string& file,
