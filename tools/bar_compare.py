@@ -17,7 +17,9 @@ s for a steady wave train), with the shifted measured window placed as late as
 the run allows so the wave train has settled. That shift is then used for all
 gauges, so the phase changes along the bar are tested too. Per gauge:
     nRMS = RMS(sim - meas over the digitised samples) / (max - min of meas).
-Writes a table to stdout, DIR/bar_compare.json and DIR/bar_compare.png
+Each gauge is also scored with its own best shift ("nrms_own_shift"), which separates
+its phase error from its shape. Writes a table to stdout, DIR/bar_compare.json and
+DIR/bar_compare.png
 (8 panels: measured dots, simulated line, the --other run dashed).
 """
 
@@ -105,9 +107,14 @@ def compare_run(run_dir, measured, search_periods=1.0):
         eta_sim = np.interp(t_meas + shift, sim.t, sim["g%d" % k])
         height = float(np.max(eta_meas) - np.min(eta_meas))
         rms = float(np.sqrt(np.mean((eta_sim - eta_meas) ** 2)))
+        # the same gauge with its own best shift: how much of the error is phase (a
+        # record whose time origin differs from the others' scores its shape alone)
+        own, rms_own = fit_time_shift(sim.t, sim["g%d" % k], t_meas, eta_meas, PERIOD,
+                                      search_periods)
         gauges.append({"gauge": k, "name": "g%d" % k, "x": x,
                        "rms": rms, "height_measured": height,
-                       "nrms": rms / height})
+                       "nrms": rms / height, "own_shift": own,
+                       "nrms_own_shift": rms_own / height})
     return {"run": os.path.abspath(run_dir), "shift": shift,
             "mean_nrms": float(np.mean([g["nrms"] for g in gauges])),
             "gauges": gauges, "sim": sim}
@@ -187,6 +194,11 @@ def main(argv=None):
                         for r in runs))
     print("%-14s" % "mean" + "".join(" %13.2f%%" % (100 * r["mean_nrms"])
                                      for r in runs))
+    print("each gauge with its own best shift (nRMS):")
+    for i, k in enumerate(GAUGE_X):
+        print("%-6d %7.1f" % (k, GAUGE_X[k])
+              + "".join(" %13.2f%%" % (100 * r["gauges"][i]["nrms_own_shift"])
+                        for r in runs))
     print("time shift (sim = measured + s): "
           + ", ".join("%s %.3f s" % (r["label"], r["shift"]) for r in runs))
 

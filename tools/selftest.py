@@ -236,6 +236,9 @@ def test_bar(work):
     check("fitted shift [s]", res["shift"], shift, 0.005)
     worst = max(g["nrms"] for g in res["gauges"])
     check("worst nRMS of the exact data", worst, 0.0, 0.002)
+    check("worst own-shift nRMS of the exact data",
+          max(g["nrms_own_shift"] for g in res["gauges"]), 0.0, 0.002)
+    check("gauge 7's own shift [s]", res["gauges"][3]["own_shift"], shift, 0.005)
 
     png = os.path.join(work, "bar.png")
     rc, out, err = run_tool("bar_compare.py", run_dir, "--data", data_dir,
