@@ -58,6 +58,9 @@ struct Simulation::Impl : Models {
   void load(const std::string& dir, RunState& rs);
   void open_log(const std::string& dir, const RunState& rs, bool resumed);
   void start(RunState& rs);
+  void begin(const std::string& dir, RunState& rs, bool resume, double t_end);
+  void try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
+  void last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed);
   void make_stepper() {
     std::vector<fnpf::Tank*> mtanks;
     for (auto& k : tanks) mtanks.push_back(k.get());
@@ -470,23 +473,56 @@ static bool due(double t, double& next, double every, double eps) {
   return true;
 }
 
+// A checkpoint that may fail (a full disk): logged, and the run goes on (the last good one
+// stays)
+void Simulation::Impl::try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f,
+                                      double wall) {
+  try {
+    checkpoint(dir, rs, csv, f, wall);
+  } catch (const std::exception& e) {
+    log << "could not write the checkpoint: " << e.what() << "\n";
+    std::cerr << "\nhywave: could not write the checkpoint: " << e.what() << "\n";
+  }
+}
+
+// Resume: the checkpoint and the outputs' extents checked before anything in DIR is touched;
+// a fresh run: the schedule's tolerance, and no other run's checkpoint left behind
+void Simulation::Impl::begin(const std::string& dir, RunState& rs, bool resume, double t_end) {
+  if (resume) {
+    load(dir, rs);
+    ++rs.resumes;
+    CsvRecorder::check_extents(dir, rs.files);
+  } else {
+    rs.eps = 1e-9 * std::max(1.0, t_end);
+    std::error_code ec;
+    fs::remove_all(dir + "/checkpoint", ec);
+  }
+  open_log(dir, rs, resume);
+}
+
+// The fields at the end: the final state, unless the last step's fields were it; after a
+// failure the state where it failed (FNPF-only: the last good state), which may be too
+// broken to write. A final state whose FNPF does not solve throws (UnstableError).
+void Simulation::Impl::last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed) {
+  try {
+    if (failed || (c.fields_every > 0 && rs.t != rs.last_field_t)) write_fields(dir, f, rs, rs.t);
+  } catch (const UnstableError& e) {
+    if (!failed) throw;
+    log << "could not write the fields of the failed state: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    log << "could not write the fields of the failed state: " << e.what() << "\n";
+  }
+}
+
 int Simulation::run(const RunOptions& opt) {
   Impl& m = *impl_;
   const io::Case& c = m.c;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
-  RunState rs;
   const double t_end = m.flume ? c.t_end : m.derived.steps * m.derived.dt;
-  if (opt.resume) {  // refused before anything in DIR is touched
-    m.load(dir, rs), ++rs.resumes;
-    CsvRecorder::check_extents(dir, rs.files);
-  } else {
-    rs.eps = 1e-9 * std::max(1.0, t_end);
-    std::error_code ec;
-    fs::remove_all(dir + "/checkpoint", ec);  // another run's: never to be resumed into this one
-  }
+  RunState rs;
+  m.begin(dir, rs, opt.resume, t_end);
   const double eps = rs.eps;
-  m.open_log(dir, rs, opt.resume);
   CsvRecorders csv = m.csv_recorders(dir, rs, opt.resume ? &rs.files : nullptr);
   Impl::Fields fields(m, dir, opt.resume ? &rs : nullptr);
   auto sample = [&](double t) {
@@ -517,12 +553,7 @@ int Simulation::run(const RunOptions& opt) {
       const bool by_time = due(t, rs.next_checkpoint, c.checkpoint_every, eps);
       if ((by_time || (c.checkpoint_wall > 0 && now - last_checkpoint >= 60.0 * c.checkpoint_wall)) &&
           t < t_end - eps) {  // (the end writes its own)
-        try {
-          m.checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
-        } catch (const std::exception& e) {  // (disk full): the run goes on, the last one stays
-          m.log << "could not write the checkpoint: " << e.what() << "\n";
-          std::cerr << "\nhywave: could not write the checkpoint: " << e.what() << "\n";
-        }
+        m.try_checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
         last_checkpoint = wall_now();
       }
       if ((stopped_by = stop_signal()) != 0) {
@@ -540,43 +571,20 @@ int Simulation::run(const RunOptions& opt) {
         last_progress = now;
       }
     }
+    if (status == "completed") m.last_fields(dir, fields, rs, false);
   } catch (const UnstableError& e) {
     status = "unstable";
     failure = e.what();
     failure_ptr = std::current_exception();
+    m.last_fields(dir, fields, rs, true);
   }
   if (opt.progress) std::cerr << "\n";
-  if (status == "unstable") {
-    // FNPF: the last good state; SPH and coupled: the state where it failed (which may be
-    // too broken to write: the FNPF's kinematics need a solve; the run's failure is what
-    // is reported either way)
-    try {
-      m.write_fields(dir, fields, rs, rs.t);
-    } catch (const std::exception& e) {
-      m.log << "could not write the fields of the failed state: " << e.what() << "\n";
-    }
-  } else if (status == "completed" && c.fields_every > 0 && rs.t != rs.last_field_t) {
-    try {
-      m.write_fields(dir, fields, rs, rs.t);  // the final state, unless the last step's fields were it
-    } catch (const UnstableError& e) {  // (the FNPF's present state did not solve)
-      status = "unstable";
-      failure = e.what();
-      failure_ptr = std::current_exception();
-    }
-  }
   // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
   // an unstable state is not one, and the last good checkpoint stays
   const double wall = rs.wall + (wall_now() - wall0);
   rs.end_off_grid = status == "completed" && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > eps &&
                     !(c.fields_every > 0 && std::abs(rs.t - (rs.next_field - c.fields_every)) <= eps);
-  if (status != "unstable") {
-    try {
-      m.checkpoint(dir, rs, csv, fields, wall);
-    } catch (const std::exception& e) {  // (disk full): the outputs and summary still get written
-      m.log << "could not write the checkpoint: " << e.what() << "\n";
-      std::cerr << "hywave: could not write the checkpoint: " << e.what() << "\n";
-    }
-  }
+  if (status != "unstable") m.try_checkpoint(dir, rs, csv, fields, wall);
   csv.flush();
   m.write_summary(dir, rs, status, failure, stopped_by, wall);
   if (!failure.empty()) {
