@@ -1,6 +1,6 @@
 // FNPF against an exact nonlinear solution: a stream-function wave (Fenton) of half the
 // breaking height at kh = 1 travels through a periodic domain of one wavelength; after 20
-// periods its profile must still match eta_exact(x - c t) within 1 % of H (issue 2).
+// periods its profile must still match eta_exact(x - c t) within 1 % of H.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -6,7 +6,7 @@
 DIR/gauges.csv and DIR/theory.csv (written when the case has waves:) share the time
 base. Over the window (default: the second half of the record) the tool reports
   Hs       4 x the standard deviation of eta, for the run and for the theory, and
-           their ratio (issue 5: within 5 %);
+           their ratio (within 5 % is the target);
   r        the correlation coefficient of the two records at zero lag;
   r_max    the largest correlation over lags within --max-lag, and that lag (> 0: the
            run is late; a phase speed error shows as a lag: nonlinear waves run faster

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of the open-boundary verification runs (issue 4): for each run the gauges'
+"""Figures of the open-boundary verification runs: for each run the gauges'
 eta/dx, the mass in the domain relative to its start, and (with probes) the time-mean u
 profile over the last quarter of the run.
 

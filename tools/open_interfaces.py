@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Smoothness at the open boundary's interfaces (issue 4; the paper's Figs. 9-10).
+"""Smoothness at the open boundary's interfaces (the paper's Figs. 9-10).
 
   open_interfaces.py RUN_DIR --interfaces X1,X2[,...] --interior X --h H [--depth D]
                      [--time T] [--png FILE] [--json]

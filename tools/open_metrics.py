@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks of a run with open relaxation boundaries (issue 4), from its outputs.
+"""Checks of a run with open relaxation boundaries, from its outputs.
 
   open_metrics.py DIR --depth D --dx DX [--current U] [--after T] [--json]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Compare the gauges of a coupled run with a reference run (issue 5, two-way checks).
+"""Compare the gauges of a coupled run with a reference run (the two-way checks).
 
   two_way_compare.py RUN REFERENCE --height H [--gauges g5,g6] [--window T0 T1]
                      [--png FILE] [--labels RUN,REFERENCE] [--json]

@@ -31,7 +31,7 @@ run_case flume cases/verification/flume.yaml
 run_case case10 cases/paper/regular_case10_fnpf.yaml
 run_case case10_sf cases/paper/regular_case10_fnpf.yaml --set waves.type=stream_function --set output.fields_every=0
 run_case bar cases/paper/bar_T202_fnpf.yaml
-# SPH near field (issue 3) and the open relaxation boundary (issue 4); the two flumes at
+# SPH near field and the open relaxation boundary; the two flumes at
 # dx = 0.02 take about an hour each on one core
 run_case sph_hydrostatic cases/verification/sph_hydrostatic.yaml
 run_case sph_standing_wave cases/verification/sph_standing_wave.yaml
@@ -60,7 +60,7 @@ run_case open_noise_segments cases/verification/open_interface_noise.yaml --set 
 run_case open_noise_periods cases/verification/open_interface_noise.yaml --set output.fields_every=0.25
 run_case open_noise_relax_w cases/verification/open_interface_noise.yaml --set output.fields_every=0.25 \
     --set coupling.relax_w=true
-# two-way coupling (issue 5): still water, the wall (against FNPF-only), the regular case
+# two-way coupling: still water, the wall (against FNPF-only), the regular case
 # at DX (case 6 at 0.02, case 1 at 0.01), multi-rate against one dt on the demo flume
 run_case coupled_still cases/verification/coupled_still_water.yaml
 run_case wall_fnpf cases/verification/two_way_wall_fnpf.yaml

@@ -1,4 +1,4 @@
-# Regular waves through an open relaxation boundary (issue 4; the paper's §4.2 with an
+# Regular waves through an open relaxation boundary (the paper's §4.2 with an
 # analytic far field): SPH from 15 to 40 m fed by second-order Stokes waves H = 0.1 m,
 # T = 2 s in d = 0.66 m through the relaxation zone 15.0-19.6 m (the paper's coupling
 # region), a 5 m sponge and a wall at the right, gauge at 25 m.

@@ -1,4 +1,4 @@
-# Coupled still water (issue 5, docs/design.md §6 verification): the FNPF over 0-7.5 m, the SPH over
+# Coupled still water (docs/design.md §6 verification): the FNPF over 0-7.5 m, the SPH over
 # 5-12.5 m, coupled two ways through the region 5.0-7.5 m (the SPH's open relaxation zone and
 # the FNPF's coupling zone). Nothing may move: FNPF |eta| <= 1e-4 m, SPH speeds <= 1 % of
 # sqrt(g d), and the mass ledger within 0.1 %. The SPH first settles its start lattice for

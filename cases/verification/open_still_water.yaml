@@ -1,4 +1,4 @@
-# Still water through two open relaxation boundaries (issue 4): the SPH domain [1, 5] m,
+# Still water through two open relaxation boundaries: the SPH domain [1, 5] m,
 # 0.5 m deep, open at both ends to a still far field (coupling.source: still), relaxation
 # zones 1-2 m and 4-5 m, open zones one kernel support outside them. Nothing may move:
 # mass ledger error <= 0.1 %, largest speed <= 1 % of sqrt(g d), surface flat within dx/4,

@@ -1,5 +1,5 @@
 # A uniform current of 0.1 m/s entering through the left open boundary and leaving through
-# the right one (issue 4): SPH domain [1, 5] m, 0.5 m deep, relaxation zones 1-2 m and
+# the right one: SPH domain [1, 5] m, 0.5 m deep, relaxation zones 1-2 m and
 # 4-5 m. Mass in the domain steady within 0.5 %, ledger error <= 0.1 %, velocity profile
 # uniform within 2 % away from the bed (free slip: no boundary layer to speak of).
 name: open_uniform_current

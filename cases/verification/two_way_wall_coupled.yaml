@@ -1,4 +1,4 @@
-# Two-way coupling (issue 5): waves generated in the FNPF (0-11 m) run into the SPH (8-11 m)
+# Two-way coupling: waves generated in the FNPF (0-11 m) run into the SPH (8-11 m)
 # and reflect off the wall at 11 m; the reflected waves travel back out through the
 # coupling region (8.0-10.0 m) into the FNPF, where the partial standing wave at the gauges
 # 5-6.5 m must match the FNPF-only run with the same wall (two_way_wall_fnpf.yaml) within

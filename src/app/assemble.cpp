@@ -264,8 +264,9 @@ std::shared_ptr<coupling::OpenBoundaries> attach_open_boundaries(const io::Case&
   if (S.config().scheme == sph::Scheme::dual) s.blend_dt = c.cfl * S.config().h() / S.config().c0;
   s.inflow = c.coupling.open_inflow == "segments" ? coupling::OpenBoundarySettings::Inflow::segments
                                                   : coupling::OpenBoundarySettings::Inflow::rows;
-  const sph::FlumeConfig fc = flume_config(c);  // the bed, as the flume has it
-  return coupling::attach_open_boundaries(s, [fc](double x) { return fc.bed_z(x); },
+  sph::WallGeometry bed;  // the bed, as the flume has it
+  bed.bed = flume.config().bed;
+  return coupling::attach_open_boundaries(s, [bed](double x) { return bed.bed_z(x); },
                                           c.coupling.return_current ? c.coupling.return_current_window : 0.0,
                                           flume, layout, std::move(far));
 }

@@ -395,7 +395,6 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
                  {"relative_error", (M1_sph - rs.M0_sph - in_sph) / rs.M0_sph}}},
         {"fnpf", {{"initial", rs.M0_fnpf}, {"final", M1_fnpf}, {"net_inflow", inflow_fnpf},
                   {"relative_error", (M1_fnpf - rs.M0_fnpf - inflow_fnpf) / rs.M0_fnpf}}}};
-  if (!tanks.empty()) js["fnpf"]["nodes"] = derived.fnpf_nodes;
   nlohmann::json gj = nlohmann::json::array();
   for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
   js["gauges"] = gj;

@@ -91,6 +91,7 @@ class Flume {
   void detect_free_surface();
   double c0() const { return solver_->config().c0; }
   double z_top() const { return ghosts_->geometry().z_top; }  // top of the side walls
+  const FlumeConfig& config() const { return cfg_; }
   std::size_t wall_reflections() const { return reflections_; }
   // Checkpoint: the solver's state, the walls' and the safeguard's count
   void serialize(Archive& a) {
