@@ -8,6 +8,7 @@
 #include "sph/ghost_boundary.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
+#include "sph/rhs.hpp"
 
 using namespace hywave::sph;
 
@@ -234,4 +235,39 @@ TEST(GhostBoundary, FrozenStencilGivesTheLiveInterpolationWhereItWasFrozen) {
       ASSERT_GT(b.P.p[i], a.P.p[i] + 5.0) << i;  // the new fluid pressure is seen
       break;
     }
+}
+
+// The hydrostatic lattice is at rest next to the walls, corners included: the bed layer's
+// pressure force balances gravity. The ghosts' volumes must stay dx^2 at depth (their
+// mass follows their density, ghost_boundary.hpp); with m = rho0 dx^2 they count
+// 1/(1 + g d/c0^2) of their cells, and the pressure of the bed's and walls' ghosts no
+// longer cancels the fluid's own: the corner particle then accelerates by 1.3 m/s^2.
+TEST(GhostBoundary, HydrostaticLatticeIsInEquilibriumDownToTheCorners) {
+  Tank t = make_tank();
+  const double c0 = 25.0, rho0 = 1000.0, g = 9.81, dx = 0.02;
+  for (std::size_t i = 0; i < t.P.size(); ++i)
+    if (t.P.kind[i] == Kind::fluid) {  // exact hydrostatic column (add_fluid_block)
+      t.P.rho[i] = rho0 * std::exp(g * (0.0 - t.P.z[i]) / (c0 * c0));
+      t.P.m[i] = t.P.rho[i] * dx * dx;
+      t.P.p[i] = c0 * c0 * (t.P.rho[i] - rho0);
+    }
+  CellList cells(t.K.support());
+  cells.build(t.P.x.data(), t.P.z.data(), t.P.size());
+  t.ghosts.update(t.P, cells, t.K);
+  RhsParams prm;
+  prm.rho0 = rho0, prm.c0 = c0, prm.h = t.K.h(), prm.gz = -g;
+  Derivatives D;
+  rhs_reference(t.P, t.K, prm, D);
+  double a_corner = 0.0, a_bed = 0.0;
+  int layer = 0;
+  for (std::size_t i = 0; i < t.P.size(); ++i) {
+    if (t.P.kind[i] != Kind::fluid || t.P.z[i] > -0.5 + 3 * dx) continue;  // 3 bed rows
+    const double a = std::hypot(D.du[i], D.dw[i]);
+    const bool corner = t.P.x[i] < 3 * dx || t.P.x[i] > 1.0 - 3 * dx;
+    (corner ? a_corner : a_bed) = std::max(corner ? a_corner : a_bed, a);
+    ++layer;
+  }
+  EXPECT_EQ(layer, 150);
+  EXPECT_LT(a_bed, 2e-3 * g);
+  EXPECT_LT(a_corner, 2e-3 * g);
 }

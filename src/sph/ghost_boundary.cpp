@@ -265,6 +265,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
   const std::size_t n = P.size();
   const double sup2 = K.support() * K.support(), h = K.h();
   const double gx = s_.gx, gz = s_.gz;
+  const double dx2 = s_.dx * s_.dx;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::ghost) continue;
@@ -395,6 +396,8 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     }
     P.p[i] = p;
     P.rho[i] = s_.rho0 + p / (s_.c0 * s_.c0);
+    // the ghost's volume m/rho stays its lattice cell dx^2 at any pressure (see the header)
+    P.m[i] = P.rho[i] * dx2;
   }
 }
 

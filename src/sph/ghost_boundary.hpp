@@ -8,11 +8,17 @@
 // to the ghost:
 //   p_g = p_n + rho_n (g - a_wall) . (r_g - r_n)      (hydrostatic correction)
 //   u_g = u_n - 2 ((u_n - U_wall) . n) n             (free slip; no slip: 2 U_wall - u_n)
-//   rho_g from the equation of state p = c0^2 (rho - rho0),
+//   rho_g from the equation of state p = c0^2 (rho - rho0),  m_g = rho_g dx^2,
 // where the normal velocity at the node is carried linearly from zero at the wall (each
 // neighbour's (u_j - U_wall).n scaled by d_node/d_j, d the distance to the wall), and a
 // node in a splash (fluid fraction < 0.3) gives p_g = 0 and no normal velocity. Both keep
 // the wall's work on the fluid from feeding energy in (ghost_boundary.cpp, update_t).
+// The mass follows the density so that every ghost's volume m/rho is its lattice cell dx^2,
+// as the fluid's is at rest: with m = rho0 dx^2 a ghost at depth d would count
+// 1/(1 + g d/c0^2) of its cell, the ghosts' part of sum_j grad W_ij V_j (half a bed
+// particle's support, three quarters of a corner's) would no longer cancel the fluid's,
+// and the fluid beside the walls would settle above the hydrostatic pressure, the most in
+// the corners (docs/validation/sph_hydrostatic.md).
 #include <array>
 #include <vector>
 
@@ -50,9 +56,9 @@ class GhostBoundary {
  public:
   GhostBoundary(WallGeometry geometry, GhostSettings settings);
 
-  // Appends the ghost particles (kind ghost, mass rho0 dx^2) to P.
+  // Appends the ghost particles (kind ghost, rho0, mass rho0 dx^2) to P.
   void create(Particles& P);
-  // Sets p, rho, u, w of every ghost from the fluid around its node. `cells` must have been
+  // Sets p, rho, m, u, w of every ghost from the fluid around its node. `cells` must have been
   // built on P's current positions. Wall velocity/acceleration: moving walls (piston).
   // Uses the stencil of freeze() while the cell list and the layout are those it was
   // frozen for (the dual scheme's advection step), else interpolates afresh.
