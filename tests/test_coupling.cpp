@@ -490,7 +490,7 @@ coupling: {source: current, current: 0.1, ramp_time: 0.5,
   std::size_t layout_steps = 0;
   while (flume.time() < 3.0) {
     const auto layout0 = flume.particles().layout;
-    flume.step();
+    coupling::open_boundary_step(*ob, flume, flume.step());
     // between steps the cell list indexes the particles as they are (gauges query it)
     layout_steps += flume.particles().layout != layout0;
     ASSERT_EQ(flume.solver().cells().order().size(), flume.particles().size());

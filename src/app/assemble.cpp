@@ -457,9 +457,9 @@ void assemble_into(Models& m, const io::Case& c) {
   const auto kind = c.coupling.feedback == "eta_w"     ? coupling::FeedbackKind::eta_w
                     : c.coupling.feedback == "eta_phi" ? coupling::FeedbackKind::eta_phi
                                                        : coupling::FeedbackKind::eta;
-  m.two_way = std::make_unique<coupling::TwoWayCoupling>(*m.flume, mtanks, m.far, fnpf_dt, smoothing,
-                                                       kind);  // records t = 0
   m.open = attach_open_boundaries(c, *m.flume, layout, m.far);
+  m.two_way = std::make_unique<coupling::TwoWayCoupling>(*m.flume, *m.open, mtanks, m.far, fnpf_dt,
+                                                       smoothing, kind);  // records t = 0
   for (auto& k : m.tanks)
     for (std::size_t z = 0; z < k->zones().size(); ++z)
       if (k->zones()[z].kind == "coupling") m.two_way->feedback().add_zone(*k, z, *m.flume);

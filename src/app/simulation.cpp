@@ -5,14 +5,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
-#include <optional>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/assemble.hpp"
 #include "app/checkpoint.hpp"
@@ -22,11 +23,11 @@
 #include "core/archive.hpp"
 #include "core/error.hpp"
 #include "core/timer.hpp"
-#include "io/vtk.hpp"
 #include "coupling/far_field.hpp"
-#include "io/case_checks.hpp"
 #include "coupling/sph_open.hpp"
 #include "coupling/two_way.hpp"
+#include "io/case_checks.hpp"
+#include "io/vtk.hpp"
 #include "sph/flume.hpp"
 #include "waves/ramp.hpp"
 
@@ -312,7 +313,9 @@ void Simulation::Impl::settle(RunState& rs) {
                          ? c.sph.settle_damping_time
                          : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
   const double w0 = wall_now();
-  const sph::Flume::SettleReport settled = flume->settle(c.sph.settle_time, tau);  // timed apart
+  std::function<void(double)> between_steps;
+  if (open) between_steps = [this](double dt) { coupling::open_boundary_step(*open, *flume, dt); };
+  const sph::Flume::SettleReport settled = flume->settle(c.sph.settle_time, tau, between_steps);  // timed apart
   rs.settled = true;
   rs.settle_steps = settled.steps;
   rs.settle_kinetic_peak = settled.kinetic_peak;

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "coupling/open_boundary.hpp"
+#include "coupling/sph_open.hpp"
 #include "coupling/two_way.hpp"
 #include "fnpf/tank.hpp"
 #include "sph/flume.hpp"
@@ -34,7 +35,7 @@ void report_fnpf(nlohmann::json& js, const std::vector<fnpf::Tank*>& tanks, long
 }
 
 // summary.json "sph": the solver's statistics and timers, the open boundary's ledger.
-// t_open: the open boundary's time in the run (inside the solver's after-step hooks)
+// t_open: the open boundaries' time in the run (timed with the SPH's hooks and its step)
 void report_sph(nlohmann::json& js, const sph::Flume& flume, const coupling::OpenBoundaries* open,
                 double t_open) {
   const auto& st = flume.solver().stats();
@@ -114,7 +115,8 @@ class SphStepper final : public Stepper {
   SphStepper(sph::Flume& flume, coupling::OpenBoundaries* open) : flume_(flume), open_(open) {}
   void step(double t_stop) override {
     ScopedTimer st(timer_);
-    flume_.step(t_stop);
+    const double dt = flume_.step(t_stop);
+    if (open_) coupling::open_boundary_step(*open_, flume_, dt);
   }
   double time() const override { return flume_.time(); }
   void serialize(Archive& a) override {
@@ -125,8 +127,8 @@ class SphStepper final : public Stepper {
     a(timer_);
   }
   void report(nlohmann::json& js, std::int64_t steps, double t_open_settle) const override {
-    // the open boundaries run inside the SPH step (after-step hooks): their time is moved
-    // from the SPH timer to the coupling timer
+    // the open boundaries are timed with the SPH step: their time is moved from the SPH
+    // timer to the coupling timer
     const double t_open = open_ ? open_->timer().seconds() - t_open_settle : 0.0;
     js["dt"] = steps > 0 ? flume_.time() / steps : 0.0;
     js["timers"] = {{"sph", timer_.seconds() - t_open}, {"fnpf", 0.0}, {"coupling", t_open}};

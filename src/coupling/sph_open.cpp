@@ -52,11 +52,14 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const OpenBoundarySetting
   if (return_current_window > 0) ob->enable_return_current(return_current_window);
   for (const auto& g : layout.zones) ob->add_end(g);
   ob->classify_initial(S.particles());
-  OpenBoundaries* raw = ob.get();
-  S.after_step.push_back([raw](sph::Solver& sv, double dt) {
-    raw->apply(sv.particles(), sv.cells(), sv.kernel(), sv.time(), dt);
-  });
   return ob;
+}
+
+void open_boundary_step(OpenBoundaries& open, sph::Flume& flume, double dt) {
+  sph::Solver& S = flume.solver();
+  S.edit_particles([&](sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K) {
+    open.apply(P, cells, K, S.time(), dt);
+  });
 }
 
 }  // namespace hywave::coupling

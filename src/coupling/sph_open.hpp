@@ -24,13 +24,15 @@ double open_width(const sph::Kernel& K, double dx);
 // neither end, or two touch one end.
 OpenLayout open_layout(double x_min, double x_max, const std::vector<std::array<double, 2>>& regions,
                        double beta, double w_open, std::size_t* index = nullptr);
-// Builds the open boundaries of `flume` (made with layout.ends), sets the initial kinds
-// and hooks their update after every SPH step. return_current_window > 0: with the return
-// current. The flume must outlive the result.
+// Builds the open boundaries of `flume` (made with layout.ends) and sets the initial
+// kinds. return_current_window > 0: with the return current.
 std::shared_ptr<OpenBoundaries> attach_open_boundaries(const OpenBoundarySettings& s,
                                                        std::function<double(double)> bed,
                                                        double return_current_window, sph::Flume& flume,
                                                        const OpenLayout& layout,
                                                        std::shared_ptr<const FarField> far);
+// The open boundaries' update after an SPH step of dt (OpenBoundaries::apply: the far
+// field at the open and relaxation particles, kinds, inflow and outflow), between steps.
+void open_boundary_step(OpenBoundaries& open, sph::Flume& flume, double dt);
 
 }  // namespace hywave::coupling

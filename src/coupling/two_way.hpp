@@ -2,10 +2,14 @@
 // Two-way SPH-FNPF coupling: the coupled step of the paper's Fig. 2 (docs/design.md §4).
 //
 //   1-4  FNPF -> SPH: the open and relaxation particles take eta^F, u^F, w^F from the FNPF
-//        far field (open-boundary hook, coupling/open_boundary.hpp)
+//        far field; kinds, inflow and outflow (coupling/open_boundary.hpp)
 //   5    SPH advances one step
 //   6    SPH -> FNPF: eta^S and w~^S (P32) at the FNPF coupling-zone nodes
 //   7    FNPF advances, its coupling zones blended with the SPH surface (P21)
+//
+// The loop of steps repeats 1-7; step() starts at 5, so that between two calls (where
+// gauges, fields and checkpoints read the state) the SPH's open boundaries already hold
+// the far field of the time reached: 5, 1-4 (for the next step), 6, 7.
 //
 // Two time-stepping modes. One dt (the paper, P13): the FNPF takes each SPH step's dt
 // right after it, so the SPH step from t sees the FNPF at t (extrapolated in time to the
@@ -21,6 +25,7 @@
 #include "core/timer.hpp"
 #include "coupling/feedback.hpp"
 #include "coupling/fnpf_far_field.hpp"
+#include "coupling/open_boundary.hpp"
 #include "fnpf/tank.hpp"
 #include "sph/flume.hpp"
 
@@ -31,7 +36,7 @@ class TwoWayCoupling {
   // fnpf_dt = 0: one dt for both models; > 0: multi-rate with this FNPF dt. The far field
   // must be the one the flume's open boundaries sample, built over `tanks`.
   // feedback_smoothing: SurfaceFeedback's filter length [m]; feedback: what the FNPF receives.
-  TwoWayCoupling(sph::Flume& flume, std::vector<fnpf::Tank*> tanks,
+  TwoWayCoupling(sph::Flume& flume, OpenBoundaries& open, std::vector<fnpf::Tank*> tanks,
                  std::shared_ptr<FnpfFarField> far, double fnpf_dt, double feedback_smoothing,
                  FeedbackKind feedback);
   SurfaceFeedback& feedback() { return feedback_; }
@@ -43,8 +48,8 @@ class TwoWayCoupling {
   double fnpf_time() const { return t_fnpf_; }
   long fnpf_steps() const { return fnpf_steps_; }
   bool multi_rate() const { return fnpf_dt_ > 0.0; }
-  // wall time: the SPH step (its open boundaries included), the FNPF steps, and the
-  // exchange (feedback sampling and the far field's records)
+  // wall time: the SPH step and its open boundaries, the FNPF steps, and the exchange
+  // (feedback sampling and the far field's records)
   const Stopwatch& sph_timer() const { return t_sph_; }
   const Stopwatch& fnpf_timer() const { return t_fnpf_watch_; }
   const Stopwatch& exchange_timer() const { return t_exchange_; }
@@ -57,9 +62,14 @@ class TwoWayCoupling {
   }
 
  private:
-  void advance_fnpf(double dt);  // step 7, with the feedback gathered since the last one
+  void keep_fnpf_ahead();         // multi-rate: the far field covers the coming SPH step
+  double sph_step(double t_stop);  // step 5
+  void open_boundaries(double dt);  // steps 1-4, for the next SPH step
+  void surface_feedback();         // step 6
+  void advance_fnpf(double dt);    // step 7, with the feedback gathered since the last one
 
   sph::Flume& flume_;
+  OpenBoundaries& open_;
   std::vector<fnpf::Tank*> tanks_;
   std::shared_ptr<FnpfFarField> far_;
   SurfaceFeedback feedback_;

@@ -119,7 +119,8 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
 
 double Flume::step(double t_stop) { return solver_->step(t_stop); }
 
-Flume::SettleReport Flume::settle(double duration, double tau) {
+Flume::SettleReport Flume::settle(double duration, double tau,
+                                  const std::function<void(double dt)>& between_steps) {
   if (!(duration > 0) || !(tau > 0)) throw std::invalid_argument("Flume::settle: duration, tau > 0");
   SettleReport r;
   Solver& s = *solver_;
@@ -127,6 +128,7 @@ Flume::SettleReport Flume::settle(double duration, double tau) {
   const double eps = 1e-9 * (1.0 + duration);
   while (s.time() < -eps) {
     const double dt = s.step();
+    if (between_steps) between_steps(dt);
     const double f = std::exp(-dt / tau);
     Particles& P = s.particles();
     double kinetic = 0.0;  // energy().kinetic, in the same pass

@@ -4,6 +4,7 @@
 // FlumeConfig (app/assemble.cpp fills it from a case); the time loop calls step(); outputs
 // read the particles.
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -58,15 +59,16 @@ class Flume {
   // SPH equilibrium near the free surface, where the kernel is cut: the particles there
   // rearrange over the first seconds and leave a seiche (coupled still water: kinetic
   // energy 0.056 J/m at 3 s, +-2e-4 m in the FNPF; docs/validation/coupled_still_water.md). settle() runs the
-  // SPH from t = -duration to 0 with all its hooks (walls, open boundaries, whose drive is
-  // still before t = 0), relaxes the fluid velocities after each step by exp(-dt / tau)
-  // (a damped dynamics that decays toward the nearest equilibrium), then sets them to 0 and
-  // the clock to t = 0.
+  // SPH from t = -duration to 0 with all its hooks (walls) and `between_steps` after each
+  // step (the open boundaries, whose drive is still before t = 0), relaxes the fluid
+  // velocities after each step by exp(-dt / tau) (a damped dynamics that decays toward the
+  // nearest equilibrium), then sets them to 0 and the clock to t = 0.
   struct SettleReport {
     long steps = 0;
     double kinetic_peak = 0, kinetic_end = 0;  // [J/m], before the final reset
   };
-  SettleReport settle(double duration, double tau);
+  SettleReport settle(double duration, double tau,
+                      const std::function<void(double dt)>& between_steps = {});
   double time() const { return solver_->time(); }
   Solver& solver() { return *solver_; }
   const Solver& solver() const { return *solver_; }

@@ -287,25 +287,38 @@ void Solver::count_step() {
 
 double Solver::step(double t_stop) {
   const double dt = cfg_.scheme == Scheme::dual ? step_dual(t_stop) : step_paper();
+  if (!after_step.empty())
+    changing_particles([&] {
+      for (auto& f : after_step) f(*this, dt);
+    });
+  return dt;
+}
+
+void Solver::edit_particles(const Edit& f) {
+  changing_particles([&] { f(P_, cells_, K_); });
+}
+
+// f may add or remove particles (Particles::layout changes)
+template <class F>
+void Solver::changing_particles(F&& f) {
   const std::uint64_t layout = P_.layout;
-  if (cfg_.scheme == Scheme::dual && !after_step.empty()) {
+  if (cfg_.scheme == Scheme::dual) {
     ids_before_hooks_ = P_.id;
     next_id_before_hooks_ = P_.next_id;
   }
   {
     ScopedTimer T(stats_.hooks);
-    for (auto& f : after_step) f(*this, dt);
+    f();
   }
   if (cfg_.scheme == Scheme::dual && P_.layout != layout && D_layout_ == layout)
     carry_derivatives();
   if (P_.layout != layout_built_) {
-    // a hook added or removed particles: the cell list must index the particles as they are
+    // particles were added or removed: the cell list must index the particles as they are
     // now for the queries between steps (gauges, probes, the coupling's feedback); the next
     // step finds the lists fresh, so this costs no extra rebuild
     ScopedTimer T(stats_.neighbours);
     rebuild_neighbours(false);
   }
-  return dt;
 }
 
 // Monaghan (1989), J. Comput. Phys. 82:1, predictor-corrector (the variant of DualSPHysics'

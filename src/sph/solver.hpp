@@ -23,8 +23,9 @@
 // kernel support during the whole step (cells are support + skin wide; paper: no particle
 // moves more than skin/2 between builds, checked before every RHS; dual: rebuilt every
 // advection step, the skin at least the step's reach). Hooks must not add or
-// remove particles; only after_step hooks may (Particles::layout changes, and the lists
-// are rebuilt before step() returns, so that cells() indexes the particles as they are).
+// remove particles; only after_step hooks and edit_particles may (Particles::layout
+// changes, and the lists are rebuilt before they return, so that cells() indexes the
+// particles as they are).
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -106,6 +107,7 @@ class Solver {
   using AfterStep = std::function<void(Solver&, double dt)>;
   using OnPermute = std::function<void(const std::vector<std::size_t>& perm)>;
   using OnConfigure = std::function<void(const Particles&, const CellList&, const Kernel&)>;
+  using Edit = std::function<void(Particles&, const CellList&, const Kernel&)>;
 
   Solver(const SolverConfig& config, Particles particles = {});
 
@@ -113,6 +115,11 @@ class Solver {
   // UnstableError on NaN or escape. dual: the step does not pass t_stop (the advection
   // steps up to it are made equal), so that outputs fall on their times; paper: ignored.
   double step(double t_stop = std::numeric_limits<double>::infinity());
+  // Between steps: a boundary module changes the particles (adds, removes, sets kinds and
+  // values: the open ends) with the cell list of the step just taken. Afterwards the
+  // survivors keep their derivatives (dual: a stable compaction plus appended particles,
+  // matched by id) and the lists index the particles as they are. Timed as a hook.
+  void edit_particles(const Edit& f);
   double time() const { return t_; }
   void set_time(double t) { t_ = t; }
 
@@ -158,6 +165,8 @@ class Solver {
   double advection_dt(double u_max, double a_max) const;
   void count_step();
   void carry_derivatives();
+  template <class F>
+  void changing_particles(F&& f);
   void form_configuration(double tau);
   void check(double dt) const;
   SolverConfig cfg_;
@@ -172,7 +181,7 @@ class Solver {
   bool lists_fresh_ = false;  // the lists were built at the particles' current positions
   std::vector<double> scratch_;  // for reordering the derivatives
   std::vector<double> xr_, zr_;  // dual: the positions while forming at the midpoint
-  std::vector<std::int64_t> ids_before_hooks_;  // dual: P_.id before the after_step hooks
+  std::vector<std::int64_t> ids_before_hooks_;  // dual: P_.id before the hooks' changes
   std::int64_t next_id_before_hooks_ = 0;
   std::vector<std::int64_t> from_scratch_;
   std::vector<double> xb_, zb_;                   // positions at the neighbour-list build
