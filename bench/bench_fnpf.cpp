@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   const int warm = 400;                         // 4 s: the wave front is in the tank
   const int measured = argc > 1 ? std::atoi(argv[1]) : 300;
   waves::WaveParams wp;
-  wp.type = "stokes2";
+  wp.type = waves::WaveType::stokes2;
   wp.height = 0.1;
   wp.period = 2.0;
   auto th = waves::make_wave_theory(wp, d, g);
@@ -39,7 +39,12 @@ int main(int argc, char** argv) {
       c.order = order;
       c.gravity = g;
       fnpf::Tank tank(c, [d](double) { return d; }, 0.0);
-      fnpf::RelaxationZone gen{0.0, 4.0, "generate", 3.5, true, 0.0, {}, {}, {}};
+      auto zone = [](double x0, double x1, fnpf::ZoneKind kind, double beta, bool interior_at_max, double tau) {
+        fnpf::RelaxationZone z;
+        z.x_min = x0, z.x_max = x1, z.kind = kind, z.beta = beta, z.interior_at_max = interior_at_max, z.tau = tau;
+        return z;
+      };
+      fnpf::RelaxationZone gen = zone(0.0, 4.0, fnpf::ZoneKind::generate, 3.5, true, 0.0);
       gen.target = [theory](double x, double t, double& eta, double& phi) {
         const double r = t < 4.0 ? 0.5 * (1 - std::cos(M_PI * t / 4.0)) : 1.0;
         const double e = theory->eta(x, t);
@@ -48,7 +53,7 @@ int main(int argc, char** argv) {
       };
       tank.add_zone(gen);
       // the case defaults of an absorb zone: beta 2, relaxation time T/10
-      tank.add_zone(fnpf::RelaxationZone{35.0, 40.0, "absorb", 2.0, false, 0.2, {}, {}, {}});
+      tank.add_zone(zone(35.0, 40.0, fnpf::ZoneKind::absorb, 2.0, false, 0.2));
       tank.set_state(std::vector<double>(nx, 0.0), std::vector<double>(nx, 0.0));
       double t = 0;
       for (int n = 0; n < warm; ++n, t += dt) tank.step(t, dt);

@@ -151,7 +151,7 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   EXPECT_EQ(c.initial, "still");
 
   ASSERT_TRUE(c.waves.has_value());
-  EXPECT_EQ(c.waves->type, "stream_function");
+  EXPECT_EQ(c.waves->type, hywave::waves::WaveType::stream_function);
   EXPECT_DOUBLE_EQ(c.waves->height, 0.1);
   EXPECT_DOUBLE_EQ(c.waves->period, 2.0);
   EXPECT_DOUBLE_EQ(c.waves->x_ref, 1.0);
@@ -245,7 +245,7 @@ TEST(CaseReader, IrregularAndStandingWaves) {
                                 {{"waves", "{type: jonswap, hs: 0.15, tp: 2.0, gamma: 2.0, seed: 7, "
                                            "components: 128, f_min: 0.6, f_max: 2.5}"}});
   ASSERT_TRUE(j.waves.has_value());
-  EXPECT_EQ(j.waves->type, "jonswap");
+  EXPECT_EQ(j.waves->type, hywave::waves::WaveType::jonswap);
   EXPECT_DOUBLE_EQ(j.waves->hs, 0.15);
   EXPECT_DOUBLE_EQ(j.waves->tp, 2.0);
   EXPECT_DOUBLE_EQ(j.waves->gamma, 2.0);

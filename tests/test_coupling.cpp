@@ -265,7 +265,7 @@ TEST(OpenBoundary, AWaveKeepsTheOpenZoneFull) {
   // left again at once: mass_flux.cpp).
   const double dt = 1e-3, T = 2.5;
   waves::WaveParams wp;
-  wp.type = "linear";
+  wp.type = waves::WaveType::linear;
   wp.height = 0.05;
   wp.period = T;
   TheoryFarField far(waves::make_wave_theory(wp, kDepth, 9.81), T);
@@ -372,7 +372,7 @@ TEST(OpenBoundary, RelaxWBlendsTheVerticalVelocityAsU) {
   // coupling.relax_w: (P21) on w as on u_x, w <- alpha_r w + (1 - alpha_r) w^F; without it
   // the relaxation particles keep the SPH's w (the paper)
   waves::WaveParams wp;
-  wp.type = "linear";
+  wp.type = waves::WaveType::linear;
   wp.height = 0.05;
   wp.period = 2.0;
   TheoryFarField far(waves::make_wave_theory(wp, kDepth, 9.81), 0.0);
@@ -450,7 +450,7 @@ TEST(OpenBoundary, TheLinearAndShepardFitsReproduceWhatTheyCan) {
 
 TEST(FarField, TheoryFarFieldIsTheRampedTheory) {
   waves::WaveParams wp;
-  wp.type = "linear";
+  wp.type = waves::WaveType::linear;
   wp.height = 0.1;
   wp.period = 2.0;
   TheoryFarField far(waves::make_wave_theory(wp, 0.66, 9.81), 4.0);
@@ -658,7 +658,7 @@ TEST(ReturnCurrent, ReturnsTheStokesWavesMassTransport) {
   // of the full Stokes-2 field differs at fourth order in kA: 1.8 % at H = 0.1 m, T = 2 s
   // in 0.66 m (kA = 0.07), 0.16 % at H = 0.03 m (the ratio of the squares).
   waves::WaveParams wp;
-  wp.type = "stokes2";
+  wp.type = waves::WaveType::stokes2;
   wp.height = 0.03;
   wp.period = 2.0;
   const double d = 0.66, g = 9.81;

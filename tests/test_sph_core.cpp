@@ -85,8 +85,6 @@ TEST(SphKernel, ExactNormalisationAndDerivative) {
     EXPECT_EQ(K.F(K.support2() * 1.01), 0.0);
     EXPECT_NEAR(K.W(K.support2() * (1 - 1e-12)), 0.0, 1e-9 * K.W(0.0));  // continuous at the edge
   }
-  EXPECT_EQ(Kernel::parse("wendland_c2"), KernelType::wendland_c2);
-  EXPECT_THROW(Kernel::parse("cubic"), std::invalid_argument);
 }
 
 TEST(SphKernel, LatticeConsistency) {

@@ -52,7 +52,7 @@ std::unique_ptr<fnpf::Tank> coupling_tank(std::function<double(double)> gamma, d
   fnpf::RelaxationZone z;
   z.x_min = 4.0;
   z.x_max = 6.0;
-  z.kind = "coupling";
+  z.kind = fnpf::ZoneKind::coupling;
   z.interior_at_max = false;
   z.weight = std::move(gamma);
   tank->add_zone(z);

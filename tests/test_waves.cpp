@@ -39,9 +39,15 @@ double period_for_kd(double kd, double d) {
   return 2 * kPi / std::sqrt(kG * k * std::tanh(kd));
 }
 
+hw::WaveType wave_type(const std::string& name) {
+  for (auto t : {hw::WaveType::linear, hw::WaveType::stokes2, hw::WaveType::stream_function, hw::WaveType::jonswap})
+    if (name == hw::to_string(t)) return t;
+  throw std::invalid_argument("no wave type " + name);
+}
+
 hw::WaveParams regular(const std::string& type, double H, double T, double x_ref = 0.0) {
   hw::WaveParams p;
-  p.type = type;
+  p.type = wave_type(type);
   p.height = H;
   p.period = T;
   p.x_ref = x_ref;
@@ -50,7 +56,7 @@ hw::WaveParams regular(const std::string& type, double H, double T, double x_ref
 
 hw::WaveParams jonswap(double hs, double tp, unsigned long long seed = 7, int n = 256) {
   hw::WaveParams p;
-  p.type = "jonswap";
+  p.type = hw::WaveType::jonswap;
   p.hs = hs;
   p.tp = tp;
   p.seed = seed;
@@ -149,8 +155,8 @@ TEST(Dispersion, ResidualAtRoundOffFromShallowToDeep) {
   // Limits: shallow water k = omega / sqrt(g d), deep water k = omega^2 / g.
   EXPECT_NEAR(hw::wavenumber(0.01, 1.0, kG), 0.01 / std::sqrt(kG), 1e-5 * 0.01 / std::sqrt(kG));
   EXPECT_NEAR(hw::wavenumber(10.0, 100.0, kG), 100.0 / kG, 1e-12 * 100.0 / kG);
-  EXPECT_THROW(hw::wavenumber(-1.0, 1.0, kG), hywave::InputError);
-  EXPECT_THROW(hw::wavenumber(1.0, 0.0, kG), hywave::InputError);
+  EXPECT_THROW(hw::wavenumber(-1.0, 1.0, kG), hywave::ParameterError);
+  EXPECT_THROW(hw::wavenumber(1.0, 0.0, kG), hywave::ParameterError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -468,27 +474,28 @@ TEST(Factory, RejectsImpossibleWaves) {
     try {
       hw::make_wave_theory(regular(type, 1.01 * hb, T), 10.0, kG);
       ADD_FAILURE() << type << ": no error for H > H_break";
-    } catch (const hywave::InputError& e) {
-      ASSERT_EQ(e.diagnostics().size(), 1u);
-      EXPECT_EQ(e.diagnostics()[0].key, "waves.height");
-      EXPECT_NE(e.diagnostics()[0].message.find("lower waves.height"), std::string::npos);
+    } catch (const hywave::ParameterError& e) {
+      ASSERT_EQ(e.problems().size(), 1u);
+      EXPECT_EQ(e.problems()[0].parameter, "height");
+      EXPECT_NE(e.problems()[0].message.find("lower the height"), std::string::npos);
     }
   }
+  EXPECT_THROW(hw::make_wave_theory(regular("linear", -1.0, 5.0), 10.0, kG), hywave::ParameterError);
   try {
-    hw::make_wave_theory(regular("cnoidal", 1.0, 5.0), 10.0, kG);
-    ADD_FAILURE() << "no error for an unknown type";
-  } catch (const hywave::InputError& e) {
-    EXPECT_EQ(e.diagnostics()[0].key, "waves.type");
+    hw::make_wave_theory(regular("linear", -1.0, 5.0), -10.0, kG);
+    ADD_FAILURE() << "no error for a negative height and depth";
+  } catch (const hywave::ParameterError& e) {  // every problem, named as in WaveParams
+    ASSERT_EQ(e.problems().size(), 2u);
+    EXPECT_EQ(e.problems()[0].parameter, "depth");
+    EXPECT_EQ(e.problems()[1].parameter, "height");
   }
-  EXPECT_THROW(hw::make_wave_theory(regular("linear", -1.0, 5.0), 10.0, kG), hywave::InputError);
-  EXPECT_THROW(hw::make_wave_theory(regular("linear", 1.0, 5.0), -10.0, kG), hywave::InputError);
   auto bad = regular("stream_function", 1.0, 5.0);
   bad.order = 0;
-  EXPECT_THROW(hw::make_wave_theory(bad, 10.0, kG), hywave::InputError);
-  EXPECT_THROW(hw::make_wave_theory(jonswap(2.0, 0.0), 10.0, kG), hywave::InputError);
+  EXPECT_THROW(hw::make_wave_theory(bad, 10.0, kG), hywave::ParameterError);
+  EXPECT_THROW(hw::make_wave_theory(jonswap(2.0, 0.0), 10.0, kG), hywave::ParameterError);
   auto band = jonswap(2.0, 8.0);
   band.f_min_factor = 2.0;
-  EXPECT_THROW(hw::make_wave_theory(band, 10.0, kG), hywave::InputError);
+  EXPECT_THROW(hw::make_wave_theory(band, 10.0, kG), hywave::ParameterError);
 }
 
 TEST(Factory, BreakingHeightLimits) {

@@ -1,20 +1,21 @@
 #include "app/assemble.hpp"
 
-#include <algorithm>
+#include <fmt/format.h>
 #include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
-
-#include <fmt/format.h>
+#include <string>
 
 #include "core/error.hpp"
 #include "coupling/fnpf_far_field.hpp"
 #include "coupling/two_way.hpp"
 #include "fnpf/tank.hpp"
 #include "io/case_checks.hpp"
-#include "waves/ramp.hpp"
 #include "sph/kernel.hpp"
+#include "waves/ramp.hpp"
 #include "waves/wave_theory.hpp"
 
 namespace hywave {
@@ -24,6 +25,13 @@ namespace {
 // Cost model of one FNPF time step, from `make bench` on the development machine
 // (docs/performance.md): seconds per node per step, by stencil order.
 double fnpf_seconds_per_node_step(int order) { return (0.2 + 0.075 * (order + 1)) * 1e-6; }
+
+// sph.kernel (the case reader has checked the name)
+sph::KernelType kernel_type(const std::string& name) {
+  if (name == "gaussian") return sph::KernelType::gaussian;
+  if (name == "wendland_c2") return sph::KernelType::wendland_c2;
+  throw InputError("sph.kernel", "unknown SPH kernel '" + name + "' (use gaussian or wendland_c2)");
+}
 
 }  // namespace
 
@@ -91,7 +99,7 @@ Derived derive(const io::Case& c) {
   std::unique_ptr<waves::WaveTheory> theory;
   const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
   if (c.waves) {
-    theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
+    theory = io::make_wave_theory(c, h_max);
     d.period = theory->period();
     d.wavelength = theory->wavelength();
     d.kh = 2 * M_PI / d.wavelength * theory->depth();
@@ -126,7 +134,7 @@ Derived derive(const io::Case& c) {
     }
     if (H > 0) d.height_over_dx = H / sp.dx;
     // one open end (the other a wall or a sponge): all the transport is returned there
-    if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != "jonswap" &&
+    if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != waves::WaveType::jonswap &&
         c.coupling.regions.size() == 1) {
       const double depth = -c.bed(c.coupling.regions.front()[0]);
       d.return_current = c.gravity * H * H / (8.0 * c_wave * depth);
@@ -188,13 +196,13 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   const double d = c.max_depth(s.x_min, s.x_max);
   std::unique_ptr<waves::WaveTheory> theory;
   if (c.waves) {
-    theory = waves::make_wave_theory(*c.waves, d, c.gravity);
+    theory = io::make_wave_theory(c, d);
     f.wave_height = theory->height();
   }
   sph::SolverConfig& cfg = f.solver;
   cfg.dx = s.dx;
   cfg.h_over_dx = s.h_over_dx;
-  cfg.kernel = sph::Kernel::parse(s.kernel);
+  cfg.kernel = kernel_type(s.kernel);
   cfg.rho0 = c.rho0;
   cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + f.wave_height));  // docs/design.md §3
   cfg.gz = -c.gravity;
@@ -218,7 +226,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
     f.piston = sph::FlumeConfig::Piston{theory->height(), theory->period(), c.ramp_time, s.wave_maker_order};
   }
   for (const auto& z : s.damping_zones) f.damping_zones.push_back({z[0], z[1]});
-  f.surface_reading = sph::parse_surface_reading(s.surface_reading);
+  f.surface_reading = s.surface_reading == "volume" ? sph::SurfaceReading::volume : sph::SurfaceReading::fraction;
   f.ghost_mls = s.ghost_interpolation == "mls";
   return f;
 }
@@ -230,7 +238,7 @@ std::unique_ptr<coupling::FarField> analytic_far_field(const io::Case& c, double
   if (s == "current") return std::make_unique<coupling::UniformCurrent>(c.coupling.current, std::max(0.0, ramp));
   if (s == "theory") {
     if (!c.waves) throw InputError("coupling.source", "source 'theory' needs a waves: section");
-    return std::make_unique<coupling::TheoryFarField>(waves::make_wave_theory(*c.waves, depth, c.gravity),
+    return std::make_unique<coupling::TheoryFarField>(io::make_wave_theory(c, depth),
                                                       ramp >= 0.0 ? ramp : c.ramp_time);
   }
   throw InputError("coupling.source",
@@ -238,7 +246,7 @@ std::unique_ptr<coupling::FarField> analytic_far_field(const io::Case& c, double
 }
 
 coupling::OpenLayout open_layout(const io::Case& c) {
-  const sph::Kernel K(sph::Kernel::parse(c.sph.kernel), c.sph.h_over_dx * c.sph.dx);
+  const sph::Kernel K(kernel_type(c.sph.kernel), c.sph.h_over_dx * c.sph.dx);
   std::size_t i = 0;
   try {
     return coupling::open_layout(c.sph.x_min, c.sph.x_max, c.coupling.regions, c.coupling.beta,
@@ -288,7 +296,7 @@ static fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, do
   fnpf::RelaxationZone rz;
   rz.x_min = std::min(g.x_open, x_far.value_or(g.x_fluid));
   rz.x_max = std::max(g.x_open, x_far.value_or(g.x_fluid));
-  rz.kind = "coupling";
+  rz.kind = fnpf::ZoneKind::coupling;
   rz.beta = beta;
   rz.tau = tau;
   rz.interior_at_max = g.side < 0;  // the FNPF's own side: L_a
@@ -298,7 +306,7 @@ static fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, do
 
 static void build_tanks(Models& m, const io::Case& c) {
   const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
-  if (c.waves) m.theory = waves::make_wave_theory(*c.waves, h_max, c.gravity);
+  if (c.waves) m.theory = io::make_wave_theory(c, h_max);
   const auto& f = *c.fnpf;
   for (const auto& dom : f.domains) {
     fnpf::TankConfig tc;
@@ -319,8 +327,15 @@ static void build_tanks(Models& m, const io::Case& c) {
     double smoothing = 0.0;
     if (c.bathymetry) smoothing = c.bathymetry->smoothing > 0 ? c.bathymetry->smoothing : 2 * dx;
     const io::Case* cp = &c;
-    m.tanks.push_back(std::make_unique<fnpf::Tank>(
-        tc, [cp](double x) { return -cp->bed(x); }, smoothing));
+    try {
+      m.tanks.push_back(std::make_unique<fnpf::Tank>(
+          tc, [cp](double x) { return -cp->bed(x); }, smoothing));
+    } catch (const ParameterError& e) {  // the tank's parameters are the domain's keys
+      const std::string key = fmt::format("fnpf.domains[{}]", m.tanks.size());
+      std::vector<Diagnostic> d;
+      for (const auto& p : e.problems()) d.push_back({"", 0, 0, key, p.message});
+      throw InputError(std::move(d));
+    }
   }
   // coupled: the open ends' geometry gives the coupling zones
   std::vector<coupling::OpenEndGeometry> ends;
@@ -366,7 +381,7 @@ static void build_tanks(Models& m, const io::Case& c) {
     fnpf::RelaxationZone rz;
     rz.x_min = z.x_min;
     rz.x_max = z.x_max;
-    rz.kind = z.kind;
+    rz.kind = z.kind == "generate" ? fnpf::ZoneKind::generate : fnpf::ZoneKind::absorb;
     rz.beta = z.beta;                 // defaults resolved by the case reader
     rz.tau = z.relaxation_time;
     // the interior is on the side away from the nearer end of the domain
@@ -397,14 +412,14 @@ static void build_tanks(Models& m, const io::Case& c) {
   if (c.coupling.feedback_over == "sph")
     for (const auto& tank : m.tanks)
       for (const auto& a : tank->zones()) {
-        if (a.kind != "coupling") continue;
+        if (a.kind != fnpf::ZoneKind::coupling) continue;
         for (const auto& b : tank->zones())
-          if (&a != &b && b.kind != "coupling" && b.x_min < a.x_max - 1e-9 && b.x_max > a.x_min + 1e-9)
+          if (&a != &b && b.kind != fnpf::ZoneKind::coupling && b.x_min < a.x_max - 1e-9 && b.x_max > a.x_min + 1e-9)
             throw InputError("coupling.feedback_over",
                              fmt::format("with feedback_over: sph the FNPF coupling zone covers "
                                          "[{}, {}] m, which the FNPF {} zone [{}, {}] overlaps; "
                                          "start that zone at or beyond {} m",
-                                         a.x_min, a.x_max, b.kind, b.x_min, b.x_max,
+                                         a.x_min, a.x_max, fnpf::to_string(b.kind), b.x_min, b.x_max,
                                          b.x_min > a.x_min ? a.x_max : a.x_min));
       }
   for (auto& tank : m.tanks) {
@@ -434,7 +449,7 @@ void assemble_into(Models& m, const io::Case& c) {
     return;
   }
   if (c.waves && !m.theory)
-    m.theory = waves::make_wave_theory(*c.waves, c.max_depth(c.sph.x_min, c.sph.x_max), c.gravity);
+    m.theory = io::make_wave_theory(c, c.max_depth(c.sph.x_min, c.sph.x_max));
   if (!c.coupling.present) {
     m.flume = std::make_unique<sph::Flume>(flume_config(c));
     return;
@@ -462,7 +477,7 @@ void assemble_into(Models& m, const io::Case& c) {
                                                        smoothing, kind);  // records t = 0
   for (auto& k : m.tanks)
     for (std::size_t z = 0; z < k->zones().size(); ++z)
-      if (k->zones()[z].kind == "coupling") m.two_way->feedback().add_zone(*k, z, *m.flume);
+      if (k->zones()[z].kind == fnpf::ZoneKind::coupling) m.two_way->feedback().add_zone(*k, z, *m.flume);
 }
 
 }  // namespace hywave

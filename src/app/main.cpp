@@ -133,6 +133,12 @@ int main(int argc, char** argv) {
     }
     std::cerr << fmt::format("{} error(s); nothing was run\n", e.diagnostics().size());
     return 2;
+  } catch (const hywave::ParameterError& e) {
+    // a model's parameter that the assembly does not map to a case key: as the model names it
+    for (const auto& p : e.problems())
+      std::cerr << fmt::format("{}: error: {}: {}\n", case_path, p.parameter, p.message);
+    std::cerr << fmt::format("{} error(s)\n", e.problems().size());
+    return 2;
   } catch (const hywave::UnstableError& e) {
     std::cerr << "hywave: " << e.what() << "\n";
     return 3;

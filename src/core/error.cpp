@@ -26,6 +26,21 @@ InputError::InputError(std::vector<Diagnostic> diagnostics)
 InputError::InputError(const std::string& key, const std::string& message)
     : InputError(std::vector<Diagnostic>{Diagnostic{"", 0, 0, key, message}}) {}
 
+static std::string join(const std::vector<ParameterError::Problem>& p) {
+  std::string s;
+  for (const auto& x : p) {
+    if (!s.empty()) s += '\n';
+    s += fmt::format("{}: {}", x.parameter, x.message);
+  }
+  return s;
+}
+
+ParameterError::ParameterError(std::vector<Problem> problems)
+    : std::invalid_argument(join(problems)), problems_(std::move(problems)) {}
+
+ParameterError::ParameterError(const std::string& parameter, const std::string& message)
+    : ParameterError(std::vector<Problem>{Problem{parameter, message}}) {}
+
 UnstableError::UnstableError(const std::string& what, double time, const std::string& where,
                              const std::string& hint)
     : std::runtime_error(fmt::format("unstable at t = {:.4f} s ({}): {}. Try: {}", time, where,

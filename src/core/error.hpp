@@ -1,6 +1,6 @@
 #pragma once
 // Errors as exceptions that carry what went wrong, where, and how to fix it.
-// main() maps them to exit codes: InputError -> 2, UnstableError -> 3.
+// main() maps them to exit codes: InputError and ParameterError -> 2, UnstableError -> 3.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +26,23 @@ class InputError : public std::runtime_error {
 
  private:
   std::vector<Diagnostic> diagnostics_;
+};
+
+// A model's parameter out of its range, named as the model names it ("height", "depth"):
+// the models (waves, fnpf, sph, coupling) do not know the case file's keys; the assembly
+// and the case checks map each parameter to its key (an InputError). main(): exit 2.
+class ParameterError : public std::invalid_argument {
+ public:
+  struct Problem {
+    std::string parameter;  // the model's name for it
+    std::string message;    // what is wrong and what was expected
+  };
+  explicit ParameterError(std::vector<Problem> problems);
+  ParameterError(const std::string& parameter, const std::string& message);
+  const std::vector<Problem>& problems() const { return problems_; }
+
+ private:
+  std::vector<Problem> problems_;
 };
 
 // The simulation went unstable (NaN, solver divergence, dry cells...).

@@ -13,9 +13,14 @@ namespace hywave::fnpf {
 // Target state at a surface node: eta and phi_s of the wave to relax toward.
 using SurfaceTarget = std::function<void(double x, double t, double& eta, double& phi_s)>;
 
+// generate: toward the incident wave; absorb: toward still water; coupling: toward the
+// SPH surface (see below)
+enum class ZoneKind { generate, absorb, coupling };
+const char* to_string(ZoneKind k);
+
 struct RelaxationZone {
   double x_min = 0.0, x_max = 0.0;
-  std::string kind;        // generate | absorb | coupling
+  ZoneKind kind = ZoneKind::absorb;
   double beta = 3.5;
   bool interior_at_max;    // true: the computed interior lies beyond x_max
   // Time scale of the blend. tau > 0: relaxation at the rate (1 - gamma)/tau, so each step
@@ -27,7 +32,7 @@ struct RelaxationZone {
   // Optional weight gamma(x) replacing the chi-based one (coupling zones use 1 - alpha_r of
   // the SPH relaxation zone, so that both sides of the exchange blend alike, docs/design.md §4).
   std::function<double(double)> weight;
-  // Coupling zones (kind "coupling", paper §4.2.4): the SPH surface eta^S, vertical
+  // Coupling zones (ZoneKind::coupling, paper §4.2.4): the SPH surface eta^S, vertical
   // surface velocity w~^S (P32) and surface potential phi~^S (up to a constant) at the
   // zone's nodes, set by the coupler before each step. eta is relaxed toward eta^S after
   // the step; w~ (if given) is blended with w~^S in the kinematic condition (P6) with

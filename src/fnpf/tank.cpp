@@ -60,10 +60,9 @@ Tank::Tank(const TankConfig& cfg, const std::function<double(double)>& depth, do
   }
   for (int i = 0; i < nx; ++i)
     if (!(h_[i] > 0.0))
-      throw InputError("fnpf.domains",
-                       fmt::format("still-water depth is {} m at x = {} m; the FNPF needs a wet bed "
-                                   "(h > 0) everywhere in its domain",
-                                   h_[i], grid_.x(i)));
+      throw ParameterError("depth", fmt::format("still-water depth is {} m at x = {} m; the FNPF "
+                                                "needs a wet bed (h > 0) everywhere in its domain",
+                                                h_[i], grid_.x(i)));
   std::vector<double> hh(cols);
   for (int i = 0; i < nx; ++i) hh[i + a] = h_[i];
   grid_.fill_halo(hh.data(), 1);
@@ -128,7 +127,7 @@ void Tank::add_zone(RelaxationZone z) {
 void Tank::set_feedback(std::size_t zone, const std::vector<double>& eta_s,
                         const std::vector<double>& w_s, const std::vector<double>& phi_s) {
   RelaxationZone& z = zones_.at(zone);
-  if (z.kind != "coupling" || eta_s.size() != z.nodes.size() ||
+  if (z.kind != ZoneKind::coupling || eta_s.size() != z.nodes.size() ||
       (!w_s.empty() && w_s.size() != z.nodes.size()) ||
       (!phi_s.empty() && phi_s.size() != z.nodes.size()))
     throw std::invalid_argument("Tank::set_feedback: not a coupling zone, or wrong node count");
@@ -204,7 +203,7 @@ void Tank::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
   // adds through (P6) goes on the ledger (step())
   blend_flux_ = 0.0;
   for (const RelaxationZone& z : zones_) {
-    if (z.kind != "coupling" || !z.has_feedback || z.w_feedback.empty()) continue;
+    if (z.kind != ZoneKind::coupling || !z.has_feedback || z.w_feedback.empty()) continue;
     for (std::size_t n = 0; n < z.nodes.size(); ++n) {
       const int i = z.nodes[n];
       const double w_new = z.gamma[n] * w_s_[i] + (1.0 - z.gamma[n]) * z.w_feedback[n];
@@ -259,7 +258,7 @@ void Tank::relax(double t, double dt) {
     // tau > 0: the zone is a relaxation at the rate (1 - gamma)/tau, integrated exactly over
     // the step, so its effect does not depend on dt; tau = 0: gamma once per step.
     const double rate_dt = z.tau > 0 ? dt / z.tau : 0.0;
-    const bool coupling = z.kind == "coupling";
+    const bool coupling = z.kind == ZoneKind::coupling;
     if (coupling && !z.has_feedback) continue;
     const bool relax_phi = !coupling || !z.phi_feedback.empty();
     double phi_offset = 0.0;  // c of the coupling zone's phi~^S + c (relaxation.hpp)

@@ -477,11 +477,11 @@ class Checker {
                                                "the analytic far field",
                                                c_.coupling.source));
     if (present("waves.current") && clean("waves.type") && c_.waves &&
-        c_.waves->type != "stream_function")
+        c_.waves->type != waves::WaveType::stream_function)
       rd_.error("waves.current", fmt::format("waves.current is the stream-function wave's current "
                                              "(Rienecker & Fenton); the '{}' wave has none: use "
                                              "type: stream_function, or drop it",
-                                             c_.waves->type));
+                                             waves::to_string(c_.waves->type)));
     if (!present("fnpf") && !present("sph"))
       rd_.error("", "nothing to run: add an fnpf: or sph: section");
     if (clean("initial.type") && c_.initial == "waves" && !present("waves"))
@@ -528,27 +528,20 @@ class Checker {
     const double depth = generation_depth(c_);
     if (!(depth > 0.0)) return;
     const auto& w = *c_.waves;
-    const std::string what = fmt::format("cannot build the {} wave theory at depth {} m", w.type, depth);
+    const std::string what =
+        fmt::format("cannot build the {} wave theory at depth {} m", waves::to_string(w.type), depth);
     try {
       (void)waves::make_wave_theory(w, depth, c_.gravity);
-    } catch (const InputError& e) {
-      for (const auto& d : e.diagnostics()) {
-        const std::string key = case_key(d.key);
-        rd_.error(key, fmt::format("{}: {}", what, d.message));
-      }
-      if (e.diagnostics().empty()) rd_.error("waves", fmt::format("{}: {}", what, e.what()));
+    } catch (const ParameterError& e) {
+      for (const auto& p : e.problems())
+        rd_.error(located(wave_key(p.parameter)), fmt::format("{}: {}", what, p.message));
     } catch (const std::exception& e) {
       rd_.error("waves", fmt::format("{}: {}", what, e.what()));
-    } catch (...) {
-      rd_.error("waves", what);
     }
   }
 
-  // The key of the case file that a wave-theory diagnostic names (waves.height,
-  // waves.f_min_factor -> waves.f_min), when it is given in the file; else "waves".
-  std::string case_key(std::string key) const {
-    if (key == "waves.f_min_factor") key = "waves.f_min";
-    if (key == "waves.f_max_factor") key = "waves.f_max";
+  // a wave key given in the file, where the message is located; else "waves"
+  std::string located(const std::string& key) const {
     if (key.rfind("waves.", 0) == 0 && present(key)) return key;
     return "waves";
   }
@@ -577,5 +570,28 @@ double generation_depth(const Case& c) {
 }
 
 void check_case(Reader& reader, const Case& c) { Checker(reader, c).run(); }
+
+std::string wave_key(const std::string& parameter) {
+  if (parameter == "depth") return "water_depth";
+  if (parameter == "g") return "gravity";
+  if (parameter == "omega") return "waves.period";
+  if (parameter == "f_min_factor") return "waves.f_min";
+  if (parameter == "f_max_factor") return "waves.f_max";
+  return "waves." + parameter;
+}
+
+std::unique_ptr<waves::WaveTheory> make_wave_theory(const Case& c, double depth) {
+  if (!c.waves) throw InputError("waves", "this run needs a waves: section");
+  try {
+    return waves::make_wave_theory(*c.waves, depth, c.gravity);
+  } catch (const ParameterError& e) {
+    std::vector<Diagnostic> d;
+    for (const auto& p : e.problems())
+      d.push_back({"", 0, 0, wave_key(p.parameter),
+                   fmt::format("the {} wave at depth {} m: {}", waves::to_string(c.waves->type),
+                               depth, p.message)});
+    throw InputError(std::move(d));
+  }
+}
 
 }  // namespace hywave::io

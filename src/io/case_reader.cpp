@@ -106,9 +106,13 @@ void read_waves(MapReader& r, Case& c) {
   auto w = r.map("waves");
   if (!w) return;
   waves::WaveParams p;
-  w->choice("type", p.type, {"linear", "stokes2", "stream_function", "jonswap"}, false,
+  std::string type = waves::to_string(p.type);
+  w->choice("type", type, {"linear", "stokes2", "stream_function", "jonswap"}, false,
             "wave type");
-  const bool regular = p.type != "jonswap";
+  for (auto t : {waves::WaveType::linear, waves::WaveType::stokes2, waves::WaveType::stream_function,
+                 waves::WaveType::jonswap})
+    if (type == waves::to_string(t)) p.type = t;
+  const bool regular = p.type != waves::WaveType::jonswap;
   w->number("height", p.height, Bounds::gt(0), regular);
   w->number("period", p.period, Bounds::gt(0), regular);
   w->number("x_ref", p.x_ref);
@@ -331,14 +335,14 @@ double Case::max_depth(double x0, double x1) const {
 namespace {
 // Defaults that depend on other keys (documented in docs/case-format.md).
 void resolve_relaxation_defaults(Case& c) {
-  const double T = c.waves ? (c.waves->type == "jonswap" ? c.waves->tp : c.waves->period) : 0.0;
+  const double T = c.waves ? (c.waves->type == waves::WaveType::jonswap ? c.waves->tp : c.waves->period) : 0.0;
   // coupling zones: a relaxation at the rate (1 - gamma)/tau, tau = T/10 (docs/theory.md:
   // gamma once per step slaved the FNPF surface to the SPH's within a few steps over the
   // whole zone, and the two models rang against each other at 2 omega)
   if (c.coupling.relaxation_time < 0) c.coupling.relaxation_time = T > 0 ? 0.1 * T : 0.2;
   if (c.coupling.return_current_window < 0)
     c.coupling.return_current_window =
-        T > 0 ? (c.waves->type == "jonswap" ? 5.0 * T : T) : 10.0;
+        T > 0 ? (c.waves->type == waves::WaveType::jonswap ? 5.0 * T : T) : 10.0;
   if (!c.fnpf) return;
   for (auto& z : c.fnpf->relaxation_zones) {
     const bool absorb = z.kind == "absorb";

@@ -1,6 +1,5 @@
 #include "sph/gauge.hpp"
 
-#include "core/error.hpp"
 #include "sph/rhs.hpp"
 
 #include <cmath>
@@ -58,13 +57,6 @@ bool sample_point(const Particles& P, const CellList& cells, const Kernel& K, do
   u = su / s;
   w = sw / s;
   return true;
-}
-
-SurfaceReading parse_surface_reading(const std::string& name) {
-  if (name == "fraction") return SurfaceReading::fraction;
-  if (name == "volume") return SurfaceReading::volume;
-  throw InputError("sph.surface_reading",
-                   "unknown surface reading '" + name + "' (use fraction or volume)");
 }
 
 double column_surface(const Particles& P, const CellList& cells, double x, double h,

@@ -15,7 +15,6 @@ namespace hywave::sph {
 //   fraction: surface_elevation below (the level of fluid fraction 1/2);
 //   volume:   column_surface below (the water's volume over the column).
 enum class SurfaceReading { fraction, volume };
-SurfaceReading parse_surface_reading(const std::string& name);
 
 // Kernel-summed fluid fraction at (x, z).
 double fluid_fraction(const Particles& P, const CellList& cells, const Kernel& K, double x, double z);

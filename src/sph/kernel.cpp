@@ -27,13 +27,6 @@ Kernel::Kernel(KernelType type, double h) : type_(type), h_(h) {
   support2_ = support_ * support_;
 }
 
-KernelType Kernel::parse(const std::string& name) {
-  if (name == "gaussian") return KernelType::gaussian;
-  if (name == "wendland_c2" || name == "wendland") return KernelType::wendland_c2;
-  throw std::invalid_argument("unknown SPH kernel '" + name +
-                              "' (expected \"gaussian\" or \"wendland_c2\")");
-}
-
 const char* Kernel::name(KernelType t) {
   return t == KernelType::gaussian ? "gaussian" : "wendland_c2";
 }

@@ -26,7 +26,6 @@ class Kernel {
   // switch out of the pair loop). Bitwise identical to W / F.
   template <KernelType T> double W_of(double r2) const;
   template <KernelType T> double F_of(double r2) const;
-  static KernelType parse(const std::string& name);  // "gaussian" | "wendland_c2"
   static const char* name(KernelType t);
 
  private:

@@ -20,7 +20,7 @@ namespace hywave::waves {
 
 double breaking_height(double period, double depth, double g) {
   if (!(std::isfinite(period) && period > 0.0)) {
-    throw InputError("waves.period", "wave period must be positive (got " +
+    throw ParameterError("period", "wave period must be positive (got " +
                                          std::to_string(period) + " s)");
   }
   const double k = wavenumber(2.0 * std::numbers::pi / period, depth, g);

@@ -18,7 +18,7 @@ namespace hywave::waves {
 double wavenumber(double omega, double depth, double g) {
   if (!(std::isfinite(omega) && omega > 0.0) || !(std::isfinite(depth) && depth > 0.0) ||
       !(std::isfinite(g) && g > 0.0)) {
-    throw InputError("waves", "linear dispersion needs a positive finite angular frequency, "
+    throw ParameterError("omega", "linear dispersion needs a positive finite angular frequency, "
                               "water depth and gravity (got omega = " + std::to_string(omega) +
                                   " rad/s, depth = " + std::to_string(depth) +
                                   " m, g = " + std::to_string(g) + " m/s^2)");

@@ -248,21 +248,21 @@ StreamFunctionWave::StreamFunctionWave(double height, double period, double dept
                                        double x_ref, int order, double eulerian_current)
     : height_(height), period_(period), depth_(depth), g_(g), x_ref_(x_ref) {
   if (order < 1 || order > kMaxOrder) {
-    throw InputError("waves.order", "stream-function order N must be in 1.." +
-                                        std::to_string(kMaxOrder) + " (got " +
-                                        std::to_string(order) + "); 20 suits most waves");
+    throw ParameterError("order", "stream-function order N must be in 1.." +
+                                      std::to_string(kMaxOrder) + " (got " +
+                                      std::to_string(order) + "); 20 suits most waves");
   }
   if (!(std::isfinite(height) && height > 0.0)) {
-    throw InputError("waves.height", "wave height must be positive (got " + num(height) + " m)");
+    throw ParameterError("height", "wave height must be positive (got " + num(height) + " m)");
   }
   const double hb = breaking_height(period, depth, g);
   const std::string what = "stream-function wave H = " + num(height) + " m, T = " + num(period) +
                            " s in d = " + num(depth) + " m (H/H_break = " + num(height / hb) + ")";
   if (height >= hb) {
-    throw InputError("waves.height",
-                     what + " is at or beyond the highest possible wave, H_break = " + num(hb) +
-                         " m (Fenton 1990 fit with the linear wavelength); lower waves.height "
-                         "below " + num(hb) + " m or raise waves.period");
+    throw ParameterError("height",
+                         what + " is at or beyond the highest possible wave, H_break = " + num(hb) +
+                             " m (Fenton 1990 fit with the linear wavelength); lower the height "
+                             "below " + num(hb) + " m or raise the period");
   }
   const double sqrt_gd = std::sqrt(g * depth);
   Problem P(order, height / depth, period * std::sqrt(g / depth), eulerian_current / sqrt_gd);
@@ -304,8 +304,8 @@ StreamFunctionWave::StreamFunctionWave(double height, double period, double dept
             converged ? "the solution is not a single-crested wave (the surface rises between "
                         "crest and trough)"
                       : "Newton's method did not converge (residual " + num(residual) + ")";
-        throw InputError("waves.height", what + ": " + why + " at H/d = " + num(h_try) +
-                                             "; lower waves.height, or raise waves.order (now " +
+        throw ParameterError("height", what + ": " + why + " at H/d = " + num(h_try) +
+                                           "; lower the height, or raise the order (now " +
                                              std::to_string(order) +
                                              ") for long waves in shallow water (orders far above "
                                              "32 get ill-conditioned for steep deep-water waves)");
@@ -345,8 +345,8 @@ StreamFunctionWave::StreamFunctionWave(double height, double period, double dept
   for (int m = 0; m <= n; ++m) {
     const Sums s = sums(m * std::numbers::pi / (n * k_), eta_m_[m]);
     if (!(-ubar_ + s.u < 0.0)) {
-      throw InputError("waves.height", what + ": the fluid at the surface outruns the wave "
-                                              "(breaking); lower waves.height");
+      throw ParameterError("height", what + ": the fluid at the surface outruns the wave "
+                                            "(breaking); lower the height");
     }
   }
 }

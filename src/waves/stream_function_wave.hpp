@@ -11,7 +11,7 @@ class StreamFunctionWave : public WaveTheory {
  public:
   // height H, period T, mean depth d, gravity g, crest at x_ref when t = 0, Fourier order N,
   // mean Eulerian current c_E (0: Stokes' first definition of the wave speed, c = ubar).
-  // Throws InputError("waves.height", ...) if H >= breaking_height(T, d, g) or Newton fails.
+  // Throws ParameterError("height", ...) if H >= breaking_height(T, d, g) or Newton fails.
   StreamFunctionWave(double height, double period, double depth, double g, double x_ref,
                      int order = 20, double eulerian_current = 0.0);
 

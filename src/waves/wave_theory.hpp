@@ -40,8 +40,11 @@ double wavenumber(double omega, double depth, double g);
 // breaking_height.cpp: conservative, since the actual highest wave is longer).
 double breaking_height(double period, double depth, double g);
 
+enum class WaveType { linear, stokes2, stream_function, jonswap };
+const char* to_string(WaveType t);  // "linear", "stokes2", "stream_function", "jonswap"
+
 struct WaveParams {
-  std::string type = "stokes2";  // linear | stokes2 | stream_function | jonswap
+  WaveType type = WaveType::stokes2;
   double height = 0.0;           // H [m] (regular)
   double period = 0.0;           // T [s] (regular)
   double x_ref = 0.0;            // phase reference [m]
@@ -55,8 +58,9 @@ struct WaveParams {
   double f_min_factor = 0.5, f_max_factor = 3.0;  // frequency band as multiples of 1/tp
 };
 
-// Builds the theory of the given parameters; throws InputError on impossible input
-// (e.g. a wave beyond breaking for the stream-function solver).
+// Builds the theory of the given parameters; throws one ParameterError listing every
+// impossible one, named as in WaveParams, and "depth" and "g" (e.g. a wave beyond
+// breaking for the stream-function solver).
 std::unique_ptr<WaveTheory> make_wave_theory(const WaveParams& p, double depth, double g);
 
 }  // namespace hywave::waves
