@@ -420,6 +420,16 @@ def test_sph_standing_wave(work):
     check_true("sph_standing_wave.py runs", rc == 0 and m is not None, err.strip())
     if m:
         check("sph_standing_wave.py: period of the other gauge [s]", float(m.group(1)), T, 1e-3)
+    # a symmetric second harmonic whose phase drifts (it decays faster): each gauge's
+    # up-crossings move, the first mode's do not
+    second = 0.012 * np.exp(-4 * rate * t) * np.cos(4 * math.pi * t / T + 0.8)
+    write_run(run, t, {"g_left": eta + second, "g_right": -eta + second}, summary={"sph": {"c0": 22.0}})
+    rc, out, err = run_tool("sph_standing_wave.py", run)
+    m = re.search(r"first mode \(g_left - g_right\)/2: T = ([0-9.]+) s \([^)]*\), decay ([0-9.]+) /s", out)
+    check_true("sph_standing_wave.py: the first mode", rc == 0 and m is not None, out + err)
+    if m:
+        check("sph_standing_wave.py: the first mode's period [s]", float(m.group(1)), T, 1e-4)
+        check("sph_standing_wave.py: the first mode's decay [1/s]", float(m.group(2)), rate, 1e-3)
 
 
 def test_sph_hydrostatic(work):

@@ -2,7 +2,12 @@
 """SPH standing wave (cases/verification/sph_standing_wave.yaml): the period at each gauge
 from its zero up-crossings, against linear theory omega^2 = g k tanh(k d), and the
 amplitude's decay rate (a log-linear fit of the half crest-to-trough heights over periods
-2 to 8), against 2 nu k^2 for the artificial viscosity nu = alpha h c0 / 8 alone.
+2 to 8), against 2 nu k^2 for the artificial viscosity nu = alpha h c0 / 8 alone. With
+two gauges placed symmetrically about the tank's middle, also the first mode itself,
+(eta_1 - eta_2) / 2: the mode is antisymmetric about the middle and the bound second
+harmonic (amplitude ~ k A^2, symmetric) cancels, which at each gauge alone shifts the
+up-crossings as the wave decays and so lengthens the apparent period at one end and
+shortens it at the other.
 
 usage: sph_standing_wave.py RUN_DIR [--wavelength 2] [--depth 0.5] [--alpha 0.01]
                             [--h-over-dx 1.33] [--dx 0.01]
@@ -68,7 +73,11 @@ def main():
     decay_visc = 2.0 * nu * k * k
     print("linear theory: T = %.4f s; viscous decay 2 nu k^2 = %.4f /s (nu = %.3g m^2/s)"
           % (T_lin, decay_visc, nu))
-    for name, eta in cols.items():
+    series = list(cols.items())
+    if len(series) == 2:
+        series.append(("first mode (%s - %s)/2" % (series[0][0], series[1][0]),
+                       0.5 * (series[0][1] - series[1][1])))
+    for name, eta in series:
         T, rate, last = period_and_decay(t, eta)
         if not math.isfinite(T):
             print("%s: fewer than 3 up-crossings" % name)
