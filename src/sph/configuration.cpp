@@ -148,9 +148,21 @@ void Configuration::evaluate(const Particles& P, const RhsParams& prm, Derivativ
 }
 
 void Configuration::momentum(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+  if (size() != P.size()) throw std::logic_error("Configuration: formed for other particles");
+  D.resize(P.size());
+#pragma omp parallel
+  momentum_shared(P, prm, D);
+}
+
+void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+  if (size() != P.size() || D.grad_rho_x.size() != P.size())
+    throw std::logic_error("Configuration: formed for other particles");
+#pragma omp parallel
+  continuity_shared(P, prm, D);
+}
+
+void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, Derivatives& D) const {
   const std::size_t n = P.size();
-  if (size() != n) throw std::logic_error("Configuration: formed for other particles");
-  D.resize(n);
   const double* __restrict u = P.u.data();
   const double* __restrict w = P.w.data();
   const double* __restrict rho = P.rho.data();
@@ -165,7 +177,7 @@ void Configuration::momentum(const Particles& P, const RhsParams& prm, Derivativ
   double* __restrict gx = D.grad_rho_x.data();
   double* __restrict gz = D.grad_rho_z.data();
   const double alpha_hc = prm.alpha * prm.h * prm.c0;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // <grad rho>_i^L = L_i sum_j (rho_j - rho_i) gradW_ij V_j, every particle
     const double ui = u[i], wi = w[i], rhoi = rho[i], pi = p[i];
@@ -207,10 +219,8 @@ void Configuration::momentum(const Particles& P, const RhsParams& prm, Derivativ
   }
 }
 
-void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+void Configuration::continuity_shared(const Particles& P, const RhsParams& prm, Derivatives& D) const {
   const std::size_t n = P.size();
-  if (size() != n || D.grad_rho_x.size() != n)
-    throw std::logic_error("Configuration: formed for other particles");
   const double* __restrict u = P.u.data();
   const double* __restrict w = P.w.data();
   const double* __restrict rho = P.rho.data();
@@ -223,7 +233,7 @@ void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivat
   const double* __restrict gx = D.grad_rho_x.data();
   const double* __restrict gz = D.grad_rho_z.data();
   const double delta_hc = prm.delta * prm.h * prm.c0;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!integrated(P.kind[i])) {
       D.drho[i] = 0.0;

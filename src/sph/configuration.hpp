@@ -66,6 +66,11 @@ class Configuration {
   // drho/dt for the integrated particles (0 for the others): reads rho, u, w and the
   // <grad rho>^L that momentum() left in D.
   void continuity(const Particles& P, const RhsParams& prm, Derivatives& D) const;
+  // The same two passes called by every thread of an enclosing parallel region, which
+  // share the loop (one region for a whole sub-step; Solver::step_dual). D must be sized
+  // and the configuration formed for P: not checked here.
+  void momentum_shared(const Particles& P, const RhsParams& prm, Derivatives& D) const;
+  void continuity_shared(const Particles& P, const RhsParams& prm, Derivatives& D) const;
   std::size_t size() const { return off_.empty() ? 0 : off_.size() - 1; }
   std::size_t pairs() const { return j_.size(); }
   double mean_neighbours() const { return size() ? double(pairs()) / double(size()) : 0.0; }

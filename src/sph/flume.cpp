@@ -93,8 +93,8 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   cfg.z_max = geo.z_top + margin;
   solver_ = std::make_unique<Solver>(cfg, std::move(P));
   GhostBoundary* gh = ghosts_.get();
-  solver_->before_rhs.push_back(
-      [gh](Particles& Pp, const CellList& cells, const Kernel& Kk, double) { gh->update(Pp, cells, Kk); });
+  solver_->before_rhs_shared.push_back([gh](Particles& Pp, const CellList& cells, const Kernel& Kk,
+                                            double) { gh->update_shared(Pp, cells, Kk); });
   solver_->on_configure.push_back(
       [gh](const Particles& Pp, const CellList& cells, const Kernel& Kk) { gh->freeze(Pp, cells, Kk); });
   for (const auto& z : cfg_.damping_zones) {

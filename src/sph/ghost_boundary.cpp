@@ -133,6 +133,11 @@ void GhostBoundary::create(Particles& P) {
 }
 
 void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K) {
+#pragma omp parallel
+  update_shared(P, cells, K);
+}
+
+void GhostBoundary::update_shared(Particles& P, const CellList& cells, const Kernel& K) {
   // the kernel type and the interpolation fixed at compile time: the Shepard-only loop
   // skips the MLS moments (it took a fifth of a flume's step when it did not)
   // the stencil frozen for this cell-list build and layout (dual scheme): Shepard sums only
@@ -257,8 +262,10 @@ void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) 
 template <KernelType T, bool MLS, bool FROZEN>
 void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& K) {
   static_assert(!(MLS && FROZEN), "the frozen stencil is Shepard's");
-  if (!FROZEN && (cells.build_stamp() != nb_build_ || P.layout != nb_layout_))
-    build_node_lists(P, cells);
+  if constexpr (!FROZEN) {
+#pragma omp single
+    if (cells.build_stamp() != nb_build_ || P.layout != nb_layout_) build_node_lists(P, cells);
+  }
   const std::int64_t* slot = FROZEN ? fz_slot_.data() : slot_.data();
   const std::uint32_t* start = FROZEN ? fz_start_.data() : nb_start_.data();
   const std::uint32_t* list = FROZEN ? fz_j_.data() : nb_.data();
@@ -266,7 +273,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
   const double sup2 = K.support() * K.support(), h = K.h();
   const double gx = s_.gx, gz = s_.gz;
   const double dx2 = s_.dx * s_.dx;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::ghost) continue;
     const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);

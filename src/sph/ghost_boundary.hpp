@@ -63,6 +63,8 @@ class GhostBoundary {
   // Uses the stencil of freeze() while the cell list and the layout are those it was
   // frozen for (the dual scheme's advection step), else interpolates afresh.
   void update(Particles& P, const CellList& cells, const Kernel& K);
+  // The same, called by every thread of an enclosing parallel region, which share the work.
+  void update_shared(Particles& P, const CellList& cells, const Kernel& K);
   // Freezes the Shepard stencil of every node at the current positions (the dual scheme:
   // once per advection step, with the fluid's frozen geometry; docs/theory.md). No effect
   // with the MLS interpolation, which stays live.

@@ -1,5 +1,7 @@
 #include "sph/solver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -149,10 +151,7 @@ void Solver::evaluate(double t) {
     ScopedTimer T(stats_.integration);
     apply_equation_of_state();
   }
-  {
-    ScopedTimer T(stats_.hooks);
-    for (auto& f : before_rhs) f(P_, cells_, K_, t);
-  }
+  run_before_rhs(t);
   ScopedTimer T(stats_.rhs);
   fast_.evaluate(P_, K_, prm_, D_);
   D_layout_ = P_.layout;
@@ -215,9 +214,21 @@ void Solver::form_configuration(double tau) {
   }
 }
 
-void Solver::run_before_rhs() {
+void Solver::run_before_rhs(double t) {
   ScopedTimer T(stats_.hooks);
-  for (auto& f : before_rhs) f(P_, cells_, K_, t_);
+  for (auto& f : before_rhs) f(P_, cells_, K_, t);
+  if (!before_rhs_shared.empty()) {
+#pragma omp parallel
+    for (auto& f : before_rhs_shared) f(P_, cells_, K_, t);
+  }
+}
+
+void Solver::run_before_rhs_shared(double t) {
+  if (!before_rhs.empty()) {
+#pragma omp single
+    for (auto& f : before_rhs) f(P_, cells_, K_, t);
+  }
+  for (auto& f : before_rhs_shared) f(P_, cells_, K_, t);
 }
 
 // dual: the right-hand side with the advection step's frozen geometry
@@ -226,7 +237,7 @@ void Solver::evaluate_frozen() {
     ScopedTimer T(stats_.integration);
     apply_equation_of_state();
   }
-  run_before_rhs();
+  run_before_rhs(t_);
   ScopedTimer T(stats_.rhs);
   conf_.evaluate(P_, prm_, D_);
   D_layout_ = P_.layout;
@@ -446,60 +457,66 @@ double Solver::step_dual(double t_stop) {
   double* __restrict rho = P_.rho.data();
   double* __restrict p = P_.p.data();
   const double c2 = cfg_.c0 * cfg_.c0, rho_ref = cfg_.rho0;
-  for (long k = 0; k < substeps; ++k) {
-    {
-      ScopedTimer T(stats_.integration);
-      const double* __restrict drho = D_.drho.data();
-      // rho^{k+1/2}: from rho^k by a half step on the first sub-step, from rho^{k-1/2} by a
-      // whole one after (the previous sub-step's closing half-kick merged with this one's)
-      const double kick = k == 0 ? hdt : dt;
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!integrated(P_.kind[i])) continue;
-        rho[i] += kick * drho[i];
-        p[i] = c2 * (rho[i] - rho_ref);  // (P5)
-        x[i] += hdt * u[i];
-        z[i] += hdt * w[i];
-      }
-    }
-    t_ = t0 + (k + 0.5) * dt;
-    run_before_rhs();
-    {
-      ScopedTimer T(stats_.rhs);
-      conf_.momentum(P_, prm_, D_);
-    }
-    {
-      ScopedTimer T(stats_.integration);
-      const double* __restrict du = D_.du.data();
-      const double* __restrict dw = D_.dw.data();
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!integrated(P_.kind[i])) continue;
-        u[i] += dt * du[i];  // u^{k+1}
-        w[i] += dt * dw[i];
-        x[i] += hdt * u[i];
-        z[i] += hdt * w[i];
-      }
-    }
-    t_ = t0 + (k + 1) * dt;
-    run_before_rhs();
-    {
-      ScopedTimer T(stats_.rhs);
-      conf_.continuity(P_, prm_, D_);
-    }
-    D_layout_ = P_.layout;
-    ++stats_.rhs_evaluations;
-    ++stats_.substeps;
-  }
+  D_.resize(n);
+  // One parallel region for all the sub-steps: the threads share each loop (orphaned
+  // `omp for`, whose barriers order the phases); the thread 0 keeps the timers.
+#pragma omp parallel
   {
-    ScopedTimer T(stats_.integration);
+    const bool lead = omp_get_thread_num() == 0;
+    for (long k = 0; k < substeps; ++k) {
+      if (lead) stats_.integration.start();
+      {
+        const double* __restrict drho = D_.drho.data();
+        // rho^{k+1/2}: from rho^k by a half step on the first sub-step, from rho^{k-1/2} by
+        // a whole one after (the previous sub-step's closing half-kick merged with this one's)
+        const double kick = k == 0 ? hdt : dt;
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!integrated(P_.kind[i])) continue;
+          rho[i] += kick * drho[i];
+          p[i] = c2 * (rho[i] - rho_ref);  // (P5)
+          x[i] += hdt * u[i];
+          z[i] += hdt * w[i];
+        }
+      }
+      if (lead) stats_.integration.stop(), stats_.hooks.start();
+      run_before_rhs_shared(t0 + (k + 0.5) * dt);
+      if (lead) stats_.hooks.stop(), stats_.rhs.start();
+      conf_.momentum_shared(P_, prm_, D_);
+      if (lead) stats_.rhs.stop(), stats_.integration.start();
+      {
+        const double* __restrict du = D_.du.data();
+        const double* __restrict dw = D_.dw.data();
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!integrated(P_.kind[i])) continue;
+          u[i] += dt * du[i];  // u^{k+1}
+          w[i] += dt * dw[i];
+          x[i] += hdt * u[i];
+          z[i] += hdt * w[i];
+        }
+      }
+      if (lead) stats_.integration.stop(), stats_.hooks.start();
+      run_before_rhs_shared(t0 + (k + 1) * dt);
+      if (lead) stats_.hooks.stop(), stats_.rhs.start();
+      conf_.continuity_shared(P_, prm_, D_);
+      if (lead) stats_.rhs.stop();
+    }
+    if (lead) stats_.integration.start();
     const double* __restrict drho = D_.drho.data();
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       if (integrated(P_.kind[i])) {
         rho[i] += hdt * drho[i];  // rho^N, the last sub-step's closing half-kick
         p[i] = c2 * (rho[i] - rho_ref);
       }
+    if (lead) stats_.integration.stop();
+  }
+  D_layout_ = P_.layout;
+  stats_.rhs_evaluations += substeps;
+  stats_.substeps += substeps;
+  {
+    ScopedTimer T(stats_.integration);
     t_ = t0 + dt_ad;
     check(dt);
   }

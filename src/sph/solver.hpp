@@ -17,8 +17,8 @@
 //   3. predictor to t + dt/2, p, before_rhs hooks, RHS at t + dt/2;
 //   4. corrector and final update; NaN / escape checks; p; after_step hooks.
 // Boundary modules plug in as hooks: e.g. for the fixed ghosts
-//   solver.before_rhs.push_back([&](Particles& P, const CellList& c, const Kernel& K, double t)
-//                               { ghosts.update(P, c, K); });
+//   solver.before_rhs_shared.push_back([&](Particles& P, const CellList& c, const Kernel& K,
+//                                          double t) { ghosts.update_shared(P, c, K); });
 // The CellList given to hooks holds every particle; it stays valid for queries within the
 // kernel support during the whole step (cells are support + skin wide; paper: no particle
 // moves more than skin/2 between builds, checked before every RHS; dual: rebuilt every
@@ -146,6 +146,9 @@ class Solver {
   void serialize(Archive& a);
 
   std::vector<BeforeRhs> before_rhs;  // called before every RHS evaluation
+  // The same, called by every thread of a parallel region, which share the work (orphaned
+  // `omp for`; the dual scheme runs each sub-step in one region): after before_rhs
+  std::vector<BeforeRhs> before_rhs_shared;
   std::vector<AfterStep> after_step;  // called at the end of every step
   std::vector<OnPermute> on_permute;  // told when particles are reordered
   // dual: called once per advection step, after the configuration is formed at r^n, for
@@ -159,7 +162,8 @@ class Solver {
   bool neighbours_stale() const;
   void evaluate(double t);
   void evaluate_frozen();
-  void run_before_rhs();
+  void run_before_rhs(double t);
+  void run_before_rhs_shared(double t);  // by every thread of a region
   void max_speed_and_acceleration(const Derivatives& D, double& u, double& a) const;
   double acoustic_dt(double u_max, double a_max) const;
   double advection_dt(double u_max, double a_max) const;
