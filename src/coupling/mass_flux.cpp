@@ -89,7 +89,8 @@ void OpenEnd::segment_inflow(const sph::Particles& P, double t, double dt, Chang
 void OpenEnd::row_inflow(const sph::Particles& P, double t, Changes& ch,
                          OpenBoundaryLedger& L) const {
   const double dx = s_.dx, r2 = 0.5625 * dx * dx;
-  std::vector<std::size_t> near;  // open particles within 3 dx of the boundary, outermost first
+  std::vector<std::size_t>& near = near_;  // open particles within 3 dx of the boundary,
+  near.clear();                           // outermost first
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == Kind::open && !ch.marked[i] && claims(P.x[i]) && geo_.xi(P.x[i]) < 3.0 * dx)
       near.push_back(i);

@@ -138,8 +138,8 @@ std::vector<EndInflow> OpenBoundaries::far_inflow_per_end(double t) const {
 }
 
 void OpenBoundaries::classify_initial(sph::Particles& P) {
-  OpenEnd::Changes ch;
-  ch.marked.assign(P.size(), 0);
+  OpenEnd::Changes& ch = changes_;
+  ch.reset(P.size());
   OpenBoundaryLedger scratch;
   for (auto& e : ends_) e->classify(P, ch, scratch);
   if (!ch.remove.empty())
@@ -149,8 +149,8 @@ void OpenBoundaries::classify_initial(sph::Particles& P) {
 void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K,
                            double t, double dt) {
   ScopedTimer T(timer_);
-  OpenEnd::Changes ch;
-  ch.marked.assign(P.size(), 0);
+  OpenEnd::Changes& ch = changes_;
+  ch.reset(P.size());
   if (return_current_) return_current_->advance(*far_, t, dt);      // the far field's mean inflow
   for (auto& e : ends_) e->advect_open(P, t, dt);                   // 0.
   for (auto& e : ends_) e->classify(P, ch, ledger_);                // 1.
@@ -162,7 +162,7 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
     ledger_.mass_out += P.m[i];
     end_net_[end_of(P.x[i])] -= P.m[i];
   }
-  P.remove(std::move(ch.remove));
+  P.remove_in_place(ch.remove);
   for (const auto& a : ch.add) {
     P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
     P.p.back() = s_.c0 * s_.c0 * (a.rho - s_.rho0);

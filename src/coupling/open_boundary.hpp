@@ -29,6 +29,7 @@
 // All queries of a step are made before any particle is added or removed (the solver's
 // cell list indexes the particles as they were): OpenBoundaries::apply collects the
 // changes of every end and applies them at the end.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -107,12 +108,25 @@ class OpenEnd {
       sph::Kind kind;
     };
     std::vector<New> add;
+    // empty, for n particles (the buffers keep their capacity between steps)
+    void reset(std::size_t n) {
+      remove.clear();
+      marked.assign(n, 0);
+      add.clear();
+    }
     void mark(std::size_t i) {
       if (!marked[i]) {
         marked[i] = 1;
         remove.push_back(i);
       }
     }
+  };
+
+  // an interface node's reconstruction (set_open, P22-P30)
+  struct NodeFit {
+    bool ok = false;
+    double p = 0.0, dpdx = 0.0, dpdz = 0.0;
+    double w = 0.0, dwdx = 0.0, dwdz = 0.0;
   };
 
   // 0. open particles move with the far-field velocity over the step [t - dt, t]
@@ -157,6 +171,10 @@ class OpenEnd {
   const FarField& far_;
   double z_bed_outer_, z_bed_open_;
   std::vector<double> m_s_;  // segment masses (P15), bottom up
+  // scratch of one update, kept between steps so that the steady state allocates nothing
+  mutable std::vector<NodeFit> fit_;                         // set_open: per node
+  mutable std::vector<std::array<double, 5>> fit_neighbours_;  // set_open: one node's
+  mutable std::vector<std::size_t> near_, top_;              // row_inflow, relax
 };
 
 // All open ends of one SPH domain.
@@ -203,6 +221,7 @@ class OpenBoundaries {
   std::shared_ptr<const FarField> seen_;  // as the ends see it (far_, or with the current)
   std::vector<std::unique_ptr<OpenEnd>> ends_;
   OpenBoundaryLedger ledger_;
+  OpenEnd::Changes changes_;  // one step's, reused
   std::vector<double> end_net_;  // net mass in per end [kg/m]
   std::size_t end_of(double x) const;  // the end whose outer boundary is nearest x
 };

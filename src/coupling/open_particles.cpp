@@ -15,11 +15,7 @@ using sph::Kind;
 namespace {
 
 // A field value and its gradient at a node.
-struct NodeFit {
-  bool ok = false;
-  double p = 0.0, dpdx = 0.0, dpdz = 0.0;
-  double w = 0.0, dwdx = 0.0, dwdz = 0.0;
-};
+using NodeFit = OpenEnd::NodeFit;
 
 // Weighted least squares about the node with basis q (P23) in coordinates scaled by h:
 // q = [1, X, Z, X^2, XZ, Z^2], X = (x - x_n)/h. Minimising (P24) gives G c = H F (P25-P28)
@@ -85,8 +81,9 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
   const double xn = geo_.x_open;
   const double eta_n = far_.eta(xn, t);
   const long nnodes = std::max(1L, static_cast<long>(std::ceil((eta_n - z_bed_open_) / dx)) + 1);
-  std::vector<NodeFit> fit(static_cast<std::size_t>(nnodes));
-  std::vector<std::array<double, 5>> nb;
+  std::vector<NodeFit>& fit = fit_;
+  fit.assign(static_cast<std::size_t>(nnodes), NodeFit{});
+  std::vector<std::array<double, 5>>& nb = fit_neighbours_;
   for (long k = 0; k < nnodes; ++k) {
     const double zn = z_bed_open_ + (k + 0.5) * dx;
     nb.clear();

@@ -18,7 +18,8 @@ void OpenEnd::relax(sph::Particles& P, double t, double dt, Changes& ch,
   // columns of width dx over the relaxation zone, from its open-side edge
   const double lo = std::min(geo_.x_open, geo_.x_fluid);
   const std::size_t ncol = static_cast<std::size_t>(std::ceil(geo_.relaxation_length() / dx));
-  std::vector<std::size_t> top(ncol, P.size());
+  std::vector<std::size_t>& top = top_;
+  top.assign(ncol, P.size());
   const std::size_t n = P.size();
   far_.prepare(t);  // then concurrent queries at t are safe
 #pragma omp parallel for schedule(static)

@@ -57,8 +57,13 @@ std::shared_ptr<OpenBoundaries> attach_open_boundaries(const OpenBoundarySetting
 
 void open_boundary_step(OpenBoundaries& open, sph::Flume& flume, double dt) {
   sph::Solver& S = flume.solver();
-  S.edit_particles([&](sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K) {
-    open.apply(P, cells, K, S.time(), dt);
+  // one reference captured: the std::function holds it without allocating
+  struct Step {
+    OpenBoundaries& open;
+    double t, dt;
+  } step{open, S.time(), dt};
+  S.edit_particles([&step](sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K) {
+    step.open.apply(P, cells, K, step.t, step.dt);
   });
 }
 

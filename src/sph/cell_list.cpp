@@ -44,8 +44,8 @@ void CellList::build(const double* x, const double* z, std::size_t n) {
   }
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   order_.resize(n);
-  std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;
 }
 
 }  // namespace hywave::sph

@@ -96,6 +96,7 @@ class CellList {
   std::vector<std::size_t> start_;  // (nx*nz + 1) offsets into order_
   std::vector<std::size_t> order_;  // point indices sorted by cell
   std::vector<int> cell_of_;
+  std::vector<std::size_t> fill_;  // the counting sort's next slot per cell
   std::uint64_t stamp_ = 0;  // 0: never built
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 namespace hywave::sph {
 
@@ -40,7 +41,9 @@ std::size_t Particles::add(double x_, double z_, double u_, double w_, double rh
   return x.size() - 1;
 }
 
-void Particles::remove(std::vector<std::size_t> indices) {
+void Particles::remove(std::vector<std::size_t> indices) { remove_in_place(indices); }
+
+void Particles::remove_in_place(std::vector<std::size_t>& indices) {
   if (indices.empty()) return;
   const std::size_t n = size();
   std::sort(indices.begin(), indices.end());
@@ -49,21 +52,36 @@ void Particles::remove(std::vector<std::size_t> indices) {
   if (indices.back() >= n) throw std::out_of_range("Particles::remove: index out of range");
   // Stable compaction: survivors keep their relative order.
   ++layout;
-  std::vector<std::uint8_t> dead(n, 0);
-  for (std::size_t i : indices) dead[i] = 1;
   for_each_field(*this, [&](auto& a) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!dead[i]) a[k++] = a[i];
+    std::size_t k = 0, next = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (next < indices.size() && indices[next] == i) {
+        ++next;
+        continue;
+      }
+      a[k++] = a[i];
+    }
     a.resize(k);
   });
 }
 
 void Particles::permute(const std::vector<std::size_t>& perm) {
+  PermuteBuffers buffers;
+  permute(perm, buffers);
+}
+
+void Particles::permute(const std::vector<std::size_t>& perm, PermuteBuffers& buffers) {
   if (perm.size() != size()) throw std::invalid_argument("Particles::permute: size mismatch");
   ++layout;
   for_each_field(*this, [&](auto& a) {
-    std::remove_reference_t<decltype(a)> b(a.size());
+    using V = std::remove_reference_t<decltype(a)>;
+    V& b = [&]() -> V& {
+      if constexpr (std::is_same_v<V, std::vector<double>>) return buffers.real;
+      else if constexpr (std::is_same_v<V, std::vector<Kind>>) return buffers.kind;
+      else if constexpr (std::is_same_v<V, std::vector<std::uint8_t>>) return buffers.flag;
+      else return buffers.id;
+    }();
+    b.resize(a.size());
     for (std::size_t k = 0; k < perm.size(); ++k) b[k] = a[perm[k]];
     a.swap(b);
   });

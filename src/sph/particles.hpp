@@ -40,8 +40,19 @@ struct Particles {
   std::size_t add(double x, double z, double u, double w, double rho, double m, Kind k);
   // Removes the particles at the given indices (any order, no duplicates), compacting.
   void remove(std::vector<std::size_t> indices);
+  // The same, sorting `indices` in place (a caller's buffer: no allocation).
+  void remove_in_place(std::vector<std::size_t>& indices);
   // Applies a permutation: new index n holds old particle perm[n].
   void permute(const std::vector<std::size_t>& perm);
+  // Buffers that a permutation swaps with each array: kept by the caller between calls,
+  // they make a permutation of particles of an unchanged count allocate nothing.
+  struct PermuteBuffers {
+    std::vector<double> real;
+    std::vector<Kind> kind;
+    std::vector<std::uint8_t> flag;
+    std::vector<std::int64_t> id;
+  };
+  void permute(const std::vector<std::size_t>& perm, PermuteBuffers& buffers);
   // Reserves capacity for n particles in every array.
   void reserve(std::size_t n);
   void serialize(Archive& a) {

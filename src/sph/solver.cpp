@@ -98,10 +98,11 @@ void Solver::rebuild_neighbours(bool sort) {
     bool identity = true;
     for (std::size_t k = 0; k < n && identity; ++k) identity = perm[k] == k;
     if (!identity) {
-      const std::vector<std::size_t> order = perm;
+      std::vector<std::size_t>& order = order_scratch_;
+      order.assign(perm.begin(), perm.end());
       const bool carry =
           cfg_.scheme == Scheme::dual && D_layout_ == P_.layout && D_.du.size() == n;
-      P_.permute(order);
+      P_.permute(order, permute_buffers_);
       if (carry) {  // the derivatives follow their particles (dual: the first kick's)
         for (auto* a : {&D_.du, &D_.dw, &D_.drho}) {
           scratch_.resize(n);
@@ -537,6 +538,7 @@ void Solver::check(double dt) const {
           P_.z[i] <= cfg_.z_max))
       out = std::min(out, i);
   }
+  if (bad == n && out == n) return;
   std::ostringstream dts;
   dts << " (dt = " << dt << " s)";
   if (bad < n)

@@ -184,6 +184,8 @@ class Solver {
   std::uint64_t D_layout_ = ~std::uint64_t{0};  // P_.layout D_ was evaluated for
   bool lists_fresh_ = false;  // the lists were built at the particles' current positions
   std::vector<double> scratch_;  // for reordering the derivatives
+  std::vector<std::size_t> order_scratch_;    // the cell order applied by a sort
+  Particles::PermuteBuffers permute_buffers_;  // the particles' reordering
   std::vector<double> xr_, zr_;  // dual: the positions while forming at the midpoint
   std::vector<std::int64_t> ids_before_hooks_;  // dual: P_.id before the hooks' changes
   std::int64_t next_id_before_hooks_ = 0;
