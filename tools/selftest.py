@@ -464,6 +464,36 @@ def test_sph_hydrostatic(work):
         check("sph_hydrostatic: against the column's own, least [%]", mn, 0.0, 0.01)
 
 
+def test_sph_structure(work):
+    """sph_structure.py: the buoyancy of a rectangle in the compressible column (exact:
+    rho0 g (x1 - x0) (exp(k (-z0)) - exp(k (-z1))) / k, k = g / c0^2) and a force record
+    0.2 % above it; an L-shaped (non-convex) polygon's area."""
+    import sph_structure
+    rho0, g, c0 = 1000.0, 9.81, 22.0
+    poly = [(0.4, -0.3), (0.6, -0.3), (0.6, -0.2), (0.4, -0.2)]
+    k = g / c0 ** 2
+    exact = rho0 * 0.2 * (math.exp(k * 0.3) - math.exp(k * 0.2)) / k
+    mass, area = sph_structure.displaced_mass(poly, rho0, g, c0)
+    check("sph_structure: displaced mass [kg/m]", mass, exact, 1e-4 * exact)
+    check("sph_structure: area [m^2]", area, 0.02, 1e-9)
+    ell = [(0.0, -1.0), (2.0, -1.0), (2.0, -0.5), (1.0, -0.5), (1.0, 0.0), (0.0, 0.0)]
+    check("sph_structure: an L's area [m^2]", sph_structure.displaced_mass(ell, rho0, g, 1e9)[1], 1.5, 1e-3)
+    run = os.path.join(work, "structure")
+    os.makedirs(run, exist_ok=True)
+    t = np.arange(0.0, 2.0, 0.01)
+    fz = 1.002 * g * exact + 0.0 * t
+    np.savetxt(os.path.join(run, "structures.csv"), np.column_stack([t, 0 * t, fz, 0 * t]),
+               delimiter=",", fmt="%.9g", header="t,block.fx,block.fz,block.my", comments="")
+    with open(os.path.join(run, "summary.json"), "w") as f:
+        json.dump({"sph": {"c0": c0}}, f)
+    rc, out, err = run_tool("sph_structure.py", run, "--polygon", "0.4,-0.3 0.6,-0.3 0.6,-0.2 0.4,-0.2")
+    import re
+    m = re.search(r"fz [0-9.]+ N/m \(([-+0-9.]+) % of the buoyancy", out)
+    check_true("sph_structure.py runs", rc == 0 and m is not None, out + err)
+    if m:
+        check("sph_structure.py: fz against the buoyancy [%]", float(m.group(1)), 0.2, 1e-3)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -479,6 +509,7 @@ def main():
         test_open_interfaces(work)
         test_sph_standing_wave(work)
         test_sph_hydrostatic(work)
+        test_sph_structure(work)
         test_validation_tables(work, stokes_dir)
         test_stokes3_lead()
     if FAILURES:

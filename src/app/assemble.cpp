@@ -228,6 +228,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   for (const auto& z : s.damping_zones) f.damping_zones.push_back({z[0], z[1]});
   f.surface_reading = s.surface_reading == "volume" ? sph::SurfaceReading::volume : sph::SurfaceReading::fraction;
   f.ghost_mls = s.ghost_interpolation == "mls";
+  for (const auto& st : c.structures) f.structures.push_back({st.name, st.polygon});
   return f;
 }
 

@@ -281,6 +281,16 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
           o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
                            e.potential, e.compressible, e.total(), flume->fluid_count(), flume->fluid_mass());
         }, resume));
+  // Structures: the force per metre width on each body and its moment about its centroid
+  if (flume && flume->structures()) {
+    std::string h = "t";
+    for (const auto& b : flume->structures()->bodies()) h += "," + b.name + ".fx," + b.name + ".fz," + b.name + ".my";
+    out.add(std::make_unique<CsvRecorder>(dir, "structures.csv", h + "\n", [this](std::ostream& o, double t) {
+      o << fmt::format("{:.6f}", t);
+      for (const auto& f : flume->structure_forces()) o << fmt::format(",{:.8e},{:.8e},{:.8e}", f.fx, f.fz, f.my);
+      o << "\n";
+    }, resume));
+  }
   // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
   // return current (docs/case-format.md, open_boundary.csv)
   if (open && !open->empty()) {

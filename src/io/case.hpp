@@ -143,6 +143,12 @@ struct Probe {
   double x = 0.0, z = 0.0;
 };
 
+// A fixed solid body in the SPH domain: a closed polygon, counter-clockwise.
+struct Structure {
+  std::string name;
+  std::vector<std::array<double, 2>> polygon;  // (x, z) points, not repeated at the end
+};
+
 struct Case {
   std::string file;  // path it was read from
   std::string name;
@@ -168,6 +174,7 @@ struct Case {
   CouplingSettings coupling;
   std::vector<Gauge> gauges;
   std::vector<Probe> probes;
+  std::vector<Structure> structures;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
   double progress_every = 2.0;  // wall seconds between progress lines

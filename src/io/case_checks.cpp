@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,7 @@ class Checker {
     fnpf();
     sph();
     coupling();
+    structures();
     points("gauges", "gauge", c_.gauges.size(), [&](std::size_t i) { return c_.gauges[i].name; },
            [&](std::size_t i) { return c_.gauges[i].x; });
     points("probes", "probe", c_.probes.size(), [&](std::size_t i) { return c_.probes[i].name; },
@@ -396,6 +399,111 @@ class Checker {
                                         domains_.empty() ? "none" : show_all(domains_),
                                         c_.sph.present ? show(sph_) : "none"));
     }
+  }
+
+  // Fixed structures (sph/structure.hpp): named, simple counter-clockwise polygons inside
+  // the SPH domain, a kernel support clear of the bed, the end walls and the coupling
+  // regions (the walls' ghosts and the structures' do not share a corner).
+  void structures() {
+    if (c_.structures.empty()) return;
+    if (!c_.sph.present) {
+      rd_.error("structures", "structures stand in the SPH domain: add an sph: section");
+      return;
+    }
+    if (c_.structures.size() > 100) {
+      rd_.error("structures", fmt::format("{} structures: at most 100", c_.structures.size()));
+      return;
+    }
+    const auto& s = c_.sph;
+    const double support = (s.kernel == "wendland_c2" ? 2.0 : 3.0) * s.h_over_dx * s.dx;
+    const bool bed_ok = clean("water_depth") && clean("bathymetry");
+    std::vector<std::pair<std::string, std::size_t>> seen;
+    for (std::size_t i = 0; i < c_.structures.size(); ++i) {
+      const std::string p = index_path("structures", i);
+      const auto& st = c_.structures[i];
+      if (clean(p + ".name")) {
+        const bool good = !st.name.empty() && std::all_of(st.name.begin(), st.name.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
+        });
+        if (!good)
+          rd_.error(p + ".name", fmt::format("structure name '{}' is not allowed: use letters, "
+                                             "digits, '_', '.' and '-' (names become CSV headers)",
+                                             st.name));
+        const auto dup = std::find_if(seen.begin(), seen.end(), [&](const auto& q) { return q.first == st.name; });
+        if (dup != seen.end())
+          rd_.error(p + ".name", fmt::format("duplicate structure name '{}' (also structures[{}])",
+                                             st.name, dup->second));
+        else
+          seen.emplace_back(st.name, i);
+      }
+      if (!clean(p + ".polygon")) continue;
+      const auto& poly = st.polygon;
+      const std::size_t n = poly.size();
+      if (n < 3 || n > 1000) {
+        rd_.error(p + ".polygon", fmt::format("a polygon needs 3 to 1000 points [x, z], got {}", n));
+        continue;
+      }
+      double area2 = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        area2 += poly[k][0] * poly[(k + 1) % n][1] - poly[(k + 1) % n][0] * poly[k][1];
+      if (!(area2 > 0.0)) {
+        rd_.error(p + ".polygon", area2 < 0.0 ? "the points run clockwise: list them counter-clockwise "
+                                                "(the body on their left)"
+                                              : "the polygon has no area");
+        continue;
+      }
+      if (const auto cross = self_intersection(poly)) {
+        rd_.error(p + ".polygon", fmt::format("edges {} and {} cross: the polygon must be simple",
+                                              cross->first, cross->second));
+        continue;
+      }
+      if (!sph_ok_ || !clean("sph.dx") || !(s.dx > 0)) continue;
+      // each edge sampled every dx/4: its clearance from the ends, the bed and the regions
+      bool reported = false;
+      for (std::size_t k = 0; k < n && !reported; ++k) {
+        const auto& a = poly[k];
+        const auto& b = poly[(k + 1) % n];
+        const int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.25 * s.dx))));
+        for (int q = 0; q <= m && !reported; ++q) {
+          const double x = a[0] + (b[0] - a[0]) * q / m, z = a[1] + (b[1] - a[1]) * q / m;
+          std::string why;
+          if (x < sph_.lo + support || x > sph_.hi - support)
+            why = fmt::format("within {:.3g} m of the SPH domain's end {}", support, show(sph_));
+          else if (bed_ok && z < c_.bed(x) + support)
+            why = fmt::format("within {:.3g} m of the bed (z = {:.4g} m there)", support, c_.bed(x));
+          else if (c_.coupling.present)
+            for (const auto& r : c_.coupling.regions)
+              if (x > r[0] - support && x < r[1] + support)
+                why = fmt::format("within {:.3g} m of the coupling region [{}, {}]", support, r[0], r[1]);
+          if (why.empty()) continue;
+          rd_.error(p + ".polygon",
+                    fmt::format("structure '{}' reaches ({:.4g}, {:.4g}) m, {}: a structure must "
+                                "stay a kernel support (3h Gaussian, 2h Wendland C2) clear of the "
+                                "bed, the end walls and the coupling regions",
+                                st.name, x, z, why));
+          reported = true;
+        }
+      }
+    }
+  }
+
+  // the first two non-adjacent edges of a closed polygon that intersect, if any
+  static std::optional<std::pair<std::size_t, std::size_t>> self_intersection(
+      const std::vector<std::array<double, 2>>& poly) {
+    const std::size_t n = poly.size();
+    auto orient = [](const std::array<double, 2>& a, const std::array<double, 2>& b,
+                     const std::array<double, 2>& c) {
+      const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      return (v > 0) - (v < 0);
+    };
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a point
+        const auto &a = poly[i], &b = poly[(i + 1) % n], &c = poly[j], &d = poly[(j + 1) % n];
+        if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0)
+          return std::make_pair(i, j);
+      }
+    return std::nullopt;
   }
 
   void probe_depths() {

@@ -277,6 +277,12 @@ void read_points(MapReader& r, Case& c) {
     p.number("z", probe.z, {}, true);
     c.probes.push_back(probe);
   }
+  for (auto& b : r.maps("structures", "{name, polygon: [[x, z], ...]}")) {
+    Structure st;
+    b.text("name", st.name, true);
+    b.pairs("polygon", st.polygon, true);
+    c.structures.push_back(st);
+  }
   if (auto o = r.map("output")) {
     o->number("gauges_every", c.gauges_every, Bounds::gt(0));
     o->number("fields_every", c.fields_every, Bounds::ge(0));

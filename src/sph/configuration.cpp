@@ -13,20 +13,23 @@
 namespace hywave::sph {
 
 void Configuration::form(const Particles& P, const Kernel& K, const RhsParams& prm,
-                         const CellList& cells) {
+                         const CellList& cells, const std::uint16_t* region) {
   if (cells.cell() < K.support()) throw std::logic_error("Configuration::form: cells too small");
-  if (K.type() == KernelType::gaussian)
-    form_t<KernelType::gaussian>(P, K, prm, cells);
+  const bool g = K.type() == KernelType::gaussian;
+  if (region)
+    g ? form_t<KernelType::gaussian, true>(P, K, prm, cells, region)
+      : form_t<KernelType::wendland_c2, true>(P, K, prm, cells, region);
   else
-    form_t<KernelType::wendland_c2>(P, K, prm, cells);
+    g ? form_t<KernelType::gaussian, false>(P, K, prm, cells, region)
+      : form_t<KernelType::wendland_c2, false>(P, K, prm, cells, region);
 }
 
 // One scan of the 3 x 3 cells around each particle: each thread appends the pairs of its
 // contiguous block of i to its own buffers (kept between advection steps), then copies
 // them to their place (the same cache for any thread count).
-template <KernelType T>
+template <KernelType T, bool REGIONS>
 void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams& prm,
-                           const CellList& cells) {
+                           const CellList& cells, const std::uint16_t* region) {
   const std::size_t n = P.size();
   if (n >= (std::size_t(1) << 32)) throw std::invalid_argument("Configuration: too many particles");
   const double* __restrict x = P.x.data();
@@ -74,7 +77,9 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
           const std::size_t j = ord[k];
           const double dx = xs[k] - xi, dz = zs[k] - zi;
           out[m] = static_cast<std::uint32_t>(j);
-          m += static_cast<std::size_t>((dx * dx + dz * dz < r2_max) & (j != i));
+          bool keep = (dx * dx + dz * dz < r2_max) & (j != i);
+          if constexpr (REGIONS) keep = keep & regions_meet(region[i], region[j]);
+          m += static_cast<std::size_t>(keep);
         }
       });
       b.j.resize(before + m);

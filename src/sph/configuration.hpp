@@ -56,7 +56,9 @@ class Configuration {
  public:
   using real = float;
   // cells: built on P's current positions, cells at least the kernel support wide.
-  void form(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells);
+  // region (or nullptr): as FastRhs::build's.
+  void form(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells,
+            const std::uint16_t* region = nullptr);
   // The right-hand side at the current rho, p, u, w with the geometry of form(): momentum()
   // then continuity(). Fills every entry of D.
   void evaluate(const Particles& P, const RhsParams& prm, Derivatives& D) const;
@@ -76,8 +78,9 @@ class Configuration {
   double mean_neighbours() const { return size() ? double(pairs()) / double(size()) : 0.0; }
 
  private:
-  template <KernelType T>
-  void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells);
+  template <KernelType T, bool REGIONS>
+  void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells,
+              const std::uint16_t* region);
   struct Buffer {  // one thread's pairs during form()
     PairVector<std::uint32_t> j;
     PairVector<real> fv, rx, rz, fvr2;

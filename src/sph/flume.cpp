@@ -68,6 +68,22 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   gs.x_origin = cfg_.x_min;
   gs.z_origin = -d;
   ghosts_ = std::make_unique<GhostBoundary>(geo, gs);
+  if (!cfg_.structures.empty()) {
+    StructureSettings ss;
+    ss.dx = dx;
+    ss.support = K.support();
+    // the pair lists' radius (the dual scheme's skin is at least its advection reach)
+    const double skin = cfg.scheme == Scheme::dual ? std::max(cfg.skin_over_h, cfg.cfl_advection + 0.05)
+                                                   : cfg.skin_over_h;
+    ss.reach = K.support() + skin * cfg.h() + dx;
+    ss.rho0 = cfg.rho0;
+    ss.c0 = cfg.c0;
+    ss.gx = cfg.gx;
+    ss.gz = cfg.gz;
+    ss.x_origin = gs.x_origin;
+    ss.z_origin = gs.z_origin;
+    structures_ = std::make_unique<Structures>(cfg_.structures, ss);
+  }
   // Fluid: the lattice below the initial surface, hydrostatic density (exact for the
   // equation of state, as sph::add_fluid_block).
   Particles P;
@@ -80,11 +96,14 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   for (const auto& q : ghosts_->fluid_lattice(top)) {
     const double eta = surface(q[0]);
     if (q[1] > eta) continue;
+    // no water inside a structure, nor nearer to it than half a spacing
+    if (structures_ && structures_->inside(q[0], q[1], 0.5 * dx * (1.0 - 1e-6))) continue;
     if (cfg_.start == Start::water_column && q[0] > cfg_.column_x_max) continue;
     const double rho = cfg.rho0 * std::exp(g * (eta - q[1]) / (cfg.c0 * cfg.c0));
     P.add(q[0], q[1], 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
   ghosts_->create(P);
+  if (structures_) structures_->create(P);
   for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - cfg.rho0);
   const double margin = 2.0 * d + 1.0;
   cfg.x_min = cfg_.x_min - margin;
@@ -95,6 +114,14 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   GhostBoundary* gh = ghosts_.get();
   solver_->before_rhs_shared.push_back([gh](Particles& Pp, const CellList& cells, const Kernel& Kk,
                                             double) { gh->update_shared(Pp, cells, Kk); });
+  if (structures_) {
+    Structures* st = structures_.get();
+    solver_->before_rhs_shared.push_back([st](Particles& Pp, const CellList& cells, const Kernel& Kk,
+                                              double) { st->update_shared(Pp, cells, Kk); });
+    solver_->assign_regions = [st](const Particles& Pp, std::vector<std::uint16_t>& region) {
+      st->assign_regions(Pp, region);
+    };
+  }
   solver_->on_configure.push_back(
       [gh](const Particles& Pp, const CellList& cells, const Kernel& Kk) { gh->freeze(Pp, cells, Kk); });
   for (const auto& z : cfg_.damping_zones) {
@@ -107,17 +134,25 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   std::vector<DampingZone>* dmp = &damping_;
   PistonWaveMaker* pis = piston_.get();
   std::size_t* refl = &reflections_;
-  solver_->after_step.push_back([dmp, pis, gh, refl](Solver& sv, double dt) {
+  const Structures* st = structures_.get();
+  solver_->after_step.push_back([dmp, pis, gh, st, refl](Solver& sv, double dt) {
     for (const auto& z : *dmp) z.apply(sv.particles(), dt);
     if (pis) {
       const double t = sv.time();
       gh->move_left_wall(sv.particles(), pis->displacement(t), pis->velocity(t), pis->acceleration(t));
     }
     *refl += gh->reflect_penetrating(sv.particles());
+    if (st) *refl += st->reflect_penetrating(sv.particles());
   });
 }
 
 double Flume::step(double t_stop) { return solver_->step(t_stop); }
+
+std::vector<BodyForce> Flume::structure_forces() const {
+  if (!structures_) return {};
+  return structures_->forces(solver_->particles(), solver_->cells(), solver_->kernel(),
+                             solver_->rhs_params());
+}
 
 Flume::SettleReport Flume::settle(double duration, double tau,
                                   const std::function<void(double dt)>& between_steps) {

@@ -1,6 +1,6 @@
 #pragma once
 // An SPH numerical flume: the delta-SPH solver, fixed ghost particles for the bed and
-// both end walls, damping zones, the piston wave maker, and the gauges. Built from its
+// both end walls, fixed structures, damping zones, the piston wave maker, and the gauges. Built from its
 // FlumeConfig (app/assemble.cpp fills it from a case); the time loop calls step(); outputs
 // read the particles.
 #include <array>
@@ -14,6 +14,7 @@
 #include "sph/gauge.hpp"
 #include "sph/ghost_boundary.hpp"
 #include "sph/solver.hpp"
+#include "sph/structure.hpp"
 #include "sph/wave_maker.hpp"
 
 namespace hywave::sph {
@@ -43,6 +44,7 @@ struct FlumeConfig {
   std::vector<std::array<double, 2>> damping_zones;  // [x_min, x_max] each
   SurfaceReading surface_reading = SurfaceReading::fraction;
   bool ghost_mls = false;  // GhostSettings::mls
+  std::vector<Body> structures;  // fixed bodies in the water (structure.hpp)
   double bed_z(double x) const;      // the polyline, constant beyond its ends
   double max_depth() const;          // the largest still-water depth over [x_min, x_max]
 };
@@ -94,7 +96,10 @@ class Flume {
   double c0() const { return solver_->config().c0; }
   double z_top() const { return ghosts_->geometry().z_top; }  // top of the side walls
   const FlumeConfig& config() const { return cfg_; }
-  std::size_t wall_reflections() const { return reflections_; }
+  std::size_t wall_reflections() const { return reflections_; }  // walls' and structures'
+  // the structures (nullptr: none) and the force on each, at the particles as they are
+  const Structures* structures() const { return structures_.get(); }
+  std::vector<BodyForce> structure_forces() const;
   // Checkpoint: the solver's state, the walls' and the safeguard's count
   void serialize(Archive& a) {
     a.section("sph.flume");
@@ -104,6 +109,7 @@ class Flume {
  private:
   FlumeConfig cfg_;
   std::unique_ptr<GhostBoundary> ghosts_;
+  std::unique_ptr<Structures> structures_;
   std::unique_ptr<Solver> solver_;
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;

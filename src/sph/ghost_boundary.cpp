@@ -170,7 +170,7 @@ void GhostBoundary::freeze_t(const Particles& P, const CellList& cells, const Ke
   fz_slot_.assign(n, -1);
   std::size_t ng = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (P.kind[i] == Kind::ghost) fz_slot_[i] = static_cast<std::int64_t>(ng++);
+    if (own(P, i)) fz_slot_[i] = static_cast<std::int64_t>(ng++);
   fz_start_.assign(ng + 1, 0);
   // the water within the support of each node: counted, then placed
   auto scan = [&](std::size_t i, auto&& emit) {
@@ -226,7 +226,7 @@ void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) 
   slot_.assign(n, -1);
   std::vector<std::size_t> ghosts;
   for (std::size_t i = 0; i < n; ++i)
-    if (P.kind[i] == Kind::ghost) {
+    if (own(P, i)) {
       slot_[i] = static_cast<std::int64_t>(ghosts.size());
       ghosts.push_back(i);
     }
@@ -275,7 +275,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
   const double dx2 = s_.dx * s_.dx;
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != Kind::ghost) continue;
+    if (!own(P, i)) continue;
     const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
     const bool moving = on_left_wall_[g];
     const double ux_wall = moving ? wall_u_ : 0.0, ax_wall = moving ? wall_a_ : 0.0;
@@ -412,8 +412,7 @@ void GhostBoundary::move_left_wall(Particles& P, double displacement, double vel
                                    double acceleration) {
   const double shift = displacement - left_shift_;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::ghost) continue;
-    if (on_left_wall_[static_cast<std::size_t>(P.id[i] - first_id_)]) P.x[i] += shift;
+    if (own(P, i) && on_left_wall_[static_cast<std::size_t>(P.id[i] - first_id_)]) P.x[i] += shift;
   }
   left_shift_ = displacement;
   wall_u_ = velocity;

@@ -100,6 +100,11 @@ class GhostBoundary {
   template <KernelType T>
   void freeze_t(const Particles& P, const CellList& cells, const Kernel& K);
   void build_node_lists(const Particles& P, const CellList& cells);
+  // one of these walls' ghosts (a structure's have their own ids)
+  bool own(const Particles& P, std::size_t i) const {
+    return P.kind[i] == Kind::ghost && P.id[i] >= first_id_ &&
+           P.id[i] < first_id_ + static_cast<std::int64_t>(node_x_.size());
+  }
   // Nearest boundary point of (x, z): returns it, and whether it is a corner (vertex).
   std::array<double, 2> nearest_wall_point(double x, double z, bool& at_vertex) const;
   std::vector<std::array<double, 2>> boundary_;  // the closed-side polyline of the walls

@@ -24,6 +24,15 @@
 
 namespace hywave::sph {
 
+// Regions (structure.hpp): a structure's ghost has its feature f with kGhostRegion set,
+// the water within reach of a body its nearest feature, anything else 0. A pair with a
+// structure's ghost in it is kept only with the same feature on the other side: water of
+// its region (or another ghost of it); every other pair is kept.
+constexpr std::uint16_t kGhostRegion = 0x8000;
+inline bool regions_meet(std::uint16_t a, std::uint16_t b) {
+  return (((a | b) & kGhostRegion) == 0) | (((a ^ b) & 0x7fff) == 0);
+}
+
 // Which particles get their own derivatives computed and integrated in time: fluid and
 // relaxation particles (the coupling blends the latter after each step, paper §4.2.2).
 // Ghosts and open particles are set by the boundary modules (§4.2.3).
@@ -56,8 +65,10 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
 // reused in pass 2. Requires that no particle moved more than skin/2 since build().
 class FastRhs {
  public:
-  // cells: built on P's current positions with cell size >= radius.
-  void build(const Particles& P, const CellList& cells, double radius);
+  // cells: built on P's current positions with cell size >= radius. region (or nullptr):
+  // per particle, a pair kept where regions_meet (the structures' regional ghosts).
+  void build(const Particles& P, const CellList& cells, double radius,
+             const std::uint16_t* region = nullptr);
   void evaluate(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
   std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
   std::size_t pairs() const { return nbr_.size(); }

@@ -17,7 +17,8 @@
 
 namespace hywave::sph {
 
-void FastRhs::build(const Particles& P, const CellList& cells, double radius) {
+void FastRhs::build(const Particles& P, const CellList& cells, double radius,
+                    const std::uint16_t* region) {
   const std::size_t n = P.size();
   if (cells.cell() < radius) throw std::invalid_argument("FastRhs: cells narrower than radius");
   if (n >= (std::size_t(1) << 32)) throw std::invalid_argument("FastRhs: too many particles");
@@ -45,7 +46,8 @@ void FastRhs::build(const Particles& P, const CellList& cells, double radius) {
         for (std::size_t k = k0; k < k1; ++k) {
           const std::size_t j = ord[k];
           const double dx = x[j] - xi, dz = z[j] - zi;
-          if (dx * dx + dz * dz < R2 && j != i) local.push_back(static_cast<std::uint32_t>(j));
+          if (dx * dx + dz * dz < R2 && j != i && (!region || regions_meet(region[i], region[j])))
+            local.push_back(static_cast<std::uint32_t>(j));
         }
       });
       offset_[i + 1] = local.size() - before;

@@ -85,7 +85,10 @@ void Solver::serialize(Archive& a) {
   P_.x.swap(xb_);
   P_.z.swap(zb_);
   cells_.build(P_.x.data(), P_.z.data(), P_.size());
-  if (cfg_.scheme == Scheme::paper) fast_.build(P_, cells_, cells_.cell());
+  if (cfg_.scheme == Scheme::paper) {
+    if (assign_regions) assign_regions(P_, region_);
+    fast_.build(P_, cells_, cells_.cell(), assign_regions ? region_.data() : nullptr);
+  }
   P_.x.swap(xb_);
   P_.z.swap(zb_);
 }
@@ -116,8 +119,10 @@ void Solver::rebuild_neighbours(bool sort) {
     }
     last_sort_step_ = stats_.steps;
   }
-  if (cfg_.scheme == Scheme::paper)  // (dual: the Configuration scans the cells itself)
-    fast_.build(P_, cells_, cells_.cell());
+  if (cfg_.scheme == Scheme::paper) {  // (dual: the Configuration scans the cells itself)
+    if (assign_regions) assign_regions(P_, region_);
+    fast_.build(P_, cells_, cells_.cell(), assign_regions ? region_.data() : nullptr);
+  }
   // positions at build: the skin check (paper), and a checkpoint's rebuild (serialize)
   xb_.assign(P_.x.begin(), P_.x.end());
   zb_.assign(P_.z.begin(), P_.z.end());
@@ -203,7 +208,8 @@ void Solver::form_configuration(double tau) {
   }
   {
     ScopedTimer T(stats_.rhs);
-    conf_.form(P_, K_, prm_, cells_);
+    if (assign_regions) assign_regions(P_, region_);
+    conf_.form(P_, K_, prm_, cells_, assign_regions ? region_.data() : nullptr);
   }
   {
     ScopedTimer T(stats_.hooks);

@@ -154,6 +154,9 @@ class Solver {
   // dual: called once per advection step, after the configuration is formed at r^n, for
   // the boundary modules to freeze their own stencils (the ghosts')
   std::vector<OnConfigure> on_configure;
+  // Regions of the particles (structure.hpp), set before every pair list is formed (or
+  // empty: no regions); pairs of different non-zero regions are left out.
+  std::function<void(const Particles&, std::vector<std::uint16_t>&)> assign_regions;
 
  private:
   double step_paper();
@@ -183,6 +186,7 @@ class Solver {
   Derivatives D_;
   std::uint64_t D_layout_ = ~std::uint64_t{0};  // P_.layout D_ was evaluated for
   bool lists_fresh_ = false;  // the lists were built at the particles' current positions
+  std::vector<std::uint16_t> region_;  // assign_regions' result at the last list
   std::vector<double> scratch_;  // for reordering the derivatives
   std::vector<std::size_t> order_scratch_;    // the cell order applied by a sort
   Particles::PermuteBuffers permute_buffers_;  // the particles' reordering

@@ -1,0 +1,112 @@
+#pragma once
+// Fixed solid bodies inside the SPH domain: polygons, closed and counter-clockwise, with
+// regional ghost particles (Marrone et al. 2011's fixed ghosts, one set per side of the
+// body: the paper's refs [69, 74]), so that a wall only 2-4 dx thick with water on both
+// sides works.
+//
+// The boundary's features are its edges and its convex vertices. Every point of the water
+// within reach of a body belongs to the region of its nearest feature. Each lattice site
+// inside a body within the kernel support of its boundary holds one ghost per feature
+// within twice the support: the ghost of feature f mirrors the site across f (across the
+// edge's line; through the vertex) and carries, as the walls' ghosts do
+// (ghost_boundary.hpp),
+//   p_g = p_n + rho_n g.(r_g - r_n),  u_g = u_n - 2 (u_n.n) n (free slip),
+//   rho_g from p = c0^2 (rho - rho0),  m_g = rho_g dx^2,
+// with the node's values the Shepard average of the water on f's side of it (the half
+// plane of the edge; the wedge of the vertex) and p_g = 0 where that water's fraction is
+// below 0.3 (a splash, or above the surface). A water particle of region f interacts
+// with the ghosts of f only (rhs.hpp, regions_meet; water with water always): each side
+// of a thin wall sees the wall's ghosts with its own side's values, and every site once.
+//
+// The force per metre width on a body is the reaction to what its ghosts exert on the
+// water, the pressure and viscous pair terms of the momentum equation (rhs.hpp):
+//   F = -sum_i sum_{g of the body, region of i} m_i a_ig,   M_y about the centroid.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sph/cell_list.hpp"
+#include "sph/kernel.hpp"
+#include "sph/particles.hpp"
+#include "sph/rhs.hpp"
+
+namespace hywave::sph {
+
+struct Body {
+  std::string name;
+  std::vector<std::array<double, 2>> polygon;  // (x, z), counter-clockwise, not closed
+};
+
+struct StructureSettings {
+  double dx = 0.01;       // the fluid's lattice spacing
+  double support = 0.04;  // kernel support radius
+  double reach = 0.05;    // the pair lists' radius (support + skin): water nearer than
+                          // this to a body gets its region
+  double rho0 = 1000.0, c0 = 20.0;
+  double gx = 0.0, gz = -9.81;
+  double x_origin = 0.0, z_origin = 0.0;  // a lattice corner: sites at origin + (k + 1/2) dx
+};
+
+struct BodyForce {
+  double fx = 0.0, fz = 0.0;  // [N/m]
+  double my = 0.0;            // about the centroid, (r x F).y = z Fx - x Fz [N m/m]
+};
+
+class Structures {
+ public:
+  // Throws std::invalid_argument for a polygon of fewer than 3 points, a clockwise or
+  // degenerate one, or more features than a region id holds.
+  Structures(std::vector<Body> bodies, StructureSettings settings);
+
+  const std::vector<Body>& bodies() const { return bodies_; }
+  // inside a body, or within `margin` of its boundary
+  bool inside(double x, double z, double margin = 0.0) const;
+  // Appends the ghosts (kind ghost, rho0, mass rho0 dx^2) to P.
+  void create(Particles& P);
+  // region[i] for every particle of P: a ghost of these bodies its feature | kGhostRegion,
+  // water within `reach` of a body its nearest feature, anything else 0.
+  void assign_regions(const Particles& P, std::vector<std::uint16_t>& region) const;
+  // Sets p, rho, m, u, w of every ghost from the water around its node. Called by every
+  // thread of an enclosing parallel region (they share the work); `cells` built on P.
+  void update_shared(Particles& P, const CellList& cells, const Kernel& K);
+  void update(Particles& P, const CellList& cells, const Kernel& K);
+  // A water particle found inside a body is mirrored back across its nearest feature, its
+  // velocity into the body reversed. Returns how many.
+  std::size_t reflect_penetrating(Particles& P) const;
+  // The force on each body (the order of bodies()); `cells` built on P.
+  std::vector<BodyForce> forces(const Particles& P, const CellList& cells, const Kernel& K,
+                                const RhsParams& prm) const;
+  std::size_t ghost_count() const { return node_x_.size(); }
+
+ private:
+  struct Feature {
+    int body = 0;
+    bool vertex = false;
+    double ax = 0, az = 0, bx = 0, bz = 0;  // the edge a -> b (a vertex: a)
+    double nx = 0, nz = 0;                  // the edge's outward normal
+  };
+  // the nearest feature of body b to (x, z) (index into features_) and the distance
+  int nearest_feature(int b, double x, double z, double& distance) const;
+  double distance_to(const Feature& f, double x, double z) const;
+  bool in_polygon(int b, double x, double z) const;
+  // the water on feature f's side of the node (xn, zn)
+  bool on_side(const Feature& f, double xn, double zn, double x, double z) const;
+
+  std::vector<Body> bodies_;
+  StructureSettings s_;
+  std::vector<Feature> features_;            // region id = index + 1
+  std::vector<std::array<double, 4>> bbox_;  // per body: x0, x1, z0, z1
+  std::vector<std::array<double, 2>> centroid_;
+  std::vector<std::pair<int, int>> body_features_;  // per body: [first, last) in features_
+  std::int64_t first_id_ = -1;
+  // per ghost (id - first_id_): its feature, node and mirror normal
+  std::vector<std::uint16_t> feature_;
+  std::vector<double> node_x_, node_z_, mx_, mz_;
+  // particle indices of the ghosts, for the layout they were found in
+  std::vector<std::size_t> index_;
+  std::uint64_t index_layout_ = ~std::uint64_t{0};
+  std::size_t index_size_ = 0;
+};
+
+}  // namespace hywave::sph
