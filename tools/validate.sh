@@ -34,6 +34,8 @@ run_case bar cases/paper/bar_T202_fnpf.yaml
 # SPH near field and the open relaxation boundary; the two flumes at
 # dx = 0.02 take about an hour each on one core
 run_case sph_hydrostatic cases/verification/sph_hydrostatic.yaml
+run_case sph_submerged_body cases/verification/sph_submerged_body.yaml
+run_case sph_thin_wall cases/verification/sph_thin_wall.yaml
 run_case sph_standing_wave cases/verification/sph_standing_wave.yaml
 run_case dam05 cases/verification/sph_dam_break.yaml --set sph.dx=0.05
 run_case dam025 cases/verification/sph_dam_break.yaml
@@ -110,6 +112,12 @@ for r in sph_standing_wave sph_standing_wave_dx02 sph_standing_wave_dx02_paper; 
   if have $r; then $PY tools/sph_standing_wave.py "$OUT/$r" --dx $dx; fi
 done
 if have sph_hydrostatic; then $PY tools/sph_hydrostatic.py "$OUT/sph_hydrostatic"; fi
+if have sph_submerged_body; then
+  $PY tools/sph_structure.py "$OUT/sph_submerged_body" --polygon "0.4,-0.3 0.6,-0.3 0.6,-0.2 0.4,-0.2"
+fi
+if have sph_thin_wall; then
+  $PY tools/sph_structure.py "$OUT/sph_thin_wall" --polygon "0.48,-0.3 0.51,-0.3 0.51,0.1 0.48,0.1"
+fi
 if have dam05 && have dam025; then
   $PY tools/sph_dam_break.py "$OUT/dam05" "$OUT/dam025" --png docs/figures/sph_dam_break.png
 fi

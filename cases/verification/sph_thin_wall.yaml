@@ -11,6 +11,6 @@ tank: {x_min: 0.0, x_max: 1.0}
 time: {end: 10.0}
 sph: {x_min: 0.0, x_max: 1.0, dx: 0.01, kernel: gaussian}
 structures:
-  - {name: wall, polygon: [[0.485, -0.3], [0.515, -0.3], [0.515, 0.1], [0.485, 0.1]]}
+  - {name: wall, polygon: [[0.48, -0.3], [0.51, -0.3], [0.51, 0.1], [0.48, 0.1]]}
 gauges: [{name: g_left, x: 0.3}, {name: g_right, x: 0.7}]
 output: {gauges_every: 0.05, fields_every: 1.0}

@@ -146,7 +146,24 @@ Derived derive(const io::Case& c) {
       if (c.initial == "water_column" && x > c.column_x_max) continue;  // dry part
       area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
     }
-    d.particles = static_cast<long>(area / (sp.dx * sp.dx));
+    for (const auto& st : c.structures) {  // less the structures' parts below the still level
+      const auto& q = st.polygon;
+      const double z0 = std::min_element(q.begin(), q.end(), [](auto& a, auto& b) { return a[1] < b[1]; })->at(1);
+      // the polygon clipped to z <= 0 (Sutherland-Hodgman against one line), then its area
+      std::vector<std::array<double, 2>> clip;
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        const auto& a = q[k];
+        const auto& b = q[(k + 1) % q.size()];
+        if (a[1] <= 0.0) clip.push_back(a);
+        if ((a[1] < 0.0) != (b[1] < 0.0) && a[1] != b[1])
+          clip.push_back({a[0] + (b[0] - a[0]) * (0.0 - a[1]) / (b[1] - a[1]), 0.0});
+      }
+      double a2 = 0.0;
+      for (std::size_t k = 0; k < clip.size(); ++k)
+        a2 += clip[k][0] * clip[(k + 1) % clip.size()][1] - clip[(k + 1) % clip.size()][0] * clip[k][1];
+      if (z0 < 0.0) area -= std::max(0.0, 0.5 * a2);
+    }
+    d.particles = static_cast<long>(std::max(0.0, area) / (sp.dx * sp.dx));
     if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
     d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
   }
