@@ -494,6 +494,27 @@ def test_sph_structure(work):
         check("sph_structure.py: fz against the buoyancy [%]", float(m.group(1)), 0.2, 1e-3)
 
 
+def test_sph_chamber(work):
+    """sph_chamber.py: a chamber level 19.0 mm below the outside one at 200 Pa
+    (P/(rho g) = 20.39 mm: -6.8 %), with an oscillation that averages out."""
+    run = os.path.join(work, "chamber")
+    t = np.arange(0.0, 10.0, 0.02)
+    outside = 0.006 + 0.002 * np.sin(2 * math.pi * t / 2.0)
+    level = outside - 0.019
+    write_run(run, t, {"outside": outside, "inside": level})
+    np.savetxt(os.path.join(run, "chamber.csv"),
+               np.column_stack([t, level, 0 * t, 200.0 + 0 * t, 0 * t]), delimiter=",", fmt="%.9g",
+               header="t,owc.level,owc.flux,owc.pressure,owc.power", comments="")
+    rc, out, err = run_tool("sph_chamber.py", run)
+    import re
+    m = re.search(r"chamber level = ([0-9.]+) m \(([-+0-9.]+) %", out)
+    check_true("sph_chamber.py runs", rc == 0 and m is not None, out + err)
+    if m:
+        check("sph_chamber.py: the level difference [m]", float(m.group(1)), 0.019, 1e-5)
+        check("sph_chamber.py: against P/(rho g) [%]", float(m.group(2)),
+              100.0 * (0.019 / (200.0 / 9810.0) - 1.0), 0.01)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -510,6 +531,7 @@ def main():
         test_sph_standing_wave(work)
         test_sph_hydrostatic(work)
         test_sph_structure(work)
+        test_sph_chamber(work)
         test_validation_tables(work, stokes_dir)
         test_stokes3_lead()
     if FAILURES:

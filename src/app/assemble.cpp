@@ -246,6 +246,19 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   f.surface_reading = s.surface_reading == "volume" ? sph::SurfaceReading::volume : sph::SurfaceReading::fraction;
   f.ghost_mls = s.ghost_interpolation == "mls";
   for (const auto& st : c.structures) f.structures.push_back({st.name, st.polygon});
+  for (const auto& ch : c.chambers) {
+    sph::ChamberConfig k;
+    k.name = ch.name;
+    k.x_min = ch.x_min, k.x_max = ch.x_max, k.ceiling = ch.ceiling;
+    using Pto = sph::ChamberConfig::Pto;
+    k.pto = ch.pto == "constant"    ? Pto::constant
+            : ch.pto == "linear"    ? Pto::linear
+            : ch.pto == "quadratic" ? Pto::quadratic
+                                    : Pto::open;
+    k.pressure = ch.pressure, k.ramp_time = ch.ramp_time, k.coefficient = ch.coefficient;
+    k.opening_ratio = ch.opening_ratio, k.discharge_coefficient = ch.discharge_coefficient;
+    f.chambers.push_back(k);
+  }
   return f;
 }
 

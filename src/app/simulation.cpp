@@ -291,6 +291,18 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       o << "\n";
     }, resume));
   }
+  // Chambers: the mean level under each, the air flux out, the pressure and the power
+  if (flume && flume->chambers()) {
+    std::string h = "t";
+    for (const auto& k : flume->chambers()->configs())
+      h += "," + k.name + ".level," + k.name + ".flux," + k.name + ".pressure," + k.name + ".power";
+    out.add(std::make_unique<CsvRecorder>(dir, "chamber.csv", h + "\n", [this](std::ostream& o, double t) {
+      o << fmt::format("{:.6f}", t);
+      for (const auto& s : flume->chambers()->states())
+        o << fmt::format(",{:.8e},{:.8e},{:.8e},{:.8e}", s.level, s.flux, s.pressure, s.power());
+      o << "\n";
+    }, resume));
+  }
   // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
   // return current (docs/case-format.md, open_boundary.csv)
   if (open && !open->empty()) {

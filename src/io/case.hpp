@@ -143,6 +143,18 @@ struct Probe {
   double x = 0.0, z = 0.0;
 };
 
+// A pneumatic chamber over the SPH water (an OWC's air; sph/chamber.hpp).
+struct Chamber {
+  std::string name;
+  double x_min = 0.0, x_max = 0.0, ceiling = 0.0;
+  std::string pto = "open";  // constant | linear | quadratic | open
+  double pressure = 0.0, ramp_time = 0.0;                    // constant
+  double coefficient = 0.0;                                  // linear
+  double opening_ratio = 0.0, discharge_coefficient = 0.6;  // quadratic
+  bool compressible = false;
+  double p_atm = 101325.0, gamma = 1.4;
+};
+
 // A fixed solid body in the SPH domain: a closed polygon, counter-clockwise.
 struct Structure {
   std::string name;
@@ -175,6 +187,7 @@ struct Case {
   std::vector<Gauge> gauges;
   std::vector<Probe> probes;
   std::vector<Structure> structures;
+  std::vector<Chamber> chambers;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
   double progress_every = 2.0;  // wall seconds between progress lines

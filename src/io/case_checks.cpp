@@ -44,6 +44,7 @@ class Checker {
     sph();
     coupling();
     structures();
+    chambers();
     points("gauges", "gauge", c_.gauges.size(), [&](std::size_t i) { return c_.gauges[i].name; },
            [&](std::size_t i) { return c_.gauges[i].x; });
     points("probes", "probe", c_.probes.size(), [&](std::size_t i) { return c_.probes[i].name; },
@@ -355,28 +356,36 @@ class Checker {
   }
   double bed_lo_ = 0.0, bed_hi_ = 0.0;
 
+  // The names of a list's elements: letters, digits, '_', '.', '-' (they become CSV
+  // headers), each once.
+  template <class Name>
+  void names(const std::string& list, const std::string& what, std::size_t n, Name name) {
+    std::vector<std::pair<std::string, std::size_t>> seen;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string p = index_path(list, i);
+      if (!clean(p + ".name")) continue;
+      const std::string nm = name(i);
+      const bool good = !nm.empty() && std::all_of(nm.begin(), nm.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
+      });
+      if (!good)
+        rd_.error(p + ".name", fmt::format("{} name '{}' is not allowed: use letters, digits, "
+                                           "'_', '.' and '-' (names become CSV headers)", what, nm));
+      const auto dup = std::find_if(seen.begin(), seen.end(), [&](const auto& q) { return q.first == nm; });
+      if (dup != seen.end())
+        rd_.error(p + ".name", fmt::format("duplicate {} name '{}' (also {}[{}])", what, nm, list, dup->second));
+      else
+        seen.emplace_back(nm, i);
+    }
+  }
+
   template <class Name, class X>
   void points(const std::string& list, const std::string& what, std::size_t n, Name name, X xof) {
-    std::vector<std::pair<std::string, std::size_t>> seen;
+    names(list, what, n, name);
     const bool fnpf_only = c_.fnpf && !c_.sph.present;
     for (std::size_t i = 0; i < n; ++i) {
       const std::string p = index_path(list, i);
       const std::string nm = name(i);
-      if (clean(p + ".name")) {
-        const bool good = !nm.empty() && std::all_of(nm.begin(), nm.end(), [](char ch) {
-          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
-        });
-        if (!good)
-          rd_.error(p + ".name", fmt::format("{} name '{}' is not allowed: use letters, digits, "
-                                             "'_', '.' and '-' (names become CSV headers)", what, nm));
-        const auto dup = std::find_if(seen.begin(), seen.end(),
-                                      [&](const auto& s) { return s.first == nm; });
-        if (dup != seen.end())
-          rd_.error(p + ".name", fmt::format("duplicate {} name '{}' (also {}[{}])", what, nm,
-                                             list, dup->second));
-        else
-          seen.emplace_back(nm, i);
-      }
       if (!clean(p + ".x")) continue;
       const double x = xof(i);
       if (tank_ok_ && !contains(tank_, x)) {
@@ -417,25 +426,10 @@ class Checker {
     const auto& s = c_.sph;
     const double support = (s.kernel == "wendland_c2" ? 2.0 : 3.0) * s.h_over_dx * s.dx;
     const bool bed_ok = clean("water_depth") && clean("bathymetry");
-    std::vector<std::pair<std::string, std::size_t>> seen;
+    names("structures", "structure", c_.structures.size(), [&](std::size_t i) { return c_.structures[i].name; });
     for (std::size_t i = 0; i < c_.structures.size(); ++i) {
       const std::string p = index_path("structures", i);
       const auto& st = c_.structures[i];
-      if (clean(p + ".name")) {
-        const bool good = !st.name.empty() && std::all_of(st.name.begin(), st.name.end(), [](char ch) {
-          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
-        });
-        if (!good)
-          rd_.error(p + ".name", fmt::format("structure name '{}' is not allowed: use letters, "
-                                             "digits, '_', '.' and '-' (names become CSV headers)",
-                                             st.name));
-        const auto dup = std::find_if(seen.begin(), seen.end(), [&](const auto& q) { return q.first == st.name; });
-        if (dup != seen.end())
-          rd_.error(p + ".name", fmt::format("duplicate structure name '{}' (also structures[{}])",
-                                             st.name, dup->second));
-        else
-          seen.emplace_back(st.name, i);
-      }
       if (!clean(p + ".polygon")) continue;
       const auto& poly = st.polygon;
       const std::size_t n = poly.size();
@@ -484,6 +478,31 @@ class Checker {
           reported = true;
         }
       }
+    }
+  }
+
+  // Chambers: named, inside the SPH domain, their ceiling above the still water.
+  void chambers() {
+    if (c_.chambers.empty()) return;
+    if (!c_.sph.present) {
+      rd_.error("chambers", "a chamber holds the air over SPH water: add an sph: section");
+      return;
+    }
+    if (c_.chambers.size() > 100) {
+      rd_.error("chambers", fmt::format("{} chambers: at most 100", c_.chambers.size()));
+      return;
+    }
+    names("chambers", "chamber", c_.chambers.size(), [&](std::size_t i) { return c_.chambers[i].name; });
+    for (std::size_t i = 0; i < c_.chambers.size(); ++i) {
+      const std::string p = index_path("chambers", i);
+      const auto& ch = c_.chambers[i];
+      const Span s{ch.x_min, ch.x_max};
+      if (!valid_span(p, s, "a chamber's")) continue;
+      if (sph_ok_ && !inside(s, sph_))
+        rd_.error(p, fmt::format("chamber {} is not inside the SPH domain {}", show(s), show(sph_)));
+      if (clean(p + ".ceiling") && !(ch.ceiling > 0.0))
+        rd_.error(p + ".ceiling", fmt::format("the ceiling z = {} m must be above the still water "
+                                              "(z = 0)", ch.ceiling));
     }
   }
 

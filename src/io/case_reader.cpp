@@ -283,6 +283,32 @@ void read_points(MapReader& r, Case& c) {
     b.pairs("polygon", st.polygon, true);
     c.structures.push_back(st);
   }
+  for (auto& m : r.maps("chambers", "{name, x_min, x_max, ceiling, pto: {type, ...}}")) {
+    Chamber ch;
+    m.text("name", ch.name, true);
+    m.number("x_min", ch.x_min, {}, true);
+    m.number("x_max", ch.x_max, {}, true);
+    m.number("ceiling", ch.ceiling, {}, true);
+    if (auto p = m.map("pto", true)) {
+      p->choice("type", ch.pto, {"constant", "linear", "quadratic", "open"}, true, "power take-off");
+      p->number("pressure", ch.pressure, {}, ch.pto == "constant");
+      p->number("ramp_time", ch.ramp_time, Bounds::ge(0));
+      p->number("coefficient", ch.coefficient, Bounds::ge(0), ch.pto == "linear");
+      p->number("opening_ratio", ch.opening_ratio, Bounds::gt(0), ch.pto == "quadratic");
+      p->number("discharge_coefficient", ch.discharge_coefficient, Bounds::gt(0));
+    }
+    if (auto a = m.map("air")) {
+      std::string v = ch.compressible ? "true" : "false";
+      if (a->choice("compressible", v, {"true", "false"}, false, "compressible (true or false)"))
+        ch.compressible = v == "true";
+      a->number("p_atm", ch.p_atm, Bounds::gt(0));
+      a->number("gamma", ch.gamma, Bounds::gt(0));
+      if (ch.compressible)
+        a->error("compressible", "the chamber's air is incompressible in this version (air: "
+                                 "{compressible: false}); adiabatic compression is not available");
+    }
+    c.chambers.push_back(ch);
+  }
   if (auto o = r.map("output")) {
     o->number("gauges_every", c.gauges_every, Bounds::gt(0));
     o->number("fields_every", c.fields_every, Bounds::ge(0));

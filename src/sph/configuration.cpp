@@ -185,7 +185,8 @@ void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, De
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // <grad rho>_i^L = L_i sum_j (rho_j - rho_i) gradW_ij V_j, every particle
-    const double ui = u[i], wi = w[i], rhoi = rho[i], pi = p[i];
+    const double ui = u[i], wi = w[i], rhoi = rho[i];
+    const double pi = prm.p_air ? p[i] - 2.0 * prm.p_air[i] : p[i];  // (the air's pressure: rhs.hpp)
     double sx = 0.0, sz = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;
     const std::size_t k0 = off[i], k1 = off[i + 1];
     if (integrated(P.kind[i])) {

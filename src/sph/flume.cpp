@@ -122,6 +122,16 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
       st->assign_regions(Pp, region);
     };
   }
+  if (!cfg_.chambers.empty()) {
+    chambers_ = std::make_unique<Chambers>(cfg_.chambers);
+    Chambers* ch = chambers_.get();
+    solver_->assign_air_pressure = [ch](const Particles& Pp, std::vector<double>& p_air) {
+      ch->assign(Pp, p_air);
+    };
+    ghosts_->set_chambers(ch);
+    if (structures_) structures_->set_chambers(ch);
+    chambers_->start([this](double x) { return eta_at(x); }, solver_->time());
+  }
   solver_->on_configure.push_back(
       [gh](const Particles& Pp, const CellList& cells, const Kernel& Kk) { gh->freeze(Pp, cells, Kk); });
   for (const auto& z : cfg_.damping_zones) {
@@ -146,7 +156,11 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   });
 }
 
-double Flume::step(double t_stop) { return solver_->step(t_stop); }
+double Flume::step(double t_stop) {
+  const double dt = solver_->step(t_stop);
+  if (chambers_) chambers_->update([this](double x) { return eta_at(x); }, time(), dt);
+  return dt;
+}
 
 std::vector<BodyForce> Flume::structure_forces() const {
   if (!structures_) return {};

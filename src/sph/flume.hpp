@@ -1,6 +1,7 @@
 #pragma once
 // An SPH numerical flume: the delta-SPH solver, fixed ghost particles for the bed and
-// both end walls, fixed structures, damping zones, the piston wave maker, and the gauges. Built from its
+// both end walls, fixed structures, pneumatic chambers, damping zones, the piston wave
+// maker, and the gauges. Built from its
 // FlumeConfig (app/assemble.cpp fills it from a case); the time loop calls step(); outputs
 // read the particles.
 #include <array>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "sph/chamber.hpp"
 #include "sph/damping.hpp"
 #include "sph/gauge.hpp"
 #include "sph/ghost_boundary.hpp"
@@ -45,6 +47,7 @@ struct FlumeConfig {
   SurfaceReading surface_reading = SurfaceReading::fraction;
   bool ghost_mls = false;  // GhostSettings::mls
   std::vector<Body> structures;  // fixed bodies in the water (structure.hpp)
+  std::vector<ChamberConfig> chambers;  // pneumatic chambers (chamber.hpp)
   double bed_z(double x) const;      // the polyline, constant beyond its ends
   double max_depth() const;          // the largest still-water depth over [x_min, x_max]
 };
@@ -100,16 +103,19 @@ class Flume {
   // the structures (nullptr: none) and the force on each, at the particles as they are
   const Structures* structures() const { return structures_.get(); }
   std::vector<BodyForce> structure_forces() const;
+  const Chambers* chambers() const { return chambers_.get(); }  // nullptr: none
   // Checkpoint: the solver's state, the walls' and the safeguard's count
   void serialize(Archive& a) {
     a.section("sph.flume");
     a(*solver_), a(*ghosts_), a(reflections_);
+    if (chambers_) a(*chambers_);
   }
 
  private:
   FlumeConfig cfg_;
   std::unique_ptr<GhostBoundary> ghosts_;
   std::unique_ptr<Structures> structures_;
+  std::unique_ptr<Chambers> chambers_;
   std::unique_ptr<Solver> solver_;
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;

@@ -139,7 +139,8 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
       D.drho[i] = D.du[i] = D.dw[i] = 0.0;
       continue;
     }
-    const double xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoi = rho[i], pi = p[i];
+    const double xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoi = rho[i];
+    const double pi = prm.p_air ? p[i] - 2.0 * prm.p_air[i] : p[i];  // (the air's pressure: rhs.hpp)
     const double gxi = gx[i], gzi = gz[i];
     double continuity = 0.0, diffusion = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;
 #pragma omp simd reduction(+ : continuity, diffusion, px, pz, vx, vz)

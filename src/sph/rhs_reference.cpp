@@ -86,7 +86,8 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
       const Vec2 grad_j{D.grad_rho_x[j], D.grad_rho_z[j]};
       const Vec2 psi = (2.0 * (P.rho[j] - P.rho[i]) / r2) * r_ji + (-1.0) * (grad_i + grad_j);
       diffusion += dot(psi, gradW) * Vj;
-      pressure = pressure + ((P.p[j] + P.p[i]) * Vj) * gradW;
+      const double pi = prm.p_air ? P.p[i] - 2.0 * prm.p_air[i] : P.p[i];  // (rhs.hpp)
+      pressure = pressure + ((P.p[j] + pi) * Vj) * gradW;
       // pi_ij = (u_j - u_i).(r_j - r_i)/|r_j - r_i|^2   (P4)
       const double pi_ij = dot(u_ji, r_ji) / r2;
       viscous = viscous + (pi_ij * Vj) * gradW;

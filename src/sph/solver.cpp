@@ -206,6 +206,7 @@ void Solver::form_configuration(double tau) {
         P_.z[i] += tau * P_.w[i];
       }
   }
+  set_air_pressure();  // (the particles' order of the configuration)
   {
     ScopedTimer T(stats_.rhs);
     if (assign_regions) assign_regions(P_, region_);
@@ -219,6 +220,12 @@ void Solver::form_configuration(double tau) {
     P_.x.swap(xr_);
     P_.z.swap(zr_);
   }
+}
+
+void Solver::set_air_pressure() {
+  if (!assign_air_pressure) return;
+  assign_air_pressure(P_, p_air_);
+  prm_.p_air = p_air_.data();
 }
 
 void Solver::run_before_rhs(double t) {
@@ -355,6 +362,7 @@ double Solver::step_paper() {
       rebuild_neighbours(cfg_.sort_every > 0 && stats_.steps - last_sort_step_ >= cfg_.sort_every);
   }
   const std::size_t n = P_.size();
+  set_air_pressure();
   evaluate(t_);
   double dt;
   {

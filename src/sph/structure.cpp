@@ -225,7 +225,8 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
       p = sp / sw + rhon * (gx * (P.x[i] - xn) + gz * (P.z[i] - zn));
       P.u[i] = un - 2.0 * vn * mx;  // free slip
       P.w[i] = wn - 2.0 * vn * mz;
-    } else {  // a splash, or above the surface: no pressure, no normal velocity
+    } else {  // a splash, or above the surface: the air's pressure, no normal velocity
+      if (chambers_) p = chambers_->pressure_at(xn, zn);  // (at the node, in the air)
       P.u[i] = un - vn * mx;
       P.w[i] = wn - vn * mz;
     }

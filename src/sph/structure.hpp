@@ -14,7 +14,7 @@
 //   rho_g from p = c0^2 (rho - rho0),  m_g = rho_g dx^2,
 // with the node's values the Shepard average of the water on f's side of it (the half
 // plane of the edge; the wedge of the vertex) and p_g = 0 where that water's fraction is
-// below 0.3 (a splash, or above the surface). A water particle of region f interacts
+// below 0.3 (a splash, or above the surface; in a chamber the air's pressure). A water particle of region f interacts
 // with the ghosts of f only (rhs.hpp, regions_meet; water with water always): each side
 // of a thin wall sees the wall's ghosts with its own side's values, and every site once.
 //
@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "sph/cell_list.hpp"
+#include "sph/chamber.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 #include "sph/rhs.hpp"
@@ -78,6 +79,8 @@ class Structures {
   std::vector<BodyForce> forces(const Particles& P, const CellList& cells, const Kernel& K,
                                 const RhsParams& prm) const;
   std::size_t ghost_count() const { return node_x_.size(); }
+  // Chambers (or nullptr): a ghost whose node lies in a chamber's air carries its pressure.
+  void set_chambers(const Chambers* chambers) { chambers_ = chambers; }
 
  private:
   struct Feature {
@@ -107,6 +110,7 @@ class Structures {
   std::vector<std::size_t> index_;
   std::uint64_t index_layout_ = ~std::uint64_t{0};
   std::size_t index_size_ = 0;
+  const Chambers* chambers_ = nullptr;
 };
 
 }  // namespace hywave::sph
