@@ -72,10 +72,7 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     StructureSettings ss;
     ss.dx = dx;
     ss.support = K.support();
-    // the pair lists' radius (the dual scheme's skin is at least its advection reach)
-    const double skin = cfg.scheme == Scheme::dual ? std::max(cfg.skin_over_h, cfg.cfl_advection + 0.05)
-                                                   : cfg.skin_over_h;
-    ss.reach = K.support() + skin * cfg.h() + dx;
+    ss.reach = K.support() + list_skin_over_h(cfg) * cfg.h() + dx;  // the pair lists' radius
     ss.rho0 = cfg.rho0;
     ss.c0 = cfg.c0;
     ss.gx = cfg.gx;

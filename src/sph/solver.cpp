@@ -25,11 +25,8 @@ RhsParams params_from(const SolverConfig& c) {
   return p;
 }
 
-// dual: the neighbour lists are rebuilt once per advection step, in which a particle moves
-// at most cfl_advection h + |a| dt_ad^2 / 2 <= (cfl_advection + 1/32) h; the ghosts' node
-// lists (cells support + skin wide) must reach that far.
 SolverConfig with_skin(SolverConfig c) {
-  if (c.scheme == Scheme::dual) c.skin_over_h = std::max(c.skin_over_h, c.cfl_advection + 0.05);
+  c.skin_over_h = list_skin_over_h(c);
   return c;
 }
 
@@ -41,6 +38,13 @@ std::string describe(const Particles& P, std::size_t i) {
 }
 
 }  // namespace
+
+// dual: the neighbour lists are rebuilt once per advection step, in which a particle moves
+// at most cfl_advection h + |a| dt_ad^2 / 2 <= (cfl_advection + 1/32) h; the ghosts' node
+// lists (cells support + skin wide) must reach that far.
+double list_skin_over_h(const SolverConfig& c) {
+  return c.scheme == Scheme::dual ? std::max(c.skin_over_h, c.cfl_advection + 0.05) : c.skin_over_h;
+}
 
 Solver::Solver(const SolverConfig& config, Particles particles)
     : cfg_(with_skin(config)),

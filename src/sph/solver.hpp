@@ -88,6 +88,10 @@ struct SolverConfig {
   double h() const { return h_over_dx * dx; }
 };
 
+// The skin of the pair lists and cells, in h, that a solver of this configuration uses
+// (the dual scheme: at least the reach of an advection step).
+double list_skin_over_h(const SolverConfig& c);
+
 struct SolverStats {
   Stopwatch neighbours;   // cell sort, cell list, neighbour list
   Stopwatch rhs;          // right-hand-side evaluations (dual: and forming the configuration)
