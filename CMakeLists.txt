@@ -70,6 +70,11 @@ gtest_discover_tests(hywave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
 # records whose answers are known
 add_test(NAME Tools.SelfTest COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/selftest.py)
 set_tests_properties(Tools.SelfTest PROPERTIES TIMEOUT 300)
+# the OWC's linear theory (tools/owc_linear.py): convergence in the modes, energy
+# conservation, the K limits, the Haskind relation, the closed-off chamber
+add_test(NAME Tools.OwcLinear COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/owc_linear.py
+  --depth 0.5 --draft 0.125 --width 0.5 --check)
+set_tests_properties(Tools.OwcLinear PROPERTIES TIMEOUT 120)
 
 # one executable per bench/*.cpp: bench_fnpf.cpp -> hywave_bench_fnpf
 file(GLOB HYWAVE_BENCH CONFIGURE_DEPENDS bench/*.cpp)

@@ -711,3 +711,30 @@ TEST(CaseReader, PhysicsHashIgnoresKeyOrderEndTimeAndCheckpointKeysOnly) {
   EXPECT_NE(h(a), h(a, {{"fnpf.order", "4"}}));
   EXPECT_NE(h(a), h(a, {{"output.gauges_every", "0.02"}}));  // the steps land on output times
 }
+
+// Compressible chamber air: read with a linear or quadratic PTO, refused (at the key)
+// where the PTO fixes the pressure or K = 0 leaves the chamber open.
+TEST(CaseReaderInvalid, CompressibleAirNeedsAPtoThatPassesAir) {
+  auto chamber_case = [](const std::string& pto) {
+    return std::string(R"(
+name: owc
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 1.5}
+time: {end: 1.0}
+sph: {x_min: 0.0, x_max: 1.5, dx: 0.02}
+structures:
+  - {name: lip, polygon: [[0.96, -0.25], [1.02, -0.25], [1.02, 0.2], [0.96, 0.2]]}
+chambers:
+  - {name: owc, x_min: 1.02, x_max: 1.5, ceiling: 0.2, pto: )") + pto +
+           ", air: {compressible: true, p_atm: 101325, gamma: 1.4}}\n";
+  };
+  const Case ok = read_case_text(chamber_case("{type: quadratic, opening_ratio: 0.007}"), "owc.yaml");
+  ASSERT_EQ(ok.chambers.size(), 1u);
+  EXPECT_TRUE(ok.chambers[0].compressible);
+  EXPECT_NO_THROW(read_case_text(chamber_case("{type: linear, coefficient: 3000}"), "owc.yaml"));
+  for (const char* bad : {"{type: constant, pressure: 200}", "{type: open}", "{type: linear, coefficient: 0}"}) {
+    const auto ds = problems_of_text(chamber_case(bad));
+    ASSERT_EQ(ds.size(), 1u) << bad << "\n" << dump(ds);
+    EXPECT_EQ(ds[0].key, "chambers[0].air.compressible") << dump(ds);
+  }
+}

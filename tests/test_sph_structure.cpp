@@ -86,3 +86,40 @@ TEST(SphStructure, ThinWallThroughTheSurfaceIsHeldFromBothSides) {
     EXPECT_LT(h.v_max, 0.02 * std::sqrt(9.81 * 0.5)) << scheme;
   }
 }
+
+// Flow around a lip's tip comes to rest. A lip wall 3 dx thick hangs 0.25 m into 0.5 m of
+// water; the chamber behind it is pressurised to 200 Pa over 2 s, which drives water out
+// under the tip; then the pressure stays. The water's kinetic energy within 0.3 m of the
+// lip must fall after the ramp, as viscosity takes it: at t = 8 s below half of its value
+// at 2 s. (Ghosts that mirror the node's normal velocity unscaled feed a vortex along the
+// lip's faces instead: its energy rises nearly threefold over the same time.)
+TEST(SphStructure, FlowAroundALipsTipComesToRest) {
+  const io::Case c = io::read_case_text(R"(
+name: lip
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 1.0}
+time: {end: 8.0}
+sph: {x_min: 0.0, x_max: 1.0, dx: 0.02}
+structures:
+  - {name: lip, polygon: [[0.46, -0.25], [0.52, -0.25], [0.52, 0.2], [0.46, 0.2]]}
+chambers:
+  - {name: owc, x_min: 0.52, x_max: 1.0, ceiling: 0.2, pto: {type: constant, pressure: 200, ramp_time: 2.0}}
+)",
+                                        "lip.yaml");
+  sph::Flume flume(flume_config(c));
+  auto energy = [&] {
+    const sph::Particles& P = flume.particles();
+    double e = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (sph::is_water(P.kind[i]) && std::abs(P.x[i] - 0.49) < 0.33)
+        e += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
+    return e;
+  };
+  while (flume.time() < 2.0 - 1e-9) flume.step(2.0);
+  const double e2 = energy();
+  while (flume.time() < 8.0 - 1e-9) flume.step(8.0);
+  const double e8 = energy();
+  EXPECT_GT(e2, 0.0);
+  EXPECT_LT(e8, 0.5 * e2) << "kinetic energy near the lip " << e2 << " J/m at 2 s, " << e8 << " J/m at 8 s";
+  EXPECT_EQ(flume.wall_reflections(), 0u);
+}

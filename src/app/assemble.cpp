@@ -257,6 +257,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
                                     : Pto::open;
     k.pressure = ch.pressure, k.ramp_time = ch.ramp_time, k.coefficient = ch.coefficient;
     k.opening_ratio = ch.opening_ratio, k.discharge_coefficient = ch.discharge_coefficient;
+    k.compressible = ch.compressible, k.p_atm = ch.p_atm, k.gamma = ch.gamma;
     f.chambers.push_back(k);
   }
   return f;

@@ -303,9 +303,12 @@ void read_points(MapReader& r, Case& c) {
         ch.compressible = v == "true";
       a->number("p_atm", ch.p_atm, Bounds::gt(0));
       a->number("gamma", ch.gamma, Bounds::gt(0));
-      if (ch.compressible)
-        a->error("compressible", "the chamber's air is incompressible in this version (air: "
-                                 "{compressible: false}); adiabatic compression is not available");
+      if (ch.compressible && ch.pto == "linear" && !(ch.coefficient > 0.0))
+        a->error("compressible", "compressible air with a linear pto needs pto.coefficient > 0 "
+                                 "(K = 0 leaves the chamber open): set it, or pto.type: open");
+      if (ch.compressible && ch.pto != "linear" && ch.pto != "quadratic")
+        a->error("compressible", "compressible air needs a linear or quadratic pto (a " + ch.pto +
+                                     " pto fixes the pressure): set pto.type or air.compressible: false");
     }
     c.chambers.push_back(ch);
   }

@@ -1,7 +1,15 @@
 #pragma once
 // Pneumatic chambers (an oscillating water column's air): the SPH is single-phase, so the
-// air acts through one uniform pressure p_c(t) on the water under the chamber, which the
-// momentum equation applies where the free surface cuts the kernel (RhsParams::p_air).
+// air acts through one uniform pressure p_c(t) on the water under the chamber, applied as
+// the traction -p_c n dS of the free surface spread over the surface layer (assign;
+// RhsParams::a_air_x/z; docs/theory.md, "Pneumatic chambers"):
+//   a_i = C p_c Wbar(eta(x_i) - z_i) (eta'(x_i), -1) / rho_i,
+// Wbar the kernel's marginal (the kernel integrated along a line), eta the SPH surface read
+// at the midpoints of parts of width <= h across the chamber (linear between them), and C
+// one constant per chamber and step, b / sum_i V_i Wbar_i, so that the water's load is
+// exactly p_c b downwards (b = x_max - x_min). The load is the gradient of p_c G(eta - z),
+// G the kernel's smoothed step across the surface: it drives no vorticity, and the water
+// below the layer stands at p_c plus its hydrostatic pressure.
 //
 // Per chamber [x_min, x_max] below its ceiling, after every SPH step of dt:
 //   level  eta_c: the mean of the SPH surface (Flume::eta_at) at `samples` points across
@@ -14,12 +22,18 @@
 //            linear    K q
 //            quadratic rho_air / (2 C_d^2 eps^2) |q| q / b^2 (the orifice; docs/theory.md)
 //            open      0
-//   power  p_c q.
+//   power  p_c q_pto, q_pto the volume flux through the PTO (q with incompressible air).
+// Compressible air (linear and quadratic PTOs; docs/theory.md): the chamber's air, of
+// volume V = b (ceiling - eta_c) per metre width, compresses adiabatically,
+//   dp_c/dt = gamma (p_atm + p_c) / V (q - q_pto(p_c)),
+// q_pto the PTO's law solved for the flux (linear p_c / K; the orifice's
+// sign(p_c) C_d eps b sqrt(2 |p_c| / rho_air)), advanced per step by backward Euler in q_pto.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "core/archive.hpp"
+#include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 
 namespace hywave::sph {
@@ -34,40 +48,45 @@ struct ChamberConfig {
   double coefficient = 0.0;                // linear: K [Pa s/m^2 per metre width]
   double opening_ratio = 0.01, discharge_coefficient = 0.6;  // quadratic: eps, C_d
   double rho_air = 1.225;                  // [kg/m^3]
+  bool compressible = false;               // adiabatic air (linear, quadratic)
+  double p_atm = 101325.0, gamma = 1.4;    // [Pa], the ratio of specific heats
   int samples = 5;                         // surface readings across the chamber
   double filter_time = 0.05;               // the flux's low-pass [s]
 };
 
 struct ChamberState {
   double level = 0.0, flux = 0.0, pressure = 0.0;
-  double power() const { return pressure * flux; }
+  double pto_flux = 0.0;  // through the PTO (the flux, with incompressible air)
+  double power() const { return pressure * pto_flux; }
 };
 
 class Chambers {
  public:
-  explicit Chambers(std::vector<ChamberConfig> chambers);
+  // K: the SPH's kernel (its marginal shapes the load across the surface layer)
+  Chambers(std::vector<ChamberConfig> chambers, const Kernel& K);
   const std::vector<ChamberConfig>& configs() const { return cfg_; }
   const std::vector<ChamberState>& states() const { return state_; }
-  // The air's pressure per particle: p_c on the water inside a chamber, 0 elsewhere.
-  void assign(const Particles& P, std::vector<double>& p_air) const;
-  // The air's pressure at (x, z): p_c in a chamber below its ceiling, else 0 (what a dry
-  // ghost carries, taken at its node, which lies in the air: the walls' and the structures')
-  double pressure_at(double x, double z) const {
-    for (std::size_t k = 0; k < cfg_.size(); ++k)
-      if (x > cfg_[k].x_min && x < cfg_[k].x_max && z < cfg_[k].ceiling) return state_[k].pressure;
-    return 0.0;
-  }
-  // After a step of dt ending at t: level, flux and the pressure for the next step.
-  // eta(x): the SPH surface (NaN where dry). start(): the first reading, at t.
+  // The air's load per particle as an acceleration (above; 0 outside the chambers).
+  void assign(const Particles& P, std::vector<double>& a_x, std::vector<double>& a_z) const;
+  // After a step of dt ending at t: level, flux, the surface and the pressure for the next
+  // step. eta(x): the SPH surface (NaN where dry). start(): the first reading, at t.
   void update(const std::function<double(double)>& eta, double t, double dt);
   void start(const std::function<double(double)>& eta, double t);
   void serialize(Archive& a);
 
  private:
   double level(std::size_t k, const std::function<double(double)>& eta) const;
+  void read_surface(std::size_t k, const std::function<double(double)>& eta);
+  double marginal(double d) const;  // Wbar(|d|), from the table
   double pto_pressure(std::size_t k, double t) const;
+  double pto_flux(std::size_t k, double p) const;           // q_pto(p), compressible air
+  double compress(std::size_t k, double q, double dt) const;  // p_c after dt
   std::vector<ChamberConfig> cfg_;
   std::vector<ChamberState> state_;
+  std::vector<std::vector<double>> surface_;  // per chamber: eta at its parts' midpoints
+  std::vector<double> marginal_;              // Wbar at d = j * marginal_step_
+  double marginal_step_ = 0.0;
+  double h_ = 0.0;
 };
 
 }  // namespace hywave::sph

@@ -186,7 +186,7 @@ void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, De
   for (std::size_t i = 0; i < n; ++i) {
     // <grad rho>_i^L = L_i sum_j (rho_j - rho_i) gradW_ij V_j, every particle
     const double ui = u[i], wi = w[i], rhoi = rho[i];
-    const double pi = prm.p_air ? p[i] - 2.0 * prm.p_air[i] : p[i];  // (the air's pressure: rhs.hpp)
+    const double pi = p[i];
     double sx = 0.0, sz = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;
     const std::size_t k0 = off[i], k1 = off[i + 1];
     if (integrated(P.kind[i])) {
@@ -209,6 +209,7 @@ void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, De
       const double inv_rho = inv_rho_[i];
       D.du[i] = px * inv_rho - alpha_hc * prm.rho0 * inv_rho * vx + prm.gx;
       D.dw[i] = pz * inv_rho - alpha_hc * prm.rho0 * inv_rho * vz + prm.gz;
+      if (prm.a_air_x) D.du[i] += prm.a_air_x[i], D.dw[i] += prm.a_air_z[i];
     } else {
 #pragma omp simd reduction(+ : sx, sz)
       for (std::size_t k = k0; k < k1; ++k) {

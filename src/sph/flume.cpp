@@ -120,13 +120,11 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     };
   }
   if (!cfg_.chambers.empty()) {
-    chambers_ = std::make_unique<Chambers>(cfg_.chambers);
+    chambers_ = std::make_unique<Chambers>(cfg_.chambers, solver_->kernel());
     Chambers* ch = chambers_.get();
-    solver_->assign_air_pressure = [ch](const Particles& Pp, std::vector<double>& p_air) {
-      ch->assign(Pp, p_air);
+    solver_->assign_air_load = [ch](const Particles& Pp, std::vector<double>& a_x, std::vector<double>& a_z) {
+      ch->assign(Pp, a_x, a_z);
     };
-    ghosts_->set_chambers(ch);
-    if (structures_) structures_->set_chambers(ch);
     chambers_->start([this](double x) { return eta_at(x); }, solver_->time());
   }
   solver_->on_configure.push_back(

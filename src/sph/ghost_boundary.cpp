@@ -375,8 +375,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     // rose by up to 103 J/m in one sample and particles flew out over the walls; with this
     // rule (and the two velocity rules here) the run completes (docs/validation/sph_dam_break.md).
     const bool splash = sw < 0.3;
-    const double p = splash ? (chambers_ ? chambers_->pressure_at(xn, zn) : 0.0)
-                            : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
+    const double p = splash ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
     double un = val[1] - ux_wall, wn = val[2];
     if (splash) {
       // ... and no normal velocity relative to the wall (the tangential one is kept: free

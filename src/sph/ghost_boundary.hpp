@@ -11,7 +11,7 @@
 //   rho_g from the equation of state p = c0^2 (rho - rho0),  m_g = rho_g dx^2,
 // where the normal velocity at the node is carried linearly from zero at the wall (each
 // neighbour's (u_j - U_wall).n scaled by d_node/d_j, d the distance to the wall), and a
-// node in a splash (fluid fraction < 0.3) gives p_g = 0 (in a chamber: the air's pressure)
+// node in a splash (fluid fraction < 0.3) gives p_g = 0
 // and no normal velocity. Both keep
 // the wall's work on the fluid from feeding energy in (ghost_boundary.cpp, update_t).
 // The mass follows the density so that every ghost's volume m/rho is its lattice cell dx^2,
@@ -25,7 +25,6 @@
 
 #include "core/archive.hpp"
 #include "sph/cell_list.hpp"
-#include "sph/chamber.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 
@@ -80,8 +79,6 @@ class GhostBoundary {
   // ghost lattice. Returns how many were reflected (reported in summary.json).
   std::size_t reflect_penetrating(Particles& P) const;
 
-  // Chambers (or nullptr): a ghost whose node lies in a chamber's air carries its pressure.
-  void set_chambers(const Chambers* chambers) { chambers_ = chambers; }
 
   // Signed distance to the solid boundary: > 0 in the fluid region, < 0 inside the solid.
   double signed_distance(double x, double z) const;
@@ -121,7 +118,6 @@ class GhostBoundary {
   std::vector<std::uint8_t> on_left_wall_;  // moves with the piston
   double wall_u_ = 0.0, wall_a_ = 0.0, left_shift_ = 0.0;
   double bed_top_ = 0.0;  // highest bed point
-  const Chambers* chambers_ = nullptr;
   // candidate neighbours of each ghost's node (see build_node_lists), by particle index
   std::vector<std::int64_t> slot_;           // particle index -> ghost slot (-1: not a ghost)
   std::vector<std::uint32_t> nb_start_, nb_;  // CSR lists per slot

@@ -46,15 +46,10 @@ struct RhsParams {
   double alpha = 0.01;    // artificial viscosity coefficient
   double gx = 0.0, gz = -9.81;
   double renorm_lambda_min = 0.2;  // L_i = I below this smallest eigenvalue of B_i
-  // per particle (or nullptr): the air's pressure p_a on the water (pneumatic chambers,
-  // chamber.hpp). The momentum equation's pressure term takes p_i - 2 p_a,i in place of
-  // p_i. Where the free surface cuts the kernel, the pair form (p_i + p_j) treats the
-  // missing neighbours as if at -p_i, and the surface settles at their mean, 0; with the
-  // shift they act as if at 2 p_a - p_i, and the surface settles at p_a (the extra term
-  // (2 p_a/rho_i) sum_present gradW_ij V_j integrates across the surface layer to p_a per
-  // unit area, the layer's sum being half the kernel's). Inside the water, where
-  // sum_j gradW_ij V_j = 0, nothing changes.
-  const double* p_air = nullptr;
+  // per particle (or nullptr): the acceleration of the air's load on the water's surface
+  // layer under a pneumatic chamber (chamber.hpp), added to the momentum equation's
+  const double* a_air_x = nullptr;
+  const double* a_air_z = nullptr;
 };
 
 // Time derivatives (zero for non-integrated particles) and pass-1 by-products.

@@ -140,7 +140,7 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
       continue;
     }
     const double xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoi = rho[i];
-    const double pi = prm.p_air ? p[i] - 2.0 * prm.p_air[i] : p[i];  // (the air's pressure: rhs.hpp)
+    const double pi = p[i];
     const double gxi = gx[i], gzi = gz[i];
     double continuity = 0.0, diffusion = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;
 #pragma omp simd reduction(+ : continuity, diffusion, px, pz, vx, vz)
@@ -162,6 +162,7 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
     D.drho[i] = rhoi * continuity - delta_hc * diffusion;
     D.du[i] = px * inv_rho - alpha_hc * prm.rho0 * inv_rho * vx + prm.gx;
     D.dw[i] = pz * inv_rho - alpha_hc * prm.rho0 * inv_rho * vz + prm.gz;
+    if (prm.a_air_x) D.du[i] += prm.a_air_x[i], D.dw[i] += prm.a_air_z[i];
   }
 }
 

@@ -86,8 +86,7 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
       const Vec2 grad_j{D.grad_rho_x[j], D.grad_rho_z[j]};
       const Vec2 psi = (2.0 * (P.rho[j] - P.rho[i]) / r2) * r_ji + (-1.0) * (grad_i + grad_j);
       diffusion += dot(psi, gradW) * Vj;
-      const double pi = prm.p_air ? P.p[i] - 2.0 * prm.p_air[i] : P.p[i];  // (rhs.hpp)
-      pressure = pressure + ((P.p[j] + pi) * Vj) * gradW;
+      pressure = pressure + ((P.p[j] + P.p[i]) * Vj) * gradW;
       // pi_ij = (u_j - u_i).(r_j - r_i)/|r_j - r_i|^2   (P4)
       const double pi_ij = dot(u_ji, r_ji) / r2;
       viscous = viscous + (pi_ij * Vj) * gradW;
@@ -96,6 +95,7 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
     D.drho[i] = -rho_i * divergence + delta_hc * diffusion;
     D.du[i] = -pressure.x / rho_i + alpha_hc * (prm.rho0 / rho_i) * viscous.x + prm.gx;
     D.dw[i] = -pressure.z / rho_i + alpha_hc * (prm.rho0 / rho_i) * viscous.z + prm.gz;
+    if (prm.a_air_x) D.du[i] += prm.a_air_x[i], D.dw[i] += prm.a_air_z[i];
   }
 }
 

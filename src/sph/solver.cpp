@@ -210,7 +210,7 @@ void Solver::form_configuration(double tau) {
         P_.z[i] += tau * P_.w[i];
       }
   }
-  set_air_pressure();  // (the particles' order of the configuration)
+  set_air_load();  // (the particles' order of the configuration)
   {
     ScopedTimer T(stats_.rhs);
     if (assign_regions) assign_regions(P_, region_);
@@ -226,10 +226,11 @@ void Solver::form_configuration(double tau) {
   }
 }
 
-void Solver::set_air_pressure() {
-  if (!assign_air_pressure) return;
-  assign_air_pressure(P_, p_air_);
-  prm_.p_air = p_air_.data();
+void Solver::set_air_load() {
+  if (!assign_air_load) return;
+  assign_air_load(P_, a_air_x_, a_air_z_);
+  prm_.a_air_x = a_air_x_.data();
+  prm_.a_air_z = a_air_z_.data();
 }
 
 void Solver::run_before_rhs(double t) {
@@ -366,7 +367,7 @@ double Solver::step_paper() {
       rebuild_neighbours(cfg_.sort_every > 0 && stats_.steps - last_sort_step_ >= cfg_.sort_every);
   }
   const std::size_t n = P_.size();
-  set_air_pressure();
+  set_air_load();
   evaluate(t_);
   double dt;
   {

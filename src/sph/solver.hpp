@@ -161,9 +161,9 @@ class Solver {
   // Regions of the particles (structure.hpp), set before every pair list is formed (or
   // empty: no regions); pairs of different non-zero regions are left out.
   std::function<void(const Particles&, std::vector<std::uint16_t>&)> assign_regions;
-  // The air's pressure on each particle (chamber.hpp; RhsParams::p_air), set once per step
-  // before its right-hand sides (or empty: none).
-  std::function<void(const Particles&, std::vector<double>&)> assign_air_pressure;
+  // The air's load on each particle as an acceleration (chamber.hpp; RhsParams::a_air_x/z),
+  // set once per step before its right-hand sides (or empty: none).
+  std::function<void(const Particles&, std::vector<double>&, std::vector<double>&)> assign_air_load;
 
  private:
   double step_paper();
@@ -194,8 +194,8 @@ class Solver {
   std::uint64_t D_layout_ = ~std::uint64_t{0};  // P_.layout D_ was evaluated for
   bool lists_fresh_ = false;  // the lists were built at the particles' current positions
   std::vector<std::uint16_t> region_;  // assign_regions' result at the last list
-  std::vector<double> p_air_;          // assign_air_pressure's for the step
-  void set_air_pressure();
+  std::vector<double> a_air_x_, a_air_z_;  // assign_air_load's for the step
+  void set_air_load();
   std::vector<double> scratch_;  // for reordering the derivatives
   std::vector<std::size_t> order_scratch_;    // the cell order applied by a sort
   Particles::PermuteBuffers permute_buffers_;  // the particles' reordering

@@ -206,16 +206,25 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
     const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
     const Feature& f = features_[feature_[g] - 1u];
     const double xn = node_x_[g], zn = node_z_[g], mx = mx_[g], mz = mz_[g];
+    // the node's distance from the feature (its edge's line; its vertex)
+    const double d_node = f.vertex ? std::hypot(xn - f.ax, zn - f.az)
+                                   : (xn - f.ax) * f.nx + (zn - f.az) * f.nz;
     double sw = 0.0, sp = 0.0, su = 0.0, sv = 0.0, sr = 0.0;
     cells.for_each_near(xn, zn, [&](std::size_t j) {
       if (!is_water(P.kind[j])) return;
       const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
       if (r2 >= sup2 || !on_side(f, xn, zn, P.x[j], P.z[j])) return;
       const double wv = K.W(r2) * P.m[j] / P.rho[j];
+      // the normal velocity carried linearly from zero at the wall, as the walls' ghosts
+      // do (ghost_boundary.cpp): neighbour j at distance d_j contributes v_n,j d_node/d_j
+      const double d_j = std::max(f.vertex ? std::hypot(P.x[j] - f.ax, P.z[j] - f.az)
+                                            : d_node + dxj * mx + dzj * mz,
+                                  0.25 * s_.dx);
+      const double lose = (P.u[j] * mx + P.w[j] * mz) * (1.0 - d_node / d_j);
       sw += wv;
       sp += wv * (P.p[j] - P.rho[j] * (gx * dxj + gz * dzj));  // carried to the node
-      su += wv * P.u[j];
-      sv += wv * P.w[j];
+      su += wv * (P.u[j] - lose * mx);
+      sv += wv * (P.w[j] - lose * mz);
       sr += wv * P.rho[j];
     });
     double p = 0.0, un = 0.0, wn = 0.0, rhon = s_.rho0;
@@ -225,8 +234,7 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
       p = sp / sw + rhon * (gx * (P.x[i] - xn) + gz * (P.z[i] - zn));
       P.u[i] = un - 2.0 * vn * mx;  // free slip
       P.w[i] = wn - 2.0 * vn * mz;
-    } else {  // a splash, or above the surface: the air's pressure, no normal velocity
-      if (chambers_) p = chambers_->pressure_at(xn, zn);  // (at the node, in the air)
+    } else {  // a splash, or above the surface: no pressure, no normal velocity
       P.u[i] = un - vn * mx;
       P.w[i] = wn - vn * mz;
     }

@@ -12,9 +12,14 @@
 // (ghost_boundary.hpp),
 //   p_g = p_n + rho_n g.(r_g - r_n),  u_g = u_n - 2 (u_n.n) n (free slip),
 //   rho_g from p = c0^2 (rho - rho0),  m_g = rho_g dx^2,
+// where the normal velocity at the node is carried linearly from zero at the feature
+// (each neighbour's u_j.n scaled by d_node/d_j, d the distance to the edge's line or to the
+// vertex): with the plain average the mirrored ghosts approach the water faster than its
+// image and feed a vortex along the faces of a lip in the flow under its tip
+// (SphStructure.FlowAroundALipsTipComesToRest),
 // with the node's values the Shepard average of the water on f's side of it (the half
 // plane of the edge; the wedge of the vertex) and p_g = 0 where that water's fraction is
-// below 0.3 (a splash, or above the surface; in a chamber the air's pressure). A water particle of region f interacts
+// below 0.3 (a splash, or above the surface). A water particle of region f interacts
 // with the ghosts of f only (rhs.hpp, regions_meet; water with water always): each side
 // of a thin wall sees the wall's ghosts with its own side's values, and every site once.
 //
@@ -27,7 +32,6 @@
 #include <vector>
 
 #include "sph/cell_list.hpp"
-#include "sph/chamber.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 #include "sph/rhs.hpp"
@@ -79,8 +83,6 @@ class Structures {
   std::vector<BodyForce> forces(const Particles& P, const CellList& cells, const Kernel& K,
                                 const RhsParams& prm) const;
   std::size_t ghost_count() const { return node_x_.size(); }
-  // Chambers (or nullptr): a ghost whose node lies in a chamber's air carries its pressure.
-  void set_chambers(const Chambers* chambers) { chambers_ = chambers; }
 
  private:
   struct Feature {
@@ -110,7 +112,6 @@ class Structures {
   std::vector<std::size_t> index_;
   std::uint64_t index_layout_ = ~std::uint64_t{0};
   std::size_t index_size_ = 0;
-  const Chambers* chambers_ = nullptr;
 };
 
 }  // namespace hywave::sph
