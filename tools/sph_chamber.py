@@ -28,20 +28,15 @@ def main():
     try:
         rec = runio.read_gauges(a.run)
         out = rec[a.outside]
-        path = os.path.join(a.run, "chamber.csv")
-        if not os.path.exists(path):
-            raise runio.RunDataError("%s: missing" % path)
-        with open(path) as f:
-            head = f.readline().strip().split(",")
-        ch = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-        name = a.chamber or head[1].rsplit(".", 1)[0]
-        level = ch[:, head.index(name + ".level")]
-        pressure = ch[:, head.index(name + ".pressure")]
-    except (runio.RunDataError, ValueError, OSError) as e:
+        ch = runio.read_gauge_csv(os.path.join(a.run, "chamber.csv"))
+        name = a.chamber or ch.names[0].rsplit(".", 1)[0]
+        level = ch[name + ".level"]
+        pressure = ch[name + ".pressure"]
+    except runio.RunDataError as e:
         print("sph_chamber.py: %s" % e, file=sys.stderr)
         return 2
     t = rec.t
-    if len(t) != len(ch) or np.max(np.abs(t - ch[:, 0])) > 1e-9:
+    if len(t) != len(ch.t) or np.max(np.abs(t - ch.t)) > 1e-9:
         print("sph_chamber.py: gauges.csv and chamber.csv have other times", file=sys.stderr)
         return 2
     t0 = a.t_from if a.t_from is not None else 0.5 * t[-1]

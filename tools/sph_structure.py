@@ -56,23 +56,18 @@ def main():
     a = ap.parse_args()
     poly = [tuple(float(v) for v in p.split(",")) for p in a.polygon.split()]
     try:
-        path = os.path.join(a.run, "structures.csv")
-        if not os.path.exists(path):
-            raise runio.RunDataError("%s: missing" % path)
-        with open(path) as f:
-            head = f.readline().strip().split(",")
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-        name = a.name or head[1].rsplit(".", 1)[0]
-        cols = {k: head.index("%s.%s" % (name, k)) for k in ("fx", "fz", "my")}
+        rec = runio.read_gauge_csv(os.path.join(a.run, "structures.csv"))
+        name = a.name or rec.names[0].rsplit(".", 1)[0]
+        series = {k: rec["%s.%s" % (name, k)] for k in ("fx", "fz", "my")}
         c0 = json.load(open(os.path.join(a.run, "summary.json")))["sph"]["c0"]
     except (runio.RunDataError, ValueError, KeyError, OSError) as e:
         print("sph_structure.py: %s" % e, file=sys.stderr)
         return 2
-    t = data[:, 0]
+    t = rec.t
     late = t >= 0.5 * t[-1]
     mass, area = displaced_mass(poly, a.rho0, a.g, c0)
     B = a.g * mass
-    fx, fz, my = (data[late, cols[k]] for k in ("fx", "fz", "my"))
+    fx, fz, my = (series[k][late] for k in ("fx", "fz", "my"))
     print("%s: buoyancy g m = %.3f N/m (rho0 g A = %.3f N/m, A = %.5f m^2)"
           % (name, B, a.rho0 * a.g * area, area))
     print("%s: over t = %.2f-%.2f s: fz %.3f N/m (%+.3f %% of the buoyancy; std %.3f), "

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "waves/ramp.hpp"
 
 namespace hywave::sph {
 
@@ -101,12 +101,7 @@ double Chambers::pto_pressure(std::size_t k, double t) const {
   const auto& c = cfg_[k];
   const double q = state_[k].flux, b = c.x_max - c.x_min;
   switch (c.pto) {
-    case ChamberConfig::Pto::constant: {
-      const double r = c.ramp_time > 0.0 && t < c.ramp_time
-                           ? 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(t, 0.0) / c.ramp_time))
-                           : 1.0;
-      return c.pressure * r;
-    }
+    case ChamberConfig::Pto::constant: return c.pressure * waves::ramp(t, c.ramp_time);
     case ChamberConfig::Pto::linear: return c.coefficient * q;
     case ChamberConfig::Pto::quadratic: {
       const double cd_eps = c.discharge_coefficient * c.opening_ratio;
@@ -136,11 +131,11 @@ double Chambers::pto_flux(std::size_t k, double p) const {
 // Backward Euler in the PTO's flux: p = p0 + dt gamma (p_atm + p0) / V (q - q_pto(p)), whose
 // right-hand side falls as p rises (q_pto increases with p): one root, found by bisection
 // (the orifice's q_pto has an infinite slope at p = 0).
-double Chambers::compress(std::size_t k, double q, double dt) const {
+double Chambers::compress(std::size_t k, double q, double t, double dt) const {
   const auto& c = cfg_[k];
   const double p0 = state_[k].pressure, volume = (c.x_max - c.x_min) * (c.ceiling - state_[k].level);
   if (!(volume > 0.0))
-    throw UnstableError("the water reached the ceiling of chamber '" + c.name + "'", 0.0,
+    throw UnstableError("the water reached the ceiling of chamber '" + c.name + "'", t,
                         "chambers: " + c.name, "raise its ceiling or reduce the waves");
   const double stiff = dt * c.gamma * (c.p_atm + p0) / volume;
   auto excess = [&](double p) { return p - p0 - stiff * (q - pto_flux(k, p)); };
@@ -178,7 +173,7 @@ void Chambers::update(const std::function<double(double)>& eta, double t, double
     }
     s.level = now;
     if (c.compressible) {
-      if (dt > 0.0 && std::isfinite(s.level)) s.pressure = compress(k, s.flux, dt);
+      if (dt > 0.0 && std::isfinite(s.level)) s.pressure = compress(k, s.flux, t, dt);
       s.pto_flux = pto_flux(k, s.pressure);
     } else {
       s.pressure = pto_pressure(k, t);

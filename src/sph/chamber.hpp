@@ -18,7 +18,7 @@
 //          change over the step, low-passed over `filter_time`: the surface reading moves
 //          with single particles), positive when the water rises and air leaves;
 //   p_c    from the power take-off (PTO):
-//            constant  P r(t), r the half-cosine ramp over ramp_time (verification)
+//            constant  P r(t), r the half-cosine ramp over ramp_time (waves/ramp.hpp; verification)
 //            linear    K q
 //            quadratic rho_air / (2 C_d^2 eps^2) |q| q / b^2 (the orifice; docs/theory.md)
 //            open      0
@@ -80,7 +80,7 @@ class Chambers {
   double marginal(double d) const;  // Wbar(|d|), from the table
   double pto_pressure(std::size_t k, double t) const;
   double pto_flux(std::size_t k, double p) const;           // q_pto(p), compressible air
-  double compress(std::size_t k, double q, double dt) const;  // p_c after dt
+  double compress(std::size_t k, double q, double t, double dt) const;  // p_c at t, after dt
   std::vector<ChamberConfig> cfg_;
   std::vector<ChamberState> state_;
   std::vector<std::vector<double>> surface_;  // per chamber: eta at its parts' midpoints

@@ -90,8 +90,7 @@ void Solver::serialize(Archive& a) {
   P_.z.swap(zb_);
   cells_.build(P_.x.data(), P_.z.data(), P_.size());
   if (cfg_.scheme == Scheme::paper) {
-    if (assign_regions) assign_regions(P_, region_);
-    fast_.build(P_, cells_, cells_.cell(), assign_regions ? region_.data() : nullptr);
+    fast_.build(P_, cells_, cells_.cell(), regions());
   }
   P_.x.swap(xb_);
   P_.z.swap(zb_);
@@ -124,8 +123,7 @@ void Solver::rebuild_neighbours(bool sort) {
     last_sort_step_ = stats_.steps;
   }
   if (cfg_.scheme == Scheme::paper) {  // (dual: the Configuration scans the cells itself)
-    if (assign_regions) assign_regions(P_, region_);
-    fast_.build(P_, cells_, cells_.cell(), assign_regions ? region_.data() : nullptr);
+    fast_.build(P_, cells_, cells_.cell(), regions());
   }
   // positions at build: the skin check (paper), and a checkpoint's rebuild (serialize)
   xb_.assign(P_.x.begin(), P_.x.end());
@@ -213,8 +211,7 @@ void Solver::form_configuration(double tau) {
   set_air_load();  // (the particles' order of the configuration)
   {
     ScopedTimer T(stats_.rhs);
-    if (assign_regions) assign_regions(P_, region_);
-    conf_.form(P_, K_, prm_, cells_, assign_regions ? region_.data() : nullptr);
+    conf_.form(P_, K_, prm_, cells_, regions());
   }
   {
     ScopedTimer T(stats_.hooks);
@@ -224,6 +221,12 @@ void Solver::form_configuration(double tau) {
     P_.x.swap(xr_);
     P_.z.swap(zr_);
   }
+}
+
+const std::uint16_t* Solver::regions() {
+  if (!assign_regions) return nullptr;
+  assign_regions(P_, region_);
+  return region_.data();
 }
 
 void Solver::set_air_load() {

@@ -194,6 +194,7 @@ class Solver {
   std::uint64_t D_layout_ = ~std::uint64_t{0};  // P_.layout D_ was evaluated for
   bool lists_fresh_ = false;  // the lists were built at the particles' current positions
   std::vector<std::uint16_t> region_;  // assign_regions' result at the last list
+  const std::uint16_t* regions();      // assign_regions' now, or nullptr: none
   std::vector<double> a_air_x_, a_air_z_;  // assign_air_load's for the step
   void set_air_load();
   std::vector<double> scratch_;  // for reordering the derivatives
