@@ -2,7 +2,9 @@
 // with water on both sides holds it at rest, and no water enters either.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "app/assemble.hpp"
 #include "io/case.hpp"
@@ -87,14 +89,38 @@ TEST(SphStructure, ThinWallThroughTheSurfaceIsHeldFromBothSides) {
   }
 }
 
-// Flow around a lip's tip comes to rest. A lip wall 3 dx thick hangs 0.25 m into 0.5 m of
-// water; the chamber behind it is pressurised to 200 Pa over 2 s, which drives water out
-// under the tip; then the pressure stays. The water's kinetic energy within 0.3 m of the
-// lip must fall after the ramp, as viscosity takes it: at t = 8 s below half of its value
-// at 2 s. (Ghosts that mirror the node's normal velocity unscaled feed a vortex along the
-// lip's faces instead: its energy rises nearly threefold over the same time.)
+namespace {
+
+// A lip wall 3 dx thick hangs into still water; the chamber behind it is pressurised to
+// 200 Pa, ramped in, which drives water out under the tip; then the pressure stays. The
+// kinetic energy of the water within `window` of the lip's centre at t_ref and at t_end.
+std::array<double, 2> lip_energy(const std::string& tank, double lip_x, double window, double t_ref,
+                                 double t_end) {
+  const io::Case c = io::read_case_text(tank, "lip.yaml");
+  sph::Flume flume(flume_config(c));
+  auto energy = [&] {
+    const sph::Particles& P = flume.particles();
+    double e = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (sph::is_water(P.kind[i]) && std::abs(P.x[i] - lip_x) < window)
+        e += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
+    return e;
+  };
+  while (flume.time() < t_ref - 1e-9) flume.step(t_ref);
+  const double e_ref = energy();
+  while (flume.time() < t_end - 1e-9) flume.step(t_end);
+  EXPECT_EQ(flume.wall_reflections(), 0u);
+  return {e_ref, energy()};
+}
+
+}  // namespace
+
+// Flow around a lip's tip comes to rest as viscosity takes it. dx = 0.02, 0.5 m of water,
+// a lip 0.06 m thick with 0.25 m draft, the ramp over 2 s: the energy at 8 s is below a
+// tenth of its value at 2 s (measured 0.026; with the node's plain normal velocity
+// mirrored it is 0.31: the ghosts feed a vortex along the lip's faces).
 TEST(SphStructure, FlowAroundALipsTipComesToRest) {
-  const io::Case c = io::read_case_text(R"(
+  const auto e = lip_energy(R"(
 name: lip
 water_depth: 0.5
 tank: {x_min: 0.0, x_max: 1.0}
@@ -105,21 +131,29 @@ structures:
 chambers:
   - {name: owc, x_min: 0.52, x_max: 1.0, ceiling: 0.2, pto: {type: constant, pressure: 200, ramp_time: 2.0}}
 )",
-                                        "lip.yaml");
-  sph::Flume flume(flume_config(c));
-  auto energy = [&] {
-    const sph::Particles& P = flume.particles();
-    double e = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (sph::is_water(P.kind[i]) && std::abs(P.x[i] - 0.49) < 0.33)
-        e += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
-    return e;
-  };
-  while (flume.time() < 2.0 - 1e-9) flume.step(2.0);
-  const double e2 = energy();
-  while (flume.time() < 8.0 - 1e-9) flume.step(8.0);
-  const double e8 = energy();
-  EXPECT_GT(e2, 0.0);
-  EXPECT_LT(e8, 0.5 * e2) << "kinetic energy near the lip " << e2 << " J/m at 2 s, " << e8 << " J/m at 8 s";
-  EXPECT_EQ(flume.wall_reflections(), 0u);
+                            0.49, 0.33, 2.0, 8.0);
+  EXPECT_GT(e[0], 0.0);
+  EXPECT_LT(e[1], 0.1 * e[0]) << "kinetic energy near the lip " << e[0] << " J/m at 2 s, " << e[1] << " J/m at 8 s";
+}
+
+// The same at dx = 0.01 (0.3 m of water, a lip 0.03 m thick with 0.15 m draft, the ramp
+// over 1.5 s): the energy at 6 s is below half its value at 2 s (measured 0.21; with the
+// component along the node's direction mirrored at the tip's convex vertices, as an edge
+// mirrors its normal one, it is 1.01 and rising: a jet from the tip's bottom face and a
+// vortex pair below it).
+TEST(SphStructure, FlowAroundALipsTipComesToRestAtFineResolution) {
+  const auto e = lip_energy(R"(
+name: lip
+water_depth: 0.3
+tank: {x_min: 0.0, x_max: 0.8}
+time: {end: 6.0}
+sph: {x_min: 0.0, x_max: 0.8, dx: 0.01}
+structures:
+  - {name: lip, polygon: [[0.4, -0.15], [0.43, -0.15], [0.43, 0.15], [0.4, 0.15]]}
+chambers:
+  - {name: owc, x_min: 0.43, x_max: 0.8, ceiling: 0.15, pto: {type: constant, pressure: 200, ramp_time: 1.5}}
+)",
+                            0.415, 0.25, 2.0, 6.0);
+  EXPECT_GT(e[0], 0.0);
+  EXPECT_LT(e[1], 0.5 * e[0]) << "kinetic energy near the lip " << e[0] << " J/m at 2 s, " << e[1] << " J/m at 6 s";
 }

@@ -8,8 +8,7 @@
 # flux rho g A^2 c_g / 2, over the waves that reach the OWC before its reflection returns
 # from the paddle (about 2 x 5 m / c_g after their arrival); the gauges at 1.5-2.4 m
 # separate incident and reflected waves (tools/wavemetrics.py --reflection).
-# Not yet validated: the flow around the lip's tip is defective at dx = 0.01
-# (docs/validation/sph_chamber.md).
+# Not yet validated (docs/validation/owc_linear.md).
 name: owc_linear
 water_depth: 0.5
 tank: {x_min: 0.0, x_max: 5.53}

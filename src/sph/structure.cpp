@@ -232,8 +232,11 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
     const double vn = un * mx + wn * mz;
     if (sw >= 0.3) {
       p = sp / sw + rhon * (gx * (P.x[i] - xn) + gz * (P.z[i] - zn));
-      P.u[i] = un - 2.0 * vn * mx;  // free slip
-      P.w[i] = wn - 2.0 * vn * mz;
+      // free slip: an edge mirrors the normal velocity; a convex vertex, which has no
+      // normal of its own, removes the component along its node's direction from it
+      const double mirror = f.vertex ? 1.0 : 2.0;
+      P.u[i] = un - mirror * vn * mx;
+      P.w[i] = wn - mirror * vn * mz;
     } else {  // a splash, or above the surface: no pressure, no normal velocity
       P.u[i] = un - vn * mx;
       P.w[i] = wn - vn * mz;

@@ -10,13 +10,17 @@
 // within twice the support: the ghost of feature f mirrors the site across f (across the
 // edge's line; through the vertex) and carries, as the walls' ghosts do
 // (ghost_boundary.hpp),
-//   p_g = p_n + rho_n g.(r_g - r_n),  u_g = u_n - 2 (u_n.n) n (free slip),
+//   p_g = p_n + rho_n g.(r_g - r_n),
+//   u_g = u_n - 2 (u_n.n) n (an edge: free slip),  u_g = u_n - (u_n.m) m (a convex vertex),
 //   rho_g from p = c0^2 (rho - rho0),  m_g = rho_g dx^2,
-// where the normal velocity at the node is carried linearly from zero at the feature
-// (each neighbour's u_j.n scaled by d_node/d_j, d the distance to the edge's line or to the
-// vertex): with the plain average the mirrored ghosts approach the water faster than its
-// image and feed a vortex along the faces of a lip in the flow under its tip
-// (SphStructure.FlowAroundALipsTipComesToRest),
+// where m is the direction from the vertex to the node, and the normal velocity at the node
+// is carried linearly from zero at the feature (each neighbour's u_j.n scaled by
+// d_node/d_j, d the distance to the edge's line or to the vertex). Both rules keep the flow
+// under a lip's tip from feeding vortices: with the plain average the mirrored ghosts
+// approach the water faster than its image (a vortex along the lip's faces), and mirroring
+// the component along m at a vertex, which has no normal of its own, makes the corner's
+// ghosts draw water in and jet it out below the tip
+// (SphStructure.FlowAroundALipsTipComesToRest; docs/validation/sph_chamber.md),
 // with the node's values the Shepard average of the water on f's side of it (the half
 // plane of the edge; the wedge of the vertex) and p_g = 0 where that water's fraction is
 // below 0.3 (a splash, or above the surface). A water particle of region f interacts
