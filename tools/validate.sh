@@ -48,6 +48,9 @@ run_case sph_standing_wave_dx02_paper cases/verification/sph_standing_wave.yaml 
 run_case open_still cases/verification/open_still_water.yaml
 run_case open_current cases/verification/open_uniform_current.yaml
 run_case c11_dx02 cases/paper/regular_case11_sph.yaml --set sph.dx=0.02 --set sph.kernel=wendland_c2 --set time.end=26 --set output.fields_every=2
+# the case at its own resolution and kernel (dx = 0.01, Gaussian; about 3 h on two
+# threads), only when named: CASES="c11_dx01" make validate
+if [[ " $CASES " == *" c11_dx01 "* ]]; then run_case c11_dx01 cases/paper/regular_case11_sph.yaml; fi
 run_case open_dx02 cases/paper/regular_sph_open.yaml --set time.end=26
 # which kernel carries the wave: the short open flume with each (about 25 and 50 min)
 run_case short_wendland cases/verification/open_regular_short.yaml --set sph.kernel=wendland_c2
@@ -124,6 +127,10 @@ fi
 if have open_still; then $PY tools/open_metrics.py "$OUT/open_still" --depth 0.5 --dx 0.025; fi
 if have open_current; then
   $PY tools/open_metrics.py "$OUT/open_current" --depth 0.5 --dx 0.025 --current 0.1
+fi
+if have c11_dx01; then
+  $PY tools/wavemetrics.py "$OUT/c11_dx01" --gauge g_1L --period 2.0 --window 6 13
+  $PY tools/wavemetrics.py "$OUT/c11_dx01" --gauge g25 --period 2.0 --window 18 30
 fi
 if have c11_dx02; then
   for g in g_1L g25; do $PY tools/wavemetrics.py "$OUT/c11_dx02" --gauge $g --period 2.0 --window 18 26; done

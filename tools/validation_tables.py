@@ -45,6 +45,7 @@ RUNS = [
     ("regular_sph15_30", 6, "coupled, SPH only 15-30 m, dx 0.02"),
     ("regular_coupled_dx0.005", 7, "coupled, dx 0.005"),
     ("case10", 10, "FNPF only"),
+    ("c11_dx01", 11, "SPH only (dx 0.01, Gaussian)"),
     ("c11_dx02", 11, "SPH only (dx 0.02)"),
     ("open_dx02", 11, "SPH only, theory far field (dx 0.02)"),
 ]
