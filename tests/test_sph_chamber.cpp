@@ -72,15 +72,17 @@ TEST(SphChamber, CompressibleAirLagsTheFluxAsTheLinearisedAdiabaticChamber) {
     double t = 0.0;
     const double dt = 1e-4;
     ch.start([&](double) { return A * std::sin(w * t); }, t);
-    double pc = 0.0, ps = 0.0, qc = 0.0, qs = 0.0, e_pto = 0.0;
+    double pc = 0.0, ps = 0.0, qc = 0.0, qs = 0.0, wc = 0.0, ws = 0.0, e_pto = 0.0;
     int n = 0;
     while (t < 12.0 - 1e-12) {
       t += dt;
-      ch.update([&](double) { return A * std::sin(w * t); }, t, dt);
+      ch.update([&](double) { return A * std::sin(w * t); }, [&](double) { return A * w * std::cos(w * t); },
+                t, dt);
       if (t <= 6.0) continue;  // past the transient (tau = 0.14 s: w tau = 0.59)
       const auto& s = ch.states()[0];
       pc += s.pressure * std::cos(w * t), ps += s.pressure * std::sin(w * t);
       qc += s.flux * std::cos(w * t), qs += s.flux * std::sin(w * t);
+      wc += s.flux_w * std::cos(w * t), ws += s.flux_w * std::sin(w * t);
       e_pto += s.power() * dt;
       ++n;
     }
@@ -88,6 +90,8 @@ TEST(SphChamber, CompressibleAirLagsTheFluxAsTheLinearisedAdiabaticChamber) {
     const double p_amp = 2.0 * std::hypot(pc, ps) / n, q_meas = 2.0 * std::hypot(qc, qs) / n;
     const double lag = std::atan2(ps, pc) - std::atan2(qs, qc);  // p behind q
     EXPECT_NEAR(q_meas, q_amp, 1e-3 * q_amp);
+    // the flux read from the surface's vertical velocity, b w: the same
+    EXPECT_NEAR(2.0 * std::hypot(wc, ws) / n, q_amp, 1e-3 * q_amp);
     if (compressible) {
       EXPECT_NEAR(p_amp, K * q_amp / std::hypot(1.0, w * tau), 2e-3 * K * q_amp);
       EXPECT_NEAR(lag, std::atan(w * tau), 0.05 * std::atan(w * tau));
@@ -113,7 +117,8 @@ TEST(SphChamber, CompressibleOrificeSettlesAtItsSteadyLaw) {
   const double dt = 1e-4;
   auto level = [&](double) { return q / b * t; };  // rising at q / b
   ch.start(level, t);
-  while (t < 0.5) t += dt, ch.update(level, t, dt);
+  auto rise = [&](double) { return q / b; };
+  while (t < 0.5) t += dt, ch.update(level, rise, t, dt);
   const double cde = 0.6 * 0.007, law = 1.225 / (2.0 * cde * cde) * q * q / (b * b);
   EXPECT_NEAR(ch.states()[0].pressure, law, 2e-3 * law);
   EXPECT_NEAR(ch.states()[0].pto_flux, q, 2e-3 * q);

@@ -295,11 +295,12 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
   if (flume && flume->chambers()) {
     std::string h = "t";
     for (const auto& k : flume->chambers()->configs())
-      h += "," + k.name + ".level," + k.name + ".flux," + k.name + ".pressure," + k.name + ".power";
+      h += "," + k.name + ".level," + k.name + ".flux," + k.name + ".pressure," + k.name + ".power," + k.name +
+           ".flux_w";
     out.add(std::make_unique<CsvRecorder>(dir, "chamber.csv", h + "\n", [this](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
       for (const auto& s : flume->chambers()->states())
-        o << fmt::format(",{:.8e},{:.8e},{:.8e},{:.8e}", s.level, s.flux, s.pressure, s.power());
+        o << fmt::format(",{:.8e},{:.8e},{:.8e},{:.8e},{:.8e}", s.level, s.flux, s.pressure, s.power(), s.flux_w);
       o << "\n";
     }, resume));
   }

@@ -150,17 +150,18 @@ double Chambers::compress(std::size_t k, double q, double t, double dt) const {
   return 0.5 * (lo + hi);
 }
 
-void Chambers::start(const std::function<double(double)>& eta, double t) {
+void Chambers::start(const Reading& eta, double t) {
   for (std::size_t k = 0; k < cfg_.size(); ++k) {
     read_surface(k, eta);
     state_[k].level = level(k, eta);
     state_[k].flux = 0.0;
     state_[k].pressure = cfg_[k].compressible ? 0.0 : pto_pressure(k, t);
     state_[k].pto_flux = 0.0;
+    state_[k].flux_w = 0.0;
   }
 }
 
-void Chambers::update(const std::function<double(double)>& eta, double t, double dt) {
+void Chambers::update(const Reading& eta, const Reading& w_surface, double t, double dt) {
   for (std::size_t k = 0; k < cfg_.size(); ++k) {
     auto& s = state_[k];
     const auto& c = cfg_[k];
@@ -170,6 +171,8 @@ void Chambers::update(const std::function<double(double)>& eta, double t, double
       const double q = (c.x_max - c.x_min) * (now - s.level) / dt;
       const double w = c.filter_time > 0.0 ? 1.0 - std::exp(-dt / c.filter_time) : 1.0;
       s.flux += w * (q - s.flux);
+      const double q_w = (c.x_max - c.x_min) * level(k, w_surface);
+      if (std::isfinite(q_w)) s.flux_w += w * (q_w - s.flux_w);
     }
     s.level = now;
     if (c.compressible) {
@@ -185,7 +188,7 @@ void Chambers::update(const std::function<double(double)>& eta, double t, double
 void Chambers::serialize(Archive& a) {
   a.section("sph.chambers");
   a.expect(static_cast<std::uint64_t>(state_.size()), "the chambers");
-  for (auto& s : state_) a(s.level), a(s.flux), a(s.pressure), a(s.pto_flux);
+  for (auto& s : state_) a(s.level), a(s.flux), a(s.pressure), a(s.pto_flux), a(s.flux_w);
   for (auto& e : surface_) a(e);
 }
 

@@ -22,7 +22,10 @@
 //            linear    K q
 //            quadratic rho_air / (2 C_d^2 eps^2) |q| q / b^2 (the orifice; docs/theory.md)
 //            open      0
-//   power  p_c q_pto, q_pto the volume flux through the PTO (q with incompressible air).
+//   power  p_c q_pto, q_pto the volume flux through the PTO (q with incompressible air);
+//   flux_w b times the mean vertical velocity of the surface (Flume::surface_feedback's
+//          w~ at the same points, low-passed alike): the same flux read from the surface
+//          particles' motion, a check on q (docs/validation/sph_chamber.md).
 // Compressible air (linear and quadratic PTOs; docs/theory.md): the chamber's air, of
 // volume V = b (ceiling - eta_c) per metre width, compresses adiabatically,
 //   dp_c/dt = gamma (p_atm + p_c) / V (q - q_pto(p_c)),
@@ -57,6 +60,7 @@ struct ChamberConfig {
 struct ChamberState {
   double level = 0.0, flux = 0.0, pressure = 0.0;
   double pto_flux = 0.0;  // through the PTO (the flux, with incompressible air)
+  double flux_w = 0.0;    // from the surface's vertical velocity (a check on flux)
   double power() const { return pressure * pto_flux; }
 };
 
@@ -69,13 +73,15 @@ class Chambers {
   // The air's load per particle as an acceleration (above; 0 outside the chambers).
   void assign(const Particles& P, std::vector<double>& a_x, std::vector<double>& a_z) const;
   // After a step of dt ending at t: level, flux, the surface and the pressure for the next
-  // step. eta(x): the SPH surface (NaN where dry). start(): the first reading, at t.
-  void update(const std::function<double(double)>& eta, double t, double dt);
-  void start(const std::function<double(double)>& eta, double t);
+  // step. eta(x): the SPH surface (NaN where dry); w(x): its vertical velocity (NaN where
+  // dry). start(): the first reading, at t.
+  using Reading = std::function<double(double)>;
+  void update(const Reading& eta, const Reading& w, double t, double dt);
+  void start(const Reading& eta, double t);
   void serialize(Archive& a);
 
  private:
-  double level(std::size_t k, const std::function<double(double)>& eta) const;
+  double level(std::size_t k, const std::function<double(double)>& eta) const;  // (also of w)
   void read_surface(std::size_t k, const std::function<double(double)>& eta);
   double marginal(double d) const;  // Wbar(|d|), from the table
   double pto_pressure(std::size_t k, double t) const;

@@ -153,7 +153,17 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
 
 double Flume::step(double t_stop) {
   const double dt = solver_->step(t_stop);
-  if (chambers_) chambers_->update([this](double x) { return eta_at(x); }, time(), dt);
+  if (chambers_)
+    chambers_->update([this](double x) { return eta_at(x); },
+                      [this](double x) {
+                        double u, w;
+                        const double eta = eta_at(x);
+                        return std::isfinite(eta) && surface_velocity(solver_->particles(), solver_->cells(),
+                                                                      solver_->kernel(), x, eta, u, w)
+                                   ? w
+                                   : std::nan("");
+                      },
+                      time(), dt);
   return dt;
 }
 
