@@ -13,6 +13,7 @@ them:
     shift recovered within 5 ms and nRMS ~ 0
   * plot_gauges.py writes a figure, and fails cleanly on missing/empty data
   * an irregular sea 4 % too high and 0.1 s late: Hs ratio 1.04, r_max = 1 at lag 0.1 s
+  * incident and reflected waves and a PTO's power: the capture-width ratio (owc_capture.py)
   * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
     hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
 Exits 1 when any check fails.
@@ -515,6 +516,42 @@ def test_sph_chamber(work):
               100.0 * (0.019 / (200.0 / 9810.0) - 1.0), 0.01)
 
 
+def test_owc_capture(work):
+    """owc_capture.py: an incident wave a_I = 0.01 m and a reflected one of 0.3 a_I at
+    four gauges (kh = 1.2, h = 0.5 m), the PTO's power a known 0.6 of the incident energy
+    flux with a ripple at twice the frequency: eta = 0.6, 1 - Kr^2 = 0.91."""
+    import wavemetrics
+    run = os.path.join(work, "owc")
+    depth, period = 0.5, 1.4
+    k = wavemetrics.dispersion_wavenumber(period, depth)
+    omega = 2.0 * math.pi / period
+    t = np.arange(0.0, 16.0, 0.01)
+    xs = [1.5, 1.8, 2.1, 2.4]
+    a_i, kr = 0.01, 0.3
+    cols = {"r%d" % (n + 1): a_i * np.cos(omega * t - k * x) + kr * a_i * np.cos(omega * t + k * x + 0.7)
+            for n, x in enumerate(xs)}
+    write_run(run, t, cols, summary={"waves": {"period": period, "depth": depth},
+                                     "gauges": [{"name": "r%d" % (n + 1), "x": x} for n, x in enumerate(xs)]})
+    cg = 0.5 * (omega / k) * (1.0 + 2.0 * k * depth / math.sinh(2.0 * k * depth))
+    power = 0.6 * 0.5 * 1000.0 * 9.81 * a_i ** 2 * cg * (1.0 + np.cos(2.0 * omega * t))
+    np.savetxt(os.path.join(run, "chamber.csv"),
+               np.column_stack([t, 0 * t, 0 * t, 0 * t, power, 0 * t]), delimiter=",", fmt="%.9g",
+               header="t,owc.level,owc.flux,owc.pressure,owc.power,owc.flux_w", comments="")
+    out_csv = os.path.join(work, "owc_capture.csv")
+    rc, out, err = run_tool("owc_capture.py", run, "--out", out_csv, "--window", 4.0, 16.0)
+    check_true("owc_capture.py runs", rc == 0 and os.path.exists(out_csv), out + err)
+    if rc == 0:
+        row = np.genfromtxt(out_csv, delimiter=",", names=True)
+        check("owc_capture.py: kA", float(row["kA"]), k * a_i, 1e-4)
+        check("owc_capture.py: Kr", float(row["kr"]), kr, 1e-3)
+        check("owc_capture.py: eta", float(row["eta"]), 0.6, 3e-3)
+        check("owc_capture.py: 1 - Kr^2", float(row["absorbed"]), 1.0 - kr * kr, 1e-3)
+        check_true("owc_capture.py: theory at the run's kh", 0.0 < float(row["eta_theory"]) <= 1.0,
+                   "%.4f" % float(row["eta_theory"]))
+    rc, out, err = run_tool("owc_capture.py", os.path.join(work, "no_such_run"))
+    check_true("owc_capture.py: a missing run exits 2", rc == 2, err.strip())
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--keep", help="write the fake runs here and keep them")
@@ -532,6 +569,7 @@ def main():
         test_sph_hydrostatic(work)
         test_sph_structure(work)
         test_sph_chamber(work)
+        test_owc_capture(work)
         test_validation_tables(work, stokes_dir)
         test_stokes3_lead()
     if FAILURES:
