@@ -712,7 +712,8 @@ TEST(CaseReader, PhysicsHashIgnoresKeyOrderEndTimeAndCheckpointKeysOnly) {
   EXPECT_NE(h(a), h(a, {{"output.gauges_every", "0.02"}}));  // the steps land on output times
 }
 
-// Compressible chamber air: read with a linear or quadratic PTO, refused (at the key)
+// Compressible chamber air (and the level's samples and the flux's filter): read with a
+// linear or quadratic PTO, refused (at the key)
 // where the PTO fixes the pressure or K = 0 leaves the chamber open.
 TEST(CaseReaderInvalid, CompressibleAirNeedsAPtoThatPassesAir) {
   auto chamber_case = [](const std::string& pto) {
@@ -726,11 +727,13 @@ structures:
   - {name: lip, polygon: [[0.96, -0.25], [1.02, -0.25], [1.02, 0.2], [0.96, 0.2]]}
 chambers:
   - {name: owc, x_min: 1.02, x_max: 1.5, ceiling: 0.2, pto: )") + pto +
-           ", air: {compressible: true, p_atm: 101325, gamma: 1.4}}\n";
+           ", samples: 9, filter_time: 0.02, air: {compressible: true, p_atm: 101325, gamma: 1.4}}\n";
   };
   const Case ok = read_case_text(chamber_case("{type: quadratic, opening_ratio: 0.007}"), "owc.yaml");
   ASSERT_EQ(ok.chambers.size(), 1u);
   EXPECT_TRUE(ok.chambers[0].compressible);
+  EXPECT_EQ(ok.chambers[0].samples, 9);
+  EXPECT_DOUBLE_EQ(ok.chambers[0].filter_time, 0.02);
   EXPECT_NO_THROW(read_case_text(chamber_case("{type: linear, coefficient: 3000}"), "owc.yaml"));
   for (const char* bad : {"{type: constant, pressure: 200}", "{type: open}", "{type: linear, coefficient: 0}"}) {
     const auto ds = problems_of_text(chamber_case(bad));

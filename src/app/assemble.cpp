@@ -258,6 +258,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
     k.pressure = ch.pressure, k.ramp_time = ch.ramp_time, k.coefficient = ch.coefficient;
     k.opening_ratio = ch.opening_ratio, k.discharge_coefficient = ch.discharge_coefficient;
     k.compressible = ch.compressible, k.p_atm = ch.p_atm, k.gamma = ch.gamma;
+    k.samples = ch.samples, k.filter_time = ch.filter_time;
     f.chambers.push_back(k);
   }
   return f;

@@ -153,6 +153,8 @@ struct Chamber {
   double opening_ratio = 0.0, discharge_coefficient = 0.6;  // quadratic
   bool compressible = false;
   double p_atm = 101325.0, gamma = 1.4;
+  int samples = 5;            // surface readings across the chamber for its level
+  double filter_time = 0.05;  // the flux's low-pass [s]
 };
 
 // A fixed solid body in the SPH domain: a closed polygon, counter-clockwise.

@@ -289,6 +289,8 @@ void read_points(MapReader& r, Case& c) {
     m.number("x_min", ch.x_min, {}, true);
     m.number("x_max", ch.x_max, {}, true);
     m.number("ceiling", ch.ceiling, {}, true);
+    m.integer("samples", ch.samples, Bounds::in(1, 1000));
+    m.number("filter_time", ch.filter_time, Bounds::ge(0));
     if (auto p = m.map("pto", true)) {
       p->choice("type", ch.pto, {"constant", "linear", "quadratic", "open"}, true, "power take-off");
       p->number("pressure", ch.pressure, {}, ch.pto == "constant");
