@@ -5,10 +5,8 @@
 # K_opt at its peak, kh = 1.276). A linear piston wave of kA = 0.03 at kh = 1.276
 # (T = 1.358 s, H = 0.0235 m); other kh with --set waves.period=T (and the height for kA).
 # The capture-width ratio is the mean of chamber.csv's power over the incident energy
-# flux rho g A^2 c_g / 2, over the waves that reach the OWC before its reflection returns
-# from the paddle (about 2 x 5 m / c_g after their arrival); the gauges at 1.5-2.4 m
-# separate incident and reflected waves (tools/wavemetrics.py --reflection).
-# Not yet validated (docs/validation/owc_linear.md).
+# flux rho g A^2 c_g / 2, with A from the gauges at 1.5-2.4 m, which separate incident and
+# reflected waves: tools/owc_capture.py RUN --window 10 16 (docs/validation/owc_linear.md).
 name: owc_linear
 water_depth: 0.5
 tank: {x_min: 0.0, x_max: 5.53}
