@@ -157,3 +157,39 @@ chambers:
   EXPECT_GT(e[0], 0.0);
   EXPECT_LT(e[1], 0.5 * e[0]) << "kinetic energy near the lip " << e[0] << " J/m at 2 s, " << e[1] << " J/m at 6 s";
 }
+
+// The lip of a chamber held at 200 Pa carries the air's push on its dry inner face, from
+// the chamber's level to its ceiling, as well as the water's: at rest the water's loads on
+// the two faces cancel below the chamber's level and the outside water pushes on the band
+// between the levels, so
+//   fx = rho g (eta_out - eta_in)^2 / 2 - P (ceiling - eta_in),
+// within 15 % at dx = 0.02 (measured -10.5 %; -5 % at dx = 0.01: first order in dx, the
+// water's pressure rising to P across a layer one support thick, here 0.08 m of the
+// 0.21 m that the air loads).
+TEST(SphStructure, ChambersAirPushesOnTheLipsDryFace) {
+  const io::Case c = io::read_case_text(R"(
+name: lip
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 1.0}
+time: {end: 5.0}
+sph: {x_min: 0.0, x_max: 1.0, dx: 0.02}
+structures:
+  - {name: lip, polygon: [[0.46, -0.25], [0.52, -0.25], [0.52, 0.2], [0.46, 0.2]]}
+chambers:
+  - {name: owc, x_min: 0.52, x_max: 1.0, ceiling: 0.2, pto: {type: constant, pressure: 200, ramp_time: 1.0}}
+)",
+                                        "lip.yaml");
+  sph::Flume flume(flume_config(c));
+  double fx = 0.0, expected = 0.0;
+  int n = 0;
+  while (flume.time() < 5.0 - 1e-9) {
+    flume.step(5.0);
+    if (flume.time() < 3.0) continue;
+    const double eta_in = flume.chambers()->states()[0].level, eta_out = flume.eta_at(0.2);
+    fx += flume.structure_forces()[0].fx;
+    expected += 0.5 * 1000.0 * 9.81 * (eta_out - eta_in) * (eta_out - eta_in) - 200.0 * (0.2 - eta_in);
+    ++n;
+  }
+  fx /= n, expected /= n;
+  EXPECT_NEAR(fx, expected, 0.15 * std::abs(expected)) << "fx " << fx << " N/m, expected " << expected;
+}

@@ -35,6 +35,46 @@ Chambers::Chambers(std::vector<ChamberConfig> chambers, const Kernel& K)
     }
     marginal_[j] = sum * 2.0 * half / ns;
   }
+  // G(d) = 1/2 + int_0^d Wbar / (2 int_0^support Wbar), d >= 0 (G(-d) = 1 - G(d))
+  step_.assign(nd + 2, 0.0);
+  for (int j = 1; j <= nd; ++j) step_[j] = step_[j - 1] + 0.5 * (marginal_[j - 1] + marginal_[j]) * marginal_step_;
+  const double total = step_[nd];
+  for (int j = 0; j <= nd; ++j) step_[j] = 0.5 + 0.5 * step_[j] / total;
+  step_[nd + 1] = 1.0;
+}
+
+double Chambers::smoothed_step(double d) const {
+  const double r = std::abs(d) / marginal_step_;
+  const std::size_t j = static_cast<std::size_t>(r);
+  const double g = j + 1 >= step_.size() ? 1.0
+                                         : step_[j] + (r - static_cast<double>(j)) * (step_[j + 1] - step_[j]);
+  return d >= 0.0 ? g : 1.0 - g;
+}
+
+double Chambers::surface_at(std::size_t k, double x, double& slope) const {
+  const auto& c = cfg_[k];
+  const std::vector<double>& eta = surface_[k];
+  const std::size_t parts = eta.size();
+  slope = 0.0;
+  if (parts == 0) return std::nan("");
+  if (parts == 1) return eta[0];
+  // linear between the parts' midpoints, the end parts' slope beyond them
+  const double width = (c.x_max - c.x_min) / static_cast<double>(parts);
+  const double r = std::clamp((x - c.x_min) / width - 0.5, 0.0, static_cast<double>(parts - 1));
+  const std::size_t q = std::min(static_cast<std::size_t>(r), parts - 2);
+  slope = (eta[q + 1] - eta[q]) / width;
+  return eta[q] + (r - static_cast<double>(q)) * (eta[q + 1] - eta[q]);
+}
+
+double Chambers::air_pressure(double x, double z) const {
+  for (std::size_t k = 0; k < cfg_.size(); ++k) {
+    const auto& c = cfg_[k];
+    if (!(x > c.x_min && x < c.x_max && z < c.ceiling) || state_[k].pressure == 0.0) continue;
+    double slope;
+    const double eta = surface_at(k, x, slope);
+    return std::isfinite(eta) ? state_[k].pressure * (1.0 - smoothed_step(eta - z)) : 0.0;
+  }
+  return 0.0;
 }
 
 double Chambers::marginal(double d) const {
@@ -52,23 +92,13 @@ void Chambers::assign(const Particles& P, std::vector<double>& a_x, std::vector<
   for (std::size_t k = 0; k < cfg_.size(); ++k) {
     const auto& c = cfg_[k];
     const double pc = state_[k].pressure;
-    const std::vector<double>& eta = surface_[k];
-    if (pc == 0.0 || eta.empty()) continue;
-    const std::size_t parts = eta.size();
-    const double b = c.x_max - c.x_min, width = b / static_cast<double>(parts);
-    // eta and its slope at x: linear between the midpoints, the end parts' slope beyond them
-    auto surface = [&](double x, double& slope) {
-      if (parts == 1) return slope = 0.0, eta[0];
-      const double r = std::clamp((x - c.x_min) / width - 0.5, 0.0, static_cast<double>(parts - 1));
-      const std::size_t q = std::min(static_cast<std::size_t>(r), parts - 2);
-      slope = (eta[q + 1] - eta[q]) / width;
-      return eta[q] + (r - static_cast<double>(q)) * (eta[q + 1] - eta[q]);
-    };
+    if (pc == 0.0 || surface_[k].empty()) continue;
+    const double b = c.x_max - c.x_min;
     double sum = 0.0;  // sum_i V_i Wbar_i over the chamber's water
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_water(P.kind[i]) || !(P.x[i] > c.x_min && P.x[i] < c.x_max && P.z[i] < c.ceiling)) continue;
       double slope;
-      const double e = surface(P.x[i], slope);
+      const double e = surface_at(k, P.x[i], slope);
       if (!std::isfinite(e) || !std::isfinite(slope)) continue;
       const double wbar = marginal(e - P.z[i]);
       if (wbar == 0.0) continue;

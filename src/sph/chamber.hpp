@@ -72,6 +72,11 @@ class Chambers {
   const std::vector<ChamberState>& states() const { return state_; }
   // The air's load per particle as an acceleration (above; 0 outside the chambers).
   void assign(const Particles& P, std::vector<double>& a_x, std::vector<double>& a_z) const;
+  // The air's pressure at (x, z) as the load spreads it: p_c (1 - G(eta(x) - z)) in a
+  // chamber below its ceiling, G the kernel's smoothed step (G' = Wbar, G(0) = 1/2), else 0.
+  // On a wall it adds to the water's pressure, which rises from 0 to p_c across the layer:
+  // the two together are p_c plus the hydrostatic pressure (the load on a chamber's walls).
+  double air_pressure(double x, double z) const;
   // After a step of dt ending at t: level, flux, the surface and the pressure for the next
   // step. eta(x): the SPH surface (NaN where dry); w(x): its vertical velocity (NaN where
   // dry). start(): the first reading, at t.
@@ -84,6 +89,8 @@ class Chambers {
   double level(std::size_t k, const std::function<double(double)>& eta) const;  // (also of w)
   void read_surface(std::size_t k, const std::function<double(double)>& eta);
   double marginal(double d) const;  // Wbar(|d|), from the table
+  double smoothed_step(double d) const;  // G(d), from the table
+  double surface_at(std::size_t k, double x, double& slope) const;  // eta and eta' at x
   double pto_pressure(std::size_t k, double t) const;
   double pto_flux(std::size_t k, double p) const;           // q_pto(p), compressible air
   double compress(std::size_t k, double q, double t, double dt) const;  // p_c at t, after dt
@@ -91,6 +98,7 @@ class Chambers {
   std::vector<ChamberState> state_;
   std::vector<std::vector<double>> surface_;  // per chamber: eta at its parts' midpoints
   std::vector<double> marginal_;              // Wbar at d = j * marginal_step_
+  std::vector<double> step_;                  // G at d = j * marginal_step_
   double marginal_step_ = 0.0;
   double h_ = 0.0;
 };

@@ -169,8 +169,18 @@ double Flume::step(double t_stop) {
 
 std::vector<BodyForce> Flume::structure_forces() const {
   if (!structures_) return {};
-  return structures_->forces(solver_->particles(), solver_->cells(), solver_->kernel(),
-                             solver_->rhs_params());
+  std::vector<BodyForce> F = structures_->forces(solver_->particles(), solver_->cells(), solver_->kernel(),
+                                                 solver_->rhs_params());
+  // the chambers' air on the bodies' faces (chamber.hpp, air_pressure)
+  if (chambers_) {
+    const Chambers* ch = chambers_.get();
+    for (std::size_t b = 0; b < F.size(); ++b) {
+      const BodyForce air =
+          structures_->pressure_load(static_cast<int>(b), [ch](double x, double z) { return ch->air_pressure(x, z); });
+      F[b].fx += air.fx, F[b].fz += air.fz, F[b].my += air.my;
+    }
+  }
+  return F;
 }
 
 Flume::SettleReport Flume::settle(double duration, double tau,

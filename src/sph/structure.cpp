@@ -275,6 +275,27 @@ std::size_t Structures::reflect_penetrating(Particles& P) const {
   return count;
 }
 
+BodyForce Structures::pressure_load(int b, const std::function<double(double, double)>& p) const {
+  BodyForce F;
+  const double eps = 1e-6 * s_.dx;
+  for (int k = body_features_[b].first; k < body_features_[b].second; ++k) {
+    const Feature& f = features_[k];
+    if (f.vertex) continue;
+    const double ex = f.bx - f.ax, ez = f.bz - f.az, length = std::hypot(ex, ez);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / (0.25 * s_.dx))));
+    for (int q = 0; q < pieces; ++q) {  // the midpoint rule
+      const double s = (q + 0.5) / pieces, xm = f.ax + s * ex, zm = f.az + s * ez;
+      const double pm = p(xm + eps * f.nx, zm + eps * f.nz);
+      if (pm == 0.0) continue;
+      const double ds = length / pieces, fx = -pm * f.nx * ds, fz = -pm * f.nz * ds;  // on the body
+      F.fx += fx;
+      F.fz += fz;
+      F.my += (zm - centroid_[b][1]) * fx - (xm - centroid_[b][0]) * fz;
+    }
+  }
+  return F;
+}
+
 std::vector<BodyForce> Structures::forces(const Particles& P, const CellList& cells, const Kernel& K,
                                           const RhsParams& prm) const {
   std::vector<BodyForce> out(bodies_.size());

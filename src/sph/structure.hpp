@@ -29,9 +29,11 @@
 //
 // The force per metre width on a body is the reaction to what its ghosts exert on the
 // water, the pressure and viscous pair terms of the momentum equation (rhs.hpp):
-//   F = -sum_i sum_{g of the body, region of i} m_i a_ig,   M_y about the centroid.
+//   F = -sum_i sum_{g of the body, region of i} m_i a_ig,   M_y about the centroid;
+// a chamber's air adds its pressure on the body's faces (pressure_load; Flume::structure_forces).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,6 +89,10 @@ class Structures {
   std::vector<BodyForce> forces(const Particles& P, const CellList& cells, const Kernel& K,
                                 const RhsParams& prm) const;
   std::size_t ghost_count() const { return node_x_.size(); }
+  // The load -p n ds of a pressure field p(x, z) on body b's boundary, p taken just
+  // outside it (a chamber's air on its walls), in pieces no longer than dx / 4, and its
+  // moment about the body's centroid.
+  BodyForce pressure_load(int b, const std::function<double(double, double)>& p) const;
 
  private:
   struct Feature {
