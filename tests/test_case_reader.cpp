@@ -520,6 +520,18 @@ void expect_choice(const std::string& key, std::string hywave::io::CouplingSetti
   EXPECT_NE(with_key(ds, key), nullptr) << dump(ds);
 }
 
+// a true | false key of coupling: its default, the other value, and a bad one refused
+void expect_flag(const std::string& key, bool hywave::io::CouplingSettings::*field, bool dflt,
+                 const std::string& bad) {
+  Case c = read_case_text(kFullCase, "full.yaml");
+  EXPECT_EQ(c.coupling.*field, dflt);
+  c = read_case_text(kFullCase, "full.yaml", {{key, dflt ? "false" : "true"}});
+  EXPECT_EQ(c.coupling.*field, !dflt);
+  const auto ds = problems_of_text(kFullCase, {{key, bad}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(with_key(ds, key), nullptr) << dump(ds);
+}
+
 }  // namespace
 
 TEST(CaseReader, OpenFitIsTheQuadraticMlsUnlessChosen) {
@@ -531,13 +543,11 @@ TEST(CaseReader, OpenInflowIsByRowsUnlessChosen) {
 }
 
 TEST(CaseReader, RelaxWIsOffUnlessChosen) {
-  Case c = read_case_text(kFullCase, "full.yaml");
-  EXPECT_FALSE(c.coupling.relax_w);
-  c = read_case_text(kFullCase, "full.yaml", {{"coupling.relax_w", "true"}});
-  EXPECT_TRUE(c.coupling.relax_w);
-  const auto ds = problems_of_text(kFullCase, {{"coupling.relax_w", "yes please"}});
-  ASSERT_EQ(ds.size(), 1u) << dump(ds);
-  EXPECT_NE(with_key(ds, "coupling.relax_w"), nullptr) << dump(ds);
+  expect_flag("coupling.relax_w", &hywave::io::CouplingSettings::relax_w, false, "yes please");
+}
+
+TEST(CaseReader, SurfaceParticlesAreOnUnlessSwitchedOff) {
+  expect_flag("coupling.surface_particles", &hywave::io::CouplingSettings::surface_particles, true, "off");
 }
 
 TEST(CaseReaderOverrides, NewKeysAndSections) {
@@ -739,5 +749,29 @@ chambers:
     const auto ds = problems_of_text(chamber_case(bad));
     ASSERT_EQ(ds.size(), 1u) << bad << "\n" << dump(ds);
     EXPECT_EQ(ds[0].key, "chambers[0].air.compressible") << dump(ds);
+  }
+}
+
+// A structure may stand on a flat bed (an edge along it), as an OWC's front wall does; one
+// that dips below the bed, or stands on a slope, or hangs within a support of it, is refused.
+TEST(CaseReaderInvalid, StructuresStandOnAFlatBedOrStayClearOfIt) {
+  auto wall = [](const std::string& polygon, const std::string& bed = "water_depth: 0.5") {
+    return bed + R"(
+name: wall
+tank: {x_min: 0.0, x_max: 2.0}
+time: {end: 1.0}
+sph: {x_min: 0.0, x_max: 2.0, dx: 0.02}
+structures:
+  - {name: wall, polygon: )" + polygon + "}\n";
+  };
+  EXPECT_NO_THROW(read_case_text(wall("[[0.96, -0.5], [1.02, -0.5], [1.02, -0.2], [0.96, -0.2]]"), "w.yaml"));
+  const std::string slope = "bathymetry: {points: [[0.0, -0.5], [1.0, -0.5], [2.0, -0.3]]}";
+  for (const auto& [poly, bed] : std::vector<std::pair<std::string, std::string>>{
+           {"[[0.96, -0.52], [1.02, -0.52], [1.02, -0.2], [0.96, -0.2]]", "water_depth: 0.5"},
+           {"[[0.96, -0.48], [1.02, -0.48], [1.02, -0.2], [0.96, -0.2]]", "water_depth: 0.5"},
+           {"[[0.96, -0.5], [1.02, -0.5], [1.02, -0.2], [0.96, -0.2]]", slope}}) {
+    const auto ds = problems_of_text(wall(poly, bed));
+    ASSERT_EQ(ds.size(), 1u) << poly << "\n" << dump(ds);
+    EXPECT_EQ(ds[0].key, "structures[0].polygon") << dump(ds);
   }
 }

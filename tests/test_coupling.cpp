@@ -341,6 +341,38 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   EXPECT_NEAR(ch.add[0].x, 1.05, 1e-12);
   EXPECT_NEAR(ch.add[0].z, -0.05, 1e-12);  // top left at -0.07, plus dx
   EXPECT_EQ(ch.add[0].kind, Kind::relaxation);
+  // the ledger carries their mass apart (sph_ledger.csv)
+  EXPECT_DOUBLE_EQ(L.surface_mass_out, P.m[high]);
+  EXPECT_DOUBLE_EQ(L.surface_mass_in, ch.add[0].m);
+}
+
+// coupling.surface_particles: false: the zone blends the velocity and leaves the surface be.
+TEST(OpenBoundary, RelaxationWithoutSurfaceParticlesLeavesTheSurfaceFree) {
+  UniformCurrent far(0.2);
+  OpenBoundarySettings s = settings();
+  s.surface_particles = false;
+  OpenEnd end(left_end(), s, flat_bed, far);
+  sph::Particles P = lattice(0.94, 2.5);
+  auto ch = changes_for(P);
+  OpenBoundaryLedger L;
+  end.classify(P, ch, L);
+  std::vector<std::size_t> drop;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (std::abs(P.x[i] - 1.15) < 1e-9 && P.z[i] > -0.02) P.z[i] += 2.5 * kDx;
+    for (double xc : {1.03, 1.05, 1.07})
+      if (std::abs(P.x[i] - xc) < 1e-9 && P.z[i] > -0.055) drop.push_back(i);
+    P.u[i] = 0.05;
+  }
+  P.remove(drop);
+  ch = changes_for(P);
+  end.relax(P, 0.0, 0.0, ch, L);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::relaxation) continue;
+    ASSERT_NEAR(P.u[i], 0.05 + (1.0 - left_end().alpha(P.x[i])) * 0.15, 3e-9);
+  }
+  EXPECT_EQ(L.surface_removed + L.surface_added, 0);
+  EXPECT_TRUE(ch.add.empty());
+  EXPECT_TRUE(ch.remove.empty());
 }
 
 namespace {

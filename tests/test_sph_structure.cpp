@@ -89,6 +89,21 @@ TEST(SphStructure, ThinWallThroughTheSurfaceIsHeldFromBothSides) {
   }
 }
 
+// A wall 3 dx thick standing on the bed, its top 0.2 m under the surface (an OWC's front
+// wall): the bed's ghosts beneath it mirror through its feet's corners into the water beside
+// it (Structures::mirror_out), so the corners hold still water. The water presses on its
+// top only: fz = -p(-0.2 m) times its width, p of the weakly compressible column.
+TEST(SphStructure, WallStandingOnTheBedHoldsStillWater) {
+  const double c0 = 10.0 * std::sqrt(9.81 * 0.5);
+  const Held h = hold({{0.48, -0.5}, {0.54, -0.5}, {0.54, -0.2}, {0.48, -0.2}}, 1.5);
+  const double p_top = c0 * c0 * 1000.0 * (std::exp(9.81 * 0.2 / (c0 * c0)) - 1.0);
+  const double F = p_top * 0.06;  // 117.8 N/m
+  EXPECT_NEAR(h.fz, -F, 0.03 * F);
+  EXPECT_LT(std::abs(h.fx), 0.01 * 0.5 * 1000.0 * 9.81 * 0.25);  // of one side's push
+  EXPECT_EQ(h.inside, 0);
+  EXPECT_LT(h.v_max, 0.02 * std::sqrt(9.81 * 0.5));
+}
+
 namespace {
 
 // A lip wall 3 dx thick hangs into still water; the chamber behind it is pressurised to

@@ -4,9 +4,13 @@ on the body from structures.csv, averaged over the second half of the record, ag
 buoyancy g * (mass of the water it displaces). The displaced water is the weakly
 compressible column's, rho0 exp(g (0 - z) / c0^2) below z = 0 (c0 from summary.json);
 rho0 g A is printed beside it. Also the water particles found inside the body in the last
-field (fields/sph_*.vtu).
+field (fields/sph_*.vtu). With --standing the body stands on the bed
+(cases/verification/sph_standing_wall.yaml): no water presses on its edges along the bed
+(those at its lowest z), so the expected fz is the buoyancy less the column's pressure
+there times their length, p_bed = c0^2 rho0 (exp(g (0 - z_bed) / c0^2) - 1).
 
-usage: sph_structure.py RUN_DIR --polygon "x,z x,z ..." [--name NAME] [--rho0 1000] [--g 9.81]
+usage: sph_structure.py RUN_DIR --polygon "x,z x,z ..." [--name NAME] [--standing]
+                        [--rho0 1000] [--g 9.81]
 """
 import argparse
 import glob
@@ -51,6 +55,7 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--polygon", required=True, help='"x,z x,z ...", counter-clockwise')
     ap.add_argument("--name", default=None, help="the structure (default: the first)")
+    ap.add_argument("--standing", action="store_true", help="the body stands on the bed")
     ap.add_argument("--rho0", type=float, default=1000.0)
     ap.add_argument("--g", type=float, default=9.81)
     a = ap.parse_args()
@@ -67,12 +72,20 @@ def main():
     late = t >= 0.5 * t[-1]
     mass, area = displaced_mass(poly, a.rho0, a.g, c0)
     B = a.g * mass
+    if a.standing:
+        z_bed = min(p[1] for p in poly)
+        foot = sum(abs(poly[(k + 1) % len(poly)][0] - poly[k][0]) for k in range(len(poly))
+                   if poly[k][1] == z_bed and poly[(k + 1) % len(poly)][1] == z_bed)
+        p_bed = c0 ** 2 * a.rho0 * (np.exp(a.g * (0.0 - z_bed) / c0 ** 2) - 1.0)
+        print("%s: stands on the bed (z = %g m) along %.4f m: buoyancy %.3f N/m less p_bed %.1f Pa times it"
+              % (name, z_bed, foot, B, p_bed))
+        B -= p_bed * foot
     fx, fz, my = (series[k][late] for k in ("fx", "fz", "my"))
     print("%s: buoyancy g m = %.3f N/m (rho0 g A = %.3f N/m, A = %.5f m^2)"
           % (name, B, a.rho0 * a.g * area, area))
-    print("%s: over t = %.2f-%.2f s: fz %.3f N/m (%+.3f %% of the buoyancy; std %.3f), "
+    print("%s: over t = %.2f-%.2f s: fz %.3f N/m against %.3f (%+.3f %%; std %.3f), "
           "fx %.4f N/m (%.3f %%), my %.5f N m/m"
-          % (name, t[late][0], t[-1], fz.mean(), 100.0 * (fz.mean() / B - 1.0), fz.std(),
+          % (name, t[late][0], t[-1], fz.mean(), B, 100.0 * (fz.mean() / B - 1.0), fz.std(),
              fx.mean(), 100.0 * abs(fx.mean()) / B, my.mean()))
     files = sorted(glob.glob(os.path.join(a.run, "fields", "sph_*.vtu")))
     if files:

@@ -301,6 +301,7 @@ std::shared_ptr<coupling::OpenBoundaries> attach_open_boundaries(const io::Case&
   s.z_top = flume.z_top();
   s.fit_terms = c.coupling.open_fit == "linear" ? 3 : c.coupling.open_fit == "shepard" ? 1 : 6;
   s.relax_w = c.coupling.relax_w;
+  s.surface_particles = c.coupling.surface_particles;
   // the dual scheme's advection steps blend as the paper scheme's steps would over them
   if (S.config().scheme == sph::Scheme::dual) s.blend_dt = c.cfl * S.config().h() / S.config().c0;
   s.inflow = c.coupling.open_inflow == "segments" ? coupling::OpenBoundarySettings::Inflow::segments

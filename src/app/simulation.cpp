@@ -312,6 +312,19 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       const std::string side = e->geometry().side > 0 ? "left" : "right";
       h += "," + side + "_q_below," + side + "_q_above," + side + "_mass_in";
     }
+    // the SPH's mass and momentum with the open boundaries' ledger: mass = M0_sph +
+    // mass_in - mass_out, residual its relative error (the paper's Fig. 25)
+    out.add(std::make_unique<CsvRecorder>(
+        dir, "sph_ledger.csv",
+        "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual\n",
+        [this, &rs](std::ostream& o, double t) {
+          const auto& L = open->ledger();
+          const double m = flume->fluid_mass();
+          const auto M = flume->momentum();
+          o << fmt::format("{:.6f},{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", t, m, M[0],
+                           M[1], L.mass_in, L.mass_out, L.surface_mass_in, L.surface_mass_out,
+                           (m - (rs.M0_sph + L.mass_in - L.mass_out)) / rs.M0_sph);
+        }, resume));
     out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
       const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);

@@ -64,6 +64,8 @@ void report_sph(nlohmann::json& js, const sph::Flume& flume, const coupling::Ope
                                 {"removed_outside", L.removed_outside},
                                 {"surface_added", L.surface_added},
                                 {"surface_removed", L.surface_removed},
+                                {"surface_mass_in", L.surface_mass_in},
+                                {"surface_mass_out", L.surface_mass_out},
                                 {"mls_fallbacks", L.mls_fallbacks}};
   if (const auto* rc = open->return_current())
     js["sph"]["open_boundary"]["return_current"] = {{"window", rc->window()},

@@ -176,7 +176,7 @@ void OpenBoundaries::serialize(Archive& a) {
   a.expect(static_cast<std::uint64_t>(ends_.size()), "the open ends");
   a(ledger_.mass_in), a(ledger_.mass_out), a(ledger_.injected), a(ledger_.removed_segment);
   a(ledger_.removed_outside), a(ledger_.surface_added), a(ledger_.surface_removed);
-  a(ledger_.mls_fallbacks);
+  a(ledger_.mls_fallbacks), a(ledger_.surface_mass_in), a(ledger_.surface_mass_out);
   a(end_net_), a(timer_);
   for (auto& e : ends_) a(*e);
   bool current = return_current_ != nullptr;

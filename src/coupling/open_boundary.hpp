@@ -75,6 +75,9 @@ struct OpenBoundarySettings {
   enum class Inflow { segments, rows };
   Inflow inflow = Inflow::rows;
   bool relax_w = false;  // (P21) on w as well as u_x (coupling.relax_w)
+  // the free surface brought to the blended level by adding and removing surface
+  // particles (Fig. 4; coupling.surface_particles)
+  bool surface_particles = true;
   // > 0: (P21)'s weight alpha_r belongs to a step of this length [s], and a step of dt
   // blends with alpha_r^(dt / blend_dt), the same relaxation per unit time (the dual
   // scheme's advection step is several acoustic steps long; blend_dt is the paper
@@ -89,6 +92,7 @@ struct OpenBoundaryLedger {
   std::int64_t removed_segment = 0;      // nearest open particle of a segment below -m_ref
   std::int64_t removed_outside = 0;      // left through the outer boundary
   std::int64_t surface_added = 0, surface_removed = 0;  // relaxation zone (Fig. 4)
+  double surface_mass_in = 0.0, surface_mass_out = 0.0;  // their mass, part of mass_in/out
   std::int64_t mls_fallbacks = 0;        // nodes where the chosen MLS fit was refused
 };
 

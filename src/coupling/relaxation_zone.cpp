@@ -30,6 +30,7 @@ void OpenEnd::relax(sph::Particles& P, double t, double dt, Changes& ch,
     P.u[i] = a * P.u[i] + (1.0 - a) * v.u;                  // (P21) on u_x
     if (s_.relax_w) P.w[i] = a * P.w[i] + (1.0 - a) * v.w;  // and on w (coupling.relax_w)
   }
+  if (!s_.surface_particles) return;  // coupling.surface_particles: false
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::relaxation || !claims(P.x[i]) || ch.marked[i]) continue;
     const long c = static_cast<long>(std::floor((P.x[i] - lo) / dx));
@@ -59,6 +60,7 @@ void OpenEnd::relax(sph::Particles& P, double t, double dt, Changes& ch,
     if (eta_s - eta_t > dx) {
       ch.mark(i);  // stands more than dx above the blended surface
       ++L.surface_removed;
+      L.surface_mass_out += P.m[i];
     } else if (eta_tw - eta_w > dx) {
       // more than dx below: a new particle one dx above it, with its state, unless the
       // top particle of a neighbouring column is already within dx/2 of that place
@@ -72,6 +74,7 @@ void OpenEnd::relax(sph::Particles& P, double t, double dt, Changes& ch,
       if (crowded) continue;
       ch.add.push_back({xa, za, P.u[i], P.w[i], P.rho[i], P.m[i], Kind::relaxation});
       ++L.surface_added;
+      L.surface_mass_in += P.m[i];
     }
   }
 }

@@ -131,6 +131,11 @@ struct CouplingSettings {
   // interfaces as smooth as the fluid side (the bar 7 -> 2.6-3.2 x the interior) but takes
   // 2-5 % of H off the wave downstream (docs/validation/open_relax_w.md): off.
   bool relax_w = false;
+  // The relaxation zone's free-surface particle generation and deletion (paper §4.2.2,
+  // Fig. 4): the SPH surface brought to the blended level by adding and removing surface
+  // particles. Off, the zone relaxes the velocity only, and the surface is free (the
+  // paper's Fig. 25 compares the two).
+  bool surface_particles = true;
 };
 
 struct Gauge {

@@ -411,8 +411,9 @@ class Checker {
   }
 
   // Fixed structures (sph/structure.hpp): named, simple counter-clockwise polygons inside
-  // the SPH domain, a kernel support clear of the bed, the end walls and the coupling
-  // regions (the walls' ghosts and the structures' do not share a corner).
+  // the SPH domain, a kernel support clear of the end walls and the coupling regions (the
+  // walls' ghosts and the structures' do not share a corner), and of the bed unless they
+  // stand on a flat stretch of it.
   void structures() {
     if (c_.structures.empty()) return;
     if (!c_.sph.present) {
@@ -452,6 +453,35 @@ class Checker {
         continue;
       }
       if (!sph_ok_ || !clean("sph.dx") || !(s.dx > 0)) continue;
+      // A structure stands on the bed when one of its edges lies on it: the bed must then be
+      // flat beneath it and a support either side, and no point may lie below it (the
+      // bed's ghosts beneath it mirror into the water beside it: Structures::mirror_out).
+      bool standing = false;
+      if (bed_ok) {
+        const double tol = 1e-6;
+        double x_lo = poly[0][0], x_hi = poly[0][0];
+        for (std::size_t k = 0; k < n; ++k) {
+          const auto& a = poly[k];
+          const auto& b = poly[(k + 1) % n];
+          standing |= std::abs(a[1] - c_.bed(a[0])) < tol && std::abs(b[1] - c_.bed(b[0])) < tol;
+          x_lo = std::min(x_lo, a[0]), x_hi = std::max(x_hi, a[0]);
+        }
+        if (standing) {
+          const double zb = c_.bed(x_lo);
+          bool flat = true, above = true;
+          for (double x = x_lo - support; x <= x_hi + support; x += 0.25 * s.dx)
+            flat &= std::abs(c_.bed(x) - zb) < tol;
+          for (const auto& a : poly) above &= a[1] > c_.bed(a[0]) - tol;
+          if (!flat || !above) {
+            rd_.error(p + ".polygon",
+                      fmt::format("structure '{}' stands on the bed: {}", st.name,
+                                  !above ? "no point may lie below the bed"
+                                         : fmt::format("the bed must be flat beneath it and {:.3g} m "
+                                                       "(a kernel support) either side", support)));
+            continue;
+          }
+        }
+      }
       // each edge sampled every dx/4: its clearance from the ends, the bed and the regions
       bool reported = false;
       for (std::size_t k = 0; k < n && !reported; ++k) {
@@ -463,7 +493,7 @@ class Checker {
           std::string why;
           if (x < sph_.lo + support || x > sph_.hi - support)
             why = fmt::format("within {:.3g} m of the SPH domain's end {}", support, show(sph_));
-          else if (bed_ok && z < c_.bed(x) + support)
+          else if (bed_ok && !standing && z < c_.bed(x) + support)
             why = fmt::format("within {:.3g} m of the bed (z = {:.4g} m there)", support, c_.bed(x));
           else if (c_.coupling.present)
             for (const auto& r : c_.coupling.regions)
@@ -473,7 +503,8 @@ class Checker {
           rd_.error(p + ".polygon",
                     fmt::format("structure '{}' reaches ({:.4g}, {:.4g}) m, {}: a structure must "
                                 "stay a kernel support (3h Gaussian, 2h Wendland C2) clear of the "
-                                "bed, the end walls and the coupling regions",
+                                "end walls and the coupling regions, and of the bed unless it "
+                                "stands on it (an edge along the bed)",
                                 st.name, x, z, why));
           reported = true;
         }

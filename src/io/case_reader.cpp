@@ -257,6 +257,7 @@ void read_coupling(MapReader& r, Case& c) {
       value = v == "true";
   };
   flag("relax_w", p.relax_w);
+  flag("surface_particles", p.surface_particles);
   flag("return_current", p.return_current);
   std::optional<double> window;
   if (m->number_or("return_current_window", window, "auto", Bounds::gt(0)) && window)

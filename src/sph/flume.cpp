@@ -100,7 +100,17 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     P.add(q[0], q[1], 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
   ghosts_->create(P);
-  if (structures_) structures_->create(P);
+  if (structures_) {
+    structures_->create(P);
+    // a structure standing on the bed: the bed's ghosts beneath it take their nodes in
+    // the water beside it (Structures::mirror_out)
+    const Structures* st = structures_.get();
+    const GhostBoundary* gb = ghosts_.get();
+    const auto water = [gb](double x, double z) { return gb->signed_distance(x, z) > 0.0; };
+    ghosts_->remap_nodes(P, [st, &water](double x, double z, double& xo, double& zo) {
+      return st->mirror_out(x, z, water, xo, zo);
+    });
+  }
   for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - cfg.rho0);
   const double margin = 2.0 * d + 1.0;
   cfg.x_min = cfg_.x_min - margin;
@@ -238,6 +248,14 @@ double Flume::fluid_mass() const {
   for (std::size_t i = 0; i < P.size(); ++i)
     if (is_water(P.kind[i])) m += P.m[i];
   return m;
+}
+
+std::array<double, 2> Flume::momentum() const {
+  const Particles& P = solver_->particles();
+  std::array<double, 2> M{0.0, 0.0};
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (is_water(P.kind[i])) M[0] += P.m[i] * P.u[i], M[1] += P.m[i] * P.w[i];
+  return M;
 }
 
 Flume::Energy Flume::energy() const {

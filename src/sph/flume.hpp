@@ -85,6 +85,8 @@ class Flume {
   // false where dry
   bool surface_feedback(double x, double& eta, double& u, double& w) const;
   double fluid_mass() const;
+  // the water's momentum per metre width, sum m u and sum m w [kg m/s per m]
+  std::array<double, 2> momentum() const;
   // Energies of the fluid particles per unit width [J/m]: kinetic sum m |u|^2 / 2,
   // potential sum m g z, and compressible (elastic) sum m c0^2 [ln(rho/rho0) + rho0/rho - 1],
   // the work of p = c0^2 (rho - rho0) (Antuono et al. 2015). Without inflow their sum can

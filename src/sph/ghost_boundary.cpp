@@ -132,6 +132,25 @@ void GhostBoundary::create(Particles& P) {
   }
 }
 
+void GhostBoundary::remap_nodes(const Particles& P,
+                                const std::function<bool(double, double, double&, double&)>& remap) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!own(P, i)) continue;
+    const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
+    if (on_left_wall_[g]) continue;  // the piston's ghosts mirror across its moving plane
+    double xn, zn;
+    if (!remap(node_x_[g], node_z_[g], xn, zn)) continue;
+    const double len = std::hypot(xn - P.x[i], zn - P.z[i]);
+    if (!(len > 0.0)) continue;
+    node_x_[g] = xn;
+    node_z_[g] = zn;
+    nx_[g] = (xn - P.x[i]) / len;
+    nz_[g] = (zn - P.z[i]) / len;
+  }
+  nb_build_ = ~std::uint64_t{0};  // the node lists and the frozen stencil are rebuilt
+  frozen_build_ = ~std::uint64_t{0};
+}
+
 void GhostBoundary::update(Particles& P, const CellList& cells, const Kernel& K) {
 #pragma omp parallel
   update_shared(P, cells, K);

@@ -21,6 +21,7 @@
 // and the fluid beside the walls would settle above the hydrostatic pressure, the most in
 // the corners (docs/validation/sph_hydrostatic.md).
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "core/archive.hpp"
@@ -70,6 +71,12 @@ class GhostBoundary {
   // once per advection step, with the fluid's frozen geometry; docs/theory.md). No effect
   // with the MLS interpolation, which stays live.
   void freeze(const Particles& P, const CellList& cells, const Kernel& K);
+  // Moves the nodes that `remap` maps elsewhere (it returns true and the new node), before
+  // the first update: the ghost's normal becomes the direction from it to its new node, and
+  // d_node half that distance, as for a point reflection through a corner. P: the
+  // particles create() appended to. The bed beneath
+  // a structure standing on it (Flume::Flume, Structures::mirror_out).
+  void remap_nodes(const Particles& P, const std::function<bool(double, double, double&, double&)>& remap);
   // Translates the left wall (piston) to x_left + dx_wall, with velocity and acceleration.
   void move_left_wall(Particles& P, double displacement, double velocity, double acceleration);
 

@@ -109,6 +109,33 @@ bool Structures::inside(double x, double z, double margin) const {
   return false;
 }
 
+bool Structures::mirror_out(double x, double z, const std::function<bool(double, double)>& water,
+                            double& xo, double& zo) const {
+  for (int b = 0; b < static_cast<int>(bodies_.size()); ++b) {
+    if (!in_polygon(b, x, z)) continue;
+    // the body's features nearest first; the first whose image lies in the water
+    std::vector<std::pair<double, int>> order;
+    for (int k = body_features_[b].first; k < body_features_[b].second; ++k)
+      order.emplace_back(distance_to(features_[static_cast<std::size_t>(k)], x, z), k);
+    std::sort(order.begin(), order.end());
+    for (const auto& [d, k] : order) {
+      const Feature& f = features_[static_cast<std::size_t>(k)];
+      double xi, zi;
+      if (f.vertex) {
+        xi = 2.0 * f.ax - x, zi = 2.0 * f.az - z;
+      } else {
+        const double depth = (f.ax - x) * f.nx + (f.az - z) * f.nz;  // > 0 inside
+        xi = x + 2.0 * depth * f.nx, zi = z + 2.0 * depth * f.nz;
+      }
+      if (inside(xi, zi) || !water(xi, zi)) continue;
+      xo = xi, zo = zi;
+      return true;
+    }
+    return false;
+  }
+  return false;
+}
+
 bool Structures::on_side(const Feature& f, double xn, double zn, double x, double z) const {
   if (f.vertex) return (x - f.ax) * (xn - f.ax) + (z - f.az) * (zn - f.az) > 0.0;
   return (x - f.ax) * f.nx + (z - f.az) * f.nz > 0.0;

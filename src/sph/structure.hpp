@@ -89,6 +89,14 @@ class Structures {
   std::vector<BodyForce> forces(const Particles& P, const CellList& cells, const Kernel& K,
                                 const RhsParams& prm) const;
   std::size_t ghost_count() const { return node_x_.size(); }
+  // A point inside a body mirrored out across the body's nearest feature (an edge's line;
+  // through a vertex) whose image lies outside every body and where water(x, z) holds, into
+  // (xo, zo); false, and nothing written, outside every body or with no such feature. The
+  // bed's ghosts beneath a body standing on the bed take their nodes from it
+  // (Flume::Flume): a node first mirrored across the bed into the body is mirrored again
+  // into the water beside it, a point reflection through the foot's corner.
+  bool mirror_out(double x, double z, const std::function<bool(double, double)>& water, double& xo,
+                  double& zo) const;
   // The load -p n ds of a pressure field p(x, z) on body b's boundary, p taken just
   // outside it (a chamber's air on its walls), in pieces no longer than dx / 4, and its
   // moment about the body's centroid.
