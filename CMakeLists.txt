@@ -27,6 +27,16 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 QUIET)
+# MPI (OpenMPI from Debian, scripts/install-deps.sh), the distributed engine. The binary runs
+# serially without mpirun either way (core/mpi_session.hpp).
+option(HYWAVE_MPI "build with MPI (libopenmpi-dev)" ON)
+if(HYWAVE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "HYWAVE_MPI is ON but CMake found no MPI: install libopenmpi-dev and "
+                        "openmpi-bin (scripts/install-deps.sh does), or configure with -DHYWAVE_MPI=OFF")
+  endif()
+endif()
 
 # One library per model. The layering is a link rule: the models (waves, fnpf, sph,
 # coupling) do not link io, so none of them can read a case; app/assemble.cpp translates
@@ -38,6 +48,10 @@ function(hywave_library name dir)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 hywave_library(hywave_core core fmt::fmt OpenMP::OpenMP_CXX)
+if(HYWAVE_MPI)
+  target_link_libraries(hywave_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hywave_core PRIVATE HYWAVE_HAVE_MPI=1)
+endif()
 hywave_library(hywave_waves waves hywave_core Eigen3::Eigen)
 hywave_library(hywave_fnpf fnpf hywave_core Eigen3::Eigen)
 hywave_library(hywave_sph sph hywave_core hywave_waves)
@@ -75,6 +89,14 @@ set_tests_properties(Tools.SelfTest PROPERTIES TIMEOUT 300)
 add_test(NAME Tools.OwcLinear COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/owc_linear.py
   --depth 0.5 --draft 0.125 --width 0.5 --check)
 set_tests_properties(Tools.OwcLinear PROPERTIES TIMEOUT 120)
+
+# the binary under an MPI launcher: -np 1 is the serial run, -np 2 refused (one rank per case)
+if(HYWAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME Mpi.LaunchOnOneRankAndRefuseTwo
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/mpi_launch.sh $<TARGET_FILE:hywave> ${MPIEXEC_EXECUTABLE}
+            ${CMAKE_SOURCE_DIR}/cases/verification/sph_hydrostatic.yaml)
+  set_tests_properties(Mpi.LaunchOnOneRankAndRefuseTwo PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+endif()
 
 # one executable per bench/*.cpp: bench_fnpf.cpp -> hywave_bench_fnpf
 file(GLOB HYWAVE_BENCH CONFIGURE_DEPENDS bench/*.cpp)

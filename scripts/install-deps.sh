@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(cmake make g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
       nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev
-      python3-numpy python3-matplotlib)
+      libopenmpi-dev openmpi-bin python3-numpy python3-matplotlib)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

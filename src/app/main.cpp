@@ -14,6 +14,7 @@
 #include "app/simulation.hpp"
 #include "app/stop_signal.hpp"
 #include "core/error.hpp"
+#include "core/mpi_session.hpp"
 #include "io/case.hpp"
 
 namespace {
@@ -64,8 +65,22 @@ static void check_output_directory(const std::string& dir) {
                    dir, fs::exists(dir) && !fs::is_directory(dir) ? " (it is a file)" : "")}});
 }
 
+// A case runs on one MPI rank: its SPH and FNPF share the rank's OpenMP threads. Under
+// `mpirun -np N`, N > 1, every rank would run the whole case and write the same files, so
+// the launch is refused (exit 2) before anything is read.
+static void check_one_rank(const hywave::MpiSession& mpi) {
+  if (mpi.size() <= 1) return;
+  throw hywave::InputError(std::vector<hywave::Diagnostic>{
+      {"mpirun", 0, 0, "-np",
+       fmt::format("{} MPI ranks: hywave runs a case on one rank (the SPH and the FNPF share its "
+                   "OpenMP threads; the SPH's decomposition over ranks is not implemented). Run "
+                   "it without mpirun, or with mpirun -np 1, and --threads N",
+                   mpi.size())}});
+}
+
 int main(int argc, char** argv) {
   use_passive_wait_policy(argv);
+  hywave::MpiSession mpi(argc, argv);  // MPI only under a launcher (core/mpi_session.hpp)
   hywave::install_stop_handlers();  // before the case is read and the models are built
   CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
   app.require_subcommand(1);
@@ -100,6 +115,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
+    check_one_rank(mpi);
     hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(sets));
     limits.memory_bytes = max_memory_gb * 1e9;
     if (check->parsed()) {
@@ -126,6 +142,7 @@ int main(int argc, char** argv) {
     }
     return signal != 0 ? 128 + signal : 0;
   } catch (const hywave::InputError& e) {
+    if (mpi.rank() != 0) return 2;  // one report per launch
     for (const auto& d : e.diagnostics()) {
       hywave::Diagnostic dd = d;
       if (dd.file.empty()) dd.file = case_path;
