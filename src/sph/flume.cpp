@@ -110,6 +110,13 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     ghosts_->remap_nodes(P, [st, &water](double x, double z, double& xo, double& zo) {
       return st->mirror_out(x, z, water, xo, zo);
     });
+    // and the structures' ghosts whose nodes a sloping face near the bed mirrors into it
+    structures_->remap_nodes([gb, st](double x, double z, double& xo, double& zo) {
+      double xi, zi;
+      if (!gb->mirror_out(x, z, xi, zi) || st->inside(xi, zi) || gb->in_solid(xi, zi)) return false;
+      xo = xi, zo = zi;
+      return true;
+    });
   }
   for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - cfg.rho0);
   const double margin = 2.0 * d + 1.0;

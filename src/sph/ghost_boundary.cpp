@@ -73,6 +73,14 @@ double GhostBoundary::signed_distance(double x, double z) const {
   return solid ? -d : d;
 }
 
+bool GhostBoundary::mirror_out(double x, double z, double& xo, double& zo) const {
+  if (signed_distance(x, z) >= 0.0) return false;
+  bool vertex;
+  const auto q = nearest_wall_point(x, z, vertex);
+  xo = 2.0 * q[0] - x, zo = 2.0 * q[1] - z;
+  return true;
+}
+
 void GhostBoundary::create(Particles& P) {
   const double dx = s_.dx, sup = s_.support;
   double zmin = geo_.bed.front()[1];

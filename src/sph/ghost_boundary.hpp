@@ -89,6 +89,9 @@ class GhostBoundary {
 
   // Signed distance to the solid boundary: > 0 in the fluid region, < 0 inside the solid.
   double signed_distance(double x, double z) const;
+  // A point in the solid mirrored through its nearest wall point into (xo, zo); false,
+  // and nothing written, on the fluid side.
+  bool mirror_out(double x, double z, double& xo, double& zo) const;
   bool in_solid(double x, double z) const { return signed_distance(x, z) < 0.0; }
   std::size_t count() const { return node_x_.size(); }
   const WallGeometry& geometry() const { return geo_; }

@@ -136,6 +136,13 @@ bool Structures::mirror_out(double x, double z, const std::function<bool(double,
   return false;
 }
 
+void Structures::remap_nodes(const std::function<bool(double, double, double&, double&)>& remap) {
+  for (std::size_t g = 0; g < node_x_.size(); ++g) {
+    double xn, zn;
+    if (remap(node_x_[g], node_z_[g], xn, zn)) node_x_[g] = xn, node_z_[g] = zn;
+  }
+}
+
 bool Structures::on_side(const Feature& f, double xn, double zn, double x, double z) const {
   if (f.vertex) return (x - f.ax) * (xn - f.ax) + (z - f.az) * (zn - f.az) > 0.0;
   return (x - f.ax) * f.nx + (z - f.az) * f.nz > 0.0;

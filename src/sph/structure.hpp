@@ -97,6 +97,11 @@ class Structures {
   // into the water beside it, a point reflection through the foot's corner.
   bool mirror_out(double x, double z, const std::function<bool(double, double)>& water, double& xo,
                   double& zo) const;
+  // Moves the nodes that `remap` maps elsewhere (it returns true and the new node), before
+  // the first update; each ghost keeps its feature and its mirror normal. A sloping face's
+  // ghosts near a foot on the bed mirror into the bed: their nodes are mirrored again,
+  // across the bed, into the water (Flume::Flume).
+  void remap_nodes(const std::function<bool(double, double, double&, double&)>& remap);
   // The load -p n ds of a pressure field p(x, z) on body b's boundary, p taken just
   // outside it (a chamber's air on its walls), in pieces no longer than dx / 4, and its
   // moment about the body's centroid.
