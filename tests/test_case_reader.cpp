@@ -734,7 +734,7 @@ tank: {x_min: 0.0, x_max: 1.5}
 time: {end: 1.0}
 sph: {x_min: 0.0, x_max: 1.5, dx: 0.02}
 structures:
-  - {name: lip, polygon: [[0.96, -0.25], [1.02, -0.25], [1.02, 0.2], [0.96, 0.2]]}
+  - {name: lip, polygon: [[0.96, -0.24], [1.02, -0.24], [1.02, 0.2], [0.96, 0.2]]}
 chambers:
   - {name: owc, x_min: 1.02, x_max: 1.5, ceiling: 0.2, pto: )") + pto +
            ", samples: 9, filter_time: 0.02, air: {compressible: true, p_atm: 101325, gamma: 1.4}}\n";
@@ -753,7 +753,9 @@ chambers:
 }
 
 // A structure may stand on a flat bed (an edge along it), as an OWC's front wall does; one
-// that dips below the bed, or stands on a slope, or hangs within a support of it, is refused.
+// that dips below the bed, stands where the bed is not flat a support either side, hangs
+// within a support of it, or rises less than a support from it, is refused. So is a face
+// in the water between the SPH lattice's lines.
 TEST(CaseReaderInvalid, StructuresStandOnAFlatBedOrStayClearOfIt) {
   auto wall = [](const std::string& polygon, const std::string& bed = "water_depth: 0.5") {
     return bed + R"(
@@ -765,13 +767,18 @@ structures:
   - {name: wall, polygon: )" + polygon + "}\n";
   };
   EXPECT_NO_THROW(read_case_text(wall("[[0.96, -0.5], [1.02, -0.5], [1.02, -0.2], [0.96, -0.2]]"), "w.yaml"));
-  const std::string slope = "bathymetry: {points: [[0.0, -0.5], [1.0, -0.5], [2.0, -0.3]]}";
+  // the foot on the flat bed, the slope starting within a support (0.08 m) of it
+  const std::string slope = "bathymetry: {points: [[0.0, -0.5], [1.06, -0.5], [2.0, -0.3]]}";
   for (const auto& [poly, bed] : std::vector<std::pair<std::string, std::string>>{
            {"[[0.96, -0.52], [1.02, -0.52], [1.02, -0.2], [0.96, -0.2]]", "water_depth: 0.5"},
            {"[[0.96, -0.48], [1.02, -0.48], [1.02, -0.2], [0.96, -0.2]]", "water_depth: 0.5"},
+           {"[[0.96, -0.5], [1.02, -0.5], [1.02, -0.46], [0.96, -0.46]]", "water_depth: 0.5"},  // a sill 2 dx high
            {"[[0.96, -0.5], [1.02, -0.5], [1.02, -0.2], [0.96, -0.2]]", slope}}) {
     const auto ds = problems_of_text(wall(poly, bed));
     ASSERT_EQ(ds.size(), 1u) << poly << "\n" << dump(ds);
     EXPECT_EQ(ds[0].key, "structures[0].polygon") << dump(ds);
   }
+  const auto ds = problems_of_text(wall("[[0.96, -0.5], [1.02, -0.5], [1.02, -0.21], [0.96, -0.21]]"));
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(ds[0].message.find("lies between the SPH lattice's lines"), std::string::npos) << dump(ds);
 }

@@ -131,9 +131,9 @@ std::array<double, 2> lip_energy(const std::string& tank, double lip_x, double w
 }  // namespace
 
 // Flow around a lip's tip comes to rest as viscosity takes it. dx = 0.02, 0.5 m of water,
-// a lip 0.06 m thick with 0.25 m draft, the ramp over 2 s: the energy at 8 s is below a
-// tenth of its value at 2 s (measured 0.026; with the node's plain normal velocity
-// mirrored it is 0.31: the ghosts feed a vortex along the lip's faces).
+// a lip 0.06 m thick with 0.24 m draft, the ramp over 2 s: the energy at 8 s is below a
+// tenth of its value at 2 s (measured 0.070; with the node's plain normal velocity
+// mirrored the ghosts feed a vortex along the lip's faces: docs/validation/sph_chamber.md).
 TEST(SphStructure, FlowAroundALipsTipComesToRest) {
   const auto e = lip_energy(R"(
 name: lip
@@ -142,7 +142,7 @@ tank: {x_min: 0.0, x_max: 1.0}
 time: {end: 8.0}
 sph: {x_min: 0.0, x_max: 1.0, dx: 0.02}
 structures:
-  - {name: lip, polygon: [[0.46, -0.25], [0.52, -0.25], [0.52, 0.2], [0.46, 0.2]]}
+  - {name: lip, polygon: [[0.46, -0.24], [0.52, -0.24], [0.52, 0.2], [0.46, 0.2]]}
 chambers:
   - {name: owc, x_min: 0.52, x_max: 1.0, ceiling: 0.2, pto: {type: constant, pressure: 200, ramp_time: 2.0}}
 )",
@@ -178,9 +178,9 @@ chambers:
 // the two faces cancel below the chamber's level and the outside water pushes on the band
 // between the levels, so
 //   fx = rho g (eta_out - eta_in)^2 / 2 - P (ceiling - eta_in),
-// within 15 % at dx = 0.02 (measured -10.5 %; -5 % at dx = 0.01: first order in dx, the
-// water's pressure rising to P across a layer one support thick, here 0.08 m of the
-// 0.21 m that the air loads).
+// within 15 % at dx = 0.02 (measured -8.8 %; -5 % at dx = 0.01 with a 0.25 m draft: first
+// order in dx, the water's pressure rising to P across a layer one support thick, here
+// 0.08 m of the 0.21 m that the air loads).
 TEST(SphStructure, ChambersAirPushesOnTheLipsDryFace) {
   const io::Case c = io::read_case_text(R"(
 name: lip
@@ -189,7 +189,7 @@ tank: {x_min: 0.0, x_max: 1.0}
 time: {end: 5.0}
 sph: {x_min: 0.0, x_max: 1.0, dx: 0.02}
 structures:
-  - {name: lip, polygon: [[0.46, -0.25], [0.52, -0.25], [0.52, 0.2], [0.46, 0.2]]}
+  - {name: lip, polygon: [[0.46, -0.24], [0.52, -0.24], [0.52, 0.2], [0.46, 0.2]]}
 chambers:
   - {name: owc, x_min: 0.52, x_max: 1.0, ceiling: 0.2, pto: {type: constant, pressure: 200, ramp_time: 1.0}}
 )",

@@ -2,7 +2,7 @@
 """Capture-width ratio of an OWC run against the linear theory (tools/owc_linear.py).
 
   owc_capture.py RUN [RUN ...] [--window T0 T1] [--gauges r1,r2,r3,r4] [--chamber NAME]
-                 [--draft 0.125] [--width 0.5] [--K 3200] [--rho 1000] [--g 9.81]
+                 [--draft 0.13] [--width 0.5] [--K 3200] [--rho 1000] [--g 9.81]
                  [--out FILE.csv] [--plot FILE.png]
 
 For each run (cases/verification/owc_linear.yaml at one wave period):
@@ -76,7 +76,7 @@ def main(argv=None):
     ap.add_argument("--window", nargs=2, type=float, default=(10.0, 16.0), metavar=("T0", "T1"))
     ap.add_argument("--gauges", default="r1,r2,r3,r4")
     ap.add_argument("--chamber", default=None, help="default: the first in chamber.csv")
-    ap.add_argument("--draft", type=float, default=0.125)
+    ap.add_argument("--draft", type=float, default=0.13)
     ap.add_argument("--width", type=float, default=0.5)
     ap.add_argument("--K", type=float, default=3200.0, help="the run's linear PTO, Pa s/m^2")
     ap.add_argument("--rho", type=float, default=1000.0)

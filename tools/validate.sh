@@ -36,6 +36,13 @@ run_case bar cases/paper/bar_T202_fnpf.yaml
 run_case sph_hydrostatic cases/verification/sph_hydrostatic.yaml
 run_case sph_submerged_body cases/verification/sph_submerged_body.yaml
 run_case sph_thin_wall cases/verification/sph_thin_wall.yaml
+run_case sph_standing_wall cases/verification/sph_standing_wall.yaml
+# the paper's U-OWC, coupled (docs/validation/owc_coupled.md): dx = 0.02 with and without
+# the relaxation zone's surface particles (about 5 and 11 min on two and one threads); the
+# paper's dx = 0.008 (about 80 min on two threads) only when named: CASES="owc_c008"
+run_case owc_c02 cases/paper/owc_coupled.yaml --set sph.dx=0.02
+run_case owc_c02_off cases/paper/owc_coupled.yaml --set sph.dx=0.02 --set coupling.surface_particles=false
+if [[ " $CASES " == *" owc_c008 "* ]]; then run_case owc_c008 cases/paper/owc_coupled.yaml; fi
 run_case sph_standing_wave cases/verification/sph_standing_wave.yaml
 run_case dam05 cases/verification/sph_dam_break.yaml --set sph.dx=0.05
 run_case dam025 cases/verification/sph_dam_break.yaml
@@ -120,6 +127,19 @@ if have sph_submerged_body; then
 fi
 if have sph_thin_wall; then
   $PY tools/sph_structure.py "$OUT/sph_thin_wall" --polygon "0.48,-0.3 0.51,-0.3 0.51,0.1 0.48,0.1"
+fi
+if have sph_standing_wall; then
+  $PY tools/sph_structure.py "$OUT/sph_standing_wall" --standing --polygon "0.47,-0.5 0.53,-0.5 0.53,-0.2 0.47,-0.2"
+fi
+if have owc_c02; then
+  $PY tools/owc_coupled.py "$OUT/owc_c02" $(have owc_c02_off && echo --without "$OUT/owc_c02_off")
+  $PY tools/open_interfaces.py "$OUT/owc_c02" --interfaces 18.0,20.5 --interior 23.0 --h 0.0266 --depth 0.6 \
+      --periods 19.8,2.2
+fi
+if have owc_c008; then
+  $PY tools/owc_coupled.py "$OUT/owc_c008" --png docs/figures/owc_coupled
+  $PY tools/open_interfaces.py "$OUT/owc_c008" --interfaces 18.0,20.5 --interior 23.0 --h 0.01064 --depth 0.6 \
+      --periods 19.8,2.2
 fi
 if have dam05 && have dam025; then
   $PY tools/sph_dam_break.py "$OUT/dam05" "$OUT/dam025" --png docs/figures/sph_dam_break.png

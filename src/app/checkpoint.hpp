@@ -9,7 +9,7 @@
 
 namespace hywave {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 std::string checkpoint_path(const std::string& dir);  // DIR/checkpoint/state.bin
 void write_checkpoint(const std::string& dir, std::uint64_t case_hash, const std::string& payload);

@@ -4,12 +4,14 @@
 // (143) or SIGINT (130) after writing a checkpoint.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "app/simulation.hpp"
 #include "app/stop_signal.hpp"
@@ -74,8 +76,24 @@ static void check_one_rank(const hywave::MpiSession& mpi) {
       {"mpirun", 0, 0, "-np",
        fmt::format("{} MPI ranks: hywave runs a case on one rank (the SPH and the FNPF share its "
                    "OpenMP threads; the SPH's decomposition over ranks is not implemented). Run "
-                   "it without mpirun, or with mpirun -np 1, and --threads N",
+                   "it without mpirun, or with mpirun -np 1 --bind-to none, and --threads N",
                    mpi.size())}});
+}
+
+// Under mpirun the launcher may bind the rank to fewer cores than it has threads (OpenMPI
+// binds to one core for two ranks or fewer): its OpenMP threads would then share them.
+static void warn_of_binding(const hywave::MpiSession& mpi, int threads) {
+  if (!mpi.initialised()) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) != 0) return;
+  const int bound = CPU_COUNT(&set);
+  const int machine = static_cast<int>(std::thread::hardware_concurrency());
+  const int wanted = threads > 0 ? threads : machine;
+  if (bound >= wanted) return;
+  std::cerr << fmt::format("hywave: the MPI launcher bound this rank to {} of the machine's {} cores, for "
+                           "{} OpenMP threads: give mpirun --bind-to none (OpenMPI) to let them spread\n",
+                           bound, machine, wanted);
 }
 
 int main(int argc, char** argv) {
@@ -128,6 +146,7 @@ int main(int argc, char** argv) {
     const std::string out = out_dir.empty() ? "out/" + c.name : out_dir;
     if (!force) hywave::check_limits(hywave::derive(c), limits);
     check_output_directory(out);  // before the models are built
+    warn_of_binding(mpi, threads);
     hywave::Simulation sim(std::move(c));
     hywave::RunOptions opt;
     opt.out_dir = out_dir;

@@ -10,11 +10,11 @@ namespace hywave {
 
 namespace {
 
-// the launcher's world size and rank from its environment (OpenMPI, PMIx, MPICH's hydra)
+// the launcher's world size and rank from its environment (OpenMPI's mpirun; PMIx launchers)
 bool launched(int& size, int& rank) {
   const auto get = [](const char* name) -> const char* { return std::getenv(name); };
   for (const auto& [s, r] : {std::pair{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"},
-                             std::pair{"PMIX_SIZE", "PMIX_RANK"}, std::pair{"PMI_SIZE", "PMI_RANK"}}) {
+                             std::pair{"PMIX_SIZE", "PMIX_RANK"}}) {
     if (get(s) || get(r)) {
       size = get(s) ? std::atoi(get(s)) : 1;
       rank = get(r) ? std::atoi(get(r)) : 0;

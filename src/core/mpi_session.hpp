@@ -1,7 +1,7 @@
 #pragma once
 // The MPI environment of a process (OpenMPI from Debian: libopenmpi-dev, openmpi-bin).
 // MPI is initialised only when an MPI launcher started the process (mpirun / mpiexec set
-// OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_SIZE): a plain `hywave run` does not touch MPI, so
+// OMPI_COMM_WORLD_SIZE or PMIX_RANK): a plain `hywave run` does not touch MPI, so
 // the same binary runs serially without mpirun and without the launcher's start-up cost.
 // In a build without MPI (cmake -DHYWAVE_MPI=OFF) the launcher's world size is still read,
 // so that `mpirun -np N` with N > 1 is refused rather than run N times over.

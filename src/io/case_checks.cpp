@@ -482,18 +482,49 @@ class Checker {
           }
         }
       }
+      // A face along x or z in the water lies on a line of the SPH lattice (x_min + i dx,
+      // -d + k dx, d the deepest water over the SPH domain), midway between its sites: the water then starts
+      // dx/2 from the face and the body's ghosts dx/2 inside it, as at the walls. A face
+      // through the sites leaves a gap of 1.5 dx (the flow it drives reached 0.3 m/s in
+      // still water: docs/validation/sph_structures.md).
+      bool off_lattice = false;
+      if (bed_ok) {
+        const double z0 = -c_.max_depth(s.x_min, s.x_max);
+        for (std::size_t k = 0; k < n && !off_lattice; ++k) {
+          const auto& a = poly[k];
+          const auto& b = poly[(k + 1) % n];
+          const int axis = a[0] == b[0] ? 0 : (a[1] == b[1] ? 1 : -1);
+          if (axis < 0) continue;
+          // a foot on the bed and a top above the still water meet no water's lattice
+          if (axis == 1 && (a[1] > 0.0 || (standing && std::abs(a[1] - c_.bed(a[0])) < 1e-6))) continue;
+          const double origin = axis == 0 ? s.x_min : z0, v = a[axis];
+          const double q = (v - origin) / s.dx;
+          if (std::abs(q - std::round(q)) <= 0.1) continue;
+          rd_.error(p + ".polygon",
+                    fmt::format("structure '{}': its face at {} = {:.6g} m lies between the SPH "
+                                "lattice's lines {} = {:.6g} + k dx: put it on one, e.g. {:.6g} or "
+                                "{:.6g} m, so that the water starts dx/2 from it",
+                                st.name, axis == 0 ? "x" : "z", v, axis == 0 ? "x" : "z", origin,
+                                origin + std::floor(q) * s.dx, origin + std::ceil(q) * s.dx));
+          off_lattice = true;
+        }
+      }
+      if (off_lattice) continue;
       // each edge sampled every dx/4: its clearance from the ends, the bed and the regions
+      // (of a standing structure, the bed's clearance of the edges that do not touch it: a
+      // sill lower than a support would let the water on it see the bed's ghosts beneath)
       bool reported = false;
       for (std::size_t k = 0; k < n && !reported; ++k) {
         const auto& a = poly[k];
         const auto& b = poly[(k + 1) % n];
+        const bool foot = standing && (std::abs(a[1] - c_.bed(a[0])) < 1e-6 || std::abs(b[1] - c_.bed(b[0])) < 1e-6);
         const int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.25 * s.dx))));
         for (int q = 0; q <= m && !reported; ++q) {
           const double x = a[0] + (b[0] - a[0]) * q / m, z = a[1] + (b[1] - a[1]) * q / m;
           std::string why;
           if (x < sph_.lo + support || x > sph_.hi - support)
             why = fmt::format("within {:.3g} m of the SPH domain's end {}", support, show(sph_));
-          else if (bed_ok && !standing && z < c_.bed(x) + support)
+          else if (bed_ok && !foot && z < c_.bed(x) + support)
             why = fmt::format("within {:.3g} m of the bed (z = {:.4g} m there)", support, c_.bed(x));
           else if (c_.coupling.present)
             for (const auto& r : c_.coupling.regions)
