@@ -489,10 +489,20 @@ def test_sph_structure(work):
         json.dump({"sph": {"c0": c0}}, f)
     rc, out, err = run_tool("sph_structure.py", run, "--polygon", "0.4,-0.3 0.6,-0.3 0.6,-0.2 0.4,-0.2")
     import re
-    m = re.search(r"fz [0-9.]+ N/m \(([-+0-9.]+) % of the buoyancy", out)
+    m = re.search(r"fz [-0-9.]+ N/m against [-0-9.]+ \(([-+0-9.]+) %", out)
     check_true("sph_structure.py runs", rc == 0 and m is not None, out + err)
     if m:
         check("sph_structure.py: fz against the buoyancy [%]", float(m.group(1)), 0.2, 1e-3)
+    # standing on the bed at z = -0.5: the water presses on the top only, -p(-0.3 m) x 0.2 m
+    p_top = c0 ** 2 * rho0 * (np.exp(g * 0.3 / c0 ** 2) - 1.0)
+    np.savetxt(os.path.join(run, "structures.csv"), np.column_stack([t, 0 * t, -1.002 * p_top * 0.2 + 0 * t, 0 * t]),
+               delimiter=",", fmt="%.9g", header="t,block.fx,block.fz,block.my", comments="")
+    rc, out, err = run_tool("sph_structure.py", run, "--standing", "--polygon", "0.4,-0.5 0.6,-0.5 0.6,-0.3 0.4,-0.3")
+    m = re.search(r"fz [-0-9.]+ N/m against ([-0-9.]+) \(([-+0-9.]+) %", out)
+    check_true("sph_structure.py --standing runs", rc == 0 and m is not None, out + err)
+    if m:
+        check("sph_structure.py --standing: expected fz [N/m]", float(m.group(1)), -p_top * 0.2, 2e-3)
+        check("sph_structure.py --standing: fz against it [%]", float(m.group(2)), 0.2, 1e-3)
 
 
 def test_sph_chamber(work):
