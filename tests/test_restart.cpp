@@ -79,7 +79,7 @@ TEST(Restart, CoupledRunStoppedBySigtermAtARandomStepResumesByteForByte) {
 
   const Result r = run("run " + src(kDemo) + " --out " + part + kDemoArgs + " --resume");
   ASSERT_EQ(r.code, 0) << r.output;
-  expect_same_csvs(full, part, {"gauges.csv", "theory.csv", "energy.csv", "open_boundary.csv"});
+  expect_same_csvs(full, part, {"gauges.csv", "theory.csv", "energy.csv", "open_boundary.csv", "sph_ledger.csv"});
   EXPECT_EQ(read_bytes(full + "/fields/sph.pvd"), read_bytes(part + "/fields/sph.pvd"));
   const std::string summary = read_bytes(part + "/summary.json");
   EXPECT_NE(summary.find("\"resumes\": 1"), std::string::npos);

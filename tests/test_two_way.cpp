@@ -450,6 +450,22 @@ output: {gauges_every: 0.05}
   const double net = js["mass_by_model"]["sph"]["net_inflow"];
   EXPECT_NEAR(ob[3].back(), net, 1e-9 * std::max(1.0, std::abs(net)));
   EXPECT_NEAR(ob[4].back(), js["sph"]["open_boundary"]["return_current"]["velocity"].get<double>(), 1e-12);
+  // sph_ledger.csv: the SPH's mass closed by what the open boundary let in and out
+  {
+    std::ifstream in(out + "_coupled/sph_ledger.csv");
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header, "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual");
+  }
+  const auto lg = read_gauges(out + "_coupled/sph_ledger.csv");
+  ASSERT_EQ(lg.size(), 9u);
+  ASSERT_EQ(lg[0].size(), c[0].size());
+  double worst = 0.0;
+  for (double r : lg[8]) worst = std::max(worst, std::abs(r));
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(lg[4].back() - lg[5].back(), net, 1e-9 * std::max(1.0, std::abs(net)));
+  EXPECT_NEAR(lg[1].back(), js["mass_by_model"]["sph"]["final"].get<double>(), 1e-9 * lg[1].back());
+  EXPECT_LE(lg[6].back(), lg[4].back());  // the surface particles' part of the mass in
   const auto a = read_gauges(out + "_alone/gauges.csv");
   double err = 0.0, peak = 0.0;
   for (std::size_t i = 0; i < c[0].size(); ++i) {
