@@ -28,7 +28,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 QUIET)
 # MPI (OpenMPI from Debian, scripts/install-deps.sh), the distributed engine. The binary runs
-# serially without mpirun either way (core/mpi_session.hpp).
+# serially without mpirun either way (core/mpi_environment.hpp).
 option(HYWAVE_MPI "build with MPI (libopenmpi-dev)" ON)
 if(HYWAVE_MPI)
   find_package(MPI COMPONENTS CXX)

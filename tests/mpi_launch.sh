@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# hywave under an MPI launcher (core/mpi_session.hpp, app/main.cpp): `mpirun -np 1` runs the
+# hywave under an MPI launcher (core/mpi_environment.hpp, app/main.cpp): `mpirun -np 1` runs the
 # case as the serial run does, to the byte, and `mpirun -np 2` is refused with exit 2 and a
 # message before anything runs.   usage: mpi_launch.sh HYWAVE MPIEXEC CASE
 set -u
@@ -19,7 +19,7 @@ grep -q '"ranks": 1' "$dir/one/summary.json" || { echo "summary.json has no mpi.
 "$mpiexec" -np 2 "$hywave" run "$case" --out "$dir/two" $set_end --quiet > "$dir/two.log" 2>&1
 rc=$?
 [ "$rc" -ne 0 ] || { echo "mpirun -np 2 ran (exit 0): it must be refused"; exit 1; }
-grep -q "2 MPI ranks: hywave runs a case on one rank" "$dir/two.log" ||
+grep -q "2 MPI ranks: hywave runs a case on one rank," "$dir/two.log" ||
   { echo "mpirun -np 2: no message saying why"; cat "$dir/two.log"; exit 1; }
 [ ! -e "$dir/two/gauges.csv" ] || { echo "mpirun -np 2 wrote outputs"; exit 1; }
 echo "mpirun -np 1: the serial run's outputs; -np 2: refused (exit $rc)"

@@ -64,6 +64,26 @@ OpenEnd::Changes changes_for(const sph::Particles& P) {
   return ch;
 }
 
+// The relaxation zone's surface off its level near the open interface of lattice(0.94, ..):
+// three adjacent columns (x = 1.03-1.07) lowered by three layers (an addition needs the
+// surface low over a column and its two neighbours: the middle one qualifies, the outer two
+// each have a neighbour at the normal level), the top particle at x = 1.15 raised by 2.5
+// layers, and u = 0.05 everywhere.
+void unlevel_surface(sph::Particles& P) {
+  std::size_t high = P.size();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (std::abs(P.x[i] - 1.15) < 1e-9 && P.z[i] > -0.02) high = i;
+  ASSERT_LT(high, P.size());
+  std::vector<std::size_t> drop;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (double xc : {1.03, 1.05, 1.07})
+      if (std::abs(P.x[i] - xc) < 1e-9 && P.z[i] > -0.055) drop.push_back(i);  // top 3 rows
+  ASSERT_EQ(drop.size(), 9u);
+  P.z[high] += 2.5 * kDx;
+  for (std::size_t i = 0; i < P.size(); ++i) P.u[i] = 0.05;
+  P.remove(drop);
+}
+
 }  // namespace
 
 TEST(OpenBoundary, RelaxationFunctionIsOneAtTheFluidAndZeroAtTheOpenInterface) {
@@ -311,21 +331,7 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   auto ch = changes_for(P);
   OpenBoundaryLedger L;
   end.classify(P, ch, L);
-  // lower three adjacent columns near the open interface by three layers (an addition needs
-  // the surface low over a column and its two neighbours: the middle one qualifies, the
-  // outer two each have a neighbour at the normal level), raise one particle by 2.5 layers
-  std::size_t high = P.size();
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (std::abs(P.x[i] - 1.15) < 1e-9 && P.z[i] > -0.02) high = i;
-  ASSERT_LT(high, P.size());
-  std::vector<std::size_t> drop;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    for (double xc : {1.03, 1.05, 1.07})
-      if (std::abs(P.x[i] - xc) < 1e-9 && P.z[i] > -0.055) drop.push_back(i);  // top 3 rows
-  ASSERT_EQ(drop.size(), 9u);
-  P.z[high] += 2.5 * kDx;
-  for (std::size_t i = 0; i < P.size(); ++i) P.u[i] = 0.05;
-  P.remove(drop);
+  ASSERT_NO_FATAL_FAILURE(unlevel_surface(P));
   ch = changes_for(P);
   end.relax(P, 0.0, 0.0, ch, L);
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -342,7 +348,7 @@ TEST(OpenBoundary, RelaxationBlendsUAndBringsTheSurfaceToTheBlendedLevel) {
   EXPECT_NEAR(ch.add[0].z, -0.05, 1e-12);  // top left at -0.07, plus dx
   EXPECT_EQ(ch.add[0].kind, Kind::relaxation);
   // the ledger carries their mass apart (sph_ledger.csv)
-  EXPECT_DOUBLE_EQ(L.surface_mass_out, P.m[high]);
+  EXPECT_DOUBLE_EQ(L.surface_mass_out, 1000.0 * kDx * kDx);  // the lattice's mass
   EXPECT_DOUBLE_EQ(L.surface_mass_in, ch.add[0].m);
 }
 
@@ -356,14 +362,7 @@ TEST(OpenBoundary, RelaxationWithoutSurfaceParticlesLeavesTheSurfaceFree) {
   auto ch = changes_for(P);
   OpenBoundaryLedger L;
   end.classify(P, ch, L);
-  std::vector<std::size_t> drop;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (std::abs(P.x[i] - 1.15) < 1e-9 && P.z[i] > -0.02) P.z[i] += 2.5 * kDx;
-    for (double xc : {1.03, 1.05, 1.07})
-      if (std::abs(P.x[i] - xc) < 1e-9 && P.z[i] > -0.055) drop.push_back(i);
-    P.u[i] = 0.05;
-  }
-  P.remove(drop);
+  ASSERT_NO_FATAL_FAILURE(unlevel_surface(P));
   ch = changes_for(P);
   end.relax(P, 0.0, 0.0, ch, L);
   for (std::size_t i = 0; i < P.size(); ++i) {

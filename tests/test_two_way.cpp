@@ -102,6 +102,14 @@ std::vector<double> pvd_times(const std::string& file) {
   return t;
 }
 
+// the first line of a file (a CSV's header)
+std::string first_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 }  // namespace
 
 TEST(FnpfFarField, LinearInTimeBetweenTwoStatesAndExtrapolatedPastTheNewest) {
@@ -437,12 +445,7 @@ output: {gauges_every: 0.05}
   const auto c = read_gauges(out + "_coupled/gauges.csv");
   // open_boundary.csv (t, left_q_below, left_q_above, left_mass_in, U_r) at the gauges'
   // times: the one end's net mass in is the SPH's ledger (the last row is the run's end)
-  {
-    std::ifstream in(out + "_coupled/open_boundary.csv");
-    std::string header;
-    std::getline(in, header);
-    EXPECT_EQ(header, "t,left_q_below,left_q_above,left_mass_in,U_r");
-  }
+  EXPECT_EQ(first_line(out + "_coupled/open_boundary.csv"), "t,left_q_below,left_q_above,left_mass_in,U_r");
   const auto ob = read_gauges(out + "_coupled/open_boundary.csv");
   ASSERT_EQ(ob.size(), 5u);
   ASSERT_EQ(ob[0].size(), c[0].size());
@@ -451,12 +454,8 @@ output: {gauges_every: 0.05}
   EXPECT_NEAR(ob[3].back(), net, 1e-9 * std::max(1.0, std::abs(net)));
   EXPECT_NEAR(ob[4].back(), js["sph"]["open_boundary"]["return_current"]["velocity"].get<double>(), 1e-12);
   // sph_ledger.csv: the SPH's mass closed by what the open boundary let in and out
-  {
-    std::ifstream in(out + "_coupled/sph_ledger.csv");
-    std::string header;
-    std::getline(in, header);
-    EXPECT_EQ(header, "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual");
-  }
+  EXPECT_EQ(first_line(out + "_coupled/sph_ledger.csv"),
+            "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual");
   const auto lg = read_gauges(out + "_coupled/sph_ledger.csv");
   ASSERT_EQ(lg.size(), 9u);
   ASSERT_EQ(lg[0].size(), c[0].size());

@@ -16,7 +16,7 @@
 #include "app/simulation.hpp"
 #include "app/stop_signal.hpp"
 #include "core/error.hpp"
-#include "core/mpi_session.hpp"
+#include "core/mpi_environment.hpp"
 #include "io/case.hpp"
 
 namespace {
@@ -70,19 +70,19 @@ static void check_output_directory(const std::string& dir) {
 // A case runs on one MPI rank: its SPH and FNPF share the rank's OpenMP threads. Under
 // `mpirun -np N`, N > 1, every rank would run the whole case and write the same files, so
 // the launch is refused (exit 2) before anything is read.
-static void check_one_rank(const hywave::MpiSession& mpi) {
+static void check_one_rank(const hywave::MpiEnvironment& mpi) {
   if (mpi.size() <= 1) return;
   throw hywave::InputError(std::vector<hywave::Diagnostic>{
       {"mpirun", 0, 0, "-np",
-       fmt::format("{} MPI ranks: hywave runs a case on one rank (the SPH and the FNPF share its "
-                   "OpenMP threads; the SPH's decomposition over ranks is not implemented). Run "
-                   "it without mpirun, or with mpirun -np 1 --bind-to none, and --threads N",
+       fmt::format("{} MPI ranks: hywave runs a case on one rank, its SPH and FNPF sharing the "
+                   "rank's OpenMP threads (ranks do not divide the SPH). Run it without mpirun, "
+                   "or with mpirun -np 1 --bind-to none, and --threads N",
                    mpi.size())}});
 }
 
 // Under mpirun the launcher may bind the rank to fewer cores than it has threads (OpenMPI
 // binds to one core for two ranks or fewer): its OpenMP threads would then share them.
-static void warn_of_binding(const hywave::MpiSession& mpi, int threads) {
+static void warn_of_binding(const hywave::MpiEnvironment& mpi, int threads) {
   if (!mpi.initialised()) return;
   cpu_set_t set;
   CPU_ZERO(&set);
@@ -98,7 +98,7 @@ static void warn_of_binding(const hywave::MpiSession& mpi, int threads) {
 
 int main(int argc, char** argv) {
   use_passive_wait_policy(argv);
-  hywave::MpiSession mpi(argc, argv);  // MPI only under a launcher (core/mpi_session.hpp)
+  hywave::MpiEnvironment mpi(argc, argv);  // MPI only under a launcher (core/mpi_environment.hpp)
   hywave::install_stop_handlers();  // before the case is read and the models are built
   CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
   app.require_subcommand(1);

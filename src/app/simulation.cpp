@@ -22,7 +22,7 @@
 #include "app/stop_signal.hpp"
 #include "core/archive.hpp"
 #include "core/error.hpp"
-#include "core/mpi_session.hpp"
+#include "core/mpi_environment.hpp"
 #include "core/timer.hpp"
 #include "coupling/far_field.hpp"
 #include "coupling/sph_open.hpp"
@@ -400,7 +400,7 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
   js["resumes"] = rs.resumes;
   if (status != "unstable") js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", t}, {"step", step}};
   js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
-  js["mpi"] = {{"ranks", 1}, {"library", MpiSession::library()}};  // one rank: main.cpp
+  js["mpi"] = {{"ranks", 1}, {"library", MpiEnvironment::library()}};  // one rank: main.cpp
   {
     // the wait policy libgomp read at start (hywave sets passive unless the user chose)
     const char* policy = std::getenv("OMP_WAIT_POLICY");

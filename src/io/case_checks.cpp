@@ -456,14 +456,15 @@ class Checker {
       // A structure stands on the bed when one of its edges lies on it: the bed must then be
       // flat beneath it and a support either side, and no point may lie below it (the
       // bed's ghosts beneath it mirror into the water beside it: Structures::mirror_out).
+      const double tol = 1e-6;
+      const auto on_bed = [&](const std::array<double, 2>& q) { return std::abs(q[1] - c_.bed(q[0])) < tol; };
       bool standing = false;
       if (bed_ok) {
-        const double tol = 1e-6;
         double x_lo = poly[0][0], x_hi = poly[0][0];
         for (std::size_t k = 0; k < n; ++k) {
           const auto& a = poly[k];
           const auto& b = poly[(k + 1) % n];
-          standing |= std::abs(a[1] - c_.bed(a[0])) < tol && std::abs(b[1] - c_.bed(b[0])) < tol;
+          standing |= on_bed(a) && on_bed(b);
           x_lo = std::min(x_lo, a[0]), x_hi = std::max(x_hi, a[0]);
         }
         if (standing) {
@@ -483,8 +484,9 @@ class Checker {
         }
       }
       // A face along x or z in the water lies on a line of the SPH lattice (x_min + i dx,
-      // -d + k dx, d the deepest water over the SPH domain), midway between its sites: the water then starts
-      // dx/2 from the face and the body's ghosts dx/2 inside it, as at the walls. A face
+      // -d + k dx, d the deepest water over the SPH domain), midway between its sites: the
+      // water then starts dx/2 from the face and the body's ghosts dx/2 inside it, as at the
+      // walls. A face
       // through the sites leaves a gap of 1.5 dx (the flow it drives reached 0.3 m/s in
       // still water: docs/validation/sph_structures.md).
       bool off_lattice = false;
@@ -496,7 +498,7 @@ class Checker {
           const int axis = a[0] == b[0] ? 0 : (a[1] == b[1] ? 1 : -1);
           if (axis < 0) continue;
           // a foot on the bed and a top above the still water meet no water's lattice
-          if (axis == 1 && (a[1] > 0.0 || (standing && std::abs(a[1] - c_.bed(a[0])) < 1e-6))) continue;
+          if (axis == 1 && (a[1] > 0.0 || (standing && on_bed(a)))) continue;
           const double origin = axis == 0 ? s.x_min : z0, v = a[axis];
           const double q = (v - origin) / s.dx;
           if (std::abs(q - std::round(q)) <= 0.1) continue;
@@ -517,7 +519,7 @@ class Checker {
       for (std::size_t k = 0; k < n && !reported; ++k) {
         const auto& a = poly[k];
         const auto& b = poly[(k + 1) % n];
-        const bool foot = standing && (std::abs(a[1] - c_.bed(a[0])) < 1e-6 || std::abs(b[1] - c_.bed(b[0])) < 1e-6);
+        const bool foot = standing && (on_bed(a) || on_bed(b));
         const int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.25 * s.dx))));
         for (int q = 0; q <= m && !reported; ++q) {
           const double x = a[0] + (b[0] - a[0]) * q / m, z = a[1] + (b[1] - a[1]) * q / m;

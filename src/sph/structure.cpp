@@ -119,14 +119,8 @@ bool Structures::mirror_out(double x, double z, const std::function<bool(double,
       order.emplace_back(distance_to(features_[static_cast<std::size_t>(k)], x, z), k);
     std::sort(order.begin(), order.end());
     for (const auto& [d, k] : order) {
-      const Feature& f = features_[static_cast<std::size_t>(k)];
       double xi, zi;
-      if (f.vertex) {
-        xi = 2.0 * f.ax - x, zi = 2.0 * f.az - z;
-      } else {
-        const double depth = (f.ax - x) * f.nx + (f.az - z) * f.nz;  // > 0 inside
-        xi = x + 2.0 * depth * f.nx, zi = z + 2.0 * depth * f.nz;
-      }
+      image(features_[static_cast<std::size_t>(k)], x, z, xi, zi);
       if (inside(xi, zi) || !water(xi, zi)) continue;
       xo = xi, zo = zi;
       return true;
@@ -140,6 +134,15 @@ void Structures::remap_nodes(const std::function<bool(double, double, double&, d
   for (std::size_t g = 0; g < node_x_.size(); ++g) {
     double xn, zn;
     if (remap(node_x_[g], node_z_[g], xn, zn)) node_x_[g] = xn, node_z_[g] = zn;
+  }
+}
+
+void Structures::image(const Feature& f, double x, double z, double& xi, double& zi) {
+  if (f.vertex) {
+    xi = 2.0 * f.ax - x, zi = 2.0 * f.az - z;
+  } else {
+    const double depth = (f.ax - x) * f.nx + (f.az - z) * f.nz;  // > 0 inside
+    xi = x + 2.0 * depth * f.nx, zi = z + 2.0 * depth * f.nz;
   }
 }
 
@@ -168,16 +171,12 @@ void Structures::create(Particles& P) {
         for (int k = body_features_[b].first; k < body_features_[b].second; ++k) {
           const Feature& f = features_[k];
           if (distance_to(f, x, z) > 2.0 * sup) continue;
-          double xn, zn, mx, mz;
+          double xn, zn, mx = f.nx, mz = f.nz;
+          image(f, x, z, xn, zn);
           if (f.vertex) {
-            xn = 2.0 * f.ax - x, zn = 2.0 * f.az - z;
             const double len = std::hypot(xn - f.ax, zn - f.az);
             if (!(len > 1e-9 * dx)) continue;
             mx = (xn - f.ax) / len, mz = (zn - f.az) / len;
-          } else {
-            const double d = (f.ax - x) * f.nx + (f.az - z) * f.nz;  // > 0 inside
-            xn = x + 2.0 * d * f.nx, zn = z + 2.0 * d * f.nz;
-            mx = f.nx, mz = f.nz;
           }
           P.add(x, z, 0.0, 0.0, s_.rho0, m, Kind::ghost);
           feature_.push_back(static_cast<std::uint16_t>(k + 1));

@@ -117,6 +117,8 @@ class Structures {
   // the nearest feature of body b to (x, z) (index into features_) and the distance
   int nearest_feature(int b, double x, double z, double& distance) const;
   double distance_to(const Feature& f, double x, double z) const;
+  // (x, z) mirrored across f: across its edge's line, or through its vertex
+  static void image(const Feature& f, double x, double z, double& xi, double& zi);
   bool in_polygon(int b, double x, double z) const;
   // the water on feature f's side of the node (xn, zn)
   bool on_side(const Feature& f, double xn, double zn, double x, double z) const;

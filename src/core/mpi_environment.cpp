@@ -1,4 +1,4 @@
-#include "core/mpi_session.hpp"
+#include "core/mpi_environment.hpp"
 
 #include <cstdlib>
 
@@ -27,7 +27,7 @@ bool launched(int& size, int& rank) {
 
 }  // namespace
 
-MpiSession::MpiSession(int& argc, char**& argv) {
+MpiEnvironment::MpiEnvironment(int& argc, char**& argv) {
   if (!launched(size_, rank_)) return;
 #ifdef HYWAVE_HAVE_MPI
   int provided = 0;
@@ -41,13 +41,13 @@ MpiSession::MpiSession(int& argc, char**& argv) {
 #endif
 }
 
-MpiSession::~MpiSession() {
+MpiEnvironment::~MpiEnvironment() {
 #ifdef HYWAVE_HAVE_MPI
   if (initialised_) MPI_Finalize();
 #endif
 }
 
-std::string MpiSession::library() {
+std::string MpiEnvironment::library() {
 #ifdef HYWAVE_HAVE_MPI
   char v[MPI_MAX_LIBRARY_VERSION_STRING];
   int n = 0;
@@ -57,14 +57,6 @@ std::string MpiSession::library() {
   return s;
 #else
   return "none";
-#endif
-}
-
-bool MpiSession::built_with_mpi() {
-#ifdef HYWAVE_HAVE_MPI
-  return true;
-#else
-  return false;
 #endif
 }
 

@@ -9,19 +9,18 @@
 
 namespace hywave {
 
-class MpiSession {
+class MpiEnvironment {
  public:
-  MpiSession(int& argc, char**& argv);
-  ~MpiSession();  // MPI_Finalize where it was initialised
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
+  MpiEnvironment(int& argc, char**& argv);
+  ~MpiEnvironment();  // MPI_Finalize where it was initialised
+  MpiEnvironment(const MpiEnvironment&) = delete;
+  MpiEnvironment& operator=(const MpiEnvironment&) = delete;
 
   bool initialised() const { return initialised_; }
   int rank() const { return rank_; }
   int size() const { return size_; }  // ranks in the launch (1 without a launcher)
   // "Open MPI v4.1.4, ..." as the library reports it; "none" in a build without MPI
   static std::string library();
-  static bool built_with_mpi();
 
  private:
   bool initialised_ = false;
