@@ -73,9 +73,16 @@ void sync_directory(const fs::path& dir) {
 
 }  // namespace
 
-std::string checkpoint_path(const std::string& dir) { return dir + "/checkpoint/state.bin"; }
+namespace {
+std::string stem(int rank) { return rank == 0 ? "state" : fmt::format("state.rank{}", rank); }
+}  // namespace
 
-void write_checkpoint(const std::string& dir, std::uint64_t case_hash, const std::string& payload) {
+std::string checkpoint_path(const std::string& dir, int rank) {
+  return dir + "/checkpoint/" + stem(rank) + ".bin";
+}
+
+void write_checkpoint(const std::string& dir, std::uint64_t case_hash, const std::string& payload, int rank,
+                      const std::function<void()>& before_commit) {
   const fs::path folder = fs::path(dir) / "checkpoint";
   fs::create_directories(folder);
   std::string head;
@@ -84,8 +91,10 @@ void write_checkpoint(const std::string& dir, std::uint64_t case_hash, const std
   put<std::uint64_t>(head, case_hash);
   put<std::uint64_t>(head, payload.size());
   put<std::uint64_t>(head, fnv1a64(payload));
-  const fs::path tmp = folder / "state.tmp", now = folder / "state.bin", prev = folder / "state.prev.bin";
+  const std::string st = stem(rank);
+  const fs::path tmp = folder / (st + ".tmp"), now = folder / (st + ".bin"), prev = folder / (st + ".prev.bin");
   write_synced(tmp, head, payload);
+  if (before_commit) before_commit();
   // the previous checkpoint stays as state.prev.bin (a second name of the same file), and
   // state.bin is replaced in one rename: there is always a state.bin
   std::error_code ec;
@@ -97,16 +106,16 @@ void write_checkpoint(const std::string& dir, std::uint64_t case_hash, const std
   sync_directory(folder);
 }
 
-std::string read_checkpoint(const std::string& dir, std::uint64_t case_hash) {
-  const std::string file = checkpoint_path(dir);
-  const std::string prev = " (the previous one, checkpoint/state.prev.bin, may be intact: "
-                           "rename it to state.bin to resume from it)";
+std::string read_checkpoint(const std::string& dir, std::uint64_t case_hash, int rank) {
+  const std::string file = checkpoint_path(dir, rank), st = stem(rank);
+  const std::string prev = fmt::format(" (the previous one, checkpoint/{0}.prev.bin, may be intact: "
+                                       "rename it to {0}.bin to resume from it)", st);
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     refuse(file, fmt::format("no checkpoint to resume from in {} (a run writes one at the end, "
                              "when stopped by SIGTERM or SIGINT, and as output.checkpoint_every "
                              "and output.checkpoint_wall ask){}",
-                             dir, fs::exists(dir + "/checkpoint/state.prev.bin") ? prev : ""));
+                             dir, fs::exists(dir + "/checkpoint/" + st + ".prev.bin") ? prev : ""));
   const std::uintmax_t bytes = fs::file_size(file, ec);
   std::ifstream f(file, std::ios::binary);
   std::string head(kHeader, '\0');

@@ -52,7 +52,7 @@ static void check_output_directory(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  const std::string probe = dir + "/.hywave_write_test";
+  const std::string probe = dir + "/.hywave_write_test." + std::to_string(::getpid());  // (one per rank)
   if (!ec && fs::is_directory(dir)) {
     std::ofstream f(probe);
     if (f << "ok" && f.flush()) {
@@ -67,17 +67,26 @@ static void check_output_directory(const std::string& dir) {
                    dir, fs::exists(dir) && !fs::is_directory(dir) ? " (it is a file)" : "")}});
 }
 
-// A case runs on one MPI rank: its SPH and FNPF share the rank's OpenMP threads. Under
-// `mpirun -np N`, N > 1, every rank would run the whole case and write the same files, so
-// the launch is refused (exit 2) before anything is read.
-static void check_one_rank(const hywave::MpiEnvironment& mpi) {
+// Under `mpirun -np N`, N > 1, the SPH is cut into strips along x, one per rank
+// (sph/decomposition.hpp). The strips carry an SPH flume with its walls, bed, paddle and
+// sponges; a case with more is refused (exit 2) before anything is built, with what it has.
+static void check_ranks(const hywave::MpiEnvironment& mpi, const hywave::io::Case& c) {
   if (mpi.size() <= 1) return;
+  std::vector<std::string> has;
+  if (!c.sph.present) has.push_back("no sph: section (an FNPF-only case runs on one rank)");
+  if (c.fnpf) has.push_back("an fnpf: section");
+  if (c.coupling.present) has.push_back("a coupling: section (open boundaries)");
+  if (!c.structures.empty()) has.push_back("structures");
+  if (!c.chambers.empty()) has.push_back("chambers");
+  if (has.empty()) return;
+  std::string list;
+  for (const auto& h : has) list += (list.empty() ? "" : ", ") + h;
   throw hywave::InputError(std::vector<hywave::Diagnostic>{
       {"mpirun", 0, 0, "-np",
-       fmt::format("{} MPI ranks: hywave runs a case on one rank, its SPH and FNPF sharing the "
-                   "rank's OpenMP threads (ranks do not divide the SPH). Run it without mpirun, "
-                   "or with mpirun -np 1 --bind-to none, and --threads N",
-                   mpi.size())}});
+       fmt::format("{} MPI ranks: the ranks divide an SPH flume with walls, a bed, a paddle and "
+                   "sponges (docs/parallel.md); this case has {}. Run it on one rank: without "
+                   "mpirun, or with mpirun -np 1 --bind-to none, and --threads N",
+                   mpi.size(), list)}});
 }
 
 // Under mpirun the launcher may bind the rank to fewer cores than it has threads (OpenMPI
@@ -133,12 +142,13 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    check_one_rank(mpi);
     hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(sets));
+    check_ranks(mpi, c);
     limits.memory_bytes = max_memory_gb * 1e9;
     if (check->parsed()) {
       const hywave::Derived d = hywave::derive(c);
       if (!force) hywave::check_limits(d, limits);
+      if (mpi.rank() != 0) return 0;  // one report per launch
       std::cout << fmt::format("{}: valid case '{}'\n", case_path, c.name);
       for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
       return 0;
@@ -154,7 +164,7 @@ int main(int argc, char** argv) {
     opt.progress = !quiet;
     opt.resume = resume;
     const int signal = sim.run(opt);
-    if (signal != 0) {
+    if (signal != 0 && mpi.rank() == 0) {
       std::string again = "hywave run " + case_path + " --out " + out;
       for (const auto& s : sets) again += " --set '" + s + "'";  // the same case, or it is refused
       std::cerr << fmt::format("hywave: stopped by signal {}; go on with: {} --resume\n", signal, again);
@@ -176,6 +186,7 @@ int main(int argc, char** argv) {
     std::cerr << fmt::format("{} error(s)\n", e.problems().size());
     return 2;
   } catch (const hywave::UnstableError& e) {
+    if (mpi.rank() != 0) return 3;
     std::cerr << "hywave: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {

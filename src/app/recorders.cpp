@@ -13,8 +13,9 @@ namespace hywave {
 namespace fs = std::filesystem;
 
 CsvRecorder::CsvRecorder(const std::string& dir, std::string name, const std::string& header, Row row,
-                         const Extents* resume)
-    : name_(std::move(name)), path_(dir + "/" + name_), row_(std::move(row)) {
+                         const Extents* resume, bool active)
+    : name_(std::move(name)), path_(dir + "/" + name_), row_(std::move(row)), active_(active) {
+  if (!active_) return;
   if (!resume) {
     f_.open(path_, std::ios::trunc);
     f_ << header;
@@ -56,6 +57,7 @@ void CsvRecorder::check() {
 }
 
 std::pair<std::string, std::uint64_t> CsvRecorder::extent() {
+  if (!active_) return {name_, 0};
   f_.flush();
   check();
   return {name_, static_cast<std::uint64_t>(fs::file_size(path_))};

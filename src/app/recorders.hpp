@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,14 +21,22 @@ class CsvRecorder {
  public:
   using Row = std::function<void(std::ostream&, double t)>;  // one row at t, with its "\n"
   // DIR/name with `header` (fresh), or cut back to its extent in `resume` (throws
-  // InputError when the file is missing or shorter than at the checkpoint)
+  // InputError when the file is missing or shorter than at the checkpoint). Not `active`
+  // (an MPI rank other than 0): the rows are formed, for the ranks' collective sums in
+  // them, and no file is touched.
   CsvRecorder(const std::string& dir, std::string name, const std::string& header, Row row,
-              const Extents* resume);
+              const Extents* resume, bool active = true);
   void sample(double t) {
+    if (!active_) {
+      scratch_.str("");
+      row_(scratch_, t);
+      return;
+    }
     row_(f_, t);
     check();
   }
   void flush() {
+    if (!active_) return;
     f_.flush();
     check();
   }
@@ -42,6 +51,8 @@ class CsvRecorder {
   std::string name_, path_;
   std::ofstream f_;
   Row row_;
+  bool active_ = true;
+  std::ostringstream scratch_;
 };
 
 class CsvRecorders {

@@ -21,6 +21,7 @@
 #include "app/stepper.hpp"
 #include "app/stop_signal.hpp"
 #include "core/archive.hpp"
+#include "core/communicator.hpp"
 #include "core/error.hpp"
 #include "core/mpi_environment.hpp"
 #include "core/timer.hpp"
@@ -42,6 +43,7 @@ struct Simulation::Impl : Models {
   io::Case c;
   Derived derived;
   std::unique_ptr<Stepper> stepper;  // the models above, one step at a time
+  Communicator comm;  // the ranks: one, or the SPH's strips under mpirun (main.cpp)
   Stopwatch t_output;
   std::ofstream log;
 
@@ -72,6 +74,25 @@ struct Simulation::Impl : Models {
       stepper = make_sph_stepper(*flume, open.get());
     else
       stepper = make_fnpf_stepper(mtanks, derived.dt);
+  }
+
+  const sph::StripDecomposition* strips() const { return flume ? flume->decomposition() : nullptr; }
+  // whether this rank gives the value at x (one rank: always)
+  bool gives(double x) const { return !strips() || strips()->owns(x); }
+  // Each value from the rank that owns its point (`gives`; the others hold 0): one sum over
+  // the ranks, NaN carried beside the values. One rank: as they are.
+  void from_owners(std::vector<double>& v) const {
+    if (!strips()) return;
+    const std::size_t n = v.size();
+    std::vector<double> b(2 * n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (std::isnan(v[k]))
+        b[n + k] = 1.0;
+      else
+        b[k] = v[k];
+    }
+    comm.sum(b.data(), static_cast<int>(2 * n));
+    for (std::size_t k = 0; k < n; ++k) v[k] = b[n + k] > 0 ? std::nan("") : b[k];
   }
 
   bool in_sph(double x) const {
@@ -107,25 +128,40 @@ struct Simulation::Impl : Models {
     }
   }
 
-  void write_particles(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
+  // fields/sph_NNNNNN.vtu; under MPI each rank's particles (its water and the ghosts in
+  // its strip) in sph_NNNNNN_<rank>.vtu, and rank 0's sph_NNNNNN.pvtu of them all.
+  // pvd: rank 0's collection (nullptr on the others)
+  void write_particles(const std::string& dir, io::PvdCollection* pvd, int index, double t) {
     ScopedTimer st(t_output);
     flume->detect_free_surface();
     const sph::Particles& P = flume->particles();
+    const sph::StripDecomposition* d = strips();
     io::VtuPiece piece;
-    piece.x = P.x;
-    piece.z = P.z;
-    std::vector<double> kind(P.size()), fs(P.size()), id(P.size());
+    std::vector<double> p, rho, u, w, kind, fs, id;
     for (std::size_t i = 0; i < P.size(); ++i) {
-      piece.cells.push_back({static_cast<int>(i)});
-      kind[i] = static_cast<double>(P.kind[i]);
-      fs[i] = P.free_surface[i];
-      id[i] = static_cast<double>(P.id[i]);
+      if (d && !(sph::owned_water(P.kind[i]) || (P.kind[i] == sph::Kind::ghost && d->owns(P.x[i])))) continue;
+      piece.cells.push_back({static_cast<int>(piece.x.size())});
+      piece.x.push_back(P.x[i]), piece.z.push_back(P.z[i]);
+      p.push_back(P.p[i]), rho.push_back(P.rho[i]), u.push_back(P.u[i]), w.push_back(P.w[i]);
+      kind.push_back(static_cast<double>(P.kind[i]));
+      fs.push_back(P.free_surface[i]);
+      id.push_back(static_cast<double>(P.id[i]));
     }
-    piece.point_data = {{"p", P.p}, {"rho", P.rho}, {"u", P.u}, {"w", P.w},
-                        {"kind", kind}, {"free_surface", fs}, {"id", id}};
+    piece.point_data = {{"p", p}, {"rho", rho}, {"u", u}, {"w", w}, {"kind", kind}, {"free_surface", fs}, {"id", id}};
     const std::string name = fmt::format("sph_{:06d}.vtu", index);
-    io::write_vtu(dir + "/fields/" + name, {piece});
-    pvd.add(t, name);
+    if (!d) {
+      io::write_vtu(dir + "/fields/" + name, {piece});
+      pvd->add(t, name);
+      return;
+    }
+    io::write_vtu(dir + "/fields/" + fmt::format("sph_{:06d}_{}.vtu", index, comm.rank()), {piece});
+    if (!comm.root()) return;
+    std::vector<std::string> pieces, names;
+    for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("sph_{:06d}_{}.vtu", index, r));
+    for (const auto& [n, v] : piece.point_data) names.push_back(n);
+    const std::string all = fmt::format("sph_{:06d}.pvtu", index);
+    io::write_pvtu(dir + "/fields/" + all, pieces, names);
+    pvd->add(t, all);
   }
 
   void write_grids(const std::string& dir, io::PvdCollection& pvd, int index, double t) {
@@ -164,6 +200,10 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   impl_->c = std::move(c);
   impl_->derived = derive(impl_->c);
   assemble_into(*impl_, impl_->c);
+  impl_->comm = Communicator::world();
+  // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not carry)
+  if (impl_->comm.size() > 1 && impl_->flume)
+    impl_->flume->distribute(impl_->comm, impl_->c.sph.balance_every, impl_->c.sph.balance_relaxation);
   impl_->make_stepper();
 }
 
@@ -202,17 +242,24 @@ void Simulation::Impl::states(Archive& a, RunState& rs) { a(rs), a(*stepper), a(
 
 // The run's state from DIR's checkpoint (refused: InputError, exit 2)
 void Simulation::Impl::load(const std::string& dir, RunState& rs) {
-  Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash));
+  Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash, comm.rank()));
   try {
     states(a, rs);
     if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
   } catch (const std::exception& e) {  // a layout of another build, or a state that cannot be rebuilt
-    throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir), 0, 0, "--resume", e.what()}});
+    throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir, comm.rank()), 0, 0, "--resume", e.what()}});
   }
+  // the ranks' files of one checkpoint (a run killed between their renames leaves two)
+  if (comm.size() > 1 && comm.max(static_cast<double>(rs.step)) != -comm.max(-static_cast<double>(rs.step)))
+    throw InputError(std::vector<Diagnostic>{
+        {checkpoint_path(dir, comm.rank()), 0, 0, "--resume",
+         "the ranks' checkpoint files are of different steps: put each rank's state.*prev.bin "
+         "back as its .bin, or start afresh"}});
 }
 
 void Simulation::Impl::open_log(const std::string& dir, const RunState& rs, bool resumed) {
   fs::create_directories(dir + "/fields");
+  if (!comm.root()) return;  // one log per run: rank 0's
   log.open(dir + "/log.txt", resumed ? std::ios::app : std::ios::trunc);
   if (!log) throw std::runtime_error("cannot write to output directory " + dir);
   if (resumed) {
@@ -249,29 +296,34 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
   for (const auto& g : c.gauges) names += "," + g.name;
   out.add(std::make_unique<CsvRecorder>(dir, "gauges.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
     o << fmt::format("{:.6f}", t);
-    for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", eta_at(g.x, t));
+    std::vector<double> eta;
+    for (const auto& g : c.gauges) eta.push_back(gives(g.x) ? eta_at(g.x, t) : 0.0);
+    from_owners(eta);
+    for (double e : eta) o << fmt::format(",{:.8e}", e);
     o << "\n";
-  }, resume));
+  }, resume, comm.root()));
   if (theory)
     out.add(std::make_unique<CsvRecorder>(dir, "theory.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
       for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", theory->eta(g.x, t));
       o << "\n";
-    }, resume));
+    }, resume, comm.root()));
   if (!c.probes.empty()) {
     std::string h = "t";
     for (const auto& p : c.probes) h += "," + p.name + ".p," + p.name + ".u," + p.name + ".w";
     rs.probe_dry.resize(c.probes.size(), 0);
     out.add(std::make_unique<CsvRecorder>(dir, "probes.csv", h + "\n", [this, &rs](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
+      std::vector<double> v(3 * c.probes.size(), 0.0);
+      for (std::size_t k = 0; k < c.probes.size(); ++k)
+        if (gives(c.probes[k].x)) probe(c.probes[k].x, c.probes[k].z, t, v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+      from_owners(v);
       for (std::size_t k = 0; k < c.probes.size(); ++k) {
-        double pp, u, w;
-        probe(c.probes[k].x, c.probes[k].z, t, pp, u, w);
-        if (std::isnan(u)) ++rs.probe_dry[k];
-        o << fmt::format(",{:.8e},{:.8e},{:.8e}", pp, u, w);
+        if (std::isnan(v[3 * k + 1])) ++rs.probe_dry[k];
+        o << fmt::format(",{:.8e},{:.8e},{:.8e}", v[3 * k], v[3 * k + 1], v[3 * k + 2]);
       }
       o << "\n";
-    }, resume));
+    }, resume, comm.root()));
   }
   // SPH: energy budget (kinetic, potential, compressible)
   if (flume)
@@ -281,7 +333,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
           const auto e = flume->energy();
           o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
                            e.potential, e.compressible, e.total(), flume->fluid_count(), flume->fluid_mass());
-        }, resume));
+        }, resume, comm.root()));
   // Structures: the force per metre width on each body and its moment about its centroid
   if (flume && flume->structures()) {
     std::string h = "t";
@@ -290,7 +342,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       o << fmt::format("{:.6f}", t);
       for (const auto& f : flume->structure_forces()) o << fmt::format(",{:.8e},{:.8e},{:.8e}", f.fx, f.fz, f.my);
       o << "\n";
-    }, resume));
+    }, resume, comm.root()));
   }
   // Chambers: the mean level under each, the air flux out, the pressure and the power
   if (flume && flume->chambers()) {
@@ -303,7 +355,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       for (const auto& s : flume->chambers()->states())
         o << fmt::format(",{:.8e},{:.8e},{:.8e},{:.8e},{:.8e}", s.level, s.flux, s.pressure, s.power(), s.flux_w);
       o << "\n";
-    }, resume));
+    }, resume, comm.root()));
   }
   // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
   // return current (docs/case-format.md, open_boundary.csv)
@@ -325,7 +377,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
           o << fmt::format("{:.6f},{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", t, m, M[0],
                            M[1], L.mass_in, L.mass_out, L.surface_mass_in, L.surface_mass_out,
                            (m - (rs.M0_sph + L.mass_in - L.mass_out)) / rs.M0_sph);
-        }, resume));
+        }, resume, comm.root()));
     out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
       const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);
@@ -334,7 +386,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
         o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
       const auto* rc = open->return_current();
       o << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
-    }, resume));
+    }, resume, comm.root()));
   }
   return out;
 }
@@ -385,6 +437,46 @@ std::string Simulation::Impl::split(double wall) const {
                      100 * two_way->fnpf_timer().seconds() / wall, 100 * tc / wall);
 }
 
+// summary.json "mpi": the strips' cuts now and, per rank, its particles, halo and messages
+// (the exchange's cost, docs/parallel.md). Collective.
+static void mpi_report(nlohmann::json& j, const sph::StripDecomposition& d, std::int64_t steps) {
+  const Communicator& comm = d.comm();
+  const sph::DecompositionStats& s = d.stats();
+  const std::vector<double>& cuts = d.cuts();
+  j["cuts"] = std::vector<double>(cuts.begin() + 1, cuts.end() - 1);
+  j["halo_width"] = d.config().halo;
+  j["balance_every"] = d.config().balance_every;
+  j["balancings"] = s.balancings;
+  const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
+  const double ex = s.exchanges > 0 ? 1.0 / static_cast<double>(s.exchanges) : 0.0;
+  const auto each = [&](double v) { return comm.gather(v); };
+  j["per_rank"] = {{"halo_copies_mean", each(static_cast<double>(s.halo_sum) * ex)},
+                   {"refreshes_per_step", each(static_cast<double>(s.refreshes) * per_step)},
+                   {"messages_per_step", each(static_cast<double>(s.messages) * per_step)},
+                   {"refresh_bytes_per_step", each(s.refresh_bytes * per_step)},
+                   {"exchange_bytes_per_step", each(s.exchange_bytes * per_step)},
+                   {"migrated_per_step", each(static_cast<double>(s.migrated) * per_step)},
+                   {"wait_seconds", each(comm.wait().seconds())}};
+}
+
+// decomposition.csv: each load balancing's time, cuts, and the ranks' work [s] and particles
+static void write_balance_history(const std::string& dir, const sph::StripDecomposition& d) {
+  std::ofstream f(dir + "/decomposition.csv");
+  const int n = d.comm().size();
+  f << "t";
+  for (int k = 1; k < n; ++k) f << ",cut_" << k;
+  for (int r = 0; r < n; ++r) f << ",work_" << r;
+  for (int r = 0; r < n; ++r) f << ",particles_" << r;
+  f << "\n";
+  for (const auto& h : d.history()) {
+    f << fmt::format("{:.6f}", h.t);
+    for (int k = 1; k < n; ++k) f << fmt::format(",{:.6f}", h.cuts[k]);
+    for (double w : h.work) f << fmt::format(",{:.6e}", w);
+    for (double p : h.particles) f << fmt::format(",{:.0f}", p);
+    f << "\n";
+  }
+}
+
 void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs, const std::string& status,
                                      const std::string& failure, int stopped_by, double wall) {
   const double t = rs.t;
@@ -400,7 +492,8 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
   js["resumes"] = rs.resumes;
   if (status != "unstable") js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", t}, {"step", step}};
   js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
-  js["mpi"] = {{"ranks", 1}, {"library", MpiEnvironment::library()}};  // one rank: main.cpp
+  js["mpi"] = {{"ranks", comm.size()}, {"library", MpiEnvironment::library()}};
+  if (const sph::StripDecomposition* d = strips()) mpi_report(js["mpi"], *d, step);
   {
     // the wait policy libgomp read at start (hywave sets passive unless the user chose)
     const char* policy = std::getenv("OMP_WAIT_POLICY");
@@ -455,7 +548,9 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
     js["waves"] = {{"type", theory->name()}, {"height", theory->height()},
                    {"period", theory->period()}, {"wavelength", theory->wavelength()},
                    {"depth", theory->depth()}};
+  if (!comm.root()) return;  // (the sums above are the ranks' together)
   std::ofstream(dir + "/summary.json") << js.dump(2) << "\n";
+  if (strips()) write_balance_history(dir, *strips());
   log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
 }
 
@@ -463,7 +558,7 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
 struct Simulation::Impl::Fields {
   std::unique_ptr<io::PvdCollection> sph, fnpf;
   Fields(Impl& m, const std::string& dir, const RunState* resumed) {
-    if (m.flume) sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
+    if (m.flume && m.comm.root()) sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
     if (!m.tanks.empty()) fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
     if (resumed && sph) sph->restore(resumed->pvd_sph);
     if (resumed && fnpf) fnpf->restore(resumed->pvd_fnpf);
@@ -471,7 +566,7 @@ struct Simulation::Impl::Fields {
 };
 
 void Simulation::Impl::write_fields(const std::string& dir, Fields& f, RunState& rs, double t) {
-  if (f.sph) write_particles(dir, *f.sph, rs.field_index, t);
+  if (flume) write_particles(dir, f.sph.get(), rs.field_index, t);
   if (f.fnpf) write_grids(dir, *f.fnpf, rs.field_index, t);
   ++rs.field_index;
   rs.last_field_t = t;
@@ -490,7 +585,7 @@ void Simulation::Impl::checkpoint(const std::string& dir, RunState& rs, CsvRecor
   Archive a = Archive::for_saving();
   states(a, rs);
   rs.wall = wall_before;
-  write_checkpoint(dir, c.physics_hash, a.bytes());
+  write_checkpoint(dir, c.physics_hash, a.bytes(), comm.rank(), [this] { comm.barrier(); });
   log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB, {:.2f} s)\n", rs.t, rs.step,
                      a.bytes().size() / 1e6, wall_now() - w0);
   log.flush();
@@ -531,11 +626,12 @@ void Simulation::Impl::begin(const std::string& dir, RunState& rs, bool resume, 
   if (resume) {
     load(dir, rs);
     ++rs.resumes;
-    CsvRecorder::check_extents(dir, rs.files);
+    if (comm.root()) CsvRecorder::check_extents(dir, rs.files);
   } else {
     rs.eps = 1e-9 * std::max(1.0, t_end);
     std::error_code ec;
-    fs::remove_all(dir + "/checkpoint", ec);
+    if (comm.root()) fs::remove_all(dir + "/checkpoint", ec);
+    comm.barrier();  // (before any rank writes one)
   }
   open_log(dir, rs, resume);
 }
@@ -591,19 +687,22 @@ int Simulation::run(const RunOptions& opt) {
       if (due(t, rs.next_field, c.fields_every, eps)) m.write_fields(dir, fields, rs, t);
       const double now = wall_now();
       const bool by_time = due(t, rs.next_checkpoint, c.checkpoint_every, eps);
-      if ((by_time || (c.checkpoint_wall > 0 && now - last_checkpoint >= 60.0 * c.checkpoint_wall)) &&
+      bool by_wall = c.checkpoint_wall > 0 && now - last_checkpoint >= 60.0 * c.checkpoint_wall;
+      if (c.checkpoint_wall > 0 && m.comm.size() > 1) by_wall = m.comm.max(by_wall ? 1.0 : 0.0) > 0;  // together
+      if ((by_time || by_wall) &&
           t < t_end - eps) {  // (the end writes its own)
         m.try_checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
         last_checkpoint = wall_now();
       }
-      if ((stopped_by = stop_signal()) != 0) {
+      // every rank stops at the same step (mpirun passes the signal on to each)
+      if ((stopped_by = m.comm.size() > 1 ? static_cast<int>(m.comm.max(double(stop_signal()))) : stop_signal()) != 0) {
         status = "stopped";
         break;
       }
       if (now - last_progress > c.progress_every) {
         csv.flush();  // current files for long runs
         const double el = now - wall0;
-        if (opt.progress)
+        if (opt.progress && m.comm.root())
           std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ",
                                    t, t_end, (rs.step - step0) / el, (t_end - t) / ((t - t0) / el),
                                    m.split(rs.wall + el))
@@ -618,7 +717,7 @@ int Simulation::run(const RunOptions& opt) {
     failure_ptr = std::current_exception();
     m.last_fields(dir, fields, rs, true);
   }
-  if (opt.progress) std::cerr << "\n";
+  if (opt.progress && m.comm.root()) std::cerr << "\n";
   // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
   // an unstable state is not one, and the last good checkpoint stays
   const double wall = rs.wall + (wall_now() - wall0);

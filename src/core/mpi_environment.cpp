@@ -31,8 +31,9 @@ MpiEnvironment::MpiEnvironment(int& argc, char**& argv) {
   if (!launched(size_, rank_)) return;
 #ifdef HYWAVE_HAVE_MPI
   int provided = 0;
-  // the OpenMP threads make no MPI calls: funneled through the main thread
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  // one thread at a time calls MPI: the SPH's halo exchange runs in an `omp single` of the
+  // sub-steps' parallel region, on whichever thread takes it
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   initialised_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);

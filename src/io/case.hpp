@@ -79,6 +79,11 @@ struct SphSettings {  // the near field (docs/design.md §3)
   // (< 0: L / (pi sqrt(g d)), about critical for the domain's gravest seiche); 0: none.
   double settle_time = 0.0;
   double settle_damping_time = -1.0;
+  // Under mpirun -np N > 1 (sph/decomposition.hpp): advection steps between the strips'
+  // load balancing (0: the start's cuts kept), and the fraction of the way each cut moves
+  // to the balanced one per balancing.
+  int balance_every = 20;
+  double balance_relaxation = 0.5;
 };
 
 struct CouplingSettings {

@@ -214,6 +214,8 @@ void read_sph(MapReader& r, Case& c) {
   s->number("alpha", p.alpha, Bounds::ge(0));
   s->number("settle_time", p.settle_time, Bounds::ge(0));
   s->number("settle_damping_time", p.settle_damping_time, Bounds::gt(0));
+  s->integer("balance_every", p.balance_every, Bounds::ge(0));
+  s->number("balance_relaxation", p.balance_relaxation, Bounds::in(0, 1, true, false));
   for (auto& z : s->maps("damping_zones", "{x_min, x_max}")) {
     std::array<double, 2> iv{0.0, 0.0};
     read_interval(z, iv);

@@ -47,6 +47,18 @@ void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces) {
   f << "</UnstructuredGrid>\n</VTKFile>\n";
 }
 
+void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
+                const std::vector<std::string>& names) {
+  std::ofstream f = open_out(path);
+  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n<PUnstructuredGrid GhostLevel=\"0\">\n<PPointData>\n";
+  for (const auto& n : names) f << fmt::format("<PDataArray type=\"Float64\" Name=\"{}\"/>\n", n);
+  f << "</PPointData>\n<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n";
+  for (const auto& p : pieces) f << fmt::format("<Piece Source=\"{}\"/>\n", p);
+  f << "</PUnstructuredGrid>\n</VTKFile>\n";
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
 void PvdCollection::restore(std::vector<std::pair<double, std::string>> entries) {
   entries_ = std::move(entries);
   write();

@@ -13,6 +13,10 @@ struct VtuPiece {
 };
 
 void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces);
+// A parallel collection (.pvtu) of .vtu files (relative to it), each with the point data
+// `names` (Float64): ParaView opens them as one data set (the ranks' pieces of the SPH).
+void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
+                const std::vector<std::string>& names);
 
 // Keeps the list of (time, file) and rewrites the .pvd after each addition, so a run
 // that stops early still leaves a readable collection.

@@ -7,7 +7,7 @@
 
 namespace hywave::sph {
 
-void CellList::build(const double* x, const double* z, std::size_t n) {
+void CellList::build(const double* x, const double* z, std::size_t n, const std::int64_t* key) {
   if (!(cell_ > 0.0)) throw std::invalid_argument("CellList: cell size must be > 0");
   // the only process-wide state of the SPH module: a counter that hands out build stamps
   static std::atomic<std::uint64_t> next_stamp{1};
@@ -23,9 +23,9 @@ void CellList::build(const double* x, const double* z, std::size_t n) {
     zmax = std::max(zmax, z[i]);
   }
   if (n == 0) xmin = xmax = zmin = zmax = 0.0;
-  x0_ = xmin;
-  z0_ = zmin;
-  const double span_x = (xmax - xmin) * inv_cell_, span_z = (zmax - zmin) * inv_cell_;
+  ix0_ = std::floor(xmin * inv_cell_);
+  iz0_ = std::floor(zmin * inv_cell_);
+  const double span_x = std::floor(xmax * inv_cell_) - ix0_, span_z = std::floor(zmax * inv_cell_) - iz0_;
   // A NaN or a runaway particle would make the grid unbounded: refuse rather than allocate.
   if (!(span_x < 1e8) || !(span_z < 1e8) || span_x * span_z > 1e9)
     throw std::runtime_error("CellList: points span an unreasonable box (NaN or escaped particle)");
@@ -46,6 +46,15 @@ void CellList::build(const double* x, const double* z, std::size_t n) {
   order_.resize(n);
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;
+  if (!key) return;
+  // a few points per cell: insertion sort by key
+  for (std::size_t c = 0; c < ncell; ++c)
+    for (std::size_t k = start_[c] + 1; k < start_[c + 1]; ++k) {
+      const std::size_t v = order_[k];
+      std::size_t m = k;
+      for (; m > start_[c] && key[order_[m - 1]] > key[v]; --m) order_[m] = order_[m - 1];
+      order_[m] = v;
+    }
 }
 
 }  // namespace hywave::sph

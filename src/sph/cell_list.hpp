@@ -16,9 +16,14 @@ class CellList {
  public:
   // cell: cell size (>= kernel support). The box grows to cover all points given.
   explicit CellList(double cell) : cell_(cell), inv_cell_(1.0 / cell) {}
-  // Bins n points (x[i], z[i]).
-  void build(const double* x, const double* z, std::size_t n);
-  // The permutation that sorts the points by cell (stable within a cell).
+  // Bins n points (x[i], z[i]) in cells at whole multiples of the cell size from x = z = 0,
+  // so that a point falls in the same cell whatever other points are binned with it. With
+  // `key` (the particles' ids) the points of a cell are in increasing key, so that every
+  // neighbour sum visits the same particles in the same order whatever their indices are:
+  // an SPH split over ranks (sph/decomposition.hpp) sums as one rank does. Without, in
+  // increasing index.
+  void build(const double* x, const double* z, std::size_t n, const std::int64_t* key = nullptr);
+  // The permutation that sorts the points by cell (by key, or stable, within a cell).
   const std::vector<std::size_t>& order() const { return order_; }
   // Calls f(j) for every point j (index into the arrays given to build) whose cell is one
   // of the 3 x 3 around (px, pz); the caller tests the distance.
@@ -88,10 +93,11 @@ class CellList {
 
  private:
   // floor, not truncation: points left of / below the box map to negative cells (skipped)
-  int cell_x(double x) const { return static_cast<int>(std::floor((x - x0_) * inv_cell_)); }
-  int cell_z(double z) const { return static_cast<int>(std::floor((z - z0_) * inv_cell_)); }
+  // (the global cell of a point is a function of the point alone: floor(x / cell))
+  int cell_x(double x) const { return static_cast<int>(std::floor(x * inv_cell_) - ix0_); }
+  int cell_z(double z) const { return static_cast<int>(std::floor(z * inv_cell_) - iz0_); }
   double cell_, inv_cell_;
-  double x0_ = 0.0, z0_ = 0.0;
+  double ix0_ = 0.0, iz0_ = 0.0;  // the box's first cell, in whole cells from the origin
   int nx_ = 0, nz_ = 0;
   std::vector<std::size_t> start_;  // (nx*nz + 1) offsets into order_
   std::vector<std::size_t> order_;  // point indices sorted by cell

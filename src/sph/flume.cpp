@@ -168,8 +168,40 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   });
 }
 
-double Flume::step(double t_stop) {
+void Flume::distribute(const Communicator& comm, int balance_every, double relaxation) {
+  DecompositionConfig dc;
+  dc.x_min = cfg_.x_min;
+  dc.x_max = cfg_.x_max;
+  const SolverConfig& sc = solver_->config();
+  dc.halo = 5.0 * solver_->kernel().support() + sc.skin_over_h * sc.h();  // decomposition.hpp
+  dc.balance_every = balance_every;
+  dc.balance_relaxation = relaxation;
+  dc.bin = sc.dx;
+  const GhostBoundary* gh = ghosts_.get();
+  decomp_ = std::make_unique<StripDecomposition>(
+      comm, dc, [gh](std::int64_t id, double x0) { return gh->position_now(id, x0); });
+  StripDecomposition* d = decomp_.get();
+  // the halo's state first: the ghosts' interpolation (before_rhs_shared) reads it
+  solver_->before_rhs.insert(solver_->before_rhs.begin(),
+                             [d](Particles& P, const CellList&, const Kernel&, double) { d->refresh(P); });
+  solver_->on_permute.push_back([d](const std::vector<std::size_t>& perm) { d->permuted(perm); });
+  const Communicator* c = &d->comm();
+  solver_->reduce_max = [c](double* v, int n) { c->max(v, n); };
+  decomp_->distribute(*solver_);
+}
+
+double Flume::advance(double t_stop) {
+  if (!decomp_) return solver_->step(t_stop);
+  const double w0 = wall_now(), waited0 = decomp_->comm().wait().seconds();
   const double dt = solver_->step(t_stop);
+  const double work = (wall_now() - w0) - (decomp_->comm().wait().seconds() - waited0);
+  decomp_->exchange(*solver_);
+  decomp_->balance(time(), work, solver_->particles());
+  return dt;
+}
+
+double Flume::step(double t_stop) {
+  const double dt = advance(t_stop);
   if (chambers_)
     chambers_->update([this](double x) { return eta_at(x); },
                       [this](double x) {
@@ -208,15 +240,16 @@ Flume::SettleReport Flume::settle(double duration, double tau,
   s.set_time(s.time() - duration);
   const double eps = 1e-9 * (1.0 + duration);
   while (s.time() < -eps) {
-    const double dt = s.step();
+    const double dt = advance(std::numeric_limits<double>::infinity());
     if (between_steps) between_steps(dt);
     const double f = std::exp(-dt / tau);
     Particles& P = s.particles();
     double kinetic = 0.0;  // energy().kinetic, in the same pass
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.kind[i] == Kind::fluid) P.u[i] *= f, P.w[i] *= f;
-      if (is_water(P.kind[i])) kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
+      if (owned_water(P.kind[i])) kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
     }
+    kinetic = reduced(kinetic);
     ++r.steps;
     r.kinetic_end = kinetic;
     r.kinetic_peak = std::max(r.kinetic_peak, kinetic);
@@ -253,15 +286,16 @@ double Flume::fluid_mass() const {
   const Particles& P = solver_->particles();
   double m = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (is_water(P.kind[i])) m += P.m[i];
-  return m;
+    if (owned_water(P.kind[i])) m += P.m[i];
+  return reduced(m);
 }
 
 std::array<double, 2> Flume::momentum() const {
   const Particles& P = solver_->particles();
   std::array<double, 2> M{0.0, 0.0};
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (is_water(P.kind[i])) M[0] += P.m[i] * P.u[i], M[1] += P.m[i] * P.w[i];
+    if (owned_water(P.kind[i])) M[0] += P.m[i] * P.u[i], M[1] += P.m[i] * P.w[i];
+  if (decomp_) decomp_->comm().sum(M.data(), 2);
   return M;
 }
 
@@ -271,18 +305,24 @@ Flume::Energy Flume::energy() const {
                g = -cfg_.solver.gz;
   Energy e;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_water(P.kind[i])) continue;
+    if (!owned_water(P.kind[i])) continue;
     e.kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
     e.potential += P.m[i] * g * P.z[i];
     const double r = P.rho[i] / rho0;
     e.compressible += P.m[i] * c2 * (std::log(r) + 1.0 / r - 1.0);
+  }
+  if (decomp_) {
+    double v[3] = {e.kinetic, e.potential, e.compressible};
+    decomp_->comm().sum(v, 3);
+    e.kinetic = v[0], e.potential = v[1], e.compressible = v[2];
   }
   return e;
 }
 
 std::size_t Flume::fluid_count() const {
   const Particles& P = solver_->particles();
-  return static_cast<std::size_t>(std::count_if(P.kind.begin(), P.kind.end(), is_water));
+  const auto n = static_cast<std::int64_t>(std::count_if(P.kind.begin(), P.kind.end(), owned_water));
+  return static_cast<std::size_t>(decomp_ ? decomp_->comm().sum(n) : n);
 }
 
 void Flume::detect_free_surface() {

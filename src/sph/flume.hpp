@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "sph/chamber.hpp"
+#include "core/communicator.hpp"
 #include "sph/damping.hpp"
+#include "sph/decomposition.hpp"
 #include "sph/gauge.hpp"
 #include "sph/ghost_boundary.hpp"
 #include "sph/solver.hpp"
@@ -58,6 +60,14 @@ class Flume {
   // The solver's hooks hold pointers to this flume's members: neither copied nor moved.
   Flume(const Flume&) = delete;
   Flume& operator=(const Flume&) = delete;
+  // Cuts the flume into strips along x, one per rank of comm (sph/decomposition.hpp): this
+  // rank keeps its strip's water, its ghosts and its halo. Every rank must have built the
+  // same flume. From here every step, and every sum below (mass, momentum, energy, counts),
+  // is collective over the ranks; eta_at, probe and surface_feedback read this rank's
+  // particles (the owner of x gives the value: decomposition()->owns(x)).
+  // balance_every, relaxation: DecompositionConfig.
+  void distribute(const Communicator& comm, int balance_every, double relaxation);
+  const StripDecomposition* decomposition() const { return decomp_.get(); }  // nullptr: one rank
   // Advances one SPH step, not past t_stop (Solver::step); returns its dt.
   double step(double t_stop = std::numeric_limits<double>::infinity());
   // Settles the start lattice. A lattice at rest with the hydrostatic density is not an
@@ -111,9 +121,12 @@ class Flume {
     a.section("sph.flume");
     a(*solver_), a(*ghosts_), a(reflections_);
     if (chambers_) a(*chambers_);
+    if (decomp_) a(*decomp_);
   }
 
  private:
+  double advance(double t_stop);  // the solver's step, and the strips' exchange after it
+  double reduced(double v) const { return decomp_ ? decomp_->comm().sum(v) : v; }
   FlumeConfig cfg_;
   std::unique_ptr<GhostBoundary> ghosts_;
   std::unique_ptr<Structures> structures_;
@@ -121,6 +134,7 @@ class Flume {
   std::unique_ptr<Solver> solver_;
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;
+  std::unique_ptr<StripDecomposition> decomp_;
   double z_bottom_ = 0.0;
   SurfaceReading reading_ = SurfaceReading::fraction;
   std::size_t reflections_ = 0;  // particles put back out of the walls (safeguard)

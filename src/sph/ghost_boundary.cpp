@@ -453,7 +453,7 @@ std::size_t GhostBoundary::reflect_penetrating(Particles& P) const {
   const double x_paddle = geo_.x_left + left_shift_;
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_water(P.kind[i])) continue;
+    if (!owned_water(P.kind[i])) continue;  // (a halo copy: its owner's)
     if (piston && P.x[i] < x_paddle && P.z[i] > geo_.bed_z(geo_.x_left)) {
       // behind the moving paddle: mirror about its plane, normal velocity relative to it
       P.x[i] = 2.0 * x_paddle - P.x[i];

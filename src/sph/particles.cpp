@@ -41,6 +41,23 @@ std::size_t Particles::add(double x_, double z_, double u_, double w_, double rh
   return x.size() - 1;
 }
 
+std::size_t Particles::append(double x_, double z_, double u_, double w_, double rho_, double p_,
+                              double m_, Kind k, std::uint8_t fs, std::int64_t id_) {
+  x.push_back(x_);
+  z.push_back(z_);
+  u.push_back(u_);
+  w.push_back(w_);
+  rho.push_back(rho_);
+  p.push_back(p_);
+  m.push_back(m_);
+  kind.push_back(k);
+  free_surface.push_back(fs);
+  id.push_back(id_);
+  if (id_ >= next_id) next_id = id_ + 1;
+  ++layout;
+  return x.size() - 1;
+}
+
 void Particles::remove(std::vector<std::size_t> indices) { remove_in_place(indices); }
 
 void Particles::remove_in_place(std::vector<std::size_t>& indices) {

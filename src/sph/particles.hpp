@@ -15,11 +15,15 @@ enum class Kind : std::uint8_t {
   ghost = 1,       // fixed ghost particle inside a solid wall (Marrone et al. 2011)
   open = 2,        // open-boundary particle (coupling)
   relaxation = 3,  // relaxation-zone particle (coupling)
+  halo = 4,        // a copy of a neighbouring strip's water (sph/decomposition.hpp): not
+                   // integrated here, its state refreshed from its owner before every RHS
 };
 
-// Water of any kind (everything but the ghosts inside the walls): what gauges, probes,
-// the ghosts' interpolation, mass and energy count.
+// Water of any kind (everything but the ghosts inside the walls): what gauges, probes and
+// the ghosts' interpolation read.
 inline bool is_water(Kind k) { return k != Kind::ghost; }
+// The water this rank owns (not a halo copy): what mass, momentum, energy and counts sum.
+inline bool owned_water(Kind k) { return k != Kind::ghost && k != Kind::halo; }
 
 struct Particles {
   std::vector<double> x, z;     // position [m]
@@ -38,6 +42,10 @@ struct Particles {
   std::size_t size() const { return x.size(); }
   // Appends one particle and returns its index.
   std::size_t add(double x, double z, double u, double w, double rho, double m, Kind k);
+  // Appends a particle that keeps its id and state (one from another rank:
+  // sph/decomposition.hpp); next_id stays above every id held.
+  std::size_t append(double x, double z, double u, double w, double rho, double p, double m, Kind k,
+                     std::uint8_t free_surface, std::int64_t id);
   // Removes the particles at the given indices (any order, no duplicates), compacting.
   void remove(std::vector<std::size_t> indices);
   // The same, sorting `indices` in place (a caller's buffer: no allocation).

@@ -88,7 +88,7 @@ void Solver::serialize(Archive& a) {
   // the lists as they were built: the same cells give the same order of every sum
   P_.x.swap(xb_);
   P_.z.swap(zb_);
-  cells_.build(P_.x.data(), P_.z.data(), P_.size());
+  cells_.build(P_.x.data(), P_.z.data(), P_.size(), P_.id.data());
   if (cfg_.scheme == Scheme::paper) {
     fast_.build(P_, cells_, cells_.cell(), regions());
   }
@@ -98,7 +98,7 @@ void Solver::serialize(Archive& a) {
 
 void Solver::rebuild_neighbours(bool sort) {
   const std::size_t n = P_.size();
-  cells_.build(P_.x.data(), P_.z.data(), n);
+  cells_.build(P_.x.data(), P_.z.data(), n, P_.id.data());
   if (sort) {
     const auto& perm = cells_.order();
     bool identity = true;
@@ -118,7 +118,7 @@ void Solver::rebuild_neighbours(bool sort) {
         D_layout_ = P_.layout;
       }
       for (auto& f : on_permute) f(order);
-      cells_.build(P_.x.data(), P_.z.data(), n);
+      cells_.build(P_.x.data(), P_.z.data(), n, P_.id.data());
     }
     last_sort_step_ = stats_.steps;
   }
@@ -203,7 +203,7 @@ void Solver::form_configuration(double tau) {
     zr_.assign(P_.z.begin(), P_.z.end());
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-      if (integrated(P_.kind[i])) {
+      if (integrated(P_.kind[i]) || P_.kind[i] == Kind::halo) {  // (a halo copy: as its owner)
         P_.x[i] += tau * P_.u[i];
         P_.z[i] += tau * P_.w[i];
       }
@@ -275,6 +275,11 @@ void Solver::max_speed_and_acceleration(const Derivatives& D, double& u, double&
     u2 = std::max(u2, P_.u[i] * P_.u[i] + P_.w[i] * P_.w[i]);
     a2 = std::max(a2, D.du[i] * D.du[i] + D.dw[i] * D.dw[i]);
   }
+  if (reduce_max) {  // the maxima over all ranks: one dt
+    double v[2] = {u2, a2};
+    reduce_max(v, 2);
+    u2 = v[0], a2 = v[1];
+  }
   u = std::sqrt(u2);
   a = std::sqrt(a2);
 }
@@ -329,6 +334,18 @@ double Solver::step(double t_stop) {
 
 void Solver::edit_particles(const Edit& f) {
   changing_particles([&] { f(P_, cells_, K_); });
+}
+
+void Solver::edit_with_derivatives(const std::function<void(Particles&, Derivatives&)>& f) {
+  const bool carry = D_layout_ == P_.layout && D_.du.size() == P_.size();
+  {
+    ScopedTimer T(stats_.hooks);
+    f(P_, D_);
+  }
+  if (carry && D_.du.size() == P_.size() && D_.dw.size() == P_.size() && D_.drho.size() == P_.size())
+    D_layout_ = P_.layout;
+  ScopedTimer T(stats_.neighbours);
+  rebuild_neighbours(false);
 }
 
 // f may add or remove particles (Particles::layout changes)
@@ -559,6 +576,13 @@ void Solver::check(double dt) const {
     if (!(P_.x[i] >= cfg_.x_min && P_.x[i] <= cfg_.x_max && P_.z[i] >= cfg_.z_min &&
           P_.z[i] <= cfg_.z_max))
       out = std::min(out, i);
+  }
+  if (reduce_max) {  // every rank stops at the same step
+    double v[2] = {bad < n ? 1.0 : 0.0, out < n ? 1.0 : 0.0};
+    reduce_max(v, 2);
+    if ((v[0] > 0 || v[1] > 0) && bad == n && out == n)
+      throw UnstableError("SPH: another rank's particles became unstable", t_, "(see rank 0's report)",
+                          "reduce sph.cfl or the fixed dt, or check the boundaries");
   }
   if (bad == n && out == n) return;
   std::ostringstream dts;

@@ -124,6 +124,10 @@ class Solver {
   // survivors keep their derivatives (dual: a stable compaction plus appended particles,
   // matched by id) and the lists index the particles as they are. Timed as a hook.
   void edit_particles(const Edit& f);
+  // Between steps: f removes and appends particles together with their derivatives
+  // (du, dw, drho kept as long as the particles), as the strip decomposition's migration
+  // and halos do (sph/decomposition.hpp); the lists are rebuilt after, once.
+  void edit_with_derivatives(const std::function<void(Particles&, Derivatives&)>& f);
   double time() const { return t_; }
   void set_time(double t) { t_ = t; }
 
@@ -164,6 +168,10 @@ class Solver {
   // The air's load on each particle as an acceleration (chamber.hpp; RhsParams::a_air_x/z),
   // set once per step before its right-hand sides (or empty: none).
   std::function<void(const Particles&, std::vector<double>&, std::vector<double>&)> assign_air_load;
+  // Distributed over ranks (sph/decomposition.hpp): the element-wise maximum over all ranks,
+  // in place, of |u|max and |a|max (one global dt) and of the checks' failure flags (or
+  // empty: one rank).
+  std::function<void(double*, int)> reduce_max;
 
  private:
   double step_paper();
