@@ -1,25 +1,60 @@
 #!/usr/bin/env bash
-# hywave under an MPI launcher (core/mpi_environment.hpp, app/main.cpp): `mpirun -np 1` runs the
-# case as the serial run does, to the byte, and `mpirun -np 2` is refused with exit 2 and a
-# message before anything runs.   usage: mpi_launch.sh HYWAVE MPIEXEC CASE
+# hywave under an MPI launcher (core/mpi_environment.hpp, app/main.cpp, sph/decomposition.hpp).
+#   - mpirun -np 1 runs a case as the serial run does, to the byte;
+#   - mpirun -np 2 and -np 3 split the dam break into strips (with the load balancing every
+#     5 steps) and give the serial run's gauges and probes to the byte, its particle count
+#     and mass at every output, and its energies to 1e-9;
+#   - a -np 2 run stopped at 0.5 s and resumed from its per-rank checkpoints gives the
+#     uninterrupted run's gauges to the byte; the fields are one .vtu per rank and a .pvtu;
+#   - mpirun -np 2 on a case the strips do not carry (open boundaries) is refused with
+#     exit 2 and the reason, before anything is written.
+# usage: mpi_launch.sh HYWAVE MPIEXEC DAM_BREAK_CASE COUPLED_CASE
 set -u
-hywave=$1 mpiexec=$2 case=$3
+hywave=$1 mpiexec=$2 case=$3 coupled=$4
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 # a container's root user, and a machine with fewer cores than ranks
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-set_end="--set time.end=0.2"
-"$hywave" run "$case" --out "$dir/serial" $set_end --quiet --threads 1 || { echo "serial run failed"; exit 1; }
-"$mpiexec" -np 1 "$hywave" run "$case" --out "$dir/one" $set_end --quiet --threads 1 ||
-  { echo "mpirun -np 1 failed"; exit 1; }
-for f in gauges.csv energy.csv; do
-  cmp "$dir/serial/$f" "$dir/one/$f" || { echo "$f differs between the serial run and mpirun -np 1"; exit 1; }
+fail() { echo "FAIL: $*"; exit 1; }
+run() { "$@" --quiet --threads 1 --set time.end=1.0 --set sph.balance_every=5 || fail "$* failed"; }
+run "$hywave" run "$case" --out "$dir/serial"
+run "$mpiexec" -np 1 --bind-to none "$hywave" run "$case" --out "$dir/one"
+for f in gauges.csv probes.csv energy.csv; do
+  cmp -s "$dir/serial/$f" "$dir/one/$f" || fail "$f differs between the serial run and mpirun -np 1"
 done
-grep -q '"ranks": 1' "$dir/one/summary.json" || { echo "summary.json has no mpi.ranks = 1"; exit 1; }
-"$mpiexec" -np 2 "$hywave" run "$case" --out "$dir/two" $set_end --quiet > "$dir/two.log" 2>&1
+grep -q '"ranks": 1' "$dir/one/summary.json" || fail "summary.json has no mpi.ranks = 1"
+for n in 2 3; do
+  run "$mpiexec" -np $n --bind-to none "$hywave" run "$case" --out "$dir/np$n"
+  for f in gauges.csv probes.csv; do
+    cmp -s "$dir/serial/$f" "$dir/np$n/$f" || fail "$f differs between the serial run and mpirun -np $n"
+  done
+  grep -q "\"ranks\": $n" "$dir/np$n/summary.json" || fail "-np $n: summary.json has no mpi.ranks = $n"
+  [ "$(wc -l < "$dir/np$n/decomposition.csv")" -gt 2 ] || fail "-np $n: no load balancing in decomposition.csv"
+  /usr/bin/python3 - "$dir/serial/energy.csv" "$dir/np$n/energy.csv" <<'PY' || fail "-np $n: energy.csv differs"
+import csv, sys
+a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
+assert len(a) == len(b) and len(a) > 50, (len(a), len(b))
+for ra, rb in zip(a, b):
+    assert ra["particles"] == rb["particles"], (ra["t"], ra["particles"], rb["particles"])
+    assert ra["mass"] == rb["mass"], (ra["t"], ra["mass"], rb["mass"])
+    for k in ("kinetic", "potential", "compressible", "total"):
+        x, y = float(ra[k]), float(rb[k])
+        assert abs(x - y) <= 1e-9 * (abs(x) + abs(y) + 1.0), (ra["t"], k, x, y)
+PY
+done
+echo "-np 2, 3: the serial run's gauges and probes to the byte"
+# stopped at 0.5 s and resumed on the same two ranks
+"$mpiexec" -np 2 --bind-to none "$hywave" run "$case" --out "$dir/part" --quiet --threads 1 --set time.end=0.5 \
+  --set sph.balance_every=5 || fail "-np 2 to 0.5 s failed"
+[ -f "$dir/part/checkpoint/state.bin" ] && [ -f "$dir/part/checkpoint/state.rank1.bin" ] || fail "no per-rank checkpoints"
+run "$mpiexec" -np 2 --bind-to none "$hywave" run "$case" --out "$dir/part" --resume
+cmp -s "$dir/np2/gauges.csv" "$dir/part/gauges.csv" || fail "the resumed -np 2 run's gauges differ from the uninterrupted run's"
+grep -q '<Piece Source="sph_000000_1.vtu"/>' "$dir/np2/fields/sph_000000.pvtu" || fail "no .pvtu of the ranks' pieces"
+grep -q 'sph_000000.pvtu' "$dir/np2/fields/sph.pvd" || fail "sph.pvd does not list the .pvtu"
+echo "-np 2 resumed: the uninterrupted run's gauges; fields: a .vtu per rank and a .pvtu"
+"$mpiexec" -np 2 "$hywave" run "$coupled" --out "$dir/two" --set time.end=0.2 --quiet > "$dir/two.log" 2>&1
 rc=$?
-[ "$rc" -ne 0 ] || { echo "mpirun -np 2 ran (exit 0): it must be refused"; exit 1; }
-grep -q "2 MPI ranks: hywave runs a case on one rank," "$dir/two.log" ||
-  { echo "mpirun -np 2: no message saying why"; cat "$dir/two.log"; exit 1; }
-[ ! -e "$dir/two/gauges.csv" ] || { echo "mpirun -np 2 wrote outputs"; exit 1; }
-echo "mpirun -np 1: the serial run's outputs; -np 2: refused (exit $rc)"
+[ "$rc" -eq 2 ] || fail "mpirun -np 2 on a coupled case: exit $rc, not 2"
+grep -q "2 MPI ranks: the ranks divide an SPH flume" "$dir/two.log" || { cat "$dir/two.log"; fail "no message saying why"; }
+[ ! -e "$dir/two/gauges.csv" ] || fail "the refused launch wrote outputs"
+echo "mpirun -np 2 on a coupled case: refused (exit $rc)"
