@@ -10,7 +10,7 @@
 
 namespace hywave {
 
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 // Under MPI each rank writes its own file: rank 0 state.bin, rank r state.rank<r>.bin (and
 // their .prev.bin); `before_commit` (a barrier) runs between the temporary file and the

@@ -201,9 +201,26 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   impl_->derived = derive(impl_->c);
   assemble_into(*impl_, impl_->c);
   impl_->comm = Communicator::world();
-  // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not carry)
-  if (impl_->comm.size() > 1 && impl_->flume)
-    impl_->flume->distribute(impl_->comm, impl_->c.sph.balance_every, impl_->c.sph.balance_relaxation);
+  // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not
+  // carry). Each open end with its zones, their reach and the halo stays on one rank; the
+  // strips exchange after the open boundaries' update; the FNPF runs on every rank, from
+  // the same feedback (docs/parallel.md).
+  Impl& m = *impl_;
+  if (m.comm.size() > 1 && m.flume) {
+    std::vector<std::array<double, 2>> keep_out;
+    const bool open_ends = m.open && !m.open->empty();
+    if (open_ends) {
+      const double dx = m.c.sph.dx, halo = 5.0 * m.flume->solver().kernel().support() + m.flume->solver().config().skin_over_h * m.flume->solver().config().h();
+      for (const auto& e : m.open->ends()) {
+        const auto& g = e->geometry();
+        const double reach = g.open_width() + g.relaxation_length() + 4.0 * dx + halo;
+        keep_out.push_back(g.side > 0 ? std::array<double, 2>{g.x_outer, g.x_outer + reach}
+                                      : std::array<double, 2>{g.x_outer - reach, g.x_outer});
+      }
+      m.open->set_ranks(&m.comm);
+    }
+    m.flume->distribute(m.comm, m.c.sph.balance_every, m.c.sph.balance_relaxation, keep_out, !open_ends);
+  }
   impl_->make_stepper();
 }
 
@@ -371,7 +388,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
         dir, "sph_ledger.csv",
         "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual\n",
         [this, &rs](std::ostream& o, double t) {
-          const auto& L = open->ledger();
+          const auto L = open->ledger();
           const double m = flume->fluid_mass();
           const auto M = flume->momentum();
           o << fmt::format("{:.6f},{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", t, m, M[0],
@@ -381,7 +398,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
     out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
       const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);
-      const std::vector<double>& net = open->net_inflow_per_end();
+      const std::vector<double> net = open->net_inflow_per_end();
       for (std::size_t k = 0; k < q.size(); ++k)
         o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
       const auto* rc = open->return_current();
@@ -559,7 +576,7 @@ struct Simulation::Impl::Fields {
   std::unique_ptr<io::PvdCollection> sph, fnpf;
   Fields(Impl& m, const std::string& dir, const RunState* resumed) {
     if (m.flume && m.comm.root()) sph = std::make_unique<io::PvdCollection>(dir + "/fields/sph.pvd");
-    if (!m.tanks.empty()) fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
+    if (!m.tanks.empty() && m.comm.root()) fnpf = std::make_unique<io::PvdCollection>(dir + "/fields/fnpf.pvd");
     if (resumed && sph) sph->restore(resumed->pvd_sph);
     if (resumed && fnpf) fnpf->restore(resumed->pvd_fnpf);
   }

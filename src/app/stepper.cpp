@@ -56,7 +56,7 @@ void report_sph(nlohmann::json& js, const sph::Flume& flume, const coupling::Ope
                            {"integration", st.integration.seconds()},
                            {"boundaries", st.hooks.seconds() - t_open}}}};
   if (!open) return;
-  const auto& L = open->ledger();
+  const auto L = open->ledger();
   js["sph"]["open_boundary"] = {{"mass_in", L.mass_in},
                                 {"mass_out", L.mass_out},
                                 {"injected", L.injected},

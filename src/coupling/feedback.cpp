@@ -24,12 +24,12 @@ void SurfaceFeedback::add_zone(fnpf::Tank& tank, std::size_t zone, const sph::Fl
 }
 
 void SurfaceFeedback::sample(Zone& z, const sph::Flume& flume) {
+  flume.surface_feedback_at(z.x, eta_, u_, w_, ok_);  // (distributed: from the strips' owners)
   for (std::size_t n = 0; n < z.x.size(); ++n) {
-    double eta, u, w;
-    if (flume.surface_feedback(z.x[n], eta, u, w)) {
-      z.eta_last[n] = eta;
-      z.u_last[n] = u;
-      z.w_last[n] = w;
+    if (ok_[n]) {
+      z.eta_last[n] = eta_[n];
+      z.u_last[n] = u_[n];
+      z.w_last[n] = w_[n];
     } else {
       ++dry_;
     }

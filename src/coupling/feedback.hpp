@@ -116,6 +116,8 @@ class SurfaceFeedback {
   FeedbackKind kind_;
   std::vector<Zone> zones_;
   std::size_t dry_ = 0;
+  std::vector<double> eta_, u_, w_;  // a zone's sampled surface (scratch)
+  std::vector<std::uint8_t> ok_;
 };
 
 }  // namespace hywave::coupling

@@ -62,7 +62,7 @@ void OpenEnd::segment_inflow(const sph::Particles& P, double t, double dt, Chang
         if (P.kind[i] != Kind::open || ch.marked[i] || !claims(P.x[i])) continue;
         const double d2 = (P.x[i] - geo_.x_outer) * (P.x[i] - geo_.x_outer) +
                           (P.z[i] - zc) * (P.z[i] - zc);
-        if (d2 < d2best) d2best = d2, best = i;
+        if (d2 < d2best || (d2 == d2best && best < P.size() && P.id[i] < P.id[best])) d2best = d2, best = i;
       }
       if (best < P.size()) {
         m_s_[k] += P.m[best];
@@ -94,8 +94,12 @@ void OpenEnd::row_inflow(const sph::Particles& P, double t, Changes& ch,
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == Kind::open && !ch.marked[i] && claims(P.x[i]) && geo_.xi(P.x[i]) < 3.0 * dx)
       near.push_back(i);
-  std::sort(near.begin(), near.end(),
-            [&](std::size_t a, std::size_t b) { return geo_.xi(P.x[a]) < geo_.xi(P.x[b]); });
+  // (equal distances, a lattice column's: by id, so that the additions do not depend on the
+  // particles' order)
+  std::sort(near.begin(), near.end(), [&](std::size_t a, std::size_t b) {
+    const double xa = geo_.xi(P.x[a]), xb = geo_.xi(P.x[b]);
+    return xa < xb || (xa == xb && P.id[a] < P.id[b]);
+  });
   const std::size_t added_before = ch.add.size();
   for (std::size_t j : near) {
     if (geo_.xi(P.x[j]) < dx) continue;  // no room behind it

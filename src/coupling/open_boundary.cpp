@@ -82,7 +82,7 @@ void OpenEnd::classify(sph::Particles& P, Changes& ch, OpenBoundaryLedger& L) {
   const double reach = geo_.open_width() + geo_.relaxation_length() + 4.0 * s_.dx;
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] == Kind::ghost) continue;
+    if (P.kind[i] == Kind::ghost || P.kind[i] == Kind::halo) continue;  // (a halo copy: its owner's)
     switch (geo_.where(P.x[i])) {
       case W::outside:
         if (!ch.marked[i]) {
@@ -169,6 +169,26 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
     ledger_.mass_in += a.m;
     end_net_[end_of(a.x)] += a.m;
   }
+}
+
+OpenBoundaryLedger OpenBoundaries::ledger() const {
+  if (!comm_) return ledger_;
+  OpenBoundaryLedger L = ledger_;
+  double v[11] = {L.mass_in, L.mass_out, L.surface_mass_in, L.surface_mass_out, double(L.injected),
+                  double(L.removed_segment), double(L.removed_outside), double(L.surface_added),
+                  double(L.surface_removed), double(L.mls_fallbacks), 0.0};
+  comm_->sum(v, 10);
+  L.mass_in = v[0], L.mass_out = v[1], L.surface_mass_in = v[2], L.surface_mass_out = v[3];
+  L.injected = std::llround(v[4]), L.removed_segment = std::llround(v[5]);
+  L.removed_outside = std::llround(v[6]), L.surface_added = std::llround(v[7]);
+  L.surface_removed = std::llround(v[8]), L.mls_fallbacks = std::llround(v[9]);
+  return L;
+}
+
+std::vector<double> OpenBoundaries::net_inflow_per_end() const {
+  std::vector<double> v = end_net_;
+  if (comm_) comm_->sum(v.data(), static_cast<int>(v.size()));
+  return v;
 }
 
 void OpenBoundaries::serialize(Archive& a) {

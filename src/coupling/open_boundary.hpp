@@ -36,6 +36,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/communicator.hpp"
 #include "core/timer.hpp"
 #include "coupling/far_field.hpp"
 #include "coupling/return_current.hpp"
@@ -198,11 +199,17 @@ class OpenBoundaries {
   // The whole boundary update after an SPH step that ended at time t (steps 0-4 above).
   void apply(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K, double t,
              double dt);
-  const OpenBoundaryLedger& ledger() const { return ledger_; }
-  double net_inflow() const { return ledger_.mass_in - ledger_.mass_out; }
+  // Over the SPH's strips (sph/decomposition.hpp): the ledger and the inflows below are the
+  // ranks' sums, and collective.
+  void set_ranks(const Communicator* comm) { comm_ = comm; }
+  OpenBoundaryLedger ledger() const;
+  double net_inflow() const {
+    const OpenBoundaryLedger L = ledger();
+    return L.mass_in - L.mass_out;
+  }
   // The net mass in [kg/m] through each end (in add_end order): particles added minus
   // particles removed, each counted at the end nearer to it.
-  const std::vector<double>& net_inflow_per_end() const { return end_net_; }
+  std::vector<double> net_inflow_per_end() const;
   // The far field's volume inflow [m^2/s] through each end's outer boundary at time t,
   // without the return current (end_inflow: below and above the still level).
   std::vector<EndInflow> far_inflow_per_end(double t) const;
@@ -227,6 +234,7 @@ class OpenBoundaries {
   OpenBoundaryLedger ledger_;
   OpenEnd::Changes changes_;  // one step's, reused
   std::vector<double> end_net_;  // net mass in per end [kg/m]
+  const Communicator* comm_ = nullptr;  // the strips' ranks, or none
   std::size_t end_of(double x) const;  // the end whose outer boundary is nearest x
 };
 

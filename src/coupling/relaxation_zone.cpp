@@ -36,7 +36,8 @@ void OpenEnd::relax(sph::Particles& P, double t, double dt, Changes& ch,
     const long c = static_cast<long>(std::floor((P.x[i] - lo) / dx));
     if (c < 0 || c >= static_cast<long>(ncol)) continue;
     std::size_t& tc = top[static_cast<std::size_t>(c)];
-    if (tc == P.size() || P.z[i] > P.z[tc]) tc = i;
+    // (equal heights: the lower id, so that the choice does not depend on the particles' order)
+    if (tc == P.size() || P.z[i] > P.z[tc] || (P.z[i] == P.z[tc] && P.id[i] < P.id[tc])) tc = i;
   }
   // The free surface (Fig. 4). A column's highest particle is its free-surface particle
   // (a relaxation zone lies where the surface is single-valued; Marrone et al.'s detection

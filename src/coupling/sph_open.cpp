@@ -65,6 +65,7 @@ void open_boundary_step(OpenBoundaries& open, sph::Flume& flume, double dt) {
   S.edit_particles([&step](sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K) {
     step.open.apply(P, cells, K, step.t, step.dt);
   });
+  flume.exchange_strips();  // distributed: migration and halos of the particles as they are now
 }
 
 }  // namespace hywave::coupling

@@ -42,9 +42,8 @@ std::size_t unpack_state(Particles& P, const double* b, Kind kind) {
 
 }  // namespace
 
-StripDecomposition::StripDecomposition(const Communicator& comm, DecompositionConfig config,
-                                       GhostPosition ghost_x)
-    : comm_(comm), cfg_(config), ghost_x_(std::move(ghost_x)) {
+StripDecomposition::StripDecomposition(const Communicator& comm, DecompositionConfig config)
+    : comm_(comm), cfg_(config) {
   if (!(cfg_.x_max > cfg_.x_min) || !(cfg_.halo > 0.0) || !(cfg_.bin > 0.0) || cfg_.balance_every < 0 ||
       !(cfg_.balance_relaxation > 0.0 && cfg_.balance_relaxation <= 1.0))
     throw std::invalid_argument("StripDecomposition: needs x_max > x_min, halo > 0, bin > 0, "
@@ -81,19 +80,17 @@ void StripDecomposition::distribute(Solver& s) {
                                 : xs[std::min(xs.size() - 1, xs.size() * static_cast<std::size_t>(k) / n)];
     cuts_[k] = std::clamp(c, cfg_.x_min, cfg_.x_max);
   }
-  // every ghost of the start, kept aside
-  ghost_id_.clear(), ghost_x0_.clear(), ghost_z_.clear(), ghost_m_.clear(), ghost_rho_.clear();
-  std::vector<std::size_t> order;
+  keep_cuts_out();
+  // the ranks' new particles take ids of their own: r, r + N, r + 2N, ... above all held
+  std::int64_t top = P.next_id;
+  for (std::int64_t id : P.id) top = std::max(top, id + 1);
+  P.next_id = top + comm_.rank();
+  P.id_stride = n;
+  // the ghosts' ids
+  ghost_id_.clear();
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::ghost) order.push_back(i);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return P.id[a] < P.id[b]; });
-  for (std::size_t i : order) {
-    ghost_id_.push_back(P.id[i]);
-    ghost_x0_.push_back(P.x[i]);
-    ghost_z_.push_back(P.z[i]);
-    ghost_m_.push_back(P.m[i]);
-    ghost_rho_.push_back(P.rho[i]);
-  }
+    if (P.kind[i] == Kind::ghost) ghost_id_.push_back(P.id[i]);
+  std::sort(ghost_id_.begin(), ghost_id_.end());
   // this rank's water and ghosts; the halos
   s.edit_with_derivatives([&](Particles& Q, Derivatives& D) {
     const bool carry = D.du.size() == Q.size();
@@ -139,28 +136,43 @@ void StripDecomposition::form_halo(Particles& P, std::vector<double>& du, std::v
   stats_.halo_sum += static_cast<std::int64_t>(halo_count());
 }
 
-// After the cuts moved: the ghosts within `halo` of the strip, no others
+// After the cuts moved: the ghosts within `halo` of the strip, no others. The ones this
+// rank lacks come from their owners with their state (the last update's: the volume m/rho
+// the next configuration reads is then the one rank's, to the bit).
 void StripDecomposition::select_ghosts(Particles& P, std::vector<double>& du, std::vector<double>& dw,
                                        std::vector<double>& drho, bool carry) {
-  std::vector<std::uint8_t> present(ghost_id_.size(), 0);
+  const int n = comm_.size(), me = comm_.rank();
+  const auto wall_ghost = [&](std::size_t i) {
+    return P.kind[i] == Kind::ghost && std::binary_search(ghost_id_.begin(), ghost_id_.end(), P.id[i]);
+  };
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(n)), in;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!wall_ghost(i) || owner(P.x[i]) != me) continue;
+    for (int q = 0; q < n; ++q)
+      if (q != me && P.x[i] >= cuts_[q] - cfg_.halo && P.x[i] < cuts_[q + 1] + cfg_.halo) pack_state(P, i, out[q]);
+  }
+  comm_.all_to_all(out, in);
+  std::vector<std::int64_t> held;
   std::vector<std::size_t> gone;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::ghost) continue;
-    const auto it = std::lower_bound(ghost_id_.begin(), ghost_id_.end(), P.id[i]);
-    if (it == ghost_id_.end() || *it != P.id[i]) continue;  // not a wall ghost (a structure's)
+    if (!wall_ghost(i)) continue;
     if (near_strip(P.x[i]))
-      present[static_cast<std::size_t>(it - ghost_id_.begin())] = 1;
+      held.push_back(P.id[i]);
     else
       gone.push_back(i);
   }
+  std::sort(held.begin(), held.end());
   if (carry) compact(du, gone), compact(dw, gone), compact(drho, gone);
   P.remove_in_place(gone);
-  for (std::size_t g = 0; g < ghost_id_.size(); ++g) {
-    const double x = ghost_x_ ? ghost_x_(ghost_id_[g], ghost_x0_[g]) : ghost_x0_[g];
-    if (present[g] || !near_strip(x)) continue;
-    // its values are set by the ghosts' next update
-    P.append(x, ghost_z_[g], 0.0, 0.0, ghost_rho_[g], 0.0, ghost_m_[g], Kind::ghost, 0, ghost_id_[g]);
-    if (carry) du.push_back(0.0), dw.push_back(0.0), drho.push_back(0.0);
+  for (int q = 0; q < n; ++q) {
+    if (q == me) continue;
+    stats_.exchange_bytes += 8.0 * static_cast<double>(out[q].size());
+    const std::vector<double>& b = in[q];
+    for (std::size_t k = 0; k + kCopy <= b.size(); k += kCopy) {
+      if (std::binary_search(held.begin(), held.end(), static_cast<std::int64_t>(b[k + 9]))) continue;
+      unpack_state(P, &b[k], Kind::ghost);
+      if (carry) du.push_back(0.0), dw.push_back(0.0), drho.push_back(0.0);
+    }
   }
 }
 
@@ -274,8 +286,9 @@ void StripDecomposition::balance(double t, double work_seconds, const Particles&
       cum += hist[b];
     }
     for (; k < n; ++k) target[k] = cfg_.x_max;
-    // move part of the way, keeping every strip at least one halo wide
-    for (int c = 1; c < n; ++c) cuts_[c] += cfg_.balance_relaxation * (target[c] - cuts_[c]);
+    // move part of the way (at most half a halo), keeping every strip at least one halo wide
+    for (int c = 1; c < n; ++c)
+      cuts_[c] += std::clamp(cfg_.balance_relaxation * (target[c] - cuts_[c]), -0.5 * cfg_.halo, 0.5 * cfg_.halo);
     for (int c = 1; c < n; ++c) {
       const double lo = c == 1 ? cfg_.x_min : cuts_[c - 1];
       cuts_[c] = std::max(cuts_[c], lo + cfg_.halo);
@@ -284,11 +297,20 @@ void StripDecomposition::balance(double t, double work_seconds, const Particles&
       const double hi = c == n - 1 ? cfg_.x_max : cuts_[c + 1];
       cuts_[c] = std::min(cuts_[c], hi - cfg_.halo);
     }
+    keep_cuts_out();
     cuts_moved_ = true;
   }
   history_.push_back({t, cuts_, work, count});
   ++stats_.balancings;
   work_ = 0.0;
+}
+
+void StripDecomposition::keep_cuts_out() {
+  for (std::size_t c = 1; c + 1 < cuts_.size(); ++c)
+    for (const auto& k : cfg_.keep_out)
+      if (cuts_[c] > k[0] && cuts_[c] < k[1])
+        cuts_[c] = cuts_[c] - k[0] < k[1] - cuts_[c] ? k[0] : k[1];
+  for (std::size_t c = 2; c + 1 < cuts_.size(); ++c) cuts_[c] = std::max(cuts_[c], cuts_[c - 1]);
 }
 
 void StripDecomposition::serialize(Archive& a) {

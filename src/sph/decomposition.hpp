@@ -5,7 +5,9 @@
 //     state refreshed from their owners before every right-hand side (refresh(), a
 //     before_rhs hook: non-blocking sends and receives of x, z, u, w, rho, p);
 //   - the wall ghosts within `halo` of its strip, each interpolated here from the water
-//     around its node (GhostBoundary::update), as on one rank.
+//     around its node (GhostBoundary::update), as on one rank. When the cuts move, a rank
+//     takes the ghosts it now needs from their owners (the strip holding them), with their
+//     state, and drops those it no longer needs.
 // The halo is as wide as the longest chain of dependencies of an owned particle's
 // right-hand side: its neighbours (one support), their renormalised density gradient (a
 // second), and the ghosts among those, whose interpolation node lies up to two supports
@@ -18,7 +20,9 @@
 // wall time less the time spent waiting for messages) per owned particle weights a
 // histogram of the particles along x; each cut moves a fraction balance_relaxation of the
 // way to where the weighted counts split evenly, so that a rank whose particles cost more
-// (breaking, dense neighbourhoods, the walls' ghosts) gets a narrower strip.
+// (breaking, dense neighbourhoods, the walls' ghosts) gets a narrower strip. A cut moves at
+// most half a halo per balancing, so that every ghost's new owner already holds it.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -37,6 +41,9 @@ struct DecompositionConfig {
   int balance_every = 20;           // advection steps between load balancing; 0: fixed cuts
   double balance_relaxation = 0.5;  // fraction of the way to the balanced cut per balancing
   double bin = 0.01;                // the balancing histogram's bin [m] (dx)
+  // intervals no cut may fall in (an open end's zones and their reach: each end's particles,
+  // its inflow, removal and fits on one rank); a cut inside moves to the nearer edge
+  std::vector<std::array<double, 2>> keep_out;
 };
 
 struct DecompositionStats {
@@ -63,10 +70,7 @@ struct BalanceRecord {
 
 class StripDecomposition {
  public:
-  // ghost_x: where a wall ghost (by id) stands now, given where it stood at the start (the
-  // piston moves the left wall's)
-  using GhostPosition = std::function<double(std::int64_t id, double x_start)>;
-  StripDecomposition(const Communicator& comm, DecompositionConfig config, GhostPosition ghost_x);
+  StripDecomposition(const Communicator& comm, DecompositionConfig config);
 
   // From the start state, the same on every rank: cuts at equal counts of water; this rank
   // keeps its strip's water, its ghosts and its halo (the solver's particles).
@@ -94,6 +98,7 @@ class StripDecomposition {
  private:
   void form_halo(Particles& P, std::vector<double>& du, std::vector<double>& dw, std::vector<double>& drho,
                  bool carry);
+  void keep_cuts_out();
   void select_ghosts(Particles& P, std::vector<double>& du, std::vector<double>& dw, std::vector<double>& drho,
                      bool carry);
   bool near_strip(double x) const {
@@ -101,12 +106,10 @@ class StripDecomposition {
   }
   const Communicator& comm_;
   DecompositionConfig cfg_;
-  GhostPosition ghost_x_;
   std::vector<double> cuts_;
   bool cuts_moved_ = true;  // the ghosts of the strip are to be selected again
-  // every wall ghost of the start (sorted by id): the strip's are among the particles
+  // the ids of the walls' ghosts (sorted): the strip's are among the particles
   std::vector<std::int64_t> ghost_id_;
-  std::vector<double> ghost_x0_, ghost_z_, ghost_m_, ghost_rho_;
   // halo: per rank q, the indices of the owned particles sent to q, and of the copies from q
   std::vector<std::vector<std::size_t>> send_idx_, recv_idx_;
   std::vector<std::vector<double>> send_buf_, recv_buf_;

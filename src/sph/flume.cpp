@@ -168,7 +168,9 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   });
 }
 
-void Flume::distribute(const Communicator& comm, int balance_every, double relaxation) {
+void Flume::distribute(const Communicator& comm, int balance_every, double relaxation,
+                       const std::vector<std::array<double, 2>>& keep_out, bool exchange_after_step) {
+  exchange_after_step_ = exchange_after_step;
   DecompositionConfig dc;
   dc.x_min = cfg_.x_min;
   dc.x_max = cfg_.x_max;
@@ -177,9 +179,8 @@ void Flume::distribute(const Communicator& comm, int balance_every, double relax
   dc.balance_every = balance_every;
   dc.balance_relaxation = relaxation;
   dc.bin = sc.dx;
-  const GhostBoundary* gh = ghosts_.get();
-  decomp_ = std::make_unique<StripDecomposition>(
-      comm, dc, [gh](std::int64_t id, double x0) { return gh->position_now(id, x0); });
+  dc.keep_out = keep_out;
+  decomp_ = std::make_unique<StripDecomposition>(comm, dc);
   StripDecomposition* d = decomp_.get();
   // the halo's state first: the ghosts' interpolation (before_rhs_shared) reads it
   solver_->before_rhs.insert(solver_->before_rhs.begin(),
@@ -194,10 +195,16 @@ double Flume::advance(double t_stop) {
   if (!decomp_) return solver_->step(t_stop);
   const double w0 = wall_now(), waited0 = decomp_->comm().wait().seconds();
   const double dt = solver_->step(t_stop);
-  const double work = (wall_now() - w0) - (decomp_->comm().wait().seconds() - waited0);
-  decomp_->exchange(*solver_);
-  decomp_->balance(time(), work, solver_->particles());
+  last_work_ = (wall_now() - w0) - (decomp_->comm().wait().seconds() - waited0);
+  if (exchange_after_step_) exchange_strips();
   return dt;
+}
+
+void Flume::exchange_strips() {
+  if (!decomp_) return solver_->rebuild_lists();
+  decomp_->exchange(*solver_);
+  decomp_->balance(time(), last_work_, solver_->particles());
+  last_work_ = 0.0;
 }
 
 double Flume::step(double t_stop) {
@@ -280,6 +287,25 @@ bool Flume::surface_feedback(double x, double& eta, double& u, double& w) const 
   eta = eta_at(x);
   if (!std::isfinite(eta)) return false;
   return surface_velocity(solver_->particles(), solver_->cells(), solver_->kernel(), x, eta, u, w);
+}
+
+void Flume::surface_feedback_at(const std::vector<double>& xs, std::vector<double>& eta, std::vector<double>& u,
+                                std::vector<double>& w, std::vector<std::uint8_t>& ok) const {
+  const std::size_t n = xs.size();
+  eta.assign(n, 0.0), u.assign(n, 0.0), w.assign(n, 0.0), ok.assign(n, 0);
+  // (distributed: four numbers per point, the owner's; the others hold zeros)
+  std::vector<double> b(decomp_ ? 4 * n : 0, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (decomp_ && !decomp_->owns(xs[k])) continue;
+    ok[k] = surface_feedback(xs[k], eta[k], u[k], w[k]) ? 1 : 0;
+    if (decomp_ && ok[k]) b[4 * k] = eta[k], b[4 * k + 1] = u[k], b[4 * k + 2] = w[k], b[4 * k + 3] = 1.0;
+  }
+  if (!decomp_) return;
+  decomp_->comm().sum(b.data(), static_cast<int>(b.size()));
+  for (std::size_t k = 0; k < n; ++k) {
+    ok[k] = b[4 * k + 3] > 0 ? 1 : 0;
+    eta[k] = b[4 * k], u[k] = b[4 * k + 1], w[k] = b[4 * k + 2];
+  }
 }
 
 double Flume::fluid_mass() const {

@@ -65,8 +65,16 @@ class Flume {
   // same flume. From here every step, and every sum below (mass, momentum, energy, counts),
   // is collective over the ranks; eta_at, probe and surface_feedback read this rank's
   // particles (the owner of x gives the value: decomposition()->owns(x)).
-  // balance_every, relaxation: DecompositionConfig.
-  void distribute(const Communicator& comm, int balance_every, double relaxation);
+  // balance_every, relaxation, keep_out: DecompositionConfig. exchange_after_step false:
+  // the strips exchange when exchange_strips() is called (after the open boundaries have
+  // changed the particles: coupling/sph_open.hpp), not at the end of step().
+  void distribute(const Communicator& comm, int balance_every, double relaxation,
+                  const std::vector<std::array<double, 2>>& keep_out = {}, bool exchange_after_step = true);
+  // Between steps, distributed: migration and halos (StripDecomposition::exchange), then
+  // the load balancing with the last step's work. Either way the lists are then built at
+  // the particles' positions (one rank: Solver::rebuild_lists), so that the queries after
+  // it (the coupling's feedback) sum in the same order on one rank as on several.
+  void exchange_strips();
   const StripDecomposition* decomposition() const { return decomp_.get(); }  // nullptr: one rank
   // Advances one SPH step, not past t_stop (Solver::step); returns its dt.
   double step(double t_stop = std::numeric_limits<double>::infinity());
@@ -94,6 +102,10 @@ class Flume {
   // eta^S and the surface velocity (u~^S, w~^S (P32)) at x for the FNPF (sph/gauge.hpp);
   // false where dry
   bool surface_feedback(double x, double& eta, double& u, double& w) const;
+  // surface_feedback at each of xs, each from the rank that owns its point (collective when
+  // distributed); ok[k] = 0 where dry
+  void surface_feedback_at(const std::vector<double>& xs, std::vector<double>& eta, std::vector<double>& u,
+                           std::vector<double>& w, std::vector<std::uint8_t>& ok) const;
   double fluid_mass() const;
   // the water's momentum per metre width, sum m u and sum m w [kg m/s per m]
   std::array<double, 2> momentum() const;
@@ -135,6 +147,8 @@ class Flume {
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;
   std::unique_ptr<StripDecomposition> decomp_;
+  bool exchange_after_step_ = true;
+  double last_work_ = 0.0;  // the last step's work on this rank [s] (load balancing)
   double z_bottom_ = 0.0;
   SurfaceReading reading_ = SurfaceReading::fraction;
   std::size_t reflections_ = 0;  // particles put back out of the walls (safeguard)

@@ -77,14 +77,6 @@ class GhostBoundary {
   // particles create() appended to. The bed beneath
   // a structure standing on it (Flume::Flume, Structures::mirror_out).
   void remap_nodes(const Particles& P, const std::function<bool(double, double, double&, double&)>& remap);
-  // Where one of these ghosts (by id) stands now, given where it stood at create(): the
-  // left wall's follow the piston.
-  double position_now(std::int64_t id, double x_created) const {
-    const auto k = id - first_id_;
-    const bool moving = k >= 0 && k < static_cast<std::int64_t>(on_left_wall_.size()) &&
-                        on_left_wall_[static_cast<std::size_t>(k)];
-    return moving ? x_created + left_shift_ : x_created;
-  }
   // Translates the left wall (piston) to x_left + dx_wall, with velocity and acceleration.
   void move_left_wall(Particles& P, double displacement, double velocity, double acceleration);
 

@@ -36,7 +36,8 @@ std::size_t Particles::add(double x_, double z_, double u_, double w_, double rh
   m.push_back(m_);
   kind.push_back(k);
   free_surface.push_back(0);
-  id.push_back(next_id++);
+  id.push_back(next_id);
+  next_id += id_stride;
   ++layout;
   return x.size() - 1;
 }
@@ -53,7 +54,6 @@ std::size_t Particles::append(double x_, double z_, double u_, double w_, double
   kind.push_back(k);
   free_surface.push_back(fs);
   id.push_back(id_);
-  if (id_ >= next_id) next_id = id_ + 1;
   ++layout;
   return x.size() - 1;
 }

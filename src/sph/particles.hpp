@@ -35,6 +35,9 @@ struct Particles {
   std::vector<std::uint8_t> free_surface;  // 1 if detected as free surface
   std::vector<std::int64_t> id;
   std::int64_t next_id = 0;
+  // ids handed out go up by this: under MPI rank r of N hands out next_id = r (mod N), so
+  // that the ranks' new particles (open boundaries) never share an id (sph/decomposition.hpp)
+  std::int64_t id_stride = 1;
   // Bumped by add, remove and permute: indices held elsewhere (neighbour lists, cell
   // lists) are stale once it changes. The solver rebuilds its lists when it does.
   std::uint64_t layout = 0;
@@ -43,7 +46,7 @@ struct Particles {
   // Appends one particle and returns its index.
   std::size_t add(double x, double z, double u, double w, double rho, double m, Kind k);
   // Appends a particle that keeps its id and state (one from another rank:
-  // sph/decomposition.hpp); next_id stays above every id held.
+  // sph/decomposition.hpp); next_id is left as it is (the id is its owner's to hand out).
   std::size_t append(double x, double z, double u, double w, double rho, double p, double m, Kind k,
                      std::uint8_t free_surface, std::int64_t id);
   // Removes the particles at the given indices (any order, no duplicates), compacting.
@@ -66,7 +69,7 @@ struct Particles {
   void serialize(Archive& a) {
     a.section("sph.particles");
     a(x), a(z), a(u), a(w), a(rho), a(p), a(m), a(kind), a(free_surface), a(id);
-    a(next_id), a(layout);
+    a(next_id), a(id_stride), a(layout);
   }
 };
 

@@ -128,6 +128,8 @@ class Solver {
   // (du, dw, drho kept as long as the particles), as the strip decomposition's migration
   // and halos do (sph/decomposition.hpp); the lists are rebuilt after, once.
   void edit_with_derivatives(const std::function<void(Particles&, Derivatives&)>& f);
+  // Between steps: the lists built afresh at the particles' positions now.
+  void rebuild_lists();
   double time() const { return t_; }
   void set_time(double t) { t_ = t; }
 
