@@ -6,11 +6,12 @@
 #     and mass at every output, and its energies to 1e-9;
 #   - a -np 2 run stopped at 0.5 s and resumed from its per-rank checkpoints gives the
 #     uninterrupted run's gauges to the byte; the fields are one .vtu per rank and a .pvtu;
-#   - mpirun -np 2 on a case the strips do not carry (open boundaries) is refused with
-#     exit 2 and the reason, before anything is written.
-# usage: mpi_launch.sh HYWAVE MPIEXEC DAM_BREAK_CASE COUPLED_CASE
+#   - the coupled flume on two ranks gives the serial run's gauges and energies to the byte;
+#   - mpirun -np 2 on a case the strips do not carry (a structure) is refused with exit 2
+#     and the reason, before anything is written.
+# usage: mpi_launch.sh HYWAVE MPIEXEC DAM_BREAK_CASE COUPLED_CASE REFUSED_CASE
 set -u
-hywave=$1 mpiexec=$2 case=$3 coupled=$4
+hywave=$1 mpiexec=$2 case=$3 coupled=$4 refused=$5
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 # a container's root user, and a machine with fewer cores than ranks
@@ -52,9 +53,17 @@ cmp -s "$dir/np2/gauges.csv" "$dir/part/gauges.csv" || fail "the resumed -np 2 r
 grep -q '<Piece Source="sph_000000_1.vtu"/>' "$dir/np2/fields/sph_000000.pvtu" || fail "no .pvtu of the ranks' pieces"
 grep -q 'sph_000000.pvtu' "$dir/np2/fields/sph.pvd" || fail "sph.pvd does not list the .pvtu"
 echo "-np 2 resumed: the uninterrupted run's gauges; fields: a .vtu per rank and a .pvtu"
-"$mpiexec" -np 2 "$hywave" run "$coupled" --out "$dir/two" --set time.end=0.2 --quiet > "$dir/two.log" 2>&1
+# the coupled flume (FNPF -> open end -> SPH -> feedback) on two ranks
+"$hywave" run "$coupled" --out "$dir/c1" --quiet --threads 1 --set time.end=3 || fail "coupled serial run failed"
+"$mpiexec" -np 2 --bind-to none "$hywave" run "$coupled" --out "$dir/c2" --quiet --threads 1 --set time.end=3 ||
+  fail "coupled -np 2 failed"
+for f in gauges.csv energy.csv; do
+  cmp -s "$dir/c1/$f" "$dir/c2/$f" || fail "coupled: $f differs between the serial run and mpirun -np 2"
+done
+echo "coupled -np 2: the serial run's gauges and energies to the byte"
+"$mpiexec" -np 2 "$hywave" run "$refused" --out "$dir/two" --set time.end=0.2 --quiet > "$dir/two.log" 2>&1
 rc=$?
-[ "$rc" -eq 2 ] || fail "mpirun -np 2 on a coupled case: exit $rc, not 2"
+[ "$rc" -eq 2 ] || fail "mpirun -np 2 on a case with a structure: exit $rc, not 2"
 grep -q "2 MPI ranks: the ranks divide an SPH flume" "$dir/two.log" || { cat "$dir/two.log"; fail "no message saying why"; }
 [ ! -e "$dir/two/gauges.csv" ] || fail "the refused launch wrote outputs"
-echo "mpirun -np 2 on a coupled case: refused (exit $rc)"
+echo "mpirun -np 2 on a case with a structure: refused (exit $rc)"
