@@ -92,13 +92,13 @@ set_tests_properties(Tools.OwcLinear PROPERTIES TIMEOUT 120)
 
 # the binary under an MPI launcher: -np 1 is the serial run; -np 2 and 3 split the dam break
 # into strips and give the serial run's gauges to the byte, as -np 2 does the coupled flume;
-# a resume on the same ranks; a case with a structure refused (tests/mpi_launch.sh)
+# a resume on the same ranks; an FNPF-only case refused (tests/mpi_launch.sh)
 if(HYWAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_test(NAME Mpi.StripsGiveTheSerialRun
     COMMAND ${CMAKE_SOURCE_DIR}/tests/mpi_launch.sh $<TARGET_FILE:hywave> ${MPIEXEC_EXECUTABLE}
             ${CMAKE_SOURCE_DIR}/cases/verification/sph_dam_break.yaml
             ${CMAKE_SOURCE_DIR}/cases/verification/coupled_wave_short.yaml
-            ${CMAKE_SOURCE_DIR}/cases/verification/sph_standing_wall.yaml)
+            ${CMAKE_SOURCE_DIR}/cases/verification/standing_wave.yaml)
   set_tests_properties(Mpi.StripsGiveTheSerialRun PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 

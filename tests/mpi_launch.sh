@@ -7,8 +7,8 @@
 #   - a -np 2 run stopped at 0.5 s and resumed from its per-rank checkpoints gives the
 #     uninterrupted run's gauges to the byte; the fields are one .vtu per rank and a .pvtu;
 #   - the coupled flume on two ranks gives the serial run's gauges and energies to the byte;
-#   - mpirun -np 2 on a case the strips do not carry (a structure) is refused with exit 2
-#     and the reason, before anything is written.
+#   - mpirun -np 2 on a case without SPH (FNPF only) is refused with exit 2 and the
+#     reason, before anything is written.
 # usage: mpi_launch.sh HYWAVE MPIEXEC DAM_BREAK_CASE COUPLED_CASE REFUSED_CASE
 set -u
 hywave=$1 mpiexec=$2 case=$3 coupled=$4 refused=$5
@@ -63,7 +63,7 @@ done
 echo "coupled -np 2: the serial run's gauges and energies to the byte"
 "$mpiexec" -np 2 "$hywave" run "$refused" --out "$dir/two" --set time.end=0.2 --quiet > "$dir/two.log" 2>&1
 rc=$?
-[ "$rc" -eq 2 ] || fail "mpirun -np 2 on a case with a structure: exit $rc, not 2"
-grep -q "2 MPI ranks: the ranks divide an SPH flume" "$dir/two.log" || { cat "$dir/two.log"; fail "no message saying why"; }
+[ "$rc" -eq 2 ] || fail "mpirun -np 2 on an FNPF-only case: exit $rc, not 2"
+grep -q "2 MPI ranks: the ranks divide the SPH" "$dir/two.log" || { cat "$dir/two.log"; fail "no message saying why"; }
 [ ! -e "$dir/two/gauges.csv" ] || fail "the refused launch wrote outputs"
-echo "mpirun -np 2 on a case with a structure: refused (exit $rc)"
+echo "mpirun -np 2 on an FNPF-only case: refused (exit $rc)"

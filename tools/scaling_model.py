@@ -7,13 +7,18 @@ SERIAL: a run on one rank and one thread; PARALLEL: the same case on two ranks, 
 each (its summary.json "mpi" and decomposition.csv). From them:
   c      seconds per particle and advection step on one rank (SERIAL's loop wall time over
          its particle-steps);
-  kappa  what a halo copy costs its rank, in owned particles: each rank's work (wall less
-         its waits) beyond c times its owned particles, per halo copy;
+  phi    the strips' own cost per owned particle, as a fraction of c (the migration's and
+         the halo formation's passes over the particles): the ranks' summed work (wall less
+         waits) over c n steps, less 1, less the halo copies' share at kappa;
+  kappa  what a halo copy costs its rank, in owned particles: assumed 1 (--kappa; a copy's
+         pair lists, renormalisation and density gradient are formed as an owned
+         particle's, its momentum and continuity are not: one run does not separate it
+         from phi);
   I      the load imbalance, max / mean of the ranks' work per balancing window
          (decomposition.csv, the median over the run);
   R      halo refreshes per advection step (two per acoustic sub-step).
 The step time of a strip of N ranks (interior ranks: two neighbours) is modelled as
-  T(N) = I c (n / N + kappa 2 h)                       compute, h copies per side
+  T(N) = I c ((1 + phi) n / N + kappa 2 h)             compute, h copies per side
        + R 2 (alpha + 48 h / beta)                       refreshes: x, z, u, w, rho, p
        + 2 (alpha + 80 h / beta) + 5 alpha log2 N        halo formation, reductions
 with h = W d / dx^2 the copies on one side (W the halo width, d the depth), alpha the
@@ -41,7 +46,7 @@ def load(run):
         sys.exit(f"scaling_model.py: cannot read {run}/summary.json: {e}")
 
 
-def measured(serial, parallel):
+def measured(serial, parallel, kappa):
     s, p = load(serial), load(parallel)
     if s["mpi"]["ranks"] != 1 or p["mpi"]["ranks"] < 2 or "per_rank" not in p["mpi"]:
         sys.exit("scaling_model.py: SERIAL must be a one-rank run and PARALLEL a run on several ranks")
@@ -57,16 +62,14 @@ def measured(serial, parallel):
     parts = bal[:, 2 * N:3 * N]
     imb = work.max(axis=1) / work.mean(axis=1)
     I = float(np.median(imb[1:])) if len(imb) > 1 else float(imb[0])
-    # each rank's work beyond its owned particles' share, per halo copy (mean over ranks)
+    # the ranks' summed work against the serial run's, less the halo copies' share
     wall = p["wall_seconds"]
-    owned = parts.mean(axis=0)
-    extra = []
-    for r in range(N):
-        w = wall - pr["wait_seconds"][r]
-        extra.append((w / (c * p["steps"]) - owned[r]) / pr["halo_copies_mean"][r])
-    kappa = float(np.mean(extra))
+    n = p["particles"]["mean"]
+    work = sum(wall - w for w in pr["wait_seconds"])
+    phi = work / (c * n * p["steps"]) - 1.0 - kappa * sum(pr["halo_copies_mean"]) / n
     return {
         "c": c,
+        "phi": phi,
         "kappa": kappa,
         "imbalance": I,
         "refreshes_per_step": float(np.mean(pr["refreshes_per_step"])),
@@ -91,7 +94,7 @@ def model(m, case, N, alpha, beta):
         return {"N": N, "possible": False, "strip": case["L"] / N, "halo_width": W}
     side = W * case["d"] / case["dx"] ** 2 if N > 1 else 0.0
     n = case["n"]
-    compute = m["imbalance"] * m["c"] * (n / N + m["kappa"] * 2 * side) if N > 1 else m["c"] * n
+    compute = m["imbalance"] * m["c"] * ((1 + m["phi"]) * n / N + m["kappa"] * 2 * side) if N > 1 else m["c"] * n
     refresh = m["refreshes_per_step"] * 2 * (alpha + 48 * side / beta) if N > 1 else 0.0
     other = (2 * (alpha + 80 * side / beta) + 5 * alpha * math.log2(N)) if N > 1 else 0.0
     T = compute + refresh + other
@@ -107,16 +110,17 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", default=[8, 48, 256])
     ap.add_argument("--alpha", type=float, default=2e-6, help="latency [s] (InfiniBand: 1-2 us)")
     ap.add_argument("--beta", type=float, default=5e9, help="bandwidth [B/s] (EDR InfiniBand: 12e9)")
+    ap.add_argument("--kappa", type=float, default=1.0, help="a halo copy's cost in owned particles")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
-    m = measured(a.serial, a.parallel)
+    m = measured(a.serial, a.parallel, a.kappa)
     out = {"measured": m, "alpha": a.alpha, "beta": a.beta, "cases": {}}
     for name, case in CASES.items():
         out["cases"][name] = [model(m, case, N, a.alpha, a.beta) for N in [1] + a.ranks]
     if a.json:
         print(json.dumps(out, indent=1))
         return
-    print(f"measured: c = {m['c']:.3e} s per particle-step, kappa = {m['kappa']:.2f}, imbalance = "
+    print(f"measured: c = {m['c']:.3e} s per particle-step, phi = {m['phi']:.3f} (kappa = {m['kappa']:.2f} assumed), imbalance = "
           f"{m['imbalance']:.3f}, {m['refreshes_per_step']:.1f} refreshes per step, waits "
           + ", ".join(f"{100 * w:.1f} %" for w in m["wait_share"])
           + f" of the loop, speed-up {m['speedup_measured']:.2f}")

@@ -68,25 +68,16 @@ static void check_output_directory(const std::string& dir) {
 }
 
 // Under `mpirun -np N`, N > 1, the SPH is cut into strips along x, one per rank
-// (sph/decomposition.hpp). The strips carry an SPH flume with its walls, bed, paddle,
-// sponges and open ends (the FNPF on every rank); a case with structures or chambers is
-// refused (exit 2) before anything is built, with what it has.
+// (sph/decomposition.hpp), the FNPF of a coupled case on every rank. A case without SPH
+// has nothing for the ranks to divide: refused (exit 2) before anything is built.
 static void check_ranks(const hywave::MpiEnvironment& mpi, const hywave::io::Case& c) {
-  if (mpi.size() <= 1) return;
-  std::vector<std::string> has;
-  if (!c.sph.present) has.push_back("no sph: section (an FNPF-only case runs on one rank)");
-  if (!c.structures.empty()) has.push_back("structures");
-  if (!c.chambers.empty()) has.push_back("chambers");
-  if (has.empty()) return;
-  std::string list;
-  for (const auto& h : has) list += (list.empty() ? "" : ", ") + h;
+  if (mpi.size() <= 1 || c.sph.present) return;
   throw hywave::InputError(std::vector<hywave::Diagnostic>{
       {"mpirun", 0, 0, "-np",
-       fmt::format("{} MPI ranks: the ranks divide an SPH flume with walls, a bed, a paddle, "
-                   "sponges and open ends, coupled or not (docs/parallel.md); this case has {}. "
-                   "Run it on one rank: without "
-                   "mpirun, or with mpirun -np 1 --bind-to none, and --threads N",
-                   mpi.size(), list)}});
+       fmt::format("{} MPI ranks: the ranks divide the SPH (docs/parallel.md), and this case has "
+                   "no sph: section. Run an FNPF-only case on one rank: without mpirun, or with "
+                   "mpirun -np 1 --bind-to none, and --threads N",
+                   mpi.size())}});
 }
 
 // Under mpirun the launcher may bind the rank to fewer cores than it has threads (OpenMPI

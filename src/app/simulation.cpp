@@ -209,8 +209,17 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   if (m.comm.size() > 1 && m.flume) {
     std::vector<std::array<double, 2>> keep_out;
     const bool open_ends = m.open && !m.open->empty();
+    const sph::Solver& sv = m.flume->solver();
+    const double halo = 5.0 * sv.kernel().support() + sv.config().skin_over_h * sv.config().h();
+    // a structure, a chamber: with their ghosts' nodes and the water they act on, on one rank
+    for (const auto& s : m.c.structures) {
+      double x0 = s.polygon.front()[0], x1 = x0;
+      for (const auto& q : s.polygon) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]);
+      keep_out.push_back({x0 - halo, x1 + halo});
+    }
+    for (const auto& k : m.c.chambers) keep_out.push_back({k.x_min - halo, k.x_max + halo});
     if (open_ends) {
-      const double dx = m.c.sph.dx, halo = 5.0 * m.flume->solver().kernel().support() + m.flume->solver().config().skin_over_h * m.flume->solver().config().h();
+      const double dx = m.c.sph.dx;
       for (const auto& e : m.open->ends()) {
         const auto& g = e->geometry();
         const double reach = g.open_width() + g.relaxation_length() + 4.0 * dx + halo;

@@ -209,24 +209,48 @@ void Flume::exchange_strips() {
 
 double Flume::step(double t_stop) {
   const double dt = advance(t_stop);
+  // the chambers' readings of the surface, each from the rank that owns its point (every
+  // rank then holds the same chamber states)
   if (chambers_)
-    chambers_->update([this](double x) { return eta_at(x); },
+    chambers_->update([this](double x) { return from_owner(x, [this](double xx) { return eta_at(xx); }); },
                       [this](double x) {
-                        double u, w;
-                        const double eta = eta_at(x);
-                        return std::isfinite(eta) && surface_velocity(solver_->particles(), solver_->cells(),
-                                                                      solver_->kernel(), x, eta, u, w)
-                                   ? w
-                                   : std::nan("");
+                        return from_owner(x, [this](double xx) {
+                          double u, w;
+                          const double eta = eta_at(xx);
+                          return std::isfinite(eta) && surface_velocity(solver_->particles(), solver_->cells(),
+                                                                        solver_->kernel(), xx, eta, u, w)
+                                     ? w
+                                     : std::nan("");
+                        });
                       },
                       time(), dt);
   return dt;
+}
+
+double Flume::from_owner(double x, const std::function<double(double)>& f) const {
+  if (!decomp_) return f(x);
+  double v[2] = {0.0, 0.0};  // the value, and 1 where it is NaN
+  if (decomp_->owns(x)) {
+    const double y = f(x);
+    if (std::isnan(y))
+      v[1] = 1.0;
+    else
+      v[0] = y;
+  }
+  decomp_->comm().sum(v, 2);
+  return v[1] > 0 ? std::nan("") : v[0];
 }
 
 std::vector<BodyForce> Flume::structure_forces() const {
   if (!structures_) return {};
   std::vector<BodyForce> F = structures_->forces(solver_->particles(), solver_->cells(), solver_->kernel(),
                                                  solver_->rhs_params());
+  if (decomp_) {  // each body's water on its strip's rank (the cuts keep out of it)
+    std::vector<double> v;
+    for (const auto& f : F) v.insert(v.end(), {f.fx, f.fz, f.my});
+    decomp_->comm().sum(v.data(), static_cast<int>(v.size()));
+    for (std::size_t b = 0; b < F.size(); ++b) F[b] = {v[3 * b], v[3 * b + 1], v[3 * b + 2]};
+  }
   // the chambers' air on the bodies' faces (chamber.hpp, air_pressure)
   if (chambers_) {
     const Chambers* ch = chambers_.get();

@@ -123,7 +123,10 @@ class Flume {
   double c0() const { return solver_->config().c0; }
   double z_top() const { return ghosts_->geometry().z_top; }  // top of the side walls
   const FlumeConfig& config() const { return cfg_; }
-  std::size_t wall_reflections() const { return reflections_; }  // walls' and structures'
+  std::size_t wall_reflections() const {  // walls' and structures' (collective when distributed)
+    return decomp_ ? static_cast<std::size_t>(decomp_->comm().sum(static_cast<std::int64_t>(reflections_)))
+                   : reflections_;
+  }
   // the structures (nullptr: none) and the force on each, at the particles as they are
   const Structures* structures() const { return structures_.get(); }
   std::vector<BodyForce> structure_forces() const;
@@ -139,6 +142,8 @@ class Flume {
  private:
   double advance(double t_stop);  // the solver's step, and the strips' exchange after it
   double reduced(double v) const { return decomp_ ? decomp_->comm().sum(v) : v; }
+  // f(x) from the rank whose strip holds x (collective when distributed; NaN carried)
+  double from_owner(double x, const std::function<double(double)>& f) const;
   FlumeConfig cfg_;
   std::unique_ptr<GhostBoundary> ghosts_;
   std::unique_ptr<Structures> structures_;

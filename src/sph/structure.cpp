@@ -285,7 +285,7 @@ std::size_t Structures::reflect_penetrating(Particles& P) const {
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_water(P.kind[i])) continue;
+    if (!owned_water(P.kind[i])) continue;  // (a halo copy: its owner's)
     for (int b = 0; b < static_cast<int>(bodies_.size()); ++b) {
       if (!in_polygon(b, P.x[i], P.z[i])) continue;
       // the nearest edge: mirrored across it, the velocity into the body reversed
@@ -343,7 +343,7 @@ std::vector<BodyForce> Structures::forces(const Particles& P, const CellList& ce
     const double xg = P.x[g_i], zg = P.z[g_i], Vg = P.m[g_i] / P.rho[g_i];
     BodyForce& F = out[static_cast<std::size_t>(b)];
     cells.for_each_near(xg, zg, [&](std::size_t i) {
-      if (!is_water(P.kind[i])) return;
+      if (!owned_water(P.kind[i])) return;  // (a halo copy's force is its owner's)
       const double rx = xg - P.x[i], rz = zg - P.z[i], r2 = rx * rx + rz * rz;
       if (r2 >= sup2 || r2 == 0.0) return;
       double d;  // the pair counts where the water particle is of this ghost's region
