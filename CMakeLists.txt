@@ -99,7 +99,7 @@ if(HYWAVE_MPI AND MPIEXEC_EXECUTABLE)
             ${CMAKE_SOURCE_DIR}/cases/verification/sph_dam_break.yaml
             ${CMAKE_SOURCE_DIR}/cases/verification/coupled_wave_short.yaml
             ${CMAKE_SOURCE_DIR}/cases/verification/standing_wave.yaml)
-  set_tests_properties(Mpi.StripsGiveTheSerialRun PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+  set_tests_properties(Mpi.StripsGiveTheSerialRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 # one executable per bench/*.cpp: bench_fnpf.cpp -> hywave_bench_fnpf

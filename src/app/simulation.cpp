@@ -209,8 +209,7 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   if (m.comm.size() > 1 && m.flume) {
     std::vector<std::array<double, 2>> keep_out;
     const bool open_ends = m.open && !m.open->empty();
-    const sph::Solver& sv = m.flume->solver();
-    const double halo = 5.0 * sv.kernel().support() + sv.config().skin_over_h * sv.config().h();
+    const double halo = m.flume->keep_out_margin();
     // a structure, a chamber: with their ghosts' nodes and the water they act on, on one rank
     for (const auto& s : m.c.structures) {
       double x0 = s.polygon.front()[0], x1 = x0;

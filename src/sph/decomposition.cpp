@@ -48,6 +48,16 @@ StripDecomposition::StripDecomposition(const Communicator& comm, DecompositionCo
       !(cfg_.balance_relaxation > 0.0 && cfg_.balance_relaxation <= 1.0))
     throw std::invalid_argument("StripDecomposition: needs x_max > x_min, halo > 0, bin > 0, "
                                 "balance_every >= 0, 0 < balance_relaxation <= 1");
+  // the intervals to keep out of, sorted and merged
+  std::sort(cfg_.keep_out.begin(), cfg_.keep_out.end());
+  std::vector<std::array<double, 2>> merged;
+  for (const auto& k : cfg_.keep_out) {
+    if (!merged.empty() && k[0] <= merged.back()[1])
+      merged.back()[1] = std::max(merged.back()[1], k[1]);
+    else
+      merged.push_back(k);
+  }
+  cfg_.keep_out = merged;
   const auto n = static_cast<std::size_t>(comm_.size());
   cuts_.assign(n + 1, 0.0);
   cuts_.front() = -kInf;

@@ -10,9 +10,13 @@
 //     state, and drops those it no longer needs.
 // The halo is as wide as the longest chain of dependencies of an owned particle's
 // right-hand side: its neighbours (one support), their renormalised density gradient (a
-// second), and the ghosts among those, whose interpolation node lies up to two supports
-// away across a vertical wall, with that node's own support: five supports and the lists'
-// skin. Within it every value an owned particle reads is the one rank would compute.
+// second), and the ghosts among those, each interpolated from the water within a support
+// of its node (a third), plus how far a bed ghost's node lies across x from it (a sloping
+// bed) and the lists' skin (the particles' motion over the step). Within it every value an
+// owned particle reads is the one rank would compute. A vertical wall's, a structure's
+// ghosts have their nodes up to two supports across x: the cuts keep five supports and the
+// skin away from the end walls, the structures, the chambers and the open ends
+// (DecompositionConfig::keep_out; Flume::distribute).
 // Between steps (exchange()) the water that left its strip moves to its new owner with its
 // derivatives, and the halos are formed afresh; the global dt is one reduction per step
 // (Solver::reduce_max).
@@ -37,7 +41,7 @@ class Solver;
 
 struct DecompositionConfig {
   double x_min = 0.0, x_max = 1.0;  // the SPH domain: the cuts lie inside it
-  double halo = 0.1;                // halo width [m] (five supports + the lists' skin)
+  double halo = 0.1;                // halo width [m] (three supports, the skin, the bed's node offset)
   int balance_every = 20;           // advection steps between load balancing; 0: fixed cuts
   double balance_relaxation = 0.5;  // fraction of the way to the balanced cut per balancing
   double bin = 0.01;                // the balancing histogram's bin [m] (dx)

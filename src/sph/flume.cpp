@@ -175,11 +175,39 @@ void Flume::distribute(const Communicator& comm, int balance_every, double relax
   dc.x_min = cfg_.x_min;
   dc.x_max = cfg_.x_max;
   const SolverConfig& sc = solver_->config();
-  dc.halo = 5.0 * solver_->kernel().support() + sc.skin_over_h * sc.h();  // decomposition.hpp
+  const double s = solver_->kernel().support(), skin = sc.skin_over_h * sc.h();
+  // the end walls (with the paddle's stroke) and the intervals given stay clear of the cuts
+  // by five supports and the skin (decomposition.hpp)
+  dc.keep_out = keep_out;
+  const double far = keep_out_margin();
+  const WallGeometry& geo = ghosts_->geometry();
+  if (geo.wall_left) {
+    double stroke = 0.0;
+    if (piston_) {
+      const double T = cfg_.piston->period, t0 = cfg_.piston->ramp_time + T;
+      for (int k = 0; k < 200; ++k) stroke = std::max(stroke, std::abs(piston_->displacement(t0 + k * T / 200)));
+    }
+    dc.keep_out.push_back({geo.x_left - stroke - far, geo.x_left + stroke + far});
+  }
+  if (geo.wall_right) dc.keep_out.push_back({geo.x_right - far, geo.x_right + far});
+  // the halo: three supports, the skin, and the farthest a bed ghost's node lies across x
+  // from it outside those intervals
+  const auto kept_out = [&](double x) {
+    for (const auto& k : dc.keep_out)
+      if (x > k[0] && x < k[1]) return true;
+    return false;
+  };
+  const Particles& P = solver_->particles();
+  double offset = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    double xn, zn;
+    if (P.kind[i] == Kind::ghost && !kept_out(P.x[i]) && ghosts_->node_of(P.id[i], xn, zn))
+      offset = std::max(offset, std::abs(xn - P.x[i]));
+  }
+  dc.halo = 3.0 * s + skin + offset;
   dc.balance_every = balance_every;
   dc.balance_relaxation = relaxation;
   dc.bin = sc.dx;
-  dc.keep_out = keep_out;
   decomp_ = std::make_unique<StripDecomposition>(comm, dc);
   StripDecomposition* d = decomp_.get();
   // the halo's state first: the ghosts' interpolation (before_rhs_shared) reads it

@@ -70,6 +70,11 @@ class Flume {
   // changed the particles: coupling/sph_open.hpp), not at the end of step().
   void distribute(const Communicator& comm, int balance_every, double relaxation,
                   const std::vector<std::array<double, 2>>& keep_out = {}, bool exchange_after_step = true);
+  // How far beyond a structure, a chamber, an open end's zones or an end wall the cuts keep
+  // (five supports and the lists' skin: decomposition.hpp)
+  double keep_out_margin() const {
+    return 5.0 * solver_->kernel().support() + solver_->config().skin_over_h * solver_->config().h();
+  }
   // Between steps, distributed: migration and halos (StripDecomposition::exchange), then
   // the load balancing with the last step's work. Either way the lists are then built at
   // the particles' positions (one rank: Solver::rebuild_lists), so that the queries after

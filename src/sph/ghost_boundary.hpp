@@ -77,6 +77,14 @@ class GhostBoundary {
   // particles create() appended to. The bed beneath
   // a structure standing on it (Flume::Flume, Structures::mirror_out).
   void remap_nodes(const Particles& P, const std::function<bool(double, double, double&, double&)>& remap);
+  // The interpolation node of one of these ghosts (by id); false for another particle's id.
+  bool node_of(std::int64_t id, double& xn, double& zn) const {
+    const auto k = id - first_id_;
+    if (k < 0 || k >= static_cast<std::int64_t>(node_x_.size())) return false;
+    xn = node_x_[static_cast<std::size_t>(k)] + (on_left_wall_[static_cast<std::size_t>(k)] ? left_shift_ : 0.0);
+    zn = node_z_[static_cast<std::size_t>(k)];
+    return true;
+  }
   // Translates the left wall (piston) to x_left + dx_wall, with velocity and acceleration.
   void move_left_wall(Particles& P, double displacement, double velocity, double acceleration);
 
