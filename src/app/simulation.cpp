@@ -202,9 +202,9 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   assemble_into(*impl_, impl_->c);
   impl_->comm = Communicator::world();
   // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not
-  // carry). Each open end with its zones, their reach and the halo stays on one rank; the
-  // strips exchange after the open boundaries' update; the FNPF runs on every rank, from
-  // the same feedback (docs/parallel.md).
+  // carry). Each open end's open zone and interface fits stay on one rank; the strips
+  // exchange after the open boundaries' update; the FNPF runs on every rank, from the same
+  // feedback (docs/parallel.md).
   Impl& m = *impl_;
   if (m.comm.size() > 1 && m.flume) {
     std::vector<std::array<double, 2>> keep_out;
@@ -219,9 +219,12 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
     for (const auto& k : m.c.chambers) keep_out.push_back({k.x_min - halo, k.x_max + halo});
     if (open_ends) {
       const double dx = m.c.sph.dx;
+      // an end's open zone, the fits at its interface (a Gaussian support, 3h, into the
+      // relaxation zone) and the margin; the relaxation zone beyond may be cut
+      // (OpenEnd::relax reads its columns over all ranks)
       for (const auto& e : m.open->ends()) {
         const auto& g = e->geometry();
-        const double reach = g.open_width() + g.relaxation_length() + 4.0 * dx + halo;
+        const double reach = g.open_width() + 3.0 * m.flume->solver().config().h() + 4.0 * dx + halo;
         keep_out.push_back(g.side > 0 ? std::array<double, 2>{g.x_outer, g.x_outer + reach}
                                       : std::array<double, 2>{g.x_outer - reach, g.x_outer});
       }

@@ -63,6 +63,17 @@ std::vector<double> Communicator::gather(double v) const {
   return all;
 }
 
+std::vector<double> Communicator::gather(const std::vector<double>& v) const {
+  if (!mpi_ || size_ == 1) return v;
+  std::vector<double> all(v.size() * static_cast<std::size_t>(size_));
+#ifdef HYWAVE_HAVE_MPI
+  ScopedTimer T(wait_);
+  MPI_Allgather(v.data(), static_cast<int>(v.size()), MPI_DOUBLE, all.data(), static_cast<int>(v.size()),
+                MPI_DOUBLE, MPI_COMM_WORLD);
+#endif
+  return all;
+}
+
 void Communicator::all_to_all(const std::vector<std::vector<double>>& send,
                               std::vector<std::vector<double>>& recv) const {
   const auto n = static_cast<std::size_t>(size_);

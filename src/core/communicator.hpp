@@ -28,6 +28,8 @@ class Communicator {
   std::int64_t sum(std::int64_t v) const;
   // Every rank's value, in rank order
   std::vector<double> gather(double v) const;
+  // Every rank's vector (each of the same length), one after another in rank order
+  std::vector<double> gather(const std::vector<double>& v) const;
   // Blocks of doubles to every rank: send[q] goes to rank q, recv[q] comes from it
   // (sizes exchanged first; empty blocks cost no message)
   void all_to_all(const std::vector<std::vector<double>>& send, std::vector<std::vector<double>>& recv) const;

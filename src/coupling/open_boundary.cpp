@@ -152,23 +152,52 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   OpenEnd::Changes& ch = changes_;
   ch.reset(P.size());
   if (return_current_) return_current_->advance(*far_, t, dt);      // the far field's mean inflow
+  const auto tag = [&ch](std::size_t from, int group) {
+    for (std::size_t k = from; k < ch.add.size(); ++k) ch.add[k].group = group;
+  };
+  const int ends = static_cast<int>(ends_.size());
   for (auto& e : ends_) e->advect_open(P, t, dt);                   // 0.
   for (auto& e : ends_) e->classify(P, ch, ledger_);                // 1.
-  for (auto& e : ends_) e->relax(P, t, dt, ch, ledger_);            // 2.
+  for (int k = 0; k < ends; ++k) {                                  // 2.
+    const std::size_t from = ch.add.size();
+    ends_[k]->relax(P, t, dt, ch, ledger_);
+    tag(from, k);
+  }
   for (auto& e : ends_) e->set_open(P, cells, K, t, ledger_);       // 3.
-  for (auto& e : ends_) e->mass_flux(P, t, dt, ch, ledger_);        // 4.
+  for (int k = 0; k < ends; ++k) {                                  // 4.
+    const std::size_t from = ch.add.size();
+    ends_[k]->mass_flux(P, t, dt, ch, ledger_);
+    tag(from, ends + k);
+  }
   // apply: removals first (indices refer to the arrays as they are), then additions
   for (std::size_t i : ch.remove) {
     ledger_.mass_out += P.m[i];
     end_net_[end_of(P.x[i])] -= P.m[i];
   }
   P.remove_in_place(ch.remove);
+  // the new particles' ids in the order one rank hands them out: by phase and end (the
+  // groups), within a group the lower ranks' first (their columns and rows come first)
+  const auto groups = static_cast<std::size_t>(2 * ends);
+  std::vector<double> count(groups, 0.0);
+  for (const auto& a : ch.add) count[static_cast<std::size_t>(a.group)] += 1.0;
+  std::vector<double> all = count;  // every rank's counts, rank after rank
+  int me = 0, ranks = 1;
+  if (comm_ && comm_->size() > 1) all = comm_->gather(count), me = comm_->rank(), ranks = comm_->size();
+  std::vector<std::int64_t> next(groups, 0);
+  std::int64_t total = 0;
+  for (std::size_t g = 0; g < groups; ++g) {
+    for (int r = 0; r < ranks; ++r) {
+      if (r == me) next[g] = total;
+      total += static_cast<std::int64_t>(all[static_cast<std::size_t>(r) * groups + g]);
+    }
+  }
   for (const auto& a : ch.add) {
-    P.add(a.x, a.z, a.u, a.w, a.rho, a.m, a.kind);
-    P.p.back() = s_.c0 * s_.c0 * (a.rho - s_.rho0);
+    const std::int64_t id = P.next_id + next[static_cast<std::size_t>(a.group)]++;
+    P.append(a.x, a.z, a.u, a.w, a.rho, s_.c0 * s_.c0 * (a.rho - s_.rho0), a.m, a.kind, 0, id);
     ledger_.mass_in += a.m;
     end_net_[end_of(a.x)] += a.m;
   }
+  P.next_id += total;
 }
 
 OpenBoundaryLedger OpenBoundaries::ledger() const {

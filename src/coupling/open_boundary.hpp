@@ -103,6 +103,8 @@ class OpenEnd {
   OpenEnd(OpenEndGeometry geo, const OpenBoundarySettings& s, std::function<double(double)> bed,
           const FarField& far);
   const OpenEndGeometry& geometry() const { return geo_; }
+  // Over the SPH's strips: the relaxation zone's columns are read over all ranks (relax).
+  void set_ranks(const Communicator* comm) { comm_ = comm; }
 
   // Changes collected over all ends before they are applied.
   struct Changes {
@@ -111,6 +113,7 @@ class OpenEnd {
     struct New {
       double x, z, u, w, rho, m;
       sph::Kind kind;
+      int group = 0;  // its phase and end (OpenBoundaries::apply: the order of the ids)
     };
     std::vector<New> add;
     // empty, for n particles (the buffers keep their capacity between steps)
@@ -180,6 +183,18 @@ class OpenEnd {
   mutable std::vector<NodeFit> fit_;                         // set_open: per node
   mutable std::vector<std::array<double, 5>> fit_neighbours_;  // set_open: one node's
   mutable std::vector<std::size_t> near_, top_;              // row_inflow, relax
+  // relax: each column's top particle over all ranks (its state, id, and its index here or
+  // none: another rank's)
+  struct Top {
+    bool any = false;
+    double x = 0, z = 0, u = 0, w = 0, rho = 0, m = 0;
+    std::int64_t id = 0;
+    std::size_t local = 0;
+  };
+  mutable std::vector<Top> tops_;
+  mutable std::vector<double> column_buf_;
+  const Communicator* comm_ = nullptr;
+  void column_tops(const sph::Particles& P) const;
 };
 
 // All open ends of one SPH domain.
@@ -201,7 +216,10 @@ class OpenBoundaries {
              double dt);
   // Over the SPH's strips (sph/decomposition.hpp): the ledger and the inflows below are the
   // ranks' sums, and collective.
-  void set_ranks(const Communicator* comm) { comm_ = comm; }
+  void set_ranks(const Communicator* comm) {
+    comm_ = comm;
+    for (auto& e : ends_) e->set_ranks(comm);
+  }
   OpenBoundaryLedger ledger() const;
   double net_inflow() const {
     const OpenBoundaryLedger L = ledger();

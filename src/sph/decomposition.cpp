@@ -91,11 +91,6 @@ void StripDecomposition::distribute(Solver& s) {
     cuts_[k] = std::clamp(c, cfg_.x_min, cfg_.x_max);
   }
   keep_cuts_out();
-  // the ranks' new particles take ids of their own: r, r + N, r + 2N, ... above all held
-  std::int64_t top = P.next_id;
-  for (std::int64_t id : P.id) top = std::max(top, id + 1);
-  P.next_id = top + comm_.rank();
-  P.id_stride = n;
   // the ghosts' ids
   ghost_id_.clear();
   for (std::size_t i = 0; i < P.size(); ++i)

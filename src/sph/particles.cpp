@@ -36,8 +36,7 @@ std::size_t Particles::add(double x_, double z_, double u_, double w_, double rh
   m.push_back(m_);
   kind.push_back(k);
   free_surface.push_back(0);
-  id.push_back(next_id);
-  next_id += id_stride;
+  id.push_back(next_id++);
   ++layout;
   return x.size() - 1;
 }

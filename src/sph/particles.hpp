@@ -34,10 +34,9 @@ struct Particles {
   std::vector<Kind> kind;
   std::vector<std::uint8_t> free_surface;  // 1 if detected as free surface
   std::vector<std::int64_t> id;
+  // above every id held: under MPI the same on every rank (the open boundaries hand out the
+  // ids of their new particles in the order one rank does: coupling/open_boundary.cpp)
   std::int64_t next_id = 0;
-  // ids handed out go up by this: under MPI rank r of N hands out next_id = r (mod N), so
-  // that the ranks' new particles (open boundaries) never share an id (sph/decomposition.hpp)
-  std::int64_t id_stride = 1;
   // Bumped by add, remove and permute: indices held elsewhere (neighbour lists, cell
   // lists) are stale once it changes. The solver rebuilds its lists when it does.
   std::uint64_t layout = 0;
@@ -69,7 +68,7 @@ struct Particles {
   void serialize(Archive& a) {
     a.section("sph.particles");
     a(x), a(z), a(u), a(w), a(rho), a(p), a(m), a(kind), a(free_surface), a(id);
-    a(next_id), a(id_stride), a(layout);
+    a(next_id), a(layout);
   }
 };
 

@@ -174,14 +174,12 @@ void Solver::evaluate(double t) {
 void Solver::carry_derivatives() {
   const std::size_t n = P_.size(), n0 = ids_before_hooks_.size();
   if (D_.du.size() != n0) return;
-  // old index of each particle, -1 for the new ones (appended: as many as ids were handed
-  // out; under MPI a particle from another rank may hold a higher id than this rank's next)
+  // old index of each particle, -1 for the new ones (ids from next_id on)
   std::vector<std::int64_t>& from = from_scratch_;
   from.assign(n, -1);
-  const auto created = static_cast<std::size_t>((P_.next_id - next_id_before_hooks_) / P_.id_stride);
-  if (created > n) return;
   std::size_t k = 0;
-  for (std::size_t i = 0; i < n - created; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P_.id[i] >= next_id_before_hooks_) continue;
     while (k < n0 && ids_before_hooks_[k] != P_.id[i]) ++k;
     if (k == n0) return;  // not a stable compaction: evaluate afresh
     from[i] = static_cast<std::int64_t>(k++);
