@@ -18,16 +18,18 @@ each (its summary.json "mpi" and decomposition.csv). From them:
          (decomposition.csv, the median over the run);
   R      halo refreshes per advection step (two per acoustic sub-step).
 The step time of a strip of N ranks (interior ranks: two neighbours) is modelled as
-  T(N) = I c ((1 + phi) n / N + kappa 2 h)             compute, h copies per side
+  T(N) = I c ((1 + phi) n l / L + kappa 2 h)           compute: l the busiest strip's length
        + R 2 (alpha + 48 h / beta)                       refreshes: x, z, u, w, rho, p
        + 2 (alpha + 80 h / beta) + 5 alpha log2 N        halo formation, reductions
 with h = W d / dx^2 the copies on one side (W the halo width, d the depth), alpha the
 latency and beta the bandwidth of the network (assumed: --alpha, --beta; a node's shared
 memory is faster), and the efficiency E(N) = c n / (N T(N)). Strips narrower than the halo
-width W are not allowed (sph/decomposition.hpp): N <= L / W.
+width W are not allowed (sph/decomposition.hpp), and the cuts keep out of an open end's
+open zone and fits, the end walls, and the OWC's walls and chamber: the end ranks hold
+those lengths whatever N, and the busiest rank sets the step.
 The cases modelled: the paper's case 1 (SPH 15-40 m, d = 0.66 m, dx = 0.01, Gaussian kernel)
 and the OWC (cases/paper/owc_coupled.yaml: SPH 18-27 m, d = 0.6 m, dx = 0.008, 84 256
-particles), each with its own halo width 5 x 3h + 0.3 h (h = 1.33 dx).
+particles), each with its own halo width 3 x 3h + 0.3 h (h = 1.33 dx, a flat bed).
 """
 
 import argparse
@@ -81,26 +83,32 @@ def measured(serial, parallel, kappa):
     }
 
 
+# forced: the lengths at the two ends that the cuts keep out of (an open end's open zone and
+# interface fits, an end wall, the OWC's walls and chamber: Flume::distribute), whose
+# particles their end ranks hold whatever N
 CASES = {
-    "case 1 (dx 0.01)": {"L": 25.0, "d": 0.66, "dx": 0.01, "n": 25.0 * 0.66 / 0.01**2},
-    "OWC (dx 0.008)": {"L": 9.0, "d": 0.6, "dx": 0.008, "n": 84256},
+    "case 1 (dx 0.01)": {"L": 25.0, "d": 0.66, "dx": 0.01, "n": 25.0 * 0.66 / 0.01**2, "forced": [0.32, 0.20]},
+    "OWC (dx 0.008)": {"L": 9.0, "d": 0.6, "dx": 0.008, "n": 84256, "forced": [0.26, 1.04]},
 }
 
 
 def model(m, case, N, alpha, beta):
     h_len = 1.33 * case["dx"]
-    W = 5 * 3 * h_len + 0.3 * h_len
-    if N > 1 and case["L"] / N < W:
-        return {"N": N, "possible": False, "strip": case["L"] / N, "halo_width": W}
+    W = 3 * 3 * h_len + 0.3 * h_len  # three Gaussian supports and the skin (a flat bed)
+    L, (a, b) = case["L"], case["forced"]
+    if N > 1 and (L - a - b) / max(N - 2, 1) < W:
+        return {"N": N, "possible": False, "strip": L / N, "halo_width": W}
     side = W * case["d"] / case["dx"] ** 2 if N > 1 else 0.0
     n = case["n"]
-    compute = m["imbalance"] * m["c"] * ((1 + m["phi"]) * n / N + m["kappa"] * 2 * side) if N > 1 else m["c"] * n
+    # the busiest rank: an end rank holds at least its forced length
+    busiest = max(L / N, a, b) if N > 2 else L / N
+    compute = m["imbalance"] * m["c"] * ((1 + m["phi"]) * n * busiest / L + m["kappa"] * 2 * side) if N > 1 else m["c"] * n
     refresh = m["refreshes_per_step"] * 2 * (alpha + 48 * side / beta) if N > 1 else 0.0
     other = (2 * (alpha + 80 * side / beta) + 5 * alpha * math.log2(N)) if N > 1 else 0.0
     T = compute + refresh + other
     return {"N": N, "possible": True, "strip": case["L"] / N, "halo_width": W, "halo_per_side": side,
             "step_seconds": T, "compute": compute, "communication": refresh + other,
-            "efficiency": m["c"] * n / (N * T), "max_ranks": int(case["L"] // W)}
+            "efficiency": m["c"] * n / (N * T), "busiest_strip": busiest}
 
 
 def main():
@@ -126,13 +134,15 @@ def main():
           + f" of the loop, speed-up {m['speedup_measured']:.2f}")
     print(f"assumed: latency {a.alpha * 1e6:.1f} us, bandwidth {a.beta / 1e9:.1f} GB/s")
     for name, rows in out["cases"].items():
-        print(f"{name}: {CASES[name]['n']:.0f} particles, halo width {rows[0]['halo_width']:.3f} m, "
-              f"at most {int(CASES[name]['L'] // rows[0]['halo_width'])} strips")
+        c = CASES[name]
+        print(f"{name}: {c['n']:.0f} particles, halo width {rows[0]['halo_width']:.3f} m, ends kept whole "
+              f"{c['forced'][0]:.2f} and {c['forced'][1]:.2f} m of {c['L']:.0f} m")
         for r in rows[1:]:
             if not r["possible"]:
                 print(f"  N = {r['N']:4d}: strips {r['strip']:.3f} m narrower than the halo: not possible")
                 continue
-            print(f"  N = {r['N']:4d}: strip {r['strip']:.3f} m, {r['halo_per_side']:.0f} copies per side, step "
+            print(f"  N = {r['N']:4d}: strip {r['strip']:.3f} m (busiest {r['busiest_strip']:.3f} m), "
+                  f"{r['halo_per_side']:.0f} copies per side, step "
                   f"{1e3 * r['step_seconds']:.2f} ms ({1e3 * r['communication']:.3f} ms messages), "
                   f"efficiency {100 * r['efficiency']:.0f} %")
 

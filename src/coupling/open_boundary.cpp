@@ -178,12 +178,17 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   // the new particles' ids in the order one rank hands them out: by phase and end (the
   // groups), within a group the lower ranks' first (their columns and rows come first)
   const auto groups = static_cast<std::size_t>(2 * ends);
-  std::vector<double> count(groups, 0.0);
+  std::vector<double>& count = group_count_;
+  count.assign(groups, 0.0);
   for (const auto& a : ch.add) count[static_cast<std::size_t>(a.group)] += 1.0;
-  std::vector<double> all = count;  // every rank's counts, rank after rank
   int me = 0, ranks = 1;
-  if (comm_ && comm_->size() > 1) all = comm_->gather(count), me = comm_->rank(), ranks = comm_->size();
-  std::vector<std::int64_t> next(groups, 0);
+  std::vector<double>& all = group_count_all_;  // every rank's counts, rank after rank
+  if (comm_ && comm_->size() > 1)
+    all = comm_->gather(count), me = comm_->rank(), ranks = comm_->size();
+  else
+    all.assign(count.begin(), count.end());
+  std::vector<std::int64_t>& next = group_next_;
+  next.assign(groups, 0);
   std::int64_t total = 0;
   for (std::size_t g = 0; g < groups; ++g) {
     for (int r = 0; r < ranks; ++r) {

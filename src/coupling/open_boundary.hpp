@@ -253,6 +253,8 @@ class OpenBoundaries {
   OpenEnd::Changes changes_;  // one step's, reused
   std::vector<double> end_net_;  // net mass in per end [kg/m]
   const Communicator* comm_ = nullptr;  // the strips' ranks, or none
+  std::vector<double> group_count_, group_count_all_;  // apply: the new particles' ids
+  std::vector<std::int64_t> group_next_;
   std::size_t end_of(double x) const;  // the end whose outer boundary is nearest x
 };
 
