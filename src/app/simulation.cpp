@@ -266,23 +266,48 @@ struct RunState {
   }
 };
 
-void Simulation::Impl::states(Archive& a, RunState& rs) { a(rs), a(*stepper), a(t_output); }
+void Simulation::Impl::states(Archive& a, RunState& rs) {
+  a.section("ranks");
+  a.expect(static_cast<std::int32_t>(comm.size()), "the number of MPI ranks (resume on the ranks the run was written by)");
+  a(rs), a(*stepper), a(t_output);
+}
 
 // The run's state from DIR's checkpoint (refused: InputError, exit 2)
 void Simulation::Impl::load(const std::string& dir, RunState& rs) {
-  Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash, comm.rank()));
+  // every rank reads its own file; a refusal on any rank stops them all (rank 0 reports its
+  // own, or which ranks' were refused)
+  std::optional<InputError> refused;
   try {
-    states(a, rs);
-    if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
-  } catch (const std::exception& e) {  // a layout of another build, or a state that cannot be rebuilt
-    throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir, comm.rank()), 0, 0, "--resume", e.what()}});
+    Archive a = Archive::for_loading(read_checkpoint(dir, c.physics_hash, comm.rank()));
+    try {
+      states(a, rs);
+      if (!a.at_end()) throw ArchiveError("checkpoint: bytes left after the run's state");
+    } catch (const std::exception& e) {  // a layout of another build, or a state that cannot be rebuilt
+      throw InputError(std::vector<Diagnostic>{{checkpoint_path(dir, comm.rank()), 0, 0, "--resume", e.what()}});
+    }
+  } catch (const InputError& e) {
+    refused = e;
   }
-  // the ranks' files of one checkpoint (a run killed between their renames leaves two)
-  if (comm.size() > 1 && comm.max(static_cast<double>(rs.step)) != -comm.max(-static_cast<double>(rs.step)))
-    throw InputError(std::vector<Diagnostic>{
-        {checkpoint_path(dir, comm.rank()), 0, 0, "--resume",
-         "the ranks' checkpoint files are of different steps: put each rank's state.*prev.bin "
-         "back as its .bin, or start afresh"}});
+  if (comm.size() > 1) {
+    const std::vector<double> bad = comm.gather(refused ? 1.0 : 0.0);
+    std::string ranks;
+    for (std::size_t r = 0; r < bad.size(); ++r)
+      if (bad[r] > 0) ranks += (ranks.empty() ? "" : ", ") + checkpoint_path(dir, static_cast<int>(r));
+    if (refused) throw *refused;
+    if (!ranks.empty())
+      throw InputError(std::vector<Diagnostic>{
+          {checkpoint_path(dir, comm.rank()), 0, 0, "--resume",
+           "another rank's checkpoint was refused (" + ranks + "): resume on the ranks the run was "
+           "written by, from their own files"}});
+    // the ranks' files of one checkpoint (a run killed between their renames leaves two)
+    if (comm.max(static_cast<double>(rs.step)) != -comm.max(-static_cast<double>(rs.step)))
+      throw InputError(std::vector<Diagnostic>{
+          {checkpoint_path(dir, comm.rank()), 0, 0, "--resume",
+           "the ranks' checkpoint files are of different steps: put each rank's state.*prev.bin "
+           "back as its .bin, or start afresh"}});
+  } else if (refused) {
+    throw *refused;
+  }
 }
 
 void Simulation::Impl::open_log(const std::string& dir, const RunState& rs, bool resumed) {
