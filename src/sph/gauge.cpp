@@ -95,7 +95,9 @@ bool surface_velocity(const Particles& P, const CellList& cells, const Kernel& K
   const double sup2 = K.support() * K.support();
   double s = 0.0, su = 0.0, sw = 0.0;
   cells.for_each_near(x, eta, [&](std::size_t j) {
-    if (!integrated(P.kind[j])) return;
+    // the moving water (not the open particles'); a halo copy as its owner (a copy of an
+    // open particle does not occur: the cuts keep clear of the open zones)
+    if (!integrated(P.kind[j]) && P.kind[j] != Kind::halo) return;
     const double rx = P.x[j] - x, rz = P.z[j] - eta, r2 = rx * rx + rz * rz;
     if (r2 >= sup2) return;
     const double wv = K.W(r2) * P.m[j] / P.rho[j];
