@@ -6,7 +6,8 @@
 #     and mass at every output, and its energies to 1e-9;
 #   - a -np 2 run stopped at 0.5 s and resumed from its per-rank checkpoints gives the
 #     uninterrupted run's gauges to the byte; the fields are one .vtu per rank and a .pvtu;
-#   - the coupled flume on two ranks gives the serial run's gauges and energies to the byte;
+#   - the coupled flume on two ranks gives the serial run's gauges and energies to the byte,
+#     and on three (a cut through its coupling region, feedback eta_w) its gauges;
 #   - mpirun -np 2 on a case without SPH (FNPF only) is refused with exit 2 and the
 #     reason, before anything is written.
 # usage: mpi_launch.sh HYWAVE MPIEXEC DAM_BREAK_CASE COUPLED_CASE REFUSED_CASE
@@ -61,6 +62,14 @@ for f in gauges.csv energy.csv; do
   cmp -s "$dir/c1/$f" "$dir/c2/$f" || fail "coupled: $f differs between the serial run and mpirun -np 2"
 done
 echo "coupled -np 2: the serial run's gauges and energies to the byte"
+# three ranks put a cut through the coupling region, where the FNPF reads the SPH's surface
+# velocity (feedback eta_w) from a strip's water and its neighbour's halo copies
+fb="--set coupling.feedback=eta_w"
+"$hywave" run "$coupled" --out "$dir/w1" --quiet --threads 1 --set time.end=3 $fb || fail "coupled eta_w serial run failed"
+"$mpiexec" -np 3 --bind-to none "$hywave" run "$coupled" --out "$dir/w3" --quiet --threads 1 --set time.end=3 $fb ||
+  fail "coupled eta_w -np 3 failed"
+cmp -s "$dir/w1/gauges.csv" "$dir/w3/gauges.csv" || fail "coupled eta_w: gauges.csv differs between the serial run and -np 3"
+echo "coupled, feedback eta_w, -np 3: the serial run's gauges to the byte"
 "$mpiexec" -np 2 "$hywave" run "$refused" --out "$dir/two" --set time.end=0.2 --quiet > "$dir/two.log" 2>&1
 rc=$?
 [ "$rc" -eq 2 ] || fail "mpirun -np 2 on an FNPF-only case: exit $rc, not 2"
