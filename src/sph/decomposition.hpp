@@ -20,8 +20,8 @@
 // Between steps (exchange()) the water that left its strip moves to its new owner with its
 // derivatives, and the halos are formed afresh; the global dt is one reduction per step
 // (Solver::reduce_max).
-// Load balancing (balance()): every balance_every steps the ranks' measured work (the step's
-// wall time less the time spent waiting for messages) per owned particle weights a
+// Load balancing (balance()): every balance_every steps the ranks' measured work (the wall
+// time between exchanges less the time spent waiting for messages) per owned particle weights a
 // histogram of the particles along x; each cut moves a fraction balance_relaxation of the
 // way to where the weighted counts split evenly, so that a rank whose particles cost more
 // (breaking, dense neighbourhoods, the walls' ghosts) gets a narrower strip. A cut moves at

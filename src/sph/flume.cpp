@@ -220,19 +220,21 @@ void Flume::distribute(const Communicator& comm, int balance_every, double relax
 }
 
 double Flume::advance(double t_stop) {
-  if (!decomp_) return solver_->step(t_stop);
-  const double w0 = wall_now(), waited0 = decomp_->comm().wait().seconds();
   const double dt = solver_->step(t_stop);
-  last_work_ = (wall_now() - w0) - (decomp_->comm().wait().seconds() - waited0);
-  if (exchange_after_step_) exchange_strips();
+  if (decomp_ && exchange_after_step_) exchange_strips();
   return dt;
 }
 
+// The work since the last exchange: the step, the open boundaries, the outputs, all that a
+// rank does between two exchanges, less its waits for the others
 void Flume::exchange_strips() {
   if (!decomp_) return solver_->rebuild_lists();
+  const double now = wall_now(), waited = decomp_->comm().wait().seconds();
+  const double work = work_from_ > 0.0 ? (now - work_from_) - (waited - waited_from_) : 0.0;
   decomp_->exchange(*solver_);
-  decomp_->balance(time(), last_work_, solver_->particles());
-  last_work_ = 0.0;
+  decomp_->balance(time(), work, solver_->particles());
+  work_from_ = wall_now();
+  waited_from_ = decomp_->comm().wait().seconds();
 }
 
 double Flume::step(double t_stop) {

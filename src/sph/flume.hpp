@@ -76,7 +76,8 @@ class Flume {
     return 5.0 * solver_->kernel().support() + solver_->config().skin_over_h * solver_->config().h();
   }
   // Between steps, distributed: migration and halos (StripDecomposition::exchange), then
-  // the load balancing with the last step's work. Either way the lists are then built at
+  // the load balancing with this rank's work since the last exchange (its wall time less
+  // its waits: the step, the open boundaries, the outputs). Either way the lists are then built at
   // the particles' positions (one rank: Solver::rebuild_lists), so that the queries after
   // it (the coupling's feedback) sum in the same order on one rank as on several.
   void exchange_strips();
@@ -158,7 +159,8 @@ class Flume {
   std::unique_ptr<PistonWaveMaker> piston_;
   std::unique_ptr<StripDecomposition> decomp_;
   bool exchange_after_step_ = true;
-  double last_work_ = 0.0;  // the last step's work on this rank [s] (load balancing)
+  // the load balancing's clock: the wall time and the waits at the end of the last exchange
+  double work_from_ = 0.0, waited_from_ = 0.0;
   double z_bottom_ = 0.0;
   SurfaceReading reading_ = SurfaceReading::fraction;
   std::size_t reflections_ = 0;  // particles put back out of the walls (safeguard)
