@@ -79,21 +79,6 @@ struct Simulation::Impl : Models {
   const sph::StripDecomposition* strips() const { return flume ? flume->decomposition() : nullptr; }
   // whether this rank gives the value at x (one rank: always)
   bool gives(double x) const { return !strips() || strips()->owns(x); }
-  // Each value from the rank that owns its point (`gives`; the others hold 0): one sum over
-  // the ranks, NaN carried beside the values. One rank: as they are.
-  void from_owners(std::vector<double>& v) const {
-    if (!strips()) return;
-    const std::size_t n = v.size();
-    std::vector<double> b(2 * n, 0.0);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (std::isnan(v[k]))
-        b[n + k] = 1.0;
-      else
-        b[k] = v[k];
-    }
-    comm.sum(b.data(), static_cast<int>(2 * n));
-    for (std::size_t k = 0; k < n; ++k) v[k] = b[n + k] > 0 ? std::nan("") : b[k];
-  }
 
   bool in_sph(double x) const {
     return flume && x >= c.sph.x_min - 1e-12 && x <= c.sph.x_max + 1e-12;
@@ -210,13 +195,6 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
     std::vector<std::array<double, 2>> keep_out;
     const bool open_ends = m.open && !m.open->empty();
     const double halo = m.flume->keep_out_margin();
-    // a structure, a chamber: with their ghosts' nodes and the water they act on, on one rank
-    for (const auto& s : m.c.structures) {
-      double x0 = s.polygon.front()[0], x1 = x0;
-      for (const auto& q : s.polygon) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]);
-      keep_out.push_back({x0 - halo, x1 + halo});
-    }
-    for (const auto& k : m.c.chambers) keep_out.push_back({k.x_min - halo, k.x_max + halo});
     if (open_ends) {
       const double dx = m.c.sph.dx;
       // an end's open zone, the fits at its interface (a Gaussian support, 3h, into the
@@ -350,8 +328,12 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
   out.add(std::make_unique<CsvRecorder>(dir, "gauges.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
     o << fmt::format("{:.6f}", t);
     std::vector<double> eta;
-    for (const auto& g : c.gauges) eta.push_back(gives(g.x) ? eta_at(g.x, t) : 0.0);
-    from_owners(eta);
+    std::vector<std::uint8_t> mine;
+    for (const auto& g : c.gauges) {
+      mine.push_back(gives(g.x));
+      eta.push_back(mine.back() ? eta_at(g.x, t) : 0.0);
+    }
+    comm.from_owners(eta, mine);
     for (double e : eta) o << fmt::format(",{:.8e}", e);
     o << "\n";
   }, resume, comm.root()));
@@ -368,9 +350,13 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
     out.add(std::make_unique<CsvRecorder>(dir, "probes.csv", h + "\n", [this, &rs](std::ostream& o, double t) {
       o << fmt::format("{:.6f}", t);
       std::vector<double> v(3 * c.probes.size(), 0.0);
+      std::vector<std::uint8_t> mine(v.size(), 0);
       for (std::size_t k = 0; k < c.probes.size(); ++k)
-        if (gives(c.probes[k].x)) probe(c.probes[k].x, c.probes[k].z, t, v[3 * k], v[3 * k + 1], v[3 * k + 2]);
-      from_owners(v);
+        if (gives(c.probes[k].x)) {
+          probe(c.probes[k].x, c.probes[k].z, t, v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+          mine[3 * k] = mine[3 * k + 1] = mine[3 * k + 2] = 1;
+        }
+      comm.from_owners(v, mine);
       for (std::size_t k = 0; k < c.probes.size(); ++k) {
         if (std::isnan(v[3 * k + 1])) ++rs.probe_dry[k];
         o << fmt::format(",{:.8e},{:.8e},{:.8e}", v[3 * k], v[3 * k + 1], v[3 * k + 2]);

@@ -1,5 +1,6 @@
 #include "core/communicator.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #ifdef HYWAVE_HAVE_MPI
@@ -7,6 +8,16 @@
 #endif
 
 namespace hywave {
+
+#ifdef HYWAVE_HAVE_MPI
+namespace {
+// an in-place MPI_Allreduce over the world, timed as a wait
+void all_reduce(void* v, int n, MPI_Datatype type, MPI_Op op, Stopwatch& wait) {
+  ScopedTimer T(wait);
+  MPI_Allreduce(MPI_IN_PLACE, v, n, type, op, MPI_COMM_WORLD);
+}
+}  // namespace
+#endif
 
 Communicator Communicator::world() {
   Communicator c;
@@ -25,9 +36,7 @@ Communicator Communicator::world() {
 
 void Communicator::max(double* v, int n) const {
 #ifdef HYWAVE_HAVE_MPI
-  if (!mpi_ || size_ == 1) return;
-  ScopedTimer T(wait_);
-  MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  if (mpi_ && size_ > 1) all_reduce(v, n, MPI_DOUBLE, MPI_MAX, wait_);
 #else
   (void)v, (void)n;
 #endif
@@ -35,9 +44,7 @@ void Communicator::max(double* v, int n) const {
 
 void Communicator::sum(double* v, int n) const {
 #ifdef HYWAVE_HAVE_MPI
-  if (!mpi_ || size_ == 1) return;
-  ScopedTimer T(wait_);
-  MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  if (mpi_ && size_ > 1) all_reduce(v, n, MPI_DOUBLE, MPI_SUM, wait_);
 #else
   (void)v, (void)n;
 #endif
@@ -45,11 +52,25 @@ void Communicator::sum(double* v, int n) const {
 
 std::int64_t Communicator::sum(std::int64_t v) const {
 #ifdef HYWAVE_HAVE_MPI
-  if (!mpi_ || size_ == 1) return v;
-  ScopedTimer T(wait_);
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  if (mpi_ && size_ > 1) all_reduce(&v, 1, MPI_INT64_T, MPI_SUM, wait_);
 #endif
   return v;
+}
+
+void Communicator::from_owners(std::vector<double>& v, const std::vector<std::uint8_t>& mine) const {
+  if (!mpi_ || size_ == 1) return;
+  // the owners' values beside 1 where they are NaN, zeros from the others: one sum
+  const std::size_t n = v.size();
+  std::vector<double> b(2 * n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!mine[k]) continue;
+    if (std::isnan(v[k]))
+      b[n + k] = 1.0;
+    else
+      b[k] = v[k];
+  }
+  sum(b.data(), static_cast<int>(2 * n));
+  for (std::size_t k = 0; k < n; ++k) v[k] = b[n + k] > 0 ? std::nan("") : b[k];
 }
 
 std::vector<double> Communicator::gather(double v) const {

@@ -23,6 +23,15 @@ double FlumeConfig::max_depth() const {
   return h;
 }
 
+// The paddle's largest excursion over a period after its ramp (sampled), behind x_left
+// (sign -1) or in front of it (+1)
+static double paddle_excursion(const PistonWaveMaker& p, const FlumeConfig::Piston& c, double sign) {
+  double e = 0.0;
+  const double T = c.period, t0 = c.ramp_time + T;
+  for (int k = 0; k < 200; ++k) e = std::max(e, sign * p.displacement(t0 + k * T / 200));
+  return e;
+}
+
 Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   if (cfg_.bed.empty()) throw std::invalid_argument("sph::Flume: the bed needs a point");
   const double d = cfg_.max_depth(), H = cfg_.wave_height, g = -cfg_.solver.gz;
@@ -52,11 +61,8 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
                                                 cfg_.piston->order, cfg_.piston->ramp_time);
   GhostSettings gs;
   if (piston_) {
-    // the paddle's largest retraction behind x_left (sampled over a period, plus a layer)
-    double back = 0.0;
-    const double T = cfg_.piston->period, t0 = cfg_.piston->ramp_time + T;
-    for (int k = 0; k < 200; ++k) back = std::max(back, -piston_->displacement(t0 + k * T / 200));
-    gs.left_wall_travel = back + dx;
+    // the paddle's largest retraction behind x_left, plus a layer
+    gs.left_wall_travel = paddle_excursion(*piston_, *cfg_.piston, -1.0) + dx;
   }
   gs.dx = dx;
   Kernel K(cfg.kernel, cfg.h());
@@ -176,17 +182,22 @@ void Flume::distribute(const Communicator& comm, int balance_every, double relax
   dc.x_max = cfg_.x_max;
   const SolverConfig& sc = solver_->config();
   const double s = solver_->kernel().support(), skin = sc.skin_over_h * sc.h();
-  // the end walls (with the paddle's stroke) and the intervals given stay clear of the cuts
-  // by five supports and the skin (decomposition.hpp)
+  // the end walls (with the paddle's stroke), the structures, the chambers (with their
+  // ghosts' nodes and the water they act on: on one rank) and the intervals given stay
+  // clear of the cuts by five supports and the skin (decomposition.hpp)
   dc.keep_out = keep_out;
   const double far = keep_out_margin();
+  for (const auto& b : cfg_.structures) {
+    double x0 = b.polygon.front()[0], x1 = x0;
+    for (const auto& q : b.polygon) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]);
+    dc.keep_out.push_back({x0 - far, x1 + far});
+  }
+  for (const auto& k : cfg_.chambers) dc.keep_out.push_back({k.x_min - far, k.x_max + far});
   const WallGeometry& geo = ghosts_->geometry();
   if (geo.wall_left) {
-    double stroke = 0.0;
-    if (piston_) {
-      const double T = cfg_.piston->period, t0 = cfg_.piston->ramp_time + T;
-      for (int k = 0; k < 200; ++k) stroke = std::max(stroke, std::abs(piston_->displacement(t0 + k * T / 200)));
-    }
+    const double stroke = piston_ ? std::max(paddle_excursion(*piston_, *cfg_.piston, -1.0),
+                                             paddle_excursion(*piston_, *cfg_.piston, 1.0))
+                                  : 0.0;
     dc.keep_out.push_back({geo.x_left - stroke - far, geo.x_left + stroke + far});
   }
   if (geo.wall_right) dc.keep_out.push_back({geo.x_right - far, geo.x_right + far});
@@ -259,16 +270,10 @@ double Flume::step(double t_stop) {
 
 double Flume::from_owner(double x, const std::function<double(double)>& f) const {
   if (!decomp_) return f(x);
-  double v[2] = {0.0, 0.0};  // the value, and 1 where it is NaN
-  if (decomp_->owns(x)) {
-    const double y = f(x);
-    if (std::isnan(y))
-      v[1] = 1.0;
-    else
-      v[0] = y;
-  }
-  decomp_->comm().sum(v, 2);
-  return v[1] > 0 ? std::nan("") : v[0];
+  const std::vector<std::uint8_t> mine{decomp_->owns(x)};
+  std::vector<double> v{mine[0] ? f(x) : 0.0};
+  decomp_->comm().from_owners(v, mine);
+  return v[0];
 }
 
 std::vector<BodyForce> Flume::structure_forces() const {
@@ -347,18 +352,22 @@ void Flume::surface_feedback_at(const std::vector<double>& xs, std::vector<doubl
                                 std::vector<double>& w, std::vector<std::uint8_t>& ok) const {
   const std::size_t n = xs.size();
   eta.assign(n, 0.0), u.assign(n, 0.0), w.assign(n, 0.0), ok.assign(n, 0);
-  // (distributed: four numbers per point, the owner's; the others hold zeros)
-  std::vector<double> b(decomp_ ? 4 * n : 0, 0.0);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (decomp_ && !decomp_->owns(xs[k])) continue;
-    ok[k] = surface_feedback(xs[k], eta[k], u[k], w[k]) ? 1 : 0;
-    if (decomp_ && ok[k]) b[4 * k] = eta[k], b[4 * k + 1] = u[k], b[4 * k + 2] = w[k], b[4 * k + 3] = 1.0;
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!decomp_ || decomp_->owns(xs[k])) ok[k] = surface_feedback(xs[k], eta[k], u[k], w[k]) ? 1 : 0;
   if (!decomp_) return;
-  decomp_->comm().sum(b.data(), static_cast<int>(b.size()));
+  // the owners' readings, a dry point's as NaN (one reduction of eta, u, w), ok from them
+  std::vector<double> v(3 * n);
+  std::vector<std::uint8_t> mine(3 * n);
   for (std::size_t k = 0; k < n; ++k) {
-    ok[k] = b[4 * k + 3] > 0 ? 1 : 0;
-    eta[k] = b[4 * k], u[k] = b[4 * k + 1], w[k] = b[4 * k + 2];
+    const bool own = decomp_->owns(xs[k]);
+    const double dry = std::nan("");
+    v[3 * k] = ok[k] ? eta[k] : dry, v[3 * k + 1] = ok[k] ? u[k] : dry, v[3 * k + 2] = ok[k] ? w[k] : dry;
+    mine[3 * k] = mine[3 * k + 1] = mine[3 * k + 2] = own;
+  }
+  decomp_->comm().from_owners(v, mine);
+  for (std::size_t k = 0; k < n; ++k) {
+    eta[k] = v[3 * k], u[k] = v[3 * k + 1], w[k] = v[3 * k + 2];
+    ok[k] = !std::isnan(eta[k]);
   }
 }
 

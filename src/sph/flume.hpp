@@ -70,8 +70,9 @@ class Flume {
   // changed the particles: coupling/sph_open.hpp), not at the end of step().
   void distribute(const Communicator& comm, int balance_every, double relaxation,
                   const std::vector<std::array<double, 2>>& keep_out = {}, bool exchange_after_step = true);
-  // How far beyond a structure, a chamber, an open end's zones or an end wall the cuts keep
-  // (five supports and the lists' skin: decomposition.hpp)
+  // How far beyond a structure, a chamber, an end wall (distribute keeps the cuts clear of
+  // them) or an open end's zones (given in keep_out) the cuts keep: five supports and the
+  // lists' skin (decomposition.hpp)
   double keep_out_margin() const {
     return 5.0 * solver_->kernel().support() + solver_->config().skin_over_h * solver_->config().h();
   }

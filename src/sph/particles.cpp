@@ -27,18 +27,7 @@ void for_each_field(P& s, F&& f) {
 
 std::size_t Particles::add(double x_, double z_, double u_, double w_, double rho_, double m_,
                            Kind k) {
-  x.push_back(x_);
-  z.push_back(z_);
-  u.push_back(u_);
-  w.push_back(w_);
-  rho.push_back(rho_);
-  p.push_back(0.0);
-  m.push_back(m_);
-  kind.push_back(k);
-  free_surface.push_back(0);
-  id.push_back(next_id++);
-  ++layout;
-  return x.size() - 1;
+  return append(x_, z_, u_, w_, rho_, 0.0, m_, k, 0, next_id++);
 }
 
 std::size_t Particles::append(double x_, double z_, double u_, double w_, double rho_, double p_,
