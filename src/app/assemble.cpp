@@ -225,6 +225,8 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   cfg.gz = -c.gravity;
   cfg.delta = s.delta;
   cfg.alpha = s.alpha;
+  cfg.viscosity = s.viscosity == "riemann" ? sph::Viscosity::riemann : sph::Viscosity::artificial;
+  cfg.riemann_limiter = s.riemann_limiter;
   cfg.cfl = c.cfl;
   cfg.scheme = s.scheme == "paper" ? sph::Scheme::paper : sph::Scheme::dual;
   cfg.cfl_advection = s.cfl_advection;
@@ -245,6 +247,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   for (const auto& z : s.damping_zones) f.damping_zones.push_back({z[0], z[1]});
   f.surface_reading = s.surface_reading == "volume" ? sph::SurfaceReading::volume : sph::SurfaceReading::fraction;
   f.ghost_mls = s.ghost_interpolation == "mls";
+  if (c.budget) f.budget_window = c.budget_window.value_or(std::array<double, 2>{s.x_min, s.x_max});
   for (const auto& st : c.structures) f.structures.push_back({st.name, st.polygon});
   for (const auto& ch : c.chambers) {
     sph::ChamberConfig k;

@@ -373,6 +373,16 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
           o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
                            e.potential, e.compressible, e.total(), flume->fluid_count(), flume->fluid_mass());
         }, resume, comm.root()));
+  // SPH: the work of each term of the right-hand side (output.budget; sph/dissipation.hpp)
+  if (flume && flume->budget())
+    out.add(std::make_unique<CsvRecorder>(
+        dir, "sph_budget.csv",
+        "t,viscous,viscous_walls,delta,delta_walls,pressure,pressure_walls\n",
+        [this](std::ostream& o, double t) {
+          const auto w = flume->budget()->work();
+          o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e}\n", t, w.viscous,
+                           w.viscous_walls, w.delta, w.delta_walls, w.pressure, w.pressure_walls);
+        }, resume, comm.root()));
   // Structures: the force per metre width on each body and its moment about its centroid
   if (flume && flume->structures()) {
     std::string h = "t";

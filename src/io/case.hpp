@@ -69,6 +69,8 @@ struct SphSettings {  // the near field (docs/design.md §3)
   std::string ghost_interpolation = "shepard";  // shepard | mls (values at the ghosts' nodes)
   std::optional<double> c0;  // empty: auto
   double delta = 0.1, alpha = 0.01;
+  std::string viscosity = "artificial";  // artificial (alpha, P4) | riemann (sph/rhs.hpp)
+  double riemann_limiter = 3.0;
   std::vector<std::array<double, 2>> damping_zones;
   bool wave_maker = false;
   std::string wave_maker_type = "piston";  // piston
@@ -202,6 +204,10 @@ struct Case {
   std::vector<Chamber> chambers;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
+  // sph_budget.csv: the work of each term of the SPH's right-hand side (sph/dissipation.hpp),
+  // over the integrated particles within budget_window (empty: the whole SPH domain)
+  bool budget = false;
+  std::optional<std::array<double, 2>> budget_window;
   double progress_every = 2.0;  // wall seconds between progress lines
   // Checkpoints (DIR/checkpoint/state.bin): every this many simulated seconds (0: off),
   // and every this many minutes of wall time (0: off); one is always written at the end

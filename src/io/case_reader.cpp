@@ -212,6 +212,8 @@ void read_sph(MapReader& r, Case& c) {
   s->number_or("c0", p.c0, "auto", Bounds::gt(0));
   s->number("delta", p.delta, Bounds::ge(0));
   s->number("alpha", p.alpha, Bounds::ge(0));
+  s->choice("viscosity", p.viscosity, {"artificial", "riemann"}, false, "viscosity");
+  s->number("riemann_limiter", p.riemann_limiter, Bounds::gt(0));
   s->number("settle_time", p.settle_time, Bounds::ge(0));
   s->number("settle_damping_time", p.settle_damping_time, Bounds::gt(0));
   s->integer("balance_every", p.balance_every, Bounds::ge(0));
@@ -323,6 +325,16 @@ void read_points(MapReader& r, Case& c) {
     o->number("progress_every", c.progress_every, Bounds::gt(0));
     o->number("checkpoint_every", c.checkpoint_every, Bounds::ge(0));
     o->number("checkpoint_wall", c.checkpoint_wall, Bounds::ge(0));
+    std::string b = c.budget ? "true" : "false";
+    if (o->choice("budget", b, {"true", "false"}, false, "budget (true or false)")) c.budget = b == "true";
+    if (c.budget && !c.sph.present)
+      o->error("budget", "the budget is the SPH's right-hand side: the case has no sph section");
+    if (auto w = o->map("budget_window")) {
+      std::array<double, 2> iv{0.0, 0.0};
+      read_interval(*w, iv);
+      if (!(iv[1] > iv[0])) w->error("x_max", "the budget window needs x_max > x_min");
+      c.budget_window = iv;
+    }
   }
 }
 

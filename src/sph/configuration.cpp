@@ -167,6 +167,14 @@ void Configuration::continuity(const Particles& P, const RhsParams& prm, Derivat
 }
 
 void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, Derivatives& D) const {
+  if (prm.viscosity == Viscosity::artificial)
+    momentum_t<Viscosity::artificial>(P, prm, D);
+  else
+    momentum_t<Viscosity::riemann>(P, prm, D);
+}
+
+template <Viscosity VISC>
+void Configuration::momentum_t(const Particles& P, const RhsParams& prm, Derivatives& D) const {
   const std::size_t n = P.size();
   const double* __restrict u = P.u.data();
   const double* __restrict w = P.w.data();
@@ -182,6 +190,7 @@ void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, De
   double* __restrict gx = D.grad_rho_x.data();
   double* __restrict gz = D.grad_rho_z.data();
   const double alpha_hc = prm.alpha * prm.h * prm.c0;
+  const ViscousPressure<VISC> q(prm);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // <grad rho>_i^L = L_i sum_j (rho_j - rho_i) gradW_ij V_j, every particle
@@ -200,9 +209,16 @@ void Configuration::momentum_shared(const Particles& P, const RhsParams& prm, De
         const double fp = f * (p[j] + pi);
         px += fp * dx;
         pz += fp * dz;
-        const double fpi = double(fvr2[k]) * V[j] * ((u[j] - ui) * dx + (w[j] - wi) * dz);
-        vx += fpi * dx;
-        vz += fpi * dz;
+        const double ur = (u[j] - ui) * dx + (w[j] - wi) * dz;
+        if constexpr (VISC == Viscosity::artificial) {  // q_ij = -alpha h c0 rho0 ur / r^2
+          const double fpi = double(fvr2[k]) * V[j] * ur;
+          vx += fpi * dx;
+          vz += fpi * dz;
+        } else {  // q_ij into the pair's pressure (rhs.hpp)
+          const double fq = f * q(ur, dx * dx + dz * dz, rhoi, rho[j]);
+          px += fq * dx;
+          pz += fq * dz;
+        }
       }
       // 1/rho_i of the forming, as V_j: m_i du_i/dt is then antisymmetric in the pair
       // (momentum exact over the sub-steps)

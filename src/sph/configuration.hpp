@@ -78,6 +78,8 @@ class Configuration {
   double mean_neighbours() const { return size() ? double(pairs()) / double(size()) : 0.0; }
 
  private:
+  template <Viscosity V>
+  void momentum_t(const Particles& P, const RhsParams& prm, Derivatives& D) const;
   template <KernelType T, bool REGIONS>
   void form_t(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells,
               const std::uint16_t* region);

@@ -150,6 +150,7 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     };
     chambers_->start([this](double x) { return eta_at(x); }, solver_->time());
   }
+  if (cfg_.budget_window) budget_ = std::make_unique<DissipationBudget>((*cfg_.budget_window)[0], (*cfg_.budget_window)[1]);
   solver_->on_configure.push_back(
       [gh](const Particles& Pp, const CellList& cells, const Kernel& Kk) { gh->freeze(Pp, cells, Kk); });
   for (const auto& z : cfg_.damping_zones) {
@@ -250,6 +251,14 @@ void Flume::exchange_strips() {
 
 double Flume::step(double t_stop) {
   const double dt = advance(t_stop);
+  if (budget_) {
+    const Solver& s = *solver_;
+    auto v = term_powers(s.particles(), s.kernel(), s.rhs_params(), s.cells(), budget_->x_min(), budget_->x_max())
+                 .values();
+    if (decomp_)
+      for (auto& e : v) e = decomp_->comm().sum(e);
+    budget_->add(TermPowers::from(v), dt);
+  }
   // the chambers' readings of the surface, each from the rank that owns its point (every
   // rank then holds the same chamber states)
   if (chambers_)

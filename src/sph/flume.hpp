@@ -15,6 +15,7 @@
 #include "core/communicator.hpp"
 #include "sph/damping.hpp"
 #include "sph/decomposition.hpp"
+#include "sph/dissipation.hpp"
 #include "sph/gauge.hpp"
 #include "sph/ghost_boundary.hpp"
 #include "sph/solver.hpp"
@@ -50,6 +51,8 @@ struct FlumeConfig {
   bool ghost_mls = false;  // GhostSettings::mls
   std::vector<Body> structures;  // fixed bodies in the water (structure.hpp)
   std::vector<ChamberConfig> chambers;  // pneumatic chambers (chamber.hpp)
+  // the right-hand side's energy budget over [x_min, x_max] after every step (dissipation.hpp)
+  std::optional<std::array<double, 2>> budget_window;
   double bed_z(double x) const;      // the polyline, constant beyond its ends
   double max_depth() const;          // the largest still-water depth over [x_min, x_max]
 };
@@ -138,12 +141,16 @@ class Flume {
   const Structures* structures() const { return structures_.get(); }
   std::vector<BodyForce> structure_forces() const;
   const Chambers* chambers() const { return chambers_.get(); }  // nullptr: none
+  // the right-hand side's energy budget (nullptr: FlumeConfig::budget_window not set); its
+  // works are summed over the ranks
+  const DissipationBudget* budget() const { return budget_.get(); }
   // Checkpoint: the solver's state, the walls' and the safeguard's count
   void serialize(Archive& a) {
     a.section("sph.flume");
     a(*solver_), a(*ghosts_), a(reflections_);
     if (chambers_) a(*chambers_);
     if (decomp_) a(*decomp_);
+    if (budget_) a(*budget_);
   }
 
  private:
@@ -159,6 +166,7 @@ class Flume {
   std::vector<DampingZone> damping_;
   std::unique_ptr<PistonWaveMaker> piston_;
   std::unique_ptr<StripDecomposition> decomp_;
+  std::unique_ptr<DissipationBudget> budget_;
   bool exchange_after_step_ = true;
   // the load balancing's clock: the wall time and the waits at the end of the last exchange
   double work_from_ = 0.0, waited_from_ = 0.0;

@@ -3,7 +3,8 @@
 //   drho_i/dt = -rho_i sum_j (u_j - u_i).gradW_ij V_j                    continuity
 //               + delta h c0 sum_j Psi_ij.gradW_ij V_j                    delta-term (P3)
 //   du_i/dt   = -(1/rho_i) sum_j (p_j + p_i) gradW_ij V_j                 pressure
-//               + alpha h c0 (rho0/rho_i) sum_j pi_ij gradW_ij V_j        viscosity (P4)
+//               + alpha h c0 (rho0/rho_i) sum_j pi_ij gradW_ij V_j        viscosity (P4;
+//                                                                          Viscosity below)
 //               + g
 // gradW_ij = grad_i W(r_i - r_j) = F(r) (r_i - r_j), V_j = m_j/rho_j.
 // Pass 1 (every particle, it is needed as j): the renormalisation matrix
@@ -14,6 +15,8 @@
 // ~0.5 on a flat free surface where the inverse is still well defined).
 // Pass 2 (integrated particles only): the sums above.
 // Every particle (fluid, ghost, open, ...) contributes as a neighbour j.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -38,6 +41,19 @@ inline bool regions_meet(std::uint16_t a, std::uint16_t b) {
 // Ghosts and open particles are set by the boundary modules (§4.2.3).
 inline bool integrated(Kind k) { return k == Kind::fluid || k == Kind::relaxation; }
 
+// The viscous term (docs/theory.md, "SPH dissipation"), written as a pair pressure q_ij
+// that joins p_i + p_j in the momentum equation: m_i du_i/dt gains -V_i V_j q_ij gradW_ij.
+// q_ij is symmetric in i, j, so the pair's forces stay equal and opposite.
+//   artificial (P4, the paper's): q = -alpha h c0 rho0 u_ji.r_ji / r^2, linear in the
+//       pairs' relative speed, in compression and expansion alike;
+//   riemann (the low-dissipation limiter of Zhang, Hu & Adams 2017): the dissipative
+//       part of the acoustic Riemann solver's interface pressure,
+//       q = 2 rho_i rho_j / (rho_i + rho_j) beta dU,   dU = max(-u_ji.r_ji / r, 0),
+//       beta = min(eta dU, c0): zero where the pair separates, quadratic in the approach
+//       speed dU while eta dU < c0 (smooth flow), the full acoustic dissipation
+//       rho c0 dU beyond (impacts).
+enum class Viscosity : std::uint8_t { artificial, riemann };
+
 struct RhsParams {
   double rho0 = 1000.0;   // reference density [kg/m^3]
   double c0 = 20.0;       // numerical speed of sound [m/s]
@@ -46,11 +62,35 @@ struct RhsParams {
   double alpha = 0.01;    // artificial viscosity coefficient
   double gx = 0.0, gz = -9.81;
   double renorm_lambda_min = 0.2;  // L_i = I below this smallest eigenvalue of B_i
+  Viscosity viscosity = Viscosity::artificial;
+  double riemann_limiter = 3.0;  // eta of the riemann viscosity's beta = min(eta dU, c0)
   // per particle (or nullptr): the acceleration of the air's load on the water's surface
   // layer under a pneumatic chamber (chamber.hpp), added to the momentum equation's
   const double* a_air_x = nullptr;
   const double* a_air_z = nullptr;
 };
+
+// q_ij of the viscous term above, its constants taken once; ur = u_ji.r_ji, r2 = |r_ji|^2.
+// Branch-free (the pair loops vectorise).
+template <Viscosity V>
+struct ViscousPressure {
+  double a, eta, c0;
+  explicit ViscousPressure(const RhsParams& p)
+      : a(p.alpha * p.h * p.c0 * p.rho0), eta(p.riemann_limiter), c0(p.c0) {}
+  double operator()(double ur, double r2, double rho_i, double rho_j) const {
+    if constexpr (V == Viscosity::artificial) {
+      return -a * ur / r2;
+    } else {
+      const double dU = std::max(-ur / std::sqrt(r2), 0.0);
+      return 2.0 * rho_i * rho_j / (rho_i + rho_j) * std::min(eta * dU, c0) * dU;
+    }
+  }
+};
+inline double viscous_pressure(const RhsParams& prm, double ur, double r2, double rho_i, double rho_j) {
+  return prm.viscosity == Viscosity::artificial
+             ? ViscousPressure<Viscosity::artificial>(prm)(ur, r2, rho_i, rho_j)
+             : ViscousPressure<Viscosity::riemann>(prm)(ur, r2, rho_i, rho_j);
+}
 
 // Time derivatives (zero for non-integrated particles) and pass-1 by-products.
 struct Derivatives {
@@ -84,7 +124,7 @@ class FastRhs {
   double mean_neighbours() const { return mean_neighbours_; }
 
  private:
-  template <KernelType T>
+  template <KernelType T, Viscosity V>
   void evaluate_t(const Particles& P, const Kernel& K, const RhsParams& prm, Derivatives& D);
   std::vector<std::size_t> offset_;   // CSR offsets (n + 1)
   std::vector<std::uint32_t> nbr_;    // neighbour indices, cell order, self excluded

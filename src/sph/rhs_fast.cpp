@@ -66,13 +66,18 @@ void FastRhs::build(const Particles& P, const CellList& cells, double radius,
 void FastRhs::evaluate(const Particles& P, const Kernel& K, const RhsParams& prm,
                        Derivatives& D) {
   if (size() != P.size()) throw std::logic_error("FastRhs::evaluate: neighbour list is stale");
-  if (K.type() == KernelType::gaussian)
-    evaluate_t<KernelType::gaussian>(P, K, prm, D);
+  const bool g = K.type() == KernelType::gaussian, art = prm.viscosity == Viscosity::artificial;
+  if (g && art)
+    evaluate_t<KernelType::gaussian, Viscosity::artificial>(P, K, prm, D);
+  else if (g)
+    evaluate_t<KernelType::gaussian, Viscosity::riemann>(P, K, prm, D);
+  else if (art)
+    evaluate_t<KernelType::wendland_c2, Viscosity::artificial>(P, K, prm, D);
   else
-    evaluate_t<KernelType::wendland_c2>(P, K, prm, D);
+    evaluate_t<KernelType::wendland_c2, Viscosity::riemann>(P, K, prm, D);
 }
 
-template <KernelType T>
+template <KernelType T, Viscosity VISC>
 void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& prm,
                          Derivatives& D) {
   const std::size_t n = P.size();
@@ -132,7 +137,8 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
   mean_neighbours_ = n ? double(within) / double(n) : 0.0;
 
   // Pass 2: the paper's eq. (2) for integrated particles, reusing F_ij.
-  const double delta_hc = prm.delta * prm.h * prm.c0, alpha_hc = prm.alpha * prm.h * prm.c0;
+  const double delta_hc = prm.delta * prm.h * prm.c0;
+  const ViscousPressure<VISC> q(prm);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!integrated(P.kind[i])) {
@@ -142,8 +148,8 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
     const double xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoi = rho[i];
     const double pi = p[i];
     const double gxi = gx[i], gzi = gz[i];
-    double continuity = 0.0, diffusion = 0.0, px = 0.0, pz = 0.0, vx = 0.0, vz = 0.0;
-#pragma omp simd reduction(+ : continuity, diffusion, px, pz, vx, vz)
+    double continuity = 0.0, diffusion = 0.0, px = 0.0, pz = 0.0;
+#pragma omp simd reduction(+ : continuity, diffusion, px, pz)
     for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
       const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
@@ -151,17 +157,14 @@ void FastRhs::evaluate_t(const Particles& P, const Kernel& K, const RhsParams& p
       const double ur = (u[j] - ui) * dx + (w[j] - wi) * dz;
       continuity += fv * ur;
       diffusion += fv * (2.0 * (rho[j] - rhoi) - ((gxi + gx[j]) * dx + (gzi + gz[j]) * dz));
-      const double fp = fv * (p[j] + pi);
+      const double fp = fv * (p[j] + pi + q(ur, r2, rhoi, rho[j]));  // pressure and viscosity
       px += fp * dx;
       pz += fp * dz;
-      const double fpi = fv * ur / r2;
-      vx += fpi * dx;
-      vz += fpi * dz;
     }
     const double inv_rho = 1.0 / rhoi;
     D.drho[i] = rhoi * continuity - delta_hc * diffusion;
-    D.du[i] = px * inv_rho - alpha_hc * prm.rho0 * inv_rho * vx + prm.gx;
-    D.dw[i] = pz * inv_rho - alpha_hc * prm.rho0 * inv_rho * vz + prm.gz;
+    D.du[i] = px * inv_rho + prm.gx;
+    D.dw[i] = pz * inv_rho + prm.gz;
     if (prm.a_air_x) D.du[i] += prm.a_air_x[i], D.dw[i] += prm.a_air_z[i];
   }
 }

@@ -61,7 +61,7 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
   }
 
   // Pass 2: continuity with the delta-term, momentum with viscosity, integrated particles.
-  const double delta_hc = prm.delta * prm.h * prm.c0, alpha_hc = prm.alpha * prm.h * prm.c0;
+  const double delta_hc = prm.delta * prm.h * prm.c0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!integrated(P.kind[i])) {
@@ -71,7 +71,7 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
     double divergence = 0.0;   // sum_j (u_j - u_i).gradW_ij V_j
     double diffusion = 0.0;    // sum_j Psi_ij.gradW_ij V_j
     Vec2 pressure;             // sum_j (p_j + p_i) gradW_ij V_j
-    Vec2 viscous;              // sum_j pi_ij gradW_ij V_j
+    Vec2 viscous;              // -sum_j q_ij gradW_ij V_j (rhs.hpp: viscous_pressure)
     const Vec2 grad_i{D.grad_rho_x[i], D.grad_rho_z[i]};
     cells.for_each_near(P.x[i], P.z[i], [&](std::size_t j) {
       if (j == i) return;
@@ -87,14 +87,13 @@ void rhs_reference(const Particles& P, const Kernel& K, const RhsParams& prm, De
       const Vec2 psi = (2.0 * (P.rho[j] - P.rho[i]) / r2) * r_ji + (-1.0) * (grad_i + grad_j);
       diffusion += dot(psi, gradW) * Vj;
       pressure = pressure + ((P.p[j] + P.p[i]) * Vj) * gradW;
-      // pi_ij = (u_j - u_i).(r_j - r_i)/|r_j - r_i|^2   (P4)
-      const double pi_ij = dot(u_ji, r_ji) / r2;
-      viscous = viscous + (pi_ij * Vj) * gradW;
+      const double q_ij = viscous_pressure(prm, dot(u_ji, r_ji), r2, P.rho[i], P.rho[j]);
+      viscous = viscous + (-q_ij * Vj) * gradW;
     });
     const double rho_i = P.rho[i];
     D.drho[i] = -rho_i * divergence + delta_hc * diffusion;
-    D.du[i] = -pressure.x / rho_i + alpha_hc * (prm.rho0 / rho_i) * viscous.x + prm.gx;
-    D.dw[i] = -pressure.z / rho_i + alpha_hc * (prm.rho0 / rho_i) * viscous.z + prm.gz;
+    D.du[i] = (-pressure.x + viscous.x) / rho_i + prm.gx;
+    D.dw[i] = (-pressure.z + viscous.z) / rho_i + prm.gz;
     if (prm.a_air_x) D.du[i] += prm.a_air_x[i], D.dw[i] += prm.a_air_z[i];
   }
 }

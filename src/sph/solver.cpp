@@ -19,6 +19,8 @@ RhsParams params_from(const SolverConfig& c) {
   p.h = c.h();
   p.delta = c.delta;
   p.alpha = c.alpha;
+  p.viscosity = c.viscosity;
+  p.riemann_limiter = c.riemann_limiter;
   p.gx = c.gx;
   p.gz = c.gz;
   p.renorm_lambda_min = c.renorm_lambda_min;
@@ -311,7 +313,7 @@ double Solver::advection_dt(double u, double a) const {
   double dt = cfg_.cfl_advection * h / std::max(u, u_ref);
   if (a > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / a));  // force bound
   // viscous bound: the artificial viscosity's nu = alpha h c0 / 8 (2D), dt <= h^2 / (8 nu)
-  if (cfg_.alpha > 0.0) dt = std::min(dt, h / (cfg_.alpha * cfg_.c0));
+  if (cfg_.viscosity == Viscosity::artificial && cfg_.alpha > 0.0) dt = std::min(dt, h / (cfg_.alpha * cfg_.c0));
   return dt;
 }
 

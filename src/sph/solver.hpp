@@ -64,6 +64,8 @@ struct SolverConfig {
   double gx = 0.0, gz = -9.81; // gravity [m/s^2]
   double delta = 0.1;          // delta-SPH coefficient
   double alpha = 0.01;         // artificial viscosity coefficient
+  Viscosity viscosity = Viscosity::artificial;  // the viscous term (rhs.hpp)
+  double riemann_limiter = 3.0;                 // riemann: eta of beta = min(eta dU, c0)
   double cfl = 0.25;           // paper: dt <= cfl h / (c0 + max|u|)
   double cfl_advection = 0.25; // dual: particles move at most about this times h per
                                // advection step, over which the geometry is frozen

@@ -333,7 +333,7 @@ std::vector<BodyForce> Structures::forces(const Particles& P, const CellList& ce
                                           const RhsParams& prm) const {
   std::vector<BodyForce> out(bodies_.size());
   const std::int64_t count = static_cast<std::int64_t>(feature_.size());
-  const double sup2 = K.support2(), alpha_hc = prm.alpha * prm.h * prm.c0;
+  const double sup2 = K.support2();
   for (std::size_t g_i = 0; g_i < P.size(); ++g_i) {
     if (P.kind[g_i] != Kind::ghost) continue;
     const std::int64_t g = P.id[g_i] - first_id_;
@@ -352,7 +352,7 @@ std::vector<BodyForce> Structures::forces(const Particles& P, const CellList& ce
       // the ghost's pressure and viscous terms of m_i du_i/dt (rhs.hpp), with r = r_g - r_i
       const double fp = Vi * Vg * Fk * (P.p[g_i] + P.p[i]);
       const double ur = (P.u[g_i] - P.u[i]) * rx + (P.w[g_i] - P.w[i]) * rz;
-      const double fv = -alpha_hc * prm.rho0 * Vi * Vg * Fk / r2 * ur;
+      const double fv = Vi * Vg * Fk * viscous_pressure(prm, ur, r2, P.rho[i], P.rho[g_i]);
       const double fx = -(fp + fv) * rx, fz = -(fp + fv) * rz;  // on the body
       F.fx += fx;
       F.fz += fz;
