@@ -19,6 +19,7 @@ using namespace hywave::sph;
 namespace {
 
 constexpr KernelType kKernels[] = {KernelType::gaussian, KernelType::wendland_c2};
+constexpr Viscosity kViscosities[] = {Viscosity::artificial, Viscosity::riemann};
 
 // A block of fluid with a free surface, random position/velocity/density perturbations,
 // and a layer of ghost particles below it (they act only as neighbours).
@@ -177,10 +178,12 @@ TEST(SphParticles, AddRemovePermuteKeepIdsAndArrays) {
 
 TEST(SphRhs, FastEqualsReferenceAndIsThreadDeterministic) {
   const double dx = 0.01;
+  for (Viscosity v : kViscosities)
   for (KernelType t : kKernels) {
     Particles P = perturbed_block(dx, 40, 20, 11);
     Kernel K(t, 1.33 * dx);
-    const RhsParams prm = params(K.h());
+    RhsParams prm = params(K.h());
+    prm.viscosity = v;
     Derivatives ref, fast1, fast2;
     rhs_reference(P, K, prm, ref);
     const double skin = 0.1 * K.h();
@@ -226,8 +229,10 @@ TEST(SphRhs, MomentumConservedToRoundOff) {
   // Isolated block, no gravity, random velocities: sum_i m_i du_i = 0 (pressure and
   // viscous terms antisymmetric in i, j), also over whole steps.
   const double dx = 0.01;
+  for (Viscosity v : kViscosities)
   for (KernelType t : kKernels) {
     SolverConfig c;
+    c.viscosity = v;
     c.dx = dx;
     c.kernel = t;
     c.c0 = 20.0;
@@ -417,10 +422,12 @@ TEST(SphConfiguration, GivesTheFastRhsWhereItWasFormedAndIsThreadDeterministic) 
   // The frozen configuration evaluated at the positions it was formed at is the delta-SPH
   // right-hand side; its pair data are float, so it agrees to float rounding.
   const double dx = 0.01;
+  for (Viscosity v : kViscosities)
   for (KernelType t : kKernels) {
     Particles P = perturbed_block(dx, 40, 20, 17);
     Kernel K(t, 1.33 * dx);
-    const RhsParams prm = params(K.h());
+    RhsParams prm = params(K.h());
+    prm.viscosity = v;
     CellList cells(K.support() + 0.3 * K.h());
     cells.build(P.x.data(), P.z.data(), P.size());
     FastRhs fast;
