@@ -193,7 +193,7 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   ASSERT_TRUE(c.sph.c0.has_value());
   EXPECT_DOUBLE_EQ(*c.sph.c0, 30.0);
   EXPECT_DOUBLE_EQ(c.sph.delta, 0.12);
-  EXPECT_DOUBLE_EQ(c.sph.alpha, 0.02);
+  EXPECT_DOUBLE_EQ(c.sph.alpha.value(), 0.02);
   ASSERT_EQ(c.sph.damping_zones.size(), 1u);
   EXPECT_DOUBLE_EQ(c.sph.damping_zones[0][0], 35.0);
   EXPECT_TRUE(c.sph.wave_maker);

@@ -105,6 +105,7 @@ TEST(SphRiemannViscosity, VanishesInExpansionQuadraticThenAcoustic) {
   RhsParams prm;
   prm.c0 = 20.0;
   prm.riemann_limiter = 3.0;
+  prm.alpha = 0.0;  // the limiter alone
   const ViscousPressure<Viscosity::riemann> q(prm);
   const double r2 = 1e-4, r = 1e-2;
   EXPECT_EQ(q(+0.5 * r, r2, 1000.0, 1000.0), 0.0);        // separating at 0.5 m/s

@@ -9,7 +9,7 @@ E_w decays as exp(-gamma t) in amplitude when dE/dt = -2 gamma E_w. E_w is the w
 energy, taken as twice the mean kinetic energy over the window (equipartition; the window
 should hold whole periods). The residual is what the terms do not account for: the
 change of the total energy less their works (the time integration, the frozen
-configuration of the dual scheme, damping zones, the air load). With --period, also the
+configuration of the dual scheme, damping zones, the wave maker's stroke). With --period, also the
 energy each term removes per period, as a fraction of E_w.
 
 usage: sph_budget.py RUN [--window T0 T1] [--period T] [--json FILE]
@@ -26,7 +26,11 @@ TERMS = [("viscous", "artificial viscosity, water pairs"),
          ("delta", "delta-term, water pairs"),
          ("delta_walls", "delta-term, wall pairs"),
          ("pressure", "pressure, water pairs (exchange: ~0)"),
-         ("pressure_walls", "pressure, the walls' work")]
+         ("pressure_walls", "pressure, the walls' work"),
+         ("air", "a chamber's air load"),
+         ("viscous_structures", "artificial viscosity, structure pairs"),
+         ("delta_structures", "delta-term, structure pairs"),
+         ("pressure_structures", "pressure, the structures' work")]
 
 
 def read_csv(path):
@@ -58,6 +62,8 @@ def budget(run, t0, t1, period=None):
     out = {"window": [t0, t1], "wave_energy": E_w, "terms": {}}
     total_work = 0.0
     for key, _ in TERMS:
+        if key not in b:
+            continue
         W = at(tb, b[key], t1) - at(tb, b[key], t0)
         total_work += W
         out["terms"][key] = W

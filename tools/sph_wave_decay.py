@@ -1,9 +1,19 @@
 #!/usr/bin/python3
-"""The wave height's decay along an SPH flume (cases/verification/sph_progressive_flume.yaml):
-the mean zero-up-crossing height at each gauge over a window, and a least-squares fit of
-ln H against x, reported as the percent of H lost per metre.
+"""The wave height's decay along an SPH flume (cases/verification/sph_progressive_flume.yaml).
 
-usage: sph_wave_decay.py RUN [--window 10 14] [--json FILE]
+Two measures over a window:
+  heights   the mean zero-up-crossing height at each gauge and a least-squares fit of
+            ln H against x, as the percent of H lost per metre. A wave partly reflected
+            downstream (the sponge) modulates H along x with half its wavelength, and with
+            gauges a metre apart the fit follows the modulation as much as the decay.
+  split     the first harmonic's complex amplitude A_n at each gauge x_n (whole periods,
+            wavemetrics.first_harmonic_amplitude) fitted by least squares to an incident
+            and a reflected wave that decay alike,
+                A_n = a_I exp(-(gamma + i k) x_n) + a_R exp(+(gamma + i k) x_n),
+            a_I, a_R complex, gamma and k by a search: the incident wave's amplitude decay
+            100 gamma percent per metre, free of the reflection (the default measure).
+
+usage: sph_wave_decay.py RUN [--window 10 14] [--period 2] [--depth 0.66] [--json FILE]
 """
 import argparse
 import json
@@ -37,20 +47,65 @@ def decay(run, window):
             "H_fit_at_first": float(np.exp(icpt + slope * x[0]))}
 
 
+def split(run, window, period, depth):
+    rec = runio.read_gauges(run)
+    summary = runio.read_summary(run)
+    xs = {g["name"]: g["x"] for g in summary.get("gauges", [])}
+    names = [n for n in rec.names if n in xs]
+    if len(names) < 4:
+        raise runio.RunDataError("%s: the split needs four or more gauges" % run)
+    x = np.array([xs[n] for n in names])
+    A = np.array([wavemetrics.first_harmonic_amplitude(rec.t, rec.eta[n], period, window) for n in names])
+    k0 = wavemetrics.dispersion_wavenumber(period, depth)
+
+    def fit(gamma, k):
+        kk = gamma + 1j * k
+        M = np.column_stack([np.exp(-kk * x), np.exp(kk * x)])
+        coef, *_ = np.linalg.lstsq(M, A, rcond=None)
+        return float(np.linalg.norm(M @ coef - A)), coef
+
+    best = None
+    for k in k0 * np.linspace(0.9, 1.1, 81):
+        for gamma in np.linspace(-0.05, 0.05, 201):
+            r, coef = fit(gamma, k)
+            if best is None or r < best[0]:
+                best = (r, gamma, k, coef)
+    r, gamma, k, coef = best
+    for _ in range(3):  # refine on a finer grid around the best
+        dg, dk = 5e-4, 2.5e-3 * k0
+        for kk in np.linspace(k - dk, k + dk, 21):
+            for gg in np.linspace(gamma - dg, gamma + dg, 21):
+                rr, cc = fit(gg, kk)
+                if rr < r:
+                    r, gamma, k, coef = rr, gg, kk, cc
+    a_I, a_R = coef
+    return {"x": x.tolist(), "gamma_per_m": float(gamma), "decay_percent_per_m": 100.0 * float(gamma),
+            "k": float(k), "k_linear": float(k0), "incident_amplitude_at_0": float(abs(a_I)),
+            "kr": float(abs(a_R) / abs(a_I)), "relative_residual": r / float(np.linalg.norm(A))}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
     ap.add_argument("--window", type=float, nargs=2, default=[10.0, 14.0])
+    ap.add_argument("--period", type=float, default=2.0)
+    ap.add_argument("--depth", type=float, default=0.66)
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     try:
-        out = decay(a.run, tuple(a.window))
-    except (runio.RunDataError, OSError, KeyError) as e:
+        out = {"heights": decay(a.run, tuple(a.window)),
+               "split": split(a.run, tuple(a.window), a.period, a.depth)}
+    except (runio.RunDataError, OSError, KeyError, ValueError) as e:
         print("sph_wave_decay.py: %s" % e, file=sys.stderr)
         return 2
-    for x, H in zip(out["x"], out["H"]):
+    hs = out["heights"]
+    for x, H in zip(hs["x"], hs["H"]):
         print("x = %6.2f m  H = %.5f m" % (x, H))
-    print("height decay %.3f %% per metre (fit over %d gauges)" % (out["decay_percent_per_m"], len(out["x"])))
+    print("heights: decay %.3f %% per metre (ln H fitted over %d gauges)" % (hs["decay_percent_per_m"], len(hs["x"])))
+    sp = out["split"]
+    print("split: incident first harmonic decays %.3f %% per metre; k = %.4f 1/m (linear %.4f), "
+          "Kr = %.3f, residual %.3f" % (sp["decay_percent_per_m"], sp["k"], sp["k_linear"], sp["kr"],
+                                        sp["relative_residual"]))
     if a.json:
         with open(a.json, "w") as f:
             json.dump(out, f, indent=1)

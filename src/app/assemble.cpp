@@ -224,7 +224,7 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + f.wave_height));  // docs/design.md §3
   cfg.gz = -c.gravity;
   cfg.delta = s.delta;
-  cfg.alpha = s.alpha;
+  cfg.alpha = s.alpha.value_or(s.viscosity == "riemann" ? 0.0 : 0.01);
   cfg.viscosity = s.viscosity == "riemann" ? sph::Viscosity::riemann : sph::Viscosity::artificial;
   cfg.riemann_limiter = s.riemann_limiter;
   cfg.cfl = c.cfl;

@@ -377,11 +377,13 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
   if (flume && flume->budget())
     out.add(std::make_unique<CsvRecorder>(
         dir, "sph_budget.csv",
-        "t,viscous,viscous_walls,delta,delta_walls,pressure,pressure_walls\n",
+        "t,viscous,viscous_walls,delta,delta_walls,pressure,pressure_walls,air,viscous_structures,delta_structures,"
+        "pressure_structures\n",
         [this](std::ostream& o, double t) {
           const auto w = flume->budget()->work();
-          o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e}\n", t, w.viscous,
-                           w.viscous_walls, w.delta, w.delta_walls, w.pressure, w.pressure_walls);
+          o << fmt::format("{:.6f}", t);
+          for (double v : w.values()) o << fmt::format(",{:.10e}", v);
+          o << "\n";
         }, resume, comm.root()));
   // Structures: the force per metre width on each body and its moment about its centroid
   if (flume && flume->structures()) {

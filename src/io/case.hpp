@@ -68,7 +68,8 @@ struct SphSettings {  // the near field (docs/design.md §3)
   std::string surface_reading = "fraction";  // fraction | volume (sph/gauge.hpp)
   std::string ghost_interpolation = "shepard";  // shepard | mls (values at the ghosts' nodes)
   std::optional<double> c0;  // empty: auto
-  double delta = 0.1, alpha = 0.01;
+  double delta = 0.1;
+  std::optional<double> alpha;  // empty: 0.01 with the artificial viscosity, 0 with riemann
   std::string viscosity = "artificial";  // artificial (alpha, P4) | riemann (sph/rhs.hpp)
   double riemann_limiter = 3.0;
   std::vector<std::array<double, 2>> damping_zones;

@@ -211,7 +211,10 @@ void read_sph(MapReader& r, Case& c) {
             "surface reading");
   s->number_or("c0", p.c0, "auto", Bounds::gt(0));
   s->number("delta", p.delta, Bounds::ge(0));
-  s->number("alpha", p.alpha, Bounds::ge(0));
+  {
+    double a = 0.0;
+    if (s->number("alpha", a, Bounds::ge(0))) p.alpha = a;
+  }
   s->choice("viscosity", p.viscosity, {"artificial", "riemann"}, false, "viscosity");
   s->number("riemann_limiter", p.riemann_limiter, Bounds::gt(0));
   s->number("settle_time", p.settle_time, Bounds::ge(0));

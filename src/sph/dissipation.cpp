@@ -13,7 +13,8 @@ inline bool water_partner(Kind k) { return k == Kind::fluid || k == Kind::relaxa
 }  // namespace
 
 TermPowers term_powers(const Particles& P, const Kernel& K, const RhsParams& prm, const CellList& cells,
-                       double x_min, double x_max) {
+                       double x_min, double x_max, const double* a_air_x, const double* a_air_z,
+                       const std::uint16_t* region) {
   const std::size_t n = P.size();
   const double r2_max = K.support2();
   auto V = [&](std::size_t j) { return P.m[j] / P.rho[j]; };
@@ -25,7 +26,7 @@ TermPowers term_powers(const Particles& P, const Kernel& K, const RhsParams& prm
     if (P.x[i] < x_min - reach || P.x[i] > x_max + reach) continue;
     double bxx = 0, bxz = 0, bzz = 0, sx = 0, sz = 0;
     cells.for_each_near(P.x[i], P.z[i], [&](std::size_t j) {
-      if (j == i) return;
+      if (j == i || (region && !regions_meet(region[i], region[j]))) return;
       const double rx = P.x[j] - P.x[i], rz = P.z[j] - P.z[i], r2 = rx * rx + rz * rz;
       if (!(r2 < r2_max)) return;
       const double f = -K.F(r2) * V(j);  // gradW_ij V_j = f r_ji
@@ -42,14 +43,15 @@ TermPowers term_powers(const Particles& P, const Kernel& K, const RhsParams& prm
     }
   }
   const double delta_hc = prm.delta * prm.h * prm.c0;
-  double v_w = 0, v_b = 0, d_w = 0, d_b = 0, p_w = 0, p_b = 0;
-#pragma omp parallel for schedule(static) reduction(+ : v_w, v_b, d_w, d_b, p_w, p_b)
+  double v_w = 0, v_b = 0, d_w = 0, d_b = 0, p_w = 0, p_b = 0, air = 0, v_s = 0, d_s = 0, p_s = 0;
+#pragma omp parallel for schedule(static) reduction(+ : v_w, v_b, d_w, d_b, p_w, p_b, air, v_s, d_s, p_s)
   for (std::size_t i = 0; i < n; ++i) {
     if (!integrated(P.kind[i]) || P.x[i] < x_min || P.x[i] > x_max) continue;
     const double rho_i = P.rho[i], ui = P.u[i], wi = P.w[i], m = P.m[i];
+    if (a_air_x) air += m * (ui * a_air_x[i] + wi * a_air_z[i]);
     const double e_rho = m * prm.c0 * prm.c0 * (rho_i - prm.rho0) / (rho_i * rho_i);  // m p / rho^2
     cells.for_each_near(P.x[i], P.z[i], [&](std::size_t j) {
-      if (j == i) return;
+      if (j == i || (region && !regions_meet(region[i], region[j]))) return;
       const double rx = P.x[j] - P.x[i], rz = P.z[j] - P.z[i], r2 = rx * rx + rz * rz;
       if (!(r2 < r2_max)) return;
       const double f = -K.F(r2) * V(j);  // gradW_ij V_j = f r_ji (f >= 0)
@@ -63,11 +65,13 @@ TermPowers term_powers(const Particles& P, const Kernel& K, const RhsParams& prm
       const double pres = -m / rho_i * (P.p[i] + P.p[j]) * f * (ui * rx + wi * rz) - e_rho * rho_i * ur * f;
       if (water_partner(P.kind[j]))
         v_w += visc, d_w += diff, p_w += pres;
+      else if (region && (region[j] & kGhostRegion))
+        v_s += visc, d_s += diff, p_s += pres;
       else
         v_b += visc, d_b += diff, p_b += pres;
     });
   }
-  return {v_w, v_b, d_w, d_b, p_w, p_b};
+  return {v_w, v_b, d_w, d_b, p_w, p_b, air, v_s, d_s, p_s};
 }
 
 void DissipationBudget::add(const TermPowers& now, double dt) {

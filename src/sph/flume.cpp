@@ -253,7 +253,11 @@ double Flume::step(double t_stop) {
   const double dt = advance(t_stop);
   if (budget_) {
     const Solver& s = *solver_;
-    auto v = term_powers(s.particles(), s.kernel(), s.rhs_params(), s.cells(), budget_->x_min(), budget_->x_max())
+    std::vector<double> ax, az;
+    if (chambers_) chambers_->assign(s.particles(), ax, az);
+    auto v = term_powers(s.particles(), s.kernel(), s.rhs_params(), s.cells(), budget_->x_min(), budget_->x_max(),
+                         chambers_ ? ax.data() : nullptr, chambers_ ? az.data() : nullptr,
+                         s.pair_regions().size() == s.particles().size() ? s.pair_regions().data() : nullptr)
                  .values();
     if (decomp_)
       for (auto& e : v) e = decomp_->comm().sum(e);

@@ -51,7 +51,8 @@ inline bool integrated(Kind k) { return k == Kind::fluid || k == Kind::relaxatio
 //       q = 2 rho_i rho_j / (rho_i + rho_j) beta dU,   dU = max(-u_ji.r_ji / r, 0),
 //       beta = min(eta dU, c0): zero where the pair separates, quadratic in the approach
 //       speed dU while eta dU < c0 (smooth flow), the full acoustic dissipation
-//       rho c0 dU beyond (impacts).
+//       rho c0 dU beyond (impacts); plus the artificial term of alpha, where alpha > 0
+//       (the shear, which the limiter leaves undamped).
 enum class Viscosity : std::uint8_t { artificial, riemann };
 
 struct RhsParams {
@@ -82,7 +83,7 @@ struct ViscousPressure {
       return -a * ur / r2;
     } else {
       const double dU = std::max(-ur / std::sqrt(r2), 0.0);
-      return 2.0 * rho_i * rho_j / (rho_i + rho_j) * std::min(eta * dU, c0) * dU;
+      return 2.0 * rho_i * rho_j / (rho_i + rho_j) * std::min(eta * dU, c0) * dU - a * ur / r2;
     }
   }
 };

@@ -313,7 +313,7 @@ double Solver::advection_dt(double u, double a) const {
   double dt = cfg_.cfl_advection * h / std::max(u, u_ref);
   if (a > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / a));  // force bound
   // viscous bound: the artificial viscosity's nu = alpha h c0 / 8 (2D), dt <= h^2 / (8 nu)
-  if (cfg_.viscosity == Viscosity::artificial && cfg_.alpha > 0.0) dt = std::min(dt, h / (cfg_.alpha * cfg_.c0));
+  if (cfg_.alpha > 0.0) dt = std::min(dt, h / (cfg_.alpha * cfg_.c0));
   return dt;
 }
 

@@ -144,6 +144,9 @@ class Solver {
   // Derivatives of the last RHS evaluation (paper: t + dt/2 of the last step; dual: the
   // end of the last sub-step).
   const Derivatives& derivatives() const { return D_; }
+  // assign_regions' result at the last pair list (empty: no regions), indexed as the
+  // particles are until they are added, removed or reordered
+  const std::vector<std::uint16_t>& pair_regions() const { return region_; }
   const SolverStats& stats() const { return stats_; }
   // p = c0^2 (rho - rho0) for the integrated particles (P5)
   void apply_equation_of_state();
