@@ -20,6 +20,10 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # a kernel value and then select it inside the support (the computation "may trap"), and
 # the SPH pair loops stayed scalar (docs/performance.md). Values are unchanged (IEEE).
 add_compile_options(-fno-trapping-math)
+# The riemann viscosity's pair loops take a square root; no code reads errno, and with it
+# kept std::sqrt is a call with a branch and those loops stay scalar. Values are unchanged
+# (IEEE sqrt).
+set_source_files_properties(src/sph/configuration.cpp src/sph/rhs_fast.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -3,9 +3,11 @@
 // standing wave under the default scheme.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "app/assemble.hpp"
@@ -113,4 +115,57 @@ TEST(SphRiemannViscosity, VanishesInExpansionQuadraticThenAcoustic) {
   EXPECT_NEAR(q(-0.2 * r, r2, 1000.0, 1000.0) / q(-0.1 * r, r2, 1000.0, 1000.0), 4.0, 1e-12);
   EXPECT_NEAR(q(-10.0 * r, r2, 1000.0, 1000.0), 1000.0 * 20.0 * 10.0, 1e-6);  // eta dU > c0
   EXPECT_EQ(q(-0.3 * r, r2, 1000.0, 1010.0), q(-0.3 * r, r2, 1010.0, 1000.0));
+}
+
+namespace {
+
+// The first mode's decay rate of the standing wave of cases/verification/sph_standing_wave.yaml
+// at dx = 0.02 over `periods` periods: (eta(0.03) - eta(0.97))/2 sampled every 0.01 s, its
+// largest |value| in each half period, a log-linear fit from the second period on (the
+// first holds the start's transient, as in tools/sph_standing_wave.py).
+double standing_wave_decay(const std::string& viscosity, int periods) {
+  const double T = 1.1818;
+  io::Case c = io::read_case_text(R"(
+name: standing_wave_decay
+water_depth: 0.5
+tank: {x_min: 0.0, x_max: 1.0}
+time: {end: 8.0, dt: auto, cfl: 0.25}
+initial: {type: standing_wave, amplitude: 0.04, wavelength: 2.0}
+sph: {x_min: 0.0, x_max: 1.0, dx: 0.02, kernel: gaussian}
+)", "standing_wave_decay.yaml", {{"sph.viscosity", viscosity}});
+  sph::Flume flume(flume_config(c));
+  const int halves = 2 * periods;
+  std::vector<double> peak(static_cast<std::size_t>(halves), 0.0);
+  while (flume.time() < periods * T - 1e-9) {
+    flume.step(std::floor(flume.time() / 0.01 + 1.0 + 1e-9) * 0.01);
+    const double t = flume.time(), mode = 0.5 * (flume.eta_at(0.03) - flume.eta_at(0.97));
+    const int k = std::min(halves - 1, static_cast<int>(t / (0.5 * T)));
+    peak[static_cast<std::size_t>(k)] = std::max(peak[static_cast<std::size_t>(k)], std::abs(mode));
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (int k = 2; k < halves; ++k) {
+    const double t = (k + 0.5) * 0.5 * T, y = std::log(peak[static_cast<std::size_t>(k)]);
+    sx += t, sy += y, sxx += t * t, sxy += t * y, ++n;
+  }
+  return -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+// The riemann viscosity keeps the standing wave that the artificial viscosity damps: over
+// periods 1-5 at dx = 0.02 its first mode decays at half the artificial viscosity's rate
+// (measured 0.0114 against 0.0228 1/s; over periods 2-8 of the 10 s run 0.0090 against
+// 0.0195, docs/validation/sph_dissipation.md): the check fails well before the rate goes
+// back to the artificial one. The artificial rate stays that of its own model,
+// 2 nu k^2 = 0.0145 1/s, within a factor 0.7-2. Both runs take about 14 s of CPU.
+TEST(SphDissipation, RiemannViscosityHalvesTheStandingWavesDecay) {
+  const double artificial = standing_wave_decay("artificial", 5);
+  const double riemann = standing_wave_decay("riemann", 5);
+  std::printf("first-mode decay over periods 1-5, dx = 0.02: artificial %.4f 1/s, riemann %.4f 1/s\n", artificial,
+              riemann);
+  EXPECT_GT(artificial, 0.7 * 0.0145);
+  EXPECT_LT(artificial, 2.0 * 0.0145);
+  EXPECT_LT(riemann, 0.6 * artificial);
+  EXPECT_GT(riemann, -0.002);  // and it does not grow
 }

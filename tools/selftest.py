@@ -14,6 +14,9 @@ them:
   * plot_gauges.py writes a figure, and fails cleanly on missing/empty data
   * an irregular sea 4 % too high and 0.1 s late: Hs ratio 1.04, r_max = 1 at lag 0.1 s
   * incident and reflected waves and a PTO's power: the capture-width ratio (owc_capture.py)
+  * an incident wave decaying 0.3 % per metre with a 5 % reflection at five gauges: the
+    decay from the split (sph_wave_decay.py, within 0.01 % per metre)
+  * a budget's works and energies: each term's decay rate (sph_budget.py)
   * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
     hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
 Exits 1 when any check fails.
@@ -433,6 +436,54 @@ def test_sph_standing_wave(work):
         check("sph_standing_wave.py: the first mode's decay [1/s]", float(m.group(2)), rate, 1e-3)
 
 
+def test_sph_wave_decay(work):
+    """sph_wave_decay.py: an incident wave decaying at a known rate with a reflected one."""
+    T, depth, a, gamma, kr = 2.0, 0.66, 0.05, 0.003, 0.05
+    k = wavemetrics.dispersion_wavenumber(T, depth)
+    omega = 2.0 * math.pi / T
+    t = np.arange(0.0, 14.0, 0.01)
+    xs = [2.0, 3.0, 4.0, 5.0, 6.0]
+    cols = {}
+    for n, x in enumerate(xs):  # the reflection leaves the far end (x = 10 m) as it arrives
+        inc = a * np.exp(-gamma * x) * np.cos(omega * t - k * x)
+        ref = kr * a * np.exp(-gamma * (20.0 - x)) * np.cos(omega * t + k * x - 20.0 * k + 0.7)
+        cols["g%d" % n] = inc + ref + 0.1 * a * a * k * np.cos(2.0 * (omega * t - k * x))
+    run = os.path.join(work, "wave_decay")
+    write_run(run, t, cols, summary={"gauges": [{"name": "g%d" % n, "x": x} for n, x in enumerate(xs)]})
+    rc, out, err = run_tool("sph_wave_decay.py", run, "--window", "10", "14")
+    import re
+    m = re.search(r"split: incident first harmonic decays ([-0-9.]+) % per metre", out)
+    check_true("sph_wave_decay.py runs", rc == 0 and m is not None, out + err)
+    if m:
+        check("sph_wave_decay.py: the incident wave's decay [% per m]", float(m.group(1)), 100.0 * gamma, 0.01)
+
+
+def test_sph_budget(work):
+    """sph_budget.py: works growing linearly and a wave energy give known rates."""
+    run = os.path.join(work, "budget")
+    os.makedirs(run, exist_ok=True)
+    t = np.arange(0.0, 10.001, 0.01)
+    P = {"viscous": -0.1, "viscous_walls": -0.01, "delta": -0.02, "delta_walls": 0.0, "pressure": 0.0,
+         "pressure_walls": 0.005, "air": 0.0, "viscous_structures": 0.0, "delta_structures": 0.0,
+         "pressure_structures": 0.0}
+    names = list(P)
+    np.savetxt(os.path.join(run, "sph_budget.csv"), np.column_stack([t] + [P[n] * t for n in names]),
+               delimiter=",", fmt="%.10g", header="t," + ",".join(names), comments="")
+    ke = 2.0 + 0.0 * t  # E_w = 2 <KE> = 4 J/m
+    total = 100.0 + (sum(P.values()) - 0.03) * t  # the residual -0.03 W/m
+    np.savetxt(os.path.join(run, "energy.csv"),
+               np.column_stack([t, ke, 50.0 + 0 * t, 0 * t, total, 0 * t + 10, 0 * t + 1]), delimiter=",",
+               fmt="%.10g", header="t,kinetic,potential,compressible,total,particles,mass", comments="")
+    rc, out, err = run_tool("sph_budget.py", run, "--window", "2", "8", "--json", os.path.join(run, "b.json"))
+    check_true("sph_budget.py runs", rc == 0, err)
+    if rc == 0:
+        with open(os.path.join(run, "b.json")) as f:
+            b = json.load(f)
+        rows = {r["term"]: r for r in b["rows"]}
+        check("sph_budget.py: the viscous term's decay rate [1/s]", rows["viscous"]["decay_rate"], 0.1 / 8.0, 1e-9)
+        check("sph_budget.py: the residual [W/m]", rows["residual"]["power"], -0.03, 1e-9)
+
+
 def test_sph_hydrostatic(work):
     """sph_hydrostatic.py: the exact hydrostatic pressure of the weakly compressible column
     gives +g d / 2 c0^2 against rho0 g d and 0 against itself; a corner 1 % high is found."""
@@ -576,6 +627,8 @@ def main():
         test_irregular(work)
         test_open_interfaces(work)
         test_sph_standing_wave(work)
+        test_sph_wave_decay(work)
+        test_sph_budget(work)
         test_sph_hydrostatic(work)
         test_sph_structure(work)
         test_sph_chamber(work)

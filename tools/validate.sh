@@ -52,6 +52,15 @@ run_case dam025_paper cases/verification/sph_dam_break.yaml --set sph.scheme=pap
 run_case sph_standing_wave_dx02 cases/verification/sph_standing_wave.yaml --set sph.dx=0.02
 run_case sph_standing_wave_dx02_paper cases/verification/sph_standing_wave.yaml --set sph.dx=0.02 \
     --set sph.scheme=paper
+# the SPH's dissipation budget (docs/validation/sph_dissipation.md): the standing wave and
+# the progressive flume with each viscosity (the flumes about 6 min each on two threads)
+for v in artificial riemann; do
+  run_case diss_sw02_$v cases/verification/sph_standing_wave.yaml --set sph.dx=0.02 --set output.budget=true \
+      --set sph.viscosity=$v
+  run_case diss_sw01_$v cases/verification/sph_standing_wave.yaml --set output.budget=true --set sph.viscosity=$v
+  run_case diss_pf02_$v cases/verification/sph_progressive_flume.yaml --set output.budget=true \
+      --set sph.viscosity=$v
+done
 run_case open_still cases/verification/open_still_water.yaml
 run_case open_current cases/verification/open_uniform_current.yaml
 run_case c11_dx02 cases/paper/regular_case11_sph.yaml --set sph.dx=0.02 --set sph.kernel=wendland_c2 --set time.end=26 --set output.fields_every=2
@@ -120,6 +129,20 @@ fi
 for r in sph_standing_wave sph_standing_wave_dx02 sph_standing_wave_dx02_paper; do
   dx=0.01; [[ $r == *dx02* ]] && dx=0.02
   if have $r; then $PY tools/sph_standing_wave.py "$OUT/$r" --dx $dx; fi
+done
+for v in artificial riemann; do
+  for d in 02 01; do
+    r=diss_sw${d}_$v
+    if have $r; then
+      $PY tools/sph_standing_wave.py "$OUT/$r" --dx 0.$d
+      $PY tools/sph_budget.py "$OUT/$r" --window 2.3636 9.4544 --period 1.1818
+      $PY tools/sph_dissipation_model.py --dx 0.$d --viscosity $v
+    fi
+  done
+  if have diss_pf02_$v; then
+    $PY tools/sph_wave_decay.py "$OUT/diss_pf02_$v"
+    $PY tools/sph_budget.py "$OUT/diss_pf02_$v" --window 10 14 --period 2
+  fi
 done
 if have sph_hydrostatic; then $PY tools/sph_hydrostatic.py "$OUT/sph_hydrostatic"; fi
 if have sph_submerged_body; then

@@ -83,7 +83,8 @@ struct ViscousPressure {
       return -a * ur / r2;
     } else {
       const double dU = std::max(-ur / std::sqrt(r2), 0.0);
-      return 2.0 * rho_i * rho_j / (rho_i + rho_j) * std::min(eta * dU, c0) * dU - a * ur / r2;
+      // (rho_i rho_j) / (rho_i + rho_j): the same bits in either order of the pair
+      return 2.0 * (rho_i * rho_j) / (rho_i + rho_j) * std::min(eta * dU, c0) * dU - a * ur / r2;
     }
   }
 };
