@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -16,31 +15,12 @@
 #include "sph/flume.hpp"
 #include "sph/rhs.hpp"
 #include "sph/solver.hpp"
+#include "sph_fixtures.hpp"
 
 using namespace hywave;
 using namespace hywave::sph;
 
 namespace {
-
-// Water on a lattice with a free surface, a bed of ghosts below, random perturbations.
-Particles disturbed_water(double dx, int nx, int nz, unsigned seed) {
-  Particles P;
-  add_fluid_block(P, 0.0, nx * dx, 0.0, nz * dx, dx, 1000.0, 20.0, 9.81);
-  for (int k = 0; k < 4; ++k)
-    for (int i = 0; i < nx; ++i)
-      P.add((i + 0.5) * dx, -(k + 0.5) * dx, 0.0, 0.0, 1000.0, 1000.0 * dx * dx, Kind::ghost);
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    P.x[i] += 0.1 * dx * U(gen);
-    P.z[i] += 0.1 * dx * U(gen);
-    P.u[i] = 0.5 * U(gen);
-    P.w[i] = 0.5 * U(gen);
-    P.rho[i] *= 1.0 + 1e-3 * U(gen);
-    P.p[i] = 400.0 * (P.rho[i] - 1000.0);
-  }
-  return P;
-}
 
 // sum over the integrated particles of m u . du/dt and m p/rho^2 drho/dt
 struct Rates {
@@ -66,7 +46,7 @@ Rates rates(const Particles& P, const Kernel& K, const RhsParams& prm) {
 TEST(SphBudget, EachTermIsItsShareOfTheRightHandSide) {
   const double dx = 0.01;
   for (Viscosity v : {Viscosity::artificial, Viscosity::riemann}) {
-    Particles P = disturbed_water(dx, 30, 20, 3);
+    Particles P = test::perturbed_block(dx, 30, 20, 3);
     for (std::size_t i = 0; i < P.size(); ++i)  // the equation of state of the budget
       P.p[i] = 20.0 * 20.0 * (P.rho[i] - 1000.0);
     Kernel K(KernelType::gaussian, 1.33 * dx);

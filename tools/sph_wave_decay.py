@@ -13,7 +13,7 @@ Two measures over a window:
             a_I, a_R complex, gamma and k by a search: the incident wave's amplitude decay
             100 gamma percent per metre, free of the reflection (the default measure).
 
-usage: sph_wave_decay.py RUN [--window 10 14] [--period 2] [--depth 0.66] [--json FILE]
+usage: sph_wave_decay.py RUN [--window 10 20] [--period 2] [--depth 0.66] [--json FILE]
 """
 import argparse
 import json
@@ -87,7 +87,7 @@ def split(run, window, period, depth):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
-    ap.add_argument("--window", type=float, nargs=2, default=[10.0, 14.0])
+    ap.add_argument("--window", type=float, nargs=2, default=[10.0, 20.0])
     ap.add_argument("--period", type=float, default=2.0)
     ap.add_argument("--depth", type=float, default=0.66)
     ap.add_argument("--json", default=None)

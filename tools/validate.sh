@@ -141,7 +141,7 @@ for v in artificial riemann; do
   done
   if have diss_pf02_$v; then
     $PY tools/sph_wave_decay.py "$OUT/diss_pf02_$v"
-    $PY tools/sph_budget.py "$OUT/diss_pf02_$v" --window 10 14 --period 2
+    $PY tools/sph_budget.py "$OUT/diss_pf02_$v" --window 10 20 --period 2
   fi
 done
 if have sph_hydrostatic; then $PY tools/sph_hydrostatic.py "$OUT/sph_hydrostatic"; fi
