@@ -17,6 +17,8 @@ them:
   * an incident wave decaying 0.3 % per metre with a 5 % reflection at five gauges: the
     decay from the split (sph_wave_decay.py, within 0.01 % per metre)
   * a budget's works and energies: each term's decay rate (sph_budget.py)
+  * Mansard & Funke's three-gauge split (reflection.py) of a regular wave with a 20 %
+    reflection, and of an irregular sea reflected at 30 %: K_r within 0.002
   * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
     hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
 Exits 1 when any check fails.
@@ -484,6 +486,41 @@ def test_sph_budget(work):
         check("sph_budget.py: the residual [W/m]", rows["residual"]["power"], -0.03, 1e-9)
 
 
+def test_reflection_mansard_funke(work):
+    """reflection.py: known reflections of a regular and an irregular wave."""
+    import reflection
+    depth = 0.66
+    t = np.arange(0.0, 64.0, 0.02)
+    xs = [10.0, 10.3, 10.9]  # Delta_12 ~ L/10, Delta_13 ~ L/5.3 for T = 1.6 s
+    T = 1.6
+    k = wavemetrics.dispersion_wavenumber(T, depth)
+    w = 2.0 * math.pi / T
+    recs = [0.05 * np.cos(w * t - k * x) + 0.01 * np.cos(w * t + k * x + 0.9) for x in xs]
+    out = reflection.separate(t, recs, xs, depth, window=(4.0, 60.0), period=T, band=(0.5 / T, 1.5 / T))
+    check("reflection.py: regular wave Kr", out["kr"], 0.2, 2e-3)
+    check("reflection.py: regular wave incident amplitude [m]",
+          max(c["incident"] for c in out["components"]), 0.05, 1e-4)
+    rng = np.random.default_rng(4)
+    fs = np.arange(1, 60) / 64.0 + 0.3  # 0.3 to 1.2 Hz, off the record's grid: leakage hits both waves alike
+    fs = fs[fs < 1.2]
+    amps = 0.01 * np.exp(-((fs - 0.6) / 0.2) ** 2)
+    ph = rng.uniform(0, 2 * math.pi, fs.size)
+    recs = []
+    for x in xs:
+        e = np.zeros_like(t)
+        for f, a, p in zip(fs, amps, ph):
+            kk = wavemetrics.dispersion_wavenumber(1.0 / f, depth)
+            e += a * np.cos(2 * math.pi * f * t - kk * x + p) + 0.3 * a * np.cos(2 * math.pi * f * t + kk * x + p + 1.3)
+        recs.append(e)
+    out = reflection.separate(t, recs, xs, depth, window=(0.0, 64.0), band=(0.3, 1.2))
+    check("reflection.py: irregular sea Kr", out["kr"], 0.3, 2e-3)
+    run = os.path.join(work, "mansard_funke")
+    write_run(run, t, {"a": recs[0], "b": recs[1], "c": recs[2]},
+              summary={"gauges": [{"name": n, "x": x} for n, x in zip("abc", xs)]})
+    rc, out_s, err = run_tool("reflection.py", run, "--gauges", "a,b,c", "--depth", depth, "--band", 0.3, 1.2)
+    check_true("reflection.py runs", rc == 0 and "Kr = 0.300" in out_s, out_s + err)
+
+
 def test_sph_hydrostatic(work):
     """sph_hydrostatic.py: the exact hydrostatic pressure of the weakly compressible column
     gives +g d / 2 c0^2 against rho0 g d and 0 against itself; a corner 1 % high is found."""
@@ -629,6 +666,7 @@ def main():
         test_sph_standing_wave(work)
         test_sph_wave_decay(work)
         test_sph_budget(work)
+        test_reflection_mansard_funke(work)
         test_sph_hydrostatic(work)
         test_sph_structure(work)
         test_sph_chamber(work)
