@@ -85,6 +85,7 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     ss.gz = cfg.gz;
     ss.x_origin = gs.x_origin;
     ss.z_origin = gs.z_origin;
+    ss.mls = cfg_.ghost_mls;
     structures_ = std::make_unique<Structures>(cfg_.structures, ss);
   }
   // Fluid: the lattice below the initial surface, hydrostatic density (exact for the

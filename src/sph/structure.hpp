@@ -57,6 +57,9 @@ struct StructureSettings {
   double rho0 = 1000.0, c0 = 20.0;
   double gx = 0.0, gz = -9.81;
   double x_origin = 0.0, z_origin = 0.0;  // a lattice corner: sites at origin + (k + 1/2) dx
+  // linear MLS at the nodes where well conditioned and within the neighbours' range, as
+  // the walls' ghosts (GhostSettings::mls); else the Shepard average with its carries
+  bool mls = false;
 };
 
 struct BodyForce {
