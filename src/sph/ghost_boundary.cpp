@@ -251,7 +251,8 @@ void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) 
   const std::size_t n = P.size();
   const double r2max = cells.cell() * cells.cell();
   slot_.assign(n, -1);
-  std::vector<std::size_t> ghosts;
+  std::vector<std::size_t>& ghosts = node_ghosts_;  // (kept: no allocation in the steady state)
+  ghosts.clear();
   for (std::size_t i = 0; i < n; ++i)
     if (own(P, i)) {
       slot_[i] = static_cast<std::int64_t>(ghosts.size());

@@ -139,6 +139,7 @@ class GhostBoundary {
   // candidate neighbours of each ghost's node (see build_node_lists), by particle index
   std::vector<std::int64_t> slot_;           // particle index -> ghost slot (-1: not a ghost)
   std::vector<std::uint32_t> nb_start_, nb_;  // CSR lists per slot
+  std::vector<std::size_t> node_ghosts_;      // the particle index of each slot
   std::uint64_t nb_build_ = ~std::uint64_t{0}, nb_layout_ = ~std::uint64_t{0};
   // the frozen stencil (freeze()): CSR lists per ghost slot of the water within the
   // support of its node, their factors, and what it was frozen for
