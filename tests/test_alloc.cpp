@@ -30,14 +30,14 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 using namespace hywave;
 
 namespace {
-long allocations_in_steps(const char* scheme, int steps) {
+long allocations_in_steps(const char* scheme, int steps, const char* extra = "") {
   const io::Case c = io::read_case_text(std::string(R"(
 name: alloc
 water_depth: 0.2
 tank: {x_min: 0.0, x_max: 0.4}
 time: {end: 2.0}
 initial: {type: standing_wave, amplitude: 0.01, wavelength: 0.8}
-sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, scheme: )") + scheme + "}\n",
+sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, scheme: )") + scheme + extra + "}\n",
                                         "alloc.yaml");
   sph::Flume flume(flume_config(c));
   // the buffers grow to their steady sizes: a whole period of the sloshing (the particles'
@@ -53,6 +53,12 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, scheme: )") + scheme + "}\n",
 
 TEST(SphSolver, DualStepAllocatesNothingInTheSteadyState) {
   EXPECT_EQ(allocations_in_steps("dual", 20), 0);
+}
+
+// the riemann viscosity, and the ghosts' live MLS interpolation (node lists rebuilt with
+// every cell list)
+TEST(SphSolver, DualStepWithRiemannAndMlsGhostsAllocatesNothing) {
+  EXPECT_EQ(allocations_in_steps("dual", 20, ", viscosity: riemann, ghost_interpolation: mls"), 0);
 }
 
 TEST(SphSolver, PaperStepAllocatesNothingInTheSteadyState) {
