@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sph/node_fit.hpp"
+
 namespace hywave::sph {
 
 double WallGeometry::bed_z(double x) const {
@@ -316,10 +318,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     // exact for a hydrostatic field, where the plain average is biased next to a wall,
     // whose neighbours all lie on one side: 3.6 % of rho g d in a 0.2 m tank)
     double sw = 0.0, swf[4] = {0, 0, 0, 0};
-    // linear MLS moments about the node, in units of h (Colagrossi & Landrini 2003)
-    double M[3][3] = {{0}}, b[4][3] = {{0}};
-    double fmin[4], fmax[4];
-    for (int k = 0; k < 4; ++k) fmin[k] = 1e300, fmax[k] = -1e300;
+    LinearNodeFit fit;  // linear MLS about the node (node_fit.hpp)
     const std::size_t s = static_cast<std::size_t>(slot[i]);
     for (std::size_t k = start[s]; k < start[s + 1]; ++k) {
       const std::size_t j = list[k];
@@ -359,40 +358,17 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
       swf[1] += wv * (f[1] - lose * nxg);
       swf[2] += wv * (f[2] - lose * nzg);
       swf[3] += wv * f[3];
-      if constexpr (MLS) {
-        const double q[3] = {1.0, dxj / h, dzj / h};
-        for (int a = 0; a < 3; ++a)
-          for (int c = 0; c < 3; ++c) M[a][c] += wv * q[a] * q[c];
-        for (int k = 0; k < 4; ++k) {
-          for (int a = 0; a < 3; ++a) b[k][a] += wv * f[k] * q[a];
-          fmin[k] = std::min(fmin[k], f[k]);
-          fmax[k] = std::max(fmax[k], f[k]);
-        }
-      }
+      if constexpr (MLS) fit.add(wv, dxj / h, dzj / h, f);
     }
     double val[4] = {0.0, 0.0, 0.0, s_.rho0};
     if (sw > 0.0) {
       for (int k = 0; k < 4; ++k) val[k] = swf[k] / sw;  // Shepard
+      // MLS where its rule allows (node_fit.hpp). Even so the dam break leaked through the
+      // bed corner with MLS (dx = 0.05, t = 3.4 s) and not with Shepard, hence Shepard by
+      // default.
       if constexpr (MLS) {
-        // solve M c = b_k by Cramer's rule; value at the node = c[0]
-        const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-                           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-        // MLS only when the moment matrix is well conditioned (normalised by sw^3: 0.25 for
-        // a full Gaussian neighbourhood, 0.11 for a node dx/2 from a flat wall), and only
-        // where its value stays within the neighbours' range: near splashes and jets the
-        // linear fit extrapolates wildly. Even so the dam break leaked through the bed
-        // corner with MLS (dx = 0.05, t = 3.4 s) and not with Shepard, hence Shepard by
-        // default.
-        if (det > 0.05 * sw * sw * sw) {
-          for (int k = 0; k < 4; ++k) {
-            const double* r = b[k];
-            const double v = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                              M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
-                              M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
-            if (v >= fmin[k] && v <= fmax[k]) val[k] = v;
-          }
-        }
+        double* const out[4] = {&val[0], &val[1], &val[2], &val[3]};
+        fit.apply(sw, out);
       }
     }
     const double rho_n = sw > 0.0 ? val[3] : s_.rho0;

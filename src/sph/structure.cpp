@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sph/node_fit.hpp"
+
 namespace hywave::sph {
 
 Structures::Structures(std::vector<Body> bodies, StructureSettings settings)
@@ -243,9 +245,7 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
     const double d_node = f.vertex ? std::hypot(xn - f.ax, zn - f.az)
                                    : (xn - f.ax) * f.nx + (zn - f.az) * f.nz;
     double sw = 0.0, sp = 0.0, su = 0.0, sv = 0.0, sr = 0.0;
-    // linear MLS moments about the node, in units of h (ghost_boundary.cpp)
-    double M[3][3] = {{0}}, b[4][3] = {{0}}, fmin[4], fmax[4];
-    for (int q = 0; q < 4; ++q) fmin[q] = 1e300, fmax[q] = -1e300;
+    LinearNodeFit fit;  // linear MLS about the node (node_fit.hpp)
     cells.for_each_near(xn, zn, [&](std::size_t j) {
       if (!is_water(P.kind[j])) return;
       const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
@@ -263,35 +263,16 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
       sv += wv * (P.w[j] - lose * mz);
       sr += wv * P.rho[j];
       if (s_.mls) {  // (the raw values: a linear fit has neither bias)
-        const double qv[3] = {1.0, dxj / h, dzj / h}, fv[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
-        for (int a = 0; a < 3; ++a)
-          for (int c = 0; c < 3; ++c) M[a][c] += wv * qv[a] * qv[c];
-        for (int q = 0; q < 4; ++q) {
-          for (int a = 0; a < 3; ++a) b[q][a] += wv * fv[q] * qv[a];
-          fmin[q] = std::min(fmin[q], fv[q]);
-          fmax[q] = std::max(fmax[q], fv[q]);
-        }
+        const double fv[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
+        fit.add(wv, dxj / h, dzj / h, fv);
       }
     });
     double p = 0.0, un = 0.0, wn = 0.0, rhon = s_.rho0;
     if (sw > 0.0) un = su / sw, wn = sv / sw, rhon = sr / sw;
     double p_node = sw > 0.0 ? sp / sw : 0.0;
-    if (s_.mls && sw > 0.0) {
-      // the MLS value where the moments are well conditioned (ghost_boundary.cpp's rule)
-      // and within the neighbours' range, else Shepard's
-      const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                         M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-                         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-      if (det > 0.05 * sw * sw * sw) {
-        double* out[4] = {&p_node, &un, &wn, &rhon};
-        for (int q = 0; q < 4; ++q) {
-          const double* r = b[q];
-          const double v = (r[0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                            M[0][1] * (r[1] * M[2][2] - M[1][2] * r[2]) +
-                            M[0][2] * (r[1] * M[2][1] - M[1][1] * r[2])) / det;
-          if (v >= fmin[q] && v <= fmax[q]) *out[q] = v;
-        }
-      }
+    if (s_.mls && sw > 0.0) {  // the MLS value where its rule allows, else Shepard's
+      double* const out[4] = {&p_node, &un, &wn, &rhon};
+      fit.apply(sw, out);
     }
     const double vn = un * mx + wn * mz;
     if (sw >= 0.3) {
