@@ -77,7 +77,11 @@ file(GLOB HYWAVE_TESTS CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(hywave_tests ${HYWAVE_TESTS})
 target_link_libraries(hywave_tests PRIVATE hywave_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(hywave_tests PRIVATE HYWAVE_EXE="$<TARGET_FILE:hywave>")
-add_dependencies(hywave_tests hywave)
+add_dependencies(hywave_tests hywave hywave_write_fault)
+# a full disk on demand, for the fault-injection tests (tests/fault/write_fault.cpp, by LD_PRELOAD)
+add_library(hywave_write_fault SHARED tests/fault/write_fault.cpp)
+target_link_libraries(hywave_write_fault PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(hywave_tests PRIVATE HYWAVE_WRITE_FAULT="$<TARGET_FILE:hywave_write_fault>")
 include(GoogleTest)
 # ctest runs two tests at once (make test: -j 2); each test gets one OpenMP
 # thread, since two 2-thread teams on two cores spin against each other and

@@ -16,7 +16,7 @@ build: deps $(BUILD)/Makefile
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	$(BUILD)/hywave run cases/demo.yaml --out out/demo
+	$(BUILD)/hywave run cases/demo.yaml --out out/demo --force
 	$(PY) tools/plot_gauges.py out/demo --png out/demo/gauges.png
 	@echo "demo: results in out/demo (gauges.csv, summary.json, fields/, gauges.png)"
 

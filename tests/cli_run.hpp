@@ -16,9 +16,9 @@ struct Result {
   std::string output;  // stdout + stderr
 };
 
-// `hywave ARGS`, waited for.
-inline Result run(const std::string& args) {
-  const std::string cmd = std::string(HYWAVE_EXE) + " " + args + " 2>&1";
+// `ENV hywave ARGS` (ENV: "env VAR=value ... " or empty), waited for.
+inline Result run_with(const std::string& env, const std::string& args) {
+  const std::string cmd = env + std::string(HYWAVE_EXE) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -26,6 +26,9 @@ inline Result run(const std::string& args) {
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+// `hywave ARGS`, waited for.
+inline Result run(const std::string& args) { return run_with("", args); }
 
 // `hywave ARGS` started, not waited for (ARGS split at spaces): its pid, or -1.
 inline pid_t spawn(const std::string& args) {

@@ -23,12 +23,12 @@ PYEOF
 }
 for scheme in dual paper; do
   "$HYWAVE" run cases/verification/sph_dam_break.yaml --out "$OUT/dam_break_$scheme" \
-    --threads "$THREADS" --quiet --set sph.scheme=$scheme --set output.fields_every=0
+    --threads "$THREADS" --quiet --force --set sph.scheme=$scheme --set output.fields_every=0
   report "$OUT/dam_break_$scheme" "dam break (3200 particles)"
 done
 for scheme in dual paper; do
   "$HYWAVE" run cases/paper/regular_case6_coupled.yaml --out "$OUT/case6_$scheme" \
-    --threads "$THREADS" --quiet --set sph.scheme=$scheme --set time.end=$CASE6_END \
+    --threads "$THREADS" --quiet --force --set sph.scheme=$scheme --set time.end=$CASE6_END \
     --set output.fields_every=0
   report "$OUT/case6_$scheme" "case 6 coupled, 0-$CASE6_END s"
 done

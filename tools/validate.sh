@@ -21,8 +21,13 @@ run_case() {  # name case [--set ...]
   if grep -q '"status": "completed"' "$OUT/$name/summary.json" 2>/dev/null; then
     echo "validate: $name already done"; return
   fi
-  echo "validate: running $name"
-  "$BIN" run "$case" --out "$OUT/$name" --quiet "$@" || echo "validate: $name did not complete (its log.txt says why)"
+  # a run stopped with a checkpoint goes on from it; anything else starts afresh
+  local how=--force
+  if grep -q '"status": "stopped"' "$OUT/$name/summary.json" 2>/dev/null && [ -f "$OUT/$name/checkpoint/state.bin" ]; then
+    how=--resume
+  fi
+  echo "validate: running $name ($how)"
+  "$BIN" run "$case" --out "$OUT/$name" --quiet "$how" "$@" || echo "validate: $name did not complete (its log.txt says why)"
 }
 
 [ -f "$OUT/convergence.txt" ] || build/hywave_convergence_standing_wave > "$OUT/convergence.txt"

@@ -41,7 +41,7 @@ T get(const std::string& s, std::size_t at) {
 // never exposes a file whose data is not there yet).
 void write_synced(const fs::path& path, const std::string& head, const std::string& payload) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
+  if (fd < 0) throw OutputError(path.string(), os_reason(errno));
   for (const std::string* part : {&head, &payload}) {
     const char* p = part->data();
     std::size_t left = part->size();
@@ -52,7 +52,7 @@ void write_synced(const fs::path& path, const std::string& head, const std::stri
         const int err = errno;
         ::close(fd);
         fs::remove(path);
-        throw std::runtime_error(fmt::format("cannot write {} (disk full?): {}", path.string(), std::strerror(err)));
+        throw OutputError(path.string(), os_reason(err));
       }
       p += n;
       left -= static_cast<std::size_t>(n);
@@ -60,7 +60,7 @@ void write_synced(const fs::path& path, const std::string& head, const std::stri
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     fs::remove(path);
-    throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
+    throw OutputError(path.string(), os_reason(errno));
   }
 }
 

@@ -1,20 +1,25 @@
-// The hywave command: `hywave run CASE [--out DIR] [--set k.p=v]... [--threads N] [--resume]`
-// and `hywave check CASE`. Exit codes: 0 ok, 1 internal error, 2 invalid input (a refused
-// checkpoint included), 3 the run went unstable, 128 + the signal when stopped by SIGTERM
-// (143) or SIGINT (130) after writing a checkpoint.
+// The hywave command: `hywave run CASE [--out DIR] [--set k.p=v]... [--threads N] [--resume]
+// [--force]` and `hywave check CASE`. Exit codes: 0 ok, 1 internal error, 2 invalid input (a
+// refused checkpoint or output folder included), 3 the run went unstable, 4 an output could
+// not be written (a full disk, a read-only folder), 128 + the signal when stopped by SIGTERM
+// (143) or SIGINT (130): after writing a checkpoint when the run had started.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
 
+#include "app/run_folder.hpp"
 #include "app/simulation.hpp"
 #include "app/stop_signal.hpp"
+#include "core/communicator.hpp"
 #include "core/error.hpp"
 #include "core/mpi_environment.hpp"
 #include "io/case.hpp"
@@ -47,26 +52,6 @@ static void use_passive_wait_policy(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then the default policy stays
 }
 
-// The output directory must be a directory we can write (exit 2 before anything runs).
-static void check_output_directory(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  const std::string probe = dir + "/.hywave_write_test." + std::to_string(::getpid());  // (one per rank)
-  if (!ec && fs::is_directory(dir)) {
-    std::ofstream f(probe);
-    if (f << "ok" && f.flush()) {
-      f.close();
-      fs::remove(probe, ec);
-      return;
-    }
-  }
-  throw hywave::InputError(std::vector<hywave::Diagnostic>{
-      {"--out", 0, 0, "",
-       fmt::format("cannot write the output directory '{}'{}: give --out a writable directory",
-                   dir, fs::exists(dir) && !fs::is_directory(dir) ? " (it is a file)" : "")}});
-}
-
 // Under `mpirun -np N`, N > 1, the SPH is cut into strips along x, one per rank
 // (sph/decomposition.hpp), the FNPF of a coupled case on every rank. A case without SPH
 // has nothing for the ranks to divide: refused (exit 2) before anything is built.
@@ -96,10 +81,30 @@ static void warn_of_binding(const hywave::MpiEnvironment& mpi, int threads) {
                            bound, machine, wanted);
 }
 
+// --threads: 0 (all cores) up to kThreadsPerCore threads per core of this machine (at most
+// kMaxThreads): more only oversubscribes the cores, and libgomp cannot start tens of
+// thousands of threads.
+constexpr int kThreadsPerCore = 4, kMaxThreads = 1024;
+static int max_threads() {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return std::min(kMaxThreads, kThreadsPerCore * cores);
+}
+
+// A stop before the run's loop (SIGTERM while the case is read or the models are built):
+// nothing to go on from, nothing written.
+static void stop_if_signalled(const hywave::MpiEnvironment& mpi, const char* phase) {
+  const int sig = hywave::stop_signal();
+  if (sig == 0) return;
+  if (mpi.rank() == 0)
+    std::cerr << fmt::format("hywave: stopped by signal {} {}; no run was started and nothing was written\n", sig, phase);
+  std::exit(128 + sig);
+}
+
 int main(int argc, char** argv) {
   use_passive_wait_policy(argv);
   hywave::MpiEnvironment mpi(argc, argv);  // MPI only under a launcher (core/mpi_environment.hpp)
   hywave::install_stop_handlers();  // before the case is read and the models are built
+  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit: writes fail (EFBIG, exit 4), not the process
   CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
   app.require_subcommand(1);
   std::string case_path, out_dir;
@@ -112,7 +117,18 @@ int main(int argc, char** argv) {
   run->add_option("CASE", case_path, "case file (YAML)")->required();
   run->add_option("--out", out_dir, "output directory (default out/<case name>)");
   run->add_option("--set", sets, "override a case key, e.g. --set fnpf.domains.0.nx=900");
-  run->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::NonNegativeNumber);
+  run->add_option("--threads", threads, "OpenMP threads (default: all)")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            int n = 0;
+            const bool ok = CLI::detail::lexical_cast(v, n) && n >= 0 && n <= max_threads();
+            return ok ? std::string()
+                      : fmt::format("--threads {}: give 0 (all cores) to {} ({} per core of this machine's {}, "
+                                    "at most {})",
+                                    v, max_threads(), kThreadsPerCore,
+                                    std::max(1u, std::thread::hardware_concurrency()), kMaxThreads);
+          },
+          "0..N", "thread count"));
   run->add_flag("--quiet", quiet, "no progress line");
   run->add_flag("--resume", resume,
                 "go on from the checkpoint in --out DIR (the same case; time.end may be raised)");
@@ -120,7 +136,8 @@ int main(int argc, char** argv) {
   check->add_option("CASE", case_path, "case file (YAML)")->required();
   check->add_option("--set", sets, "override a case key");
   for (CLI::App* sub : {run, check}) {
-    sub->add_flag("--force", force, "run (or pass) a case beyond the limits below");
+    sub->add_flag("--force", force,
+                  "run (or pass) a case beyond the limits below; run: replace an earlier run's outputs in --out");
     sub->add_option("--max-particles", limits.particles, "refuse more SPH particles (default 2e7)");
     sub->add_option("--max-nodes", limits.nodes, "refuse more FNPF nodes (default 2e7)");
     sub->add_option("--max-steps", limits.steps, "refuse more time steps (default 1e8)");
@@ -134,6 +151,7 @@ int main(int argc, char** argv) {
   }
   try {
     hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(sets));
+    stop_if_signalled(mpi, "while the case was read");
     check_ranks(mpi, c);
     limits.memory_bytes = max_memory_gb * 1e9;
     if (check->parsed()) {
@@ -146,21 +164,46 @@ int main(int argc, char** argv) {
     }
     const std::string out = out_dir.empty() ? "out/" + c.name : out_dir;
     if (!force) hywave::check_limits(hywave::derive(c), limits);
-    check_output_directory(out);  // before the models are built
+    const hywave::Communicator world = hywave::Communicator::world();
+    hywave::RunFolder folder(out, world, resume, force);  // locked until the process ends
     warn_of_binding(mpi, threads);
     hywave::Simulation sim(std::move(c));
+    stop_if_signalled(mpi, "while the models were built");
     hywave::RunOptions opt;
     opt.out_dir = out_dir;
     opt.threads = threads;
     opt.progress = !quiet;
     opt.resume = resume;
-    const int signal = sim.run(opt);
-    if (signal != 0 && mpi.rank() == 0) {
-      std::string again = "hywave run " + case_path + " --out " + out;
-      for (const auto& s : sets) again += " --set '" + s + "'";  // the same case, or it is refused
-      std::cerr << fmt::format("hywave: stopped by signal {}; go on with: {} --resume\n", signal, again);
+    // the command that goes on with this run (the same case, or it is refused)
+    std::string again = (mpi.size() > 1 ? fmt::format("mpirun -np {} ", mpi.size()) : std::string()) +
+                        "hywave run " + case_path + " --out " + out;
+    for (const auto& s : sets) again += " --set '" + s + "'";
+    if (threads > 0) again += fmt::format(" --threads {}", threads);
+    const bool checkpointed = std::filesystem::exists(out + "/checkpoint/state.bin");
+    try {
+      const int signal = sim.run(opt);
+      if (signal != 0 && mpi.rank() == 0) {
+        if (std::filesystem::exists(out + "/checkpoint/state.bin"))
+          std::cerr << fmt::format("hywave: stopped by signal {}; go on with: {} --resume\n", signal, again);
+        else
+          std::cerr << fmt::format("hywave: stopped by signal {} before the run's first step; there is no "
+                                   "checkpoint to go on from: run it again with {} --force\n",
+                                   signal, again);
+      }
+      return signal != 0 ? 128 + signal : 0;
+    } catch (const hywave::OutputError& e) {
+      if (mpi.rank() != 0) return 4;
+      std::cerr << "hywave: " << e.what() << "\n";
+      const bool have = std::filesystem::exists(out + "/checkpoint/state.bin");
+      if (have)
+        std::cerr << fmt::format("hywave: the last good checkpoint is {}/checkpoint/state.bin{}; once the "
+                                 "output can be written, go on with: {} --resume\n",
+                                 out, checkpointed && resume ? " (the one resumed from, or later)" : "", again);
+      else
+        std::cerr << fmt::format("hywave: no checkpoint was written; once the output can be written, run "
+                                 "again with: {} --force\n", again);
+      return 4;
     }
-    return signal != 0 ? 128 + signal : 0;
   } catch (const hywave::InputError& e) {
     if (mpi.rank() != 0) return 2;  // one report per launch
     for (const auto& d : e.diagnostics()) {
@@ -180,6 +223,10 @@ int main(int argc, char** argv) {
     if (mpi.rank() != 0) return 3;
     std::cerr << "hywave: " << e.what() << "\n";
     return 3;
+  } catch (const hywave::OutputError& e) {
+    if (mpi.rank() != 0) return 4;
+    std::cerr << "hywave: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "hywave: internal error: " << e.what() << "\n";
     return 1;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -31,7 +32,7 @@ CsvRecorder::CsvRecorder(const std::string& dir, std::string name, const std::st
     fs::resize_file(path_, size);
     f_.open(path_, std::ios::app);
   }
-  if (!f_) throw std::runtime_error("cannot write " + path_);
+  if (!f_) throw OutputError(path_, os_reason(errno));
 }
 
 void CsvRecorder::check_extents(const std::string& dir, const Extents& resume) {
@@ -50,10 +51,7 @@ void CsvRecorder::check_extents(const std::string& dir, const Extents& resume) {
 }
 
 void CsvRecorder::check() {
-  if (!f_)
-    throw std::runtime_error(fmt::format("cannot write {} (disk full?): the rows after the last "
-                                         "checkpoint are lost; resume from it with --resume",
-                                         path_));
+  if (!f_) throw OutputError(path_, os_reason(errno));
 }
 
 std::pair<std::string, std::uint64_t> CsvRecorder::extent() {

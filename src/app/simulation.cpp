@@ -21,6 +21,7 @@
 #include "app/stepper.hpp"
 #include "app/stop_signal.hpp"
 #include "core/archive.hpp"
+#include "core/atomic_file.hpp"
 #include "core/communicator.hpp"
 #include "core/error.hpp"
 #include "core/mpi_environment.hpp"
@@ -39,6 +40,12 @@ namespace fs = std::filesystem;
 
 struct RunState;
 
+// A stop signal while the SPH settles (before t = 0): the run ends with no checkpoint
+struct SettlingStopped {
+  int signal;
+};
+using StopQuery = std::function<int()>;  // the stop signal, agreed by the ranks (0: none)
+
 struct Simulation::Impl : Models {
   io::Case c;
   Derived derived;
@@ -48,12 +55,13 @@ struct Simulation::Impl : Models {
   std::ofstream log;
 
   CsvRecorders csv_recorders(const std::string& dir, RunState& rs, const Extents* resume);
-  void settle(RunState& rs);
+  void settle(RunState& rs, bool progress, const StopQuery& stop);
   double fnpf_mass() const;
   double sph_mass() const;
   std::string split(double wall) const;
   void write_summary(const std::string& dir, const RunState& rs, const std::string& status,
                      const std::string& failure, int stopped_by, double wall);
+  void write_running(const std::string& dir);
   struct Fields;
   void write_fields(const std::string& dir, Fields& f, RunState& rs, double t);
   void checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
@@ -61,10 +69,13 @@ struct Simulation::Impl : Models {
   void states(Archive& a, RunState& rs);  // the run's state, in one order both ways
   void load(const std::string& dir, RunState& rs);
   void open_log(const std::string& dir, const RunState& rs, bool resumed);
-  void start(RunState& rs);
-  void begin(const std::string& dir, RunState& rs, bool resume, double t_end);
-  void try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
-  void last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed);
+  void start(RunState& rs, bool progress, const StopQuery& stop);
+  bool begin(const std::string& dir, RunState& rs, bool resume, double t_end);
+  bool try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
+  void last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed, double t_failed);
+  // the last checkpoint written (or resumed from) by this run: its time and step; step < 0: none
+  double checkpoint_t = 0.0;
+  std::int64_t checkpoint_step = -1;
   void make_stepper() {
     std::vector<fnpf::Tank*> mtanks;
     for (auto& k : tanks) mtanks.push_back(k.get());
@@ -309,8 +320,8 @@ void Simulation::Impl::open_log(const std::string& dir, const RunState& rs, bool
 }
 
 // A fresh run: the settling, the ledger's start and the output schedule
-void Simulation::Impl::start(RunState& rs) {
-  if (flume && c.sph.settle_time > 0) settle(rs);
+void Simulation::Impl::start(RunState& rs, bool progress, const StopQuery& stop) {
+  if (flume && c.sph.settle_time > 0) settle(rs, progress, stop);
   rs.M0_sph = sph_mass();
   rs.M0_fnpf = fnpf_mass();
   rs.M0 = rs.M0_fnpf + rs.M0_sph;
@@ -444,7 +455,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
 
 // sph.settle_time: the SPH settles before t = 0 (sph::Flume::settle); the run, its ledger
 // and its outputs start after it
-void Simulation::Impl::settle(RunState& rs) {
+void Simulation::Impl::settle(RunState& rs, bool progress, const StopQuery& stop) {
   // default: about the critical damping 1 / (2 omega_1) of the SPH domain's gravest
   // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
   // damping lets the seiche ring, faster freezes the particles' rearrangement
@@ -453,9 +464,21 @@ void Simulation::Impl::settle(RunState& rs) {
                          ? c.sph.settle_damping_time
                          : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
   const double w0 = wall_now();
-  std::function<void(double)> between_steps;
-  if (open) between_steps = [this](double dt) { coupling::open_boundary_step(*open, *flume, dt); };
+  double last_progress = w0;
+  // after each step: the open boundaries, a stop signal (SettlingStopped), the progress line
+  const auto between_steps = [&, this](double dt) {
+    if (open) coupling::open_boundary_step(*open, *flume, dt);
+    if (const int sig = stop()) throw SettlingStopped{sig};
+    const double now = wall_now();
+    if (progress && comm.root() && now - last_progress > c.progress_every) {
+      std::cerr << fmt::format("\r[hywave] settling t = {:8.3f} / 0 s (sph.settle_time {:.4g} s) ", flume->time(),
+                               c.sph.settle_time)
+                << std::flush;
+      last_progress = now;
+    }
+  };
   const sph::Flume::SettleReport settled = flume->settle(c.sph.settle_time, tau, between_steps);  // timed apart
+  if (progress && comm.root() && last_progress > w0) std::cerr << "\n";
   rs.settled = true;
   rs.settle_steps = settled.steps;
   rs.settle_kinetic_peak = settled.kinetic_peak;
@@ -512,7 +535,7 @@ static void mpi_report(nlohmann::json& j, const sph::StripDecomposition& d, std:
 
 // decomposition.csv: each load balancing's time, cuts, and the ranks' work [s] and particles
 static void write_balance_history(const std::string& dir, const sph::StripDecomposition& d) {
-  std::ofstream f(dir + "/decomposition.csv");
+  std::ostringstream f;
   const int n = d.comm().size();
   f << "t";
   for (int k = 1; k < n; ++k) f << ",cut_" << k;
@@ -526,6 +549,7 @@ static void write_balance_history(const std::string& dir, const sph::StripDecomp
     for (double p : h.particles) f << fmt::format(",{:.0f}", p);
     f << "\n";
   }
+  write_file_atomic(dir + "/decomposition.csv", f.str());
 }
 
 void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs, const std::string& status,
@@ -536,12 +560,20 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
   js["case"] = c.name;
   js["status"] = status;
   if (!failure.empty()) js["failure"] = failure;
-  if (stopped_by) js["stopped_by"] = stopped_by == SIGTERM ? "SIGTERM" : stopped_by == SIGINT ? "SIGINT" : "signal";
+  if (stopped_by)
+    js["stopped_by"] = stopped_by == SIGTERM   ? "SIGTERM"
+                       : stopped_by == SIGINT  ? "SIGINT"
+                       : stopped_by == SIGUSR1 ? "SIGUSR1"
+                       : stopped_by == SIGUSR2 ? "SIGUSR2"
+                                               : "signal";
   js["steps"] = step;
   js["simulated_time"] = t;
   js["wall_seconds"] = wall;  // all parts of the run (resumes included)
   js["resumes"] = rs.resumes;
-  if (status != "unstable") js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", t}, {"step", step}};
+  // the checkpoint to go on from: the last one written, which is of the final state unless
+  // the run failed (unstable, or an output that could not be written)
+  if (checkpoint_step >= 0)
+    js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", checkpoint_t}, {"step", checkpoint_step}};
   js["threads"] = omp_get_max_threads();  // OpenMP threads the run had
   js["mpi"] = {{"ranks", comm.size()}, {"library", MpiEnvironment::library()}};
   if (const sph::StripDecomposition* d = strips()) mpi_report(js["mpi"], *d, step);
@@ -600,9 +632,23 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
                    {"period", theory->period()}, {"wavelength", theory->wavelength()},
                    {"depth", theory->depth()}};
   if (!comm.root()) return;  // (the sums above are the ranks' together)
-  std::ofstream(dir + "/summary.json") << js.dump(2) << "\n";
   if (strips()) write_balance_history(dir, *strips());
   log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
+  log.flush();
+  write_file_atomic(dir + "/summary.json", js.dump(2) + "\n");  // last: a summary names only what is there
+}
+
+// summary.json while the run is under way: a run that ends without its final summary
+// (killed, the machine lost) leaves "running" and its PID, never an earlier run's status
+void Simulation::Impl::write_running(const std::string& dir) {
+  if (!comm.root()) return;
+  nlohmann::json js;
+  js["case"] = c.name;
+  js["status"] = "running";
+  js["pid"] = static_cast<long>(::getpid());
+  if (checkpoint_step >= 0)
+    js["checkpoint"] = {{"file", "checkpoint/state.bin"}, {"time", checkpoint_t}, {"step", checkpoint_step}};
+  write_file_atomic(dir + "/summary.json", js.dump(2) + "\n");
 }
 
 // The fields (fields/sph_*.vtu, fnpf_*.vtu) and their ParaView collections
@@ -637,6 +683,8 @@ void Simulation::Impl::checkpoint(const std::string& dir, RunState& rs, CsvRecor
   states(a, rs);
   rs.wall = wall_before;
   write_checkpoint(dir, c.physics_hash, a.bytes(), comm.rank(), [this] { comm.barrier(); });
+  checkpoint_t = rs.t;
+  checkpoint_step = rs.step;
   log << fmt::format("checkpoint at t = {:.6g} s, step {} ({:.1f} MB, {:.2f} s)\n", rs.t, rs.step,
                      a.bytes().size() / 1e6, wall_now() - w0);
   log.flush();
@@ -660,22 +708,38 @@ static bool due(double t, double& next, double every, double eps) {
 }
 
 // A checkpoint that may fail (a full disk): logged, and the run goes on (the last good one
-// stays)
-void Simulation::Impl::try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f,
+// stays); false when it failed. Under MPI a failure on any rank fails it on all.
+bool Simulation::Impl::try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f,
                                       double wall) {
+  std::string error;
   try {
     checkpoint(dir, rs, csv, f, wall);
   } catch (const std::exception& e) {
-    log << "could not write the checkpoint: " << e.what() << "\n";
-    std::cerr << "\nhywave: could not write the checkpoint: " << e.what() << "\n";
+    error = e.what();
+    log << "could not write the checkpoint: " << error << "\n";
+    log.flush();
+    std::cerr << "\nhywave: could not write the checkpoint: " << error << "\n";
   }
+  const bool ok = comm.size() > 1 ? comm.max(error.empty() ? 0.0 : 1.0) == 0.0 : error.empty();
+  if (!ok && error.empty()) checkpoint_step = -1;  // another rank's part is missing: no whole checkpoint
+  return ok;
 }
 
-// Resume: the checkpoint and the outputs' extents checked before anything in DIR is touched;
-// a fresh run: the schedule's tolerance, and no other run's checkpoint left behind
-void Simulation::Impl::begin(const std::string& dir, RunState& rs, bool resume, double t_end) {
+// Resume: the checkpoint, its time against time.end and the outputs' extents checked
+// before anything in DIR is touched; a fresh run: the schedule's tolerance, and no other
+// run's checkpoint left behind. False: the checkpoint is at time.end, nothing to run.
+bool Simulation::Impl::begin(const std::string& dir, RunState& rs, bool resume, double t_end) {
   if (resume) {
     load(dir, rs);
+    checkpoint_t = rs.t;
+    checkpoint_step = rs.step;
+    if (rs.t > t_end + rs.eps)
+      throw InputError(std::vector<Diagnostic>{
+          {c.file, 0, 0, "time.end",
+           fmt::format("{} s is before the checkpoint's time, t = {:.6g} s: --resume goes on from the "
+                       "checkpoint, so give a time.end after it (--set time.end=...)",
+                       t_end, rs.t)}});
+    if (rs.t >= t_end - rs.eps) return false;
     ++rs.resumes;
     if (comm.root()) CsvRecorder::check_extents(dir, rs.files);
   } else {
@@ -685,18 +749,20 @@ void Simulation::Impl::begin(const std::string& dir, RunState& rs, bool resume, 
     comm.barrier();  // (before any rank writes one)
   }
   open_log(dir, rs, resume);
+  write_running(dir);
+  return true;
 }
 
 // The fields at the end: the final state, unless the last step's fields were it; after a
 // failure the state where it failed (FNPF-only: the last good state), which may be too
 // broken to write. A final state whose FNPF does not solve throws (UnstableError).
-void Simulation::Impl::last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed) {
+void Simulation::Impl::last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed,
+                                   double t_failed) {
   try {
-    if (failed || (c.fields_every > 0 && rs.t != rs.last_field_t)) write_fields(dir, f, rs, rs.t);
-  } catch (const UnstableError& e) {
-    if (!failed) throw;
-    log << "could not write the fields of the failed state: " << e.what() << "\n";
+    if (failed) write_fields(dir, f, rs, t_failed);  // labelled with the time it failed at
+    else if (c.fields_every > 0 && rs.t != rs.last_field_t) write_fields(dir, f, rs, rs.t);
   } catch (const std::exception& e) {
+    if (!failed) throw;
     log << "could not write the fields of the failed state: " << e.what() << "\n";
   }
 }
@@ -708,7 +774,13 @@ int Simulation::run(const RunOptions& opt) {
   const std::string dir = opt.out_dir.empty() ? "out/" + c.name : opt.out_dir;
   const double t_end = m.flume ? c.t_end : m.derived.steps * m.derived.dt;
   RunState rs;
-  m.begin(dir, rs, opt.resume, t_end);
+  if (!m.begin(dir, rs, opt.resume, t_end)) {
+    if (m.comm.root())
+      std::cerr << fmt::format("hywave: the checkpoint in {} is at t = {:.6g} s, time.end: nothing to run (raise "
+                               "time.end with --set time.end=... to go on)\n",
+                               dir, rs.t);
+    return 0;
+  }
   const double eps = rs.eps;
   CsvRecorders csv = m.csv_recorders(dir, rs, opt.resume ? &rs.files : nullptr);
   Impl::Fields fields(m, dir, opt.resume ? &rs : nullptr);
@@ -717,17 +789,27 @@ int Simulation::run(const RunOptions& opt) {
     ++rs.samples;
     csv.sample(t);
   };
-  if (!opt.resume) {
-    m.start(rs);
-    sample(0.0);
-    if (c.fields_every > 0) m.write_fields(dir, fields, rs, 0.0);
-  }
-  const double wall0 = wall_now(), t0 = rs.t;
-  const std::int64_t step0 = rs.step;  // this part of the run starts here
-  double last_progress = wall0, last_checkpoint = wall0;
+  const double wall0 = wall_now();
   std::string status = "completed", failure;
   std::exception_ptr failure_ptr;
   int stopped_by = 0;
+  const auto stop_requested = [&m] {
+    return m.comm.size() > 1 ? static_cast<int>(m.comm.max(double(stop_signal()))) : stop_signal();
+  };
+  if (!opt.resume) {
+    try {
+      m.start(rs, opt.progress, stop_requested);
+    } catch (const SettlingStopped& s) {  // nothing to checkpoint yet: the run starts after it
+      m.write_summary(dir, rs, "stopped", "stopped while settling, before t = 0: nothing to resume", s.signal,
+                      wall_now() - wall0);
+      return s.signal;
+    }
+    sample(0.0);
+    if (c.fields_every > 0) m.write_fields(dir, fields, rs, 0.0);
+  }
+  const double t0 = rs.t;
+  const std::int64_t step0 = rs.step;  // this part of the run starts here
+  double last_progress = wall0, last_checkpoint = wall0;
   try {
     while (rs.t < t_end - eps) {
       m.stepper->step(m.next_stop(rs, t_end, eps));
@@ -740,13 +822,12 @@ int Simulation::run(const RunOptions& opt) {
       const bool by_time = due(t, rs.next_checkpoint, c.checkpoint_every, eps);
       bool by_wall = c.checkpoint_wall > 0 && now - last_checkpoint >= 60.0 * c.checkpoint_wall;
       if (c.checkpoint_wall > 0 && m.comm.size() > 1) by_wall = m.comm.max(by_wall ? 1.0 : 0.0) > 0;  // together
-      if ((by_time || by_wall) &&
-          t < t_end - eps) {  // (the end writes its own)
+      if ((by_time || by_wall) && t < t_end - eps) {  // (the end writes its own)
         m.try_checkpoint(dir, rs, csv, fields, rs.wall + (now - wall0));
         last_checkpoint = wall_now();
       }
       // every rank stops at the same step (mpirun passes the signal on to each)
-      if ((stopped_by = m.comm.size() > 1 ? static_cast<int>(m.comm.max(double(stop_signal()))) : stop_signal()) != 0) {
+      if ((stopped_by = stop_requested()) != 0) {
         status = "stopped";
         break;
       }
@@ -761,12 +842,17 @@ int Simulation::run(const RunOptions& opt) {
         last_progress = now;
       }
     }
-    if (status == "completed") m.last_fields(dir, fields, rs, false);
+    if (status == "completed") m.last_fields(dir, fields, rs, false, rs.t);
+    csv.flush();
   } catch (const UnstableError& e) {
     status = "unstable";
     failure = e.what();
     failure_ptr = std::current_exception();
-    m.last_fields(dir, fields, rs, true);
+    m.last_fields(dir, fields, rs, true, e.time());
+  } catch (const OutputError& e) {  // the outputs after the last checkpoint are not whole
+    status = "output_error";
+    failure = e.what();
+    failure_ptr = std::current_exception();
   }
   if (opt.progress && m.comm.root()) std::cerr << "\n";
   // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
@@ -774,11 +860,26 @@ int Simulation::run(const RunOptions& opt) {
   const double wall = rs.wall + (wall_now() - wall0);
   rs.end_off_grid = status == "completed" && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > eps &&
                     !(c.fields_every > 0 && std::abs(rs.t - (rs.next_field - c.fields_every)) <= eps);
-  if (status != "unstable") m.try_checkpoint(dir, rs, csv, fields, wall);
-  csv.flush();
-  m.write_summary(dir, rs, status, failure, stopped_by, wall);
+  if ((status == "completed" || status == "stopped") && !m.try_checkpoint(dir, rs, csv, fields, wall)) {
+    status = "output_error";
+    failure = fmt::format("the final checkpoint, {}, could not be written (log.txt gives the reason)",
+                          checkpoint_path(dir, m.comm.rank()));
+    failure_ptr = std::make_exception_ptr(OutputError(checkpoint_path(dir, m.comm.rank()), "see log.txt"));
+  }
+  if (status != "output_error" && m.comm.root() && !m.log.good()) {
+    status = "output_error";
+    failure = "log.txt could not be written";
+    failure_ptr = std::make_exception_ptr(OutputError(dir + "/log.txt", os_reason(errno)));
+  }
+  try {
+    m.write_summary(dir, rs, status, failure, stopped_by, wall);
+  } catch (const OutputError& e) {
+    std::cerr << "hywave: " << e.what() << "\n";
+    if (!failure_ptr) throw;  // a run that did not fail otherwise fails here (exit 4)
+  }
   if (!failure.empty()) {
     m.log << failure << "\n";
+    m.log.flush();
     std::rethrow_exception(failure_ptr);
   }
   return stopped_by;

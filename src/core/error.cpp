@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
+
 namespace hywave {
 
 std::string Diagnostic::format() const {
@@ -46,5 +48,12 @@ UnstableError::UnstableError(const std::string& what, double time, const std::st
     : std::runtime_error(fmt::format("unstable at t = {:.4f} s ({}): {}. Try: {}", time, where,
                                      what, hint)),
       time_(time) {}
+
+OutputError::OutputError(const std::string& file, const std::string& reason)
+    : std::runtime_error(fmt::format("cannot write {}: {}", file, reason)), file_(file) {}
+
+std::string os_reason(int err) {
+  return err != 0 ? std::string(std::strerror(err)) : std::string("write failed (disk full or I/O error)");
+}
 
 }  // namespace hywave

@@ -1,6 +1,7 @@
 #pragma once
 // Errors as exceptions that carry what went wrong, where, and how to fix it.
-// main() maps them to exit codes: InputError and ParameterError -> 2, UnstableError -> 3.
+// main() maps them to exit codes: InputError and ParameterError -> 2, UnstableError -> 3,
+// OutputError -> 4.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,5 +56,20 @@ class UnstableError : public std::runtime_error {
  private:
   double time_;
 };
+
+// An output could not be written (a full disk, a read-only folder, an I/O error): names the
+// file and the operating system's reason. main(): exit 4.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& file, const std::string& reason);
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+// The OS's reason for the last failed call (strerror(errno)), or a generic one when errno
+// is 0 (a stream's failure without a system call behind it).
+std::string os_reason(int err);
 
 }  // namespace hywave

@@ -2,6 +2,7 @@
 // The case file as data (docs/design.md §5). io::read_case fills it and validates it;
 // every later stage can rely on what is checked there.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -231,6 +232,13 @@ struct Override {
   std::string path;   // dotted path; list elements by index: fnpf.domains.0.nx
   std::string value;  // YAML scalar or flow collection
 };
+
+// The largest case file read (a regular file; tables such as bathymetry or wave records
+// are files the case names)
+inline constexpr std::size_t kMaxCaseFileBytes = std::size_t{4} << 20;
+inline constexpr std::size_t kMaxCaseNameLength = 128;  // it names out/<name>
+inline constexpr std::size_t kMaxPolygonPoints = 200;  // a structure's points (each face costs every step)
+inline constexpr double kMinChamberCells = 4;  // a chamber's least width, in dx
 
 // Reads and validates a case file. Throws InputError listing every problem found
 // (file, line, column, key, what was expected, "did you mean").

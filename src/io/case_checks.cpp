@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/polygon.hpp"
 #include "waves/wave_theory.hpp"
 
 namespace hywave::io {
@@ -44,12 +45,14 @@ class Checker {
     sph();
     coupling();
     structures();
+    structure_pairs();
     chambers();
     points("gauges", "gauge", c_.gauges.size(), [&](std::size_t i) { return c_.gauges[i].name; },
            [&](std::size_t i) { return c_.gauges[i].x; });
     points("probes", "probe", c_.probes.size(), [&](std::size_t i) { return c_.probes[i].name; },
            [&](std::size_t i) { return c_.probes[i].x; });
     probe_depths();
+    points_in_solids();
     needs();
     wave_theory();
     name();
@@ -434,24 +437,14 @@ class Checker {
       if (!clean(p + ".polygon")) continue;
       const auto& poly = st.polygon;
       const std::size_t n = poly.size();
-      if (n < 3 || n > 1000) {
-        rd_.error(p + ".polygon", fmt::format("a polygon needs 3 to 1000 points [x, z], got {}", n));
+      if (n < 3 || n > kMaxPolygonPoints) {
+        rd_.error(p + ".polygon", fmt::format("a polygon needs 3 to {} points [x, z], got {} (each face costs "
+                                              "every step: docs/case-format.md)",
+                                              kMaxPolygonPoints, n));
         continue;
       }
-      double area2 = 0.0;
-      for (std::size_t k = 0; k < n; ++k)
-        area2 += poly[k][0] * poly[(k + 1) % n][1] - poly[(k + 1) % n][0] * poly[k][1];
-      if (!(area2 > 0.0)) {
-        rd_.error(p + ".polygon", area2 < 0.0 ? "the points run clockwise: list them counter-clockwise "
-                                                "(the body on their left)"
-                                              : "the polygon has no area");
-        continue;
-      }
-      if (const auto cross = self_intersection(poly)) {
-        rd_.error(p + ".polygon", fmt::format("edges {} and {} cross: the polygon must be simple",
-                                              cross->first, cross->second));
-        continue;
-      }
+      if (!polygon_shape(p, st)) continue;
+      if (sph_ok_ && !within_sph(p, st)) continue;
       if (!sph_ok_ || !clean("sph.dx") || !(s.dx > 0)) continue;
       // A structure stands on the bed when one of its edges lies on it: the bed must then be
       // flat beneath it and a support either side, and no point may lie below it (the
@@ -545,6 +538,167 @@ class Checker {
     }
   }
 
+  // A structure's polygon: distinct consecutive points, simple (no two edges meet but
+  // neighbours at their shared point), counter-clockwise and convex. The ghosts of a face
+  // mirror the water across it, and at a concave corner the water sees neither face's
+  // ghosts whole: an L block in still water moved at 0.3 m/s, and its lift at rest was 58 %
+  // of its buoyancy (docs/validation/hostile_input.md).
+  bool polygon_shape(const std::string& p, const Structure& st) {
+    namespace pg = polygon;
+    const auto& poly = st.polygon;
+    if (const auto k = pg::repeated_point(poly, 1e-9)) {
+      const std::size_t j = (*k + 1) % poly.size();
+      rd_.error(p + ".polygon", fmt::format("points {} and {} are the same point ({}, {}): remove one", *k, j,
+                                            poly[*k][0], poly[*k][1]));
+      return false;
+    }
+    if (const auto e = pg::self_intersection(poly)) {
+      rd_.error(p + ".polygon", fmt::format("edges {0}-{1} and {2}-{3} meet: the polygon crosses or touches "
+                                            "itself (a bow-tie); it must be simple",
+                                            e->first, (e->first + 1) % poly.size(), e->second,
+                                            (e->second + 1) % poly.size()));
+      return false;
+    }
+    const double a2 = pg::area2(poly);
+    if (!(a2 > 0.0)) {
+      rd_.error(p + ".polygon", a2 < 0.0 ? "the points run clockwise: list them counter-clockwise "
+                                           "(the body on their left)"
+                                         : "the polygon has no area");
+      return false;
+    }
+    if (const auto k = pg::reflex_point(poly)) {
+      rd_.error(p + ".polygon",
+                fmt::format("structure '{}' is concave at point {} ({}, {}): structures must be convex (the "
+                            "ghosts at a concave corner leave the water beside it without its support); "
+                            "use its convex hull, or convex structures a kernel support apart",
+                            st.name, *k, poly[*k][0], poly[*k][1]));
+      return false;
+    }
+    return true;
+  }
+
+  // A structure that does not reach into the SPH domain at all is named as such (the
+  // clearance check below speaks of the parts near its ends)
+  bool within_sph(const std::string& p, const Structure& st) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& q : st.polygon) lo = std::min(lo, q[0]), hi = std::max(hi, q[0]);
+    if (hi > sph_.lo && lo < sph_.hi) return true;
+    rd_.error(p + ".polygon", fmt::format("structure '{}' spans x = [{}, {}], outside the SPH domain {}: "
+                                          "structures stand in the SPH's water",
+                                          st.name, lo, hi, show(sph_)));
+    return false;
+  }
+
+  // Two structures neither overlap, touch nor hold one another, and stand a kernel support
+  // apart: each one's ghosts would otherwise lie in the other's solid or among the water
+  // that the other's faces hold (overlapping blocks drove 0.46 m/s and 41 N/m in still water).
+  void structure_pairs() {
+    if (c_.structures.size() < 2 || !sph_ok_ || !clean("sph.dx") || !(c_.sph.dx > 0)) return;
+    const double support = (c_.sph.kernel == "wendland_c2" ? 2.0 : 3.0) * c_.sph.h_over_dx * c_.sph.dx;
+    for (std::size_t i = 0; i < c_.structures.size(); ++i)
+      for (std::size_t j = i + 1; j < c_.structures.size(); ++j) {
+        const auto &a = c_.structures[i], &b = c_.structures[j];
+        const std::string pa = index_path("structures", i), pb = index_path("structures", j);
+        if (!clean(pa + ".polygon") || !clean(pb + ".polygon") || a.polygon.size() < 3 || b.polygon.size() < 3)
+          continue;
+        const double gap = polygon::distance(a.polygon, b.polygon);
+        if (gap >= support) continue;
+        rd_.error(pb + ".polygon",
+                  gap == 0.0 ? fmt::format("structure '{}' overlaps, touches or holds structure '{}' ({}): "
+                                           "structures must be apart; make one polygon of them if they are "
+                                           "one body",
+                                           b.name, a.name, pa)
+                             : fmt::format("structure '{}' stands {:.3g} m from structure '{}' ({}), less than a "
+                                           "kernel support ({:.3g} m): move them apart, or make one polygon",
+                                           b.name, gap, a.name, pa, support));
+      }
+  }
+
+  // The structures that cut the still-water line z = 0 at x (the water is not there)
+  std::optional<std::size_t> solid_at_surface(double x) const {
+    for (std::size_t k = 0; k < c_.structures.size(); ++k) {
+      const auto& poly = c_.structures[k].polygon;
+      if (poly.size() < 3) continue;
+      const auto r = polygon::z_range_at(poly, x);
+      if (r[0] < -1e-12 && r[1] > 1e-12) return k;
+    }
+    return std::nullopt;
+  }
+
+  // Gauges read the surface and probes the water: neither inside a structure
+  void points_in_solids() {
+    if (c_.structures.empty() || !clean("structures")) return;
+    for (std::size_t i = 0; i < c_.gauges.size(); ++i) {
+      const std::string p = index_path("gauges", i);
+      if (!clean(p + ".x")) continue;
+      if (const auto k = solid_at_surface(c_.gauges[i].x))
+        rd_.error(p + ".x", fmt::format("gauge '{}' at x = {} is inside structure '{}', which cuts the still "
+                                        "water there: a gauge reads the water's surface; move it into the water",
+                                        c_.gauges[i].name, c_.gauges[i].x, c_.structures[*k].name));
+    }
+    for (std::size_t i = 0; i < c_.probes.size(); ++i) {
+      const std::string p = index_path("probes", i);
+      if (!clean(p + ".x") || !clean(p + ".z")) continue;
+      const auto& pr = c_.probes[i];
+      for (const auto& st : c_.structures)
+        if (st.polygon.size() >= 3 && polygon::contains(st.polygon, {pr.x, pr.z})) {
+          rd_.error(p, fmt::format("probe '{}' at (x, z) = ({}, {}) is inside structure '{}': a probe samples "
+                                   "the water; move it out of the solid",
+                                   pr.name, pr.x, pr.z, st.name));
+          break;
+        }
+    }
+  }
+
+  // A chamber's air is held by a wall on each side: a tank end that is a wall (not an open
+  // end), or a structure whose face is the chamber's end and which cuts the still water; no
+  // structure cuts the water inside it, it holds some particles' width, no other chamber
+  // shares its span, and it stays a kernel support clear of the coupling regions (as the
+  // structures do).
+  void chamber_walls(const std::string& p, const Chamber& ch) {
+    if (!sph_ok_ || !clean("sph.dx") || !(c_.sph.dx > 0)) return;
+    const double dx = c_.sph.dx, tol = 0.5 * dx;
+    const double support = (c_.sph.kernel == "wendland_c2" ? 2.0 : 3.0) * c_.sph.h_over_dx * dx;
+    if (ch.x_max - ch.x_min < kMinChamberCells * dx) {
+      rd_.error(p + ".x_max", fmt::format("chamber '{}' is {:.3g} m wide, less than {} particle spacings "
+                                          "(dx = {}): its level is read from the water beneath it",
+                                          ch.name, ch.x_max - ch.x_min, kMinChamberCells, dx));
+      return;
+    }
+    const auto wall_at = [&](double x, int side) {  // side -1: the chamber's left end
+      const bool open_end = c_.coupling.present &&
+          std::any_of(c_.coupling.regions.begin(), c_.coupling.regions.end(), [&](const auto& r) {
+            return side < 0 ? std::abs(r[0] - sph_.lo) <= tol : std::abs(r[1] - sph_.hi) <= tol;
+          });
+      if (std::abs(x - (side < 0 ? sph_.lo : sph_.hi)) <= tol) return !open_end;
+      const auto k = solid_at_surface(x - side * 0.5 * dx);  // just outside the chamber's end
+      return k.has_value();
+    };
+    for (int side : {-1, 1}) {
+      const double x = side < 0 ? ch.x_min : ch.x_max;
+      if (!wall_at(x, side))
+        rd_.error(p + (side < 0 ? ".x_min" : ".x_max"),
+                  fmt::format("chamber '{}' has no wall at its {} end x = {}: put it against a structure that "
+                              "cuts the still water (the lip, a back wall) or against a tank end wall",
+                              ch.name, side < 0 ? "left" : "right", x));
+    }
+    for (double x = ch.x_min + 0.5 * dx; x < ch.x_max - 0.5 * dx; x += 0.25 * dx)
+      if (const auto k = solid_at_surface(x)) {
+        rd_.error(p, fmt::format("structure '{}' cuts the still water inside chamber '{}' [{}, {}] (at x = {:.4g}): "
+                                 "a chamber's air spans one free surface; split it at the wall",
+                                 c_.structures[*k].name, ch.name, ch.x_min, ch.x_max, x));
+        break;
+      }
+    if (c_.coupling.present)
+      for (const auto& r : c_.coupling.regions)
+        if (ch.x_min < r[1] + support && ch.x_max > r[0] - support) {
+          rd_.error(p, fmt::format("chamber '{}' [{}, {}] reaches within a kernel support ({:.3g} m) of the "
+                                   "coupling region [{}, {}]: keep it clear, as structures are",
+                                   ch.name, ch.x_min, ch.x_max, support, r[0], r[1]));
+          break;
+        }
+  }
+
   // Chambers: named, inside the SPH domain, their ceiling above the still water.
   void chambers() {
     if (c_.chambers.empty()) return;
@@ -567,26 +721,15 @@ class Checker {
       if (clean(p + ".ceiling") && !(ch.ceiling > 0.0))
         rd_.error(p + ".ceiling", fmt::format("the ceiling z = {} m must be above the still water "
                                               "(z = 0)", ch.ceiling));
-    }
-  }
-
-  // the first two non-adjacent edges of a closed polygon that intersect, if any
-  static std::optional<std::pair<std::size_t, std::size_t>> self_intersection(
-      const std::vector<std::array<double, 2>>& poly) {
-    const std::size_t n = poly.size();
-    auto orient = [](const std::array<double, 2>& a, const std::array<double, 2>& b,
-                     const std::array<double, 2>& c) {
-      const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-      return (v > 0) - (v < 0);
-    };
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
-        if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a point
-        const auto &a = poly[i], &b = poly[(i + 1) % n], &c = poly[j], &d = poly[(j + 1) % n];
-        if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0)
-          return std::make_pair(i, j);
+      if (sph_ok_ && inside(s, sph_) && clean("structures")) chamber_walls(p, ch);
+      for (std::size_t j = 0; j < i; ++j) {
+        const auto& o = c_.chambers[j];
+        if (ch.x_min < o.x_max - eps_ && o.x_min < ch.x_max - eps_)
+          rd_.error(p, fmt::format("chamber '{}' [{}, {}] overlaps chamber '{}' [{}, {}] ({}): each chamber "
+                                   "holds its own air",
+                                   ch.name, ch.x_min, ch.x_max, o.name, o.x_min, o.x_max, index_path("chambers", j)));
       }
-    return std::nullopt;
+    }
   }
 
   void probe_depths() {
@@ -608,11 +751,15 @@ class Checker {
     if (!clean("name") || c_.name.empty()) return;
     const bool good = std::all_of(c_.name.begin(), c_.name.end(), [](char ch) {
       return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
-    }) && c_.name.find("..") == std::string::npos;
+    }) && c_.name.find("..") == std::string::npos && c_.name != ".";
     if (!good)
       rd_.error("name", fmt::format("case name '{}' is not allowed: use letters, digits, '_', '.' "
-                                    "and '-' (it names the output directory out/<name>)",
+                                    "and '-', not '.' alone (it names the output directory out/<name>)",
                                     c_.name));
+    else if (c_.name.size() > kMaxCaseNameLength)
+      rd_.error("name", fmt::format("the case name is {} characters long, over the limit of {} (it names the "
+                                    "output directory out/<name>, and file systems allow 255 bytes)",
+                                    c_.name.size(), kMaxCaseNameLength));
   }
 
   // Two FNPF domains over the same x would both count its water (and both be sampled).

@@ -3,6 +3,7 @@
 // runs the cross-section checks of case_checks.cpp, and throws one InputError that
 // lists every problem found.
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -306,6 +307,15 @@ void read_points(MapReader& r, Case& c) {
       p->number("coefficient", ch.coefficient, Bounds::ge(0), ch.pto == "linear");
       p->number("opening_ratio", ch.opening_ratio, Bounds::gt(0), ch.pto == "quadratic");
       p->number("discharge_coefficient", ch.discharge_coefficient, Bounds::gt(0));
+      // a key of another type's law is a mistake, not a setting that does nothing
+      const std::vector<std::pair<std::string, std::string>> own = {
+          {"pressure", "constant"}, {"ramp_time", "constant"}, {"coefficient", "linear"},
+          {"opening_ratio", "quadratic"}, {"discharge_coefficient", "quadratic"}};
+      for (const auto& [key, type] : own)
+        if (ch.pto != type && p->has(key))
+          p->error(key, fmt::format("'{}' belongs to a {} pto, and this one is {}: remove it, or set "
+                                    "pto.type: {}",
+                                    key, type, ch.pto, type));
     }
     if (auto a = m.map("air")) {
       std::string v = ch.compressible ? "true" : "false";
@@ -455,7 +465,12 @@ Case read_case_text(const std::string& text, const std::string& file,
                     const std::vector<Override>& overrides) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      fail(file, docs[1].Mark().line + 1, docs[1].Mark().column + 1,
+           "a second YAML document (after '---'): a case file is one document; remove the "
+           "separator and merge or delete what follows it");
+    if (!docs.empty()) root = docs.front();
   } catch (const YAML::Exception& e) {
     const bool located = !e.mark.is_null();
     fail(file, located ? e.mark.line + 1 : 0, located ? e.mark.column + 1 : 0,
@@ -501,12 +516,27 @@ Case read_case_text(const std::string& text, const std::string& file,
 }
 
 Case read_case(const std::string& path, const std::vector<Override>& overrides) {
+  // a regular file of at most kMaxCaseFileBytes: a FIFO with no writer would block, and
+  // /dev/zero would fill the memory
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    fail(path, 0, 0, fmt::format("cannot open the case file: {}", std::strerror(errno)));
+  if (S_ISDIR(st.st_mode)) fail(path, 0, 0, "is a directory, not a case file: give the path of a .yaml file");
+  if (!S_ISREG(st.st_mode))
+    fail(path, 0, 0, "is not a regular file (a FIFO, a device or a socket): give the path of a .yaml file");
+  if (st.st_size > static_cast<off_t>(kMaxCaseFileBytes))
+    fail(path, 0, 0, fmt::format("the case file is {} bytes, over the limit of {} bytes (docs/case-format.md): "
+                                 "a case is a few kB; tables belong in the files it names",
+                                 static_cast<long long>(st.st_size), kMaxCaseFileBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, 0, 0, fmt::format("cannot open the case file: {}", std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  std::string text(kMaxCaseFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) fail(path, 0, 0, "cannot read the case file");
-  return read_case_text(ss.str(), path, overrides);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxCaseFileBytes)  // (grown since the stat)
+    fail(path, 0, 0, fmt::format("the case file is over the limit of {} bytes", kMaxCaseFileBytes));
+  return read_case_text(text, path, overrides);
 }
 
 }  // namespace hywave::io

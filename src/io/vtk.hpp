@@ -1,5 +1,6 @@
 #pragma once
 // ParaView output: VTK XML unstructured grids (.vtu, ASCII) and a .pvd time collection.
+// Each file is written whole or not at all; failures throw OutputError (core/error.hpp).
 #include <string>
 #include <utility>
 #include <vector>
