@@ -76,3 +76,34 @@ rc=$?
 grep -q "2 MPI ranks: the ranks divide the SPH" "$dir/two.log" || { cat "$dir/two.log"; fail "no message saying why"; }
 [ ! -e "$dir/two/gauges.csv" ] || fail "the refused launch wrote outputs"
 echo "mpirun -np 2 on an FNPF-only case: refused (exit $rc)"
+# stopped under a launcher as `timeout -s USR1` stops it: SIGUSR1 to mpirun and then to its
+# process group (the ranks get it twice: from mpirun, which passes it on, and from the
+# group), once the run is under way; then SIGTERM to mpirun alone (timeout --foreground),
+# which mpirun turns into SIGTERM to each rank. Each resumes to the uninterrupted run's bytes.
+stop_and_resume() {  # SIGNAL GROUP(yes|no) OUT
+  local sig=$1 group=$2 out=$3
+  setsid "$mpiexec" -np 2 --bind-to none "$hywave" run "$case" --out "$out" --quiet --threads 1 --set time.end=1.0 \
+    --set sph.balance_every=5 --set output.progress_every=0.02 > "$out.log" 2>&1 &  # (the CSVs flushed as often)
+  local pid=$! k
+  for k in $(seq 1 3000); do
+    [ -f "$out/gauges.csv" ] && [ "$(wc -l < "$out/gauges.csv")" -ge 8 ] && break
+    sleep 0.01
+  done
+  kill -"$sig" "$pid"
+  [ "$group" = yes ] && kill -"$sig" -- "-$pid"
+  wait "$pid"
+  grep -q '"status": "stopped"' "$out/summary.json" || { cat "$out.log"; fail "SIG$sig under mpirun: not stopped"; }
+  grep -q "go on with: mpirun -np 2 " "$out.log" || { cat "$out.log"; fail "SIG$sig: the hint has no mpirun -np 2"; }
+  run "$mpiexec" -np 2 --bind-to none "$hywave" run "$case" --out "$out" --resume
+  cmp -s "$dir/np2/gauges.csv" "$out/gauges.csv" || fail "SIG$sig under mpirun, resumed: gauges differ from the uninterrupted run"
+}
+stop_and_resume USR1 yes "$dir/usr1"
+stop_and_resume TERM no "$dir/term"
+echo "mpirun -np 2 stopped by SIGUSR1 (twice) and by SIGTERM, resumed: the uninterrupted run's gauges to the byte"
+# more ranks than the domain has room for: refused, before anything runs
+"$mpiexec" -np 16 --bind-to none "$hywave" run "$case" --out "$dir/many" --quiet --threads 1 --set time.end=0.01 \
+  > "$dir/many.log" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || { cat "$dir/many.log"; fail "mpirun -np 16 on the dam break: exit $rc, not 2"; }
+grep -q "16 MPI ranks: cut into 16 strips" "$dir/many.log" || { cat "$dir/many.log"; fail "no message for -np 16"; }
+echo "mpirun -np 16 on the dam break: refused (exit $rc)"

@@ -5,9 +5,11 @@
 // case or refuse it with an InputError (exit 2): never crash, hang or throw anything else
 // (exit 1, "internal error"). HYWAVE_FUZZ_SEED and HYWAVE_FUZZ_SECONDS (default 20261218,
 // 4 s) run it longer or elsewhere by hand.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -121,4 +123,89 @@ TEST(CaseFuzz, MutatedShippedCasesAreAcceptedOrRefusedNeverAnythingElse) {
               tried - refused);
   EXPECT_GE(tried, 500);
   EXPECT_GT(refused, 0);
+}
+
+namespace {
+
+// A random structures: list (1-3 polygons of 3-7 points on a grid over and around the SPH
+// domain, in random order) and chambers: list (0-2, random spans and pto keys)
+std::string random_geometry(std::mt19937_64& rng, double x0, double x1) {
+  auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  auto grid = [](double v, double step) { return std::round(v / step) * step; };
+  std::string s = "structures:\n";
+  const int bodies = 1 + pick(3);
+  for (int b = 0; b < bodies; ++b) {
+    const double cx = uni(x0 - 0.2, x1 + 0.2), cz = uni(-0.5, 0.3), r = uni(0.001, 0.3);
+    const int n = 3 + pick(5);
+    s += fmt::format("  - {{name: s{}, polygon: [", b);
+    for (int k = 0; k < n; ++k) {
+      const double a = pick(4) == 0 ? uni(0, 2 * M_PI) : 2 * M_PI * k / n;  // mostly in order
+      s += fmt::format("{}[{}, {}]", k ? ", " : "", grid(cx + r * std::cos(a), 0.01), grid(cz + r * std::sin(a), 0.01));
+    }
+    s += "]}\n";
+  }
+  const int chambers = pick(3);
+  if (chambers > 0) s += "chambers:\n";
+  static const std::vector<std::string> ptos = {
+      "{type: open}", "{type: constant, pressure: 100}", "{type: linear, coefficient: 3000}",
+      "{type: quadratic, opening_ratio: 0.01}", "{type: constant, pressure: 1, coefficient: 2}",
+      "{type: linear}", "{type: quadratic, coefficient: 1}"};
+  for (int k = 0; k < chambers; ++k) {
+    const double a = grid(uni(x0 - 0.3, x1), 0.01), w = grid(uni(-0.1, 1.0), 0.005);
+    s += fmt::format("  - {{name: c{}, x_min: {}, x_max: {}, ceiling: {}, pto: {}}}\n", k, a, a + w,
+                     grid(uni(-0.1, 0.5), 0.01), ptos[pick(static_cast<int>(ptos.size()))]);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(CaseFuzz, RandomStructuresChambersAndSetOverridesAreAcceptedOrRefused) {
+  // the chamber flume and the OWC: their structures and chambers replaced at random, and
+  // up to two --set overrides of the geometry's keys with hostile values
+  struct Base {
+    std::string file;
+    double x0, x1;
+  };
+  const std::vector<Base> bases = {{"cases/verification/sph_chamber_constant.yaml", 0.0, 1.5},
+                                   {"cases/verification/owc_linear.yaml", 0.0, 6.0}};
+  static const std::vector<std::string> keys = {
+      "structures.0.polygon.0.0", "structures.0.polygon.1", "structures.1.name", "chambers.0.x_min",
+      "chambers.0.x_max",          "chambers.0.pto.type",   "chambers.0.pto.coefficient", "chambers.0.ceiling",
+      "sph.dx",                    "time.end",              "gauges.0.x",              "name",
+      "structures",                "chambers"};
+  static const std::vector<std::string> values = {
+      "0", "-1", "1e300", ".nan", "abc", "[]", "{}", "~", "[1, 2]", "[[0, 0], [1, 0], [1, 1]]", "1.01", ".", "linear"};
+  std::mt19937_64 rng(20261225ull);
+  auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+  const auto t0 = std::chrono::steady_clock::now();
+  long tried = 0, refused = 0;
+  while (tried < 20000 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 3.0) {
+    const Base& b = bases[pick(bases.size())];
+    std::ifstream f(std::string(HYWAVE_SOURCE_DIR) + "/" + b.file);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    std::string text = ss.str();
+    text = text.substr(0, text.find("\nstructures:") + 1) + random_geometry(rng, b.x0, b.x1) +
+           text.substr(text.find("\ngauges:") + 1);
+    std::vector<hywave::io::Override> sets;
+    for (std::size_t k = pick(3); k > 0; --k) sets.push_back({keys[pick(keys.size())], values[pick(values.size())]});
+    ++tried;
+    try {
+      const hywave::io::Case c = hywave::io::read_case_text(text, b.file, sets);
+      (void)hywave::derive(c);
+    } catch (const hywave::InputError&) {
+      ++refused;
+    } catch (const std::exception& e) {
+      std::string s;
+      for (const auto& o : sets) s += " --set " + o.path + "=" + o.value;
+      FAIL() << "input " << tried << " threw " << e.what() << "\n" << s << "\n--- input:\n" << text;
+    }
+  }
+  std::printf("[ fuzz ] %ld random geometries, %ld refused with exit 2, %ld accepted\n", tried, refused,
+              tried - refused);
+  EXPECT_GE(tried, 200);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(tried - refused, 0);  // some are valid: the fuzz reaches the checks past the reader's
 }

@@ -65,6 +65,11 @@ std::vector<std::string> Derived::lines() const {
   }
   s.push_back(fmt::format("time step          dt  = {:.6g} s", dt));
   s.push_back(fmt::format("steps                  = {}", steps));
+  if (forced_steps > 0)
+    s.push_back(fmt::format("                         ({} of them land on output times: output.gauges_every or "
+                            "fields_every is below the SPH's step)", forced_steps));
+  if (structure_ghosts > 0)
+    s.push_back(fmt::format("structure ghosts       ~ {} (each face and vertex adds its own)", structure_ghosts));
   s.push_back(fmt::format("FNPF nodes             = {}", fnpf_nodes));
   s.push_back(fmt::format("estimated run time     ~ {:.0f} s ({})", estimated_seconds,
                           particles > 0 ? "two threads" : "one thread"));
@@ -92,6 +97,57 @@ void check_limits(const Derived& d, const RunLimits& limits) {
   limit(static_cast<double>(std::max(d.steps, d.sph_substeps)), limits.steps, "time steps", "--max-steps", 1, "");
   limit(d.estimated_bytes, memory, "of memory", "--max-memory", 1e9, " GB");
   if (!over.empty()) throw InputError(over);
+}
+
+// The structures' ghosts as sph::Structures::create makes them: each lattice site inside
+// a polygon within `support` of its surface, once per face and convex vertex within two
+// supports of it (check's cost and memory estimates). The sites are visited edge by edge,
+// each counted at its nearest edge, so that the work follows the polygons' perimeters.
+static long structure_ghosts(const io::Case& c, double support) {
+  const double dx = c.sph.dx, x0 = c.sph.x_min, z0 = -c.max_depth(c.sph.x_min, c.sph.x_max);
+  const auto seg = [](double x, double z, const std::array<double, 2>& a, const std::array<double, 2>& b) {
+    const double ex = b[0] - a[0], ez = b[1] - a[1], l2 = ex * ex + ez * ez;
+    const double t = l2 > 0 ? std::clamp(((x - a[0]) * ex + (z - a[1]) * ez) / l2, 0.0, 1.0) : 0.0;
+    return std::hypot(x - a[0] - t * ex, z - a[1] - t * ez);
+  };
+  long ghosts = 0;
+  for (const auto& st : c.structures) {
+    const auto& q = st.polygon;
+    const std::size_t n = q.size();
+    const auto inside = [&](double x, double z) {
+      bool in = false;
+      for (std::size_t k = 0, m = n - 1; k < n; m = k++)
+        if ((q[k][1] > z) != (q[m][1] > z) && x < (q[m][0] - q[k][0]) * (z - q[k][1]) / (q[m][1] - q[k][1]) + q[k][0])
+          in = !in;
+      return in;
+    };
+    for (std::size_t e = 0; e < n; ++e) {
+      const auto &a = q[e], &b = q[(e + 1) % n];
+      // the sites within a support of edge e, within the SPH domain and the water's reach
+      const double lo = std::max(std::min(a[0], b[0]) - support, c.sph.x_min);
+      const double hi = std::min(std::max(a[0], b[0]) + support, c.sph.x_max);
+      const double bot = std::max(std::min(a[1], b[1]) - support, z0);
+      const double top = std::min(std::max(a[1], b[1]) + support, z0 + 3.0 * std::abs(z0) + 1.0);
+      if (!(lo <= hi && bot <= top)) continue;
+      for (long j = static_cast<long>(std::floor((bot - z0) / dx)); j <= std::ceil((top - z0) / dx); ++j)
+        for (long i = static_cast<long>(std::floor((lo - x0) / dx)); i <= std::ceil((hi - x0) / dx); ++i) {
+          const double x = x0 + (i + 0.5) * dx, z = z0 + (j + 0.5) * dx, d = seg(x, z, a, b);
+          if (d > support || !inside(x, z)) continue;
+          bool nearest = true;  // (ties to the lower edge)
+          for (std::size_t k = 0; k < n && nearest; ++k)
+            if (k != e) {
+              const double dk = seg(x, z, q[k], q[(k + 1) % n]);
+              nearest = dk > d || (dk == d && k > e);
+            }
+          if (!nearest) continue;
+          for (std::size_t k = 0; k < n; ++k) {
+            ghosts += seg(x, z, q[k], q[(k + 1) % n]) <= 2.0 * support;         // a face
+            ghosts += std::hypot(x - q[k][0], z - q[k][1]) <= 2.0 * support;  // a vertex
+          }
+        }
+    }
+  }
+  return ghosts;
 }
 
 Derived derive(const io::Case& c) {
@@ -164,11 +220,20 @@ Derived derive(const io::Case& c) {
       if (z0 < 0.0) area -= std::max(0.0, 0.5 * a2);
     }
     d.particles = static_cast<long>(std::max(0.0, area) / (sp.dx * sp.dx));
+    d.structure_ghosts = structure_ghosts(c, (sp.kernel == "wendland_c2" ? 2.0 : 3.0) * d.h);
     if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
     d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
+    // the SPH's steps land on each output time (gauges, fields): outputs more often than
+    // its own step force steps of their own
+    const double every = c.fields_every > 0 ? std::min(c.gauges_every, c.fields_every) : c.gauges_every;
+    const double own = c.dt ? *c.dt : (d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
+    if (every < own) {
+      d.forced_steps = static_cast<long>(std::min(1e12, std::ceil(c.t_end / every - 1e-6)));
+      d.sph_substeps = std::max(d.sph_substeps, d.forced_steps);
+    }
   }
   if (dt >= 1e30) dt = 0.01;
-  const double steps = std::ceil(c.t_end / dt - 1e-6);  // tolerate a rounded dt
+  const double steps = std::max(std::ceil(c.t_end / dt - 1e-6), static_cast<double>(d.forced_steps));
   if (!(steps <= 1e10))
     throw InputError("time.end", fmt::format("time.end = {} s at dt = {:.3g} s gives {:.3g} steps (at "
                                              "most 1e10): check the value and its unit",
@@ -189,11 +254,16 @@ Derived derive(const io::Case& c) {
   // peak memory, measured on the dam break at dx 0.02 and 0.01 and on case 10 at nx 2400
   // and 24 000 (/usr/bin/time -v): about 1.8 kB per fluid particle there and 3 kB in the
   // coupled case 1 (ghosts, open boundary), 0.94 kB per FNPF node
-  d.estimated_bytes = 15e6 + 3000.0 * static_cast<double>(d.particles) + 1000.0 * static_cast<double>(d.fnpf_nodes);
+  d.estimated_bytes = 15e6 + 3000.0 * static_cast<double>(d.particles + d.structure_ghosts) +
+                      1000.0 * static_cast<double>(d.fnpf_nodes);
   if (d.particles > 0) {
     const bool gauss = c.sph.kernel == "gaussian", dual = c.sph.scheme == "dual";
     const double rate = dual ? (gauss ? 3.2e6 : 4.8e6) : (gauss ? 0.8e6 : 1.25e6);
-    d.estimated_seconds += static_cast<double>(d.sph_substeps) * d.particles / rate;
+    // a structure's ghost costs about kGhostCost fluid particles: its node's sum over its
+    // neighbours at every sub-step, and its own pairs (docs/validation/hostile_input.md)
+    constexpr double kGhostCost = 12.0;
+    const double work = static_cast<double>(d.particles) + kGhostCost * static_cast<double>(d.structure_ghosts);
+    d.estimated_seconds += static_cast<double>(d.sph_substeps) * work / rate;
     // the settling before t = 0 (sph.settle_time) at the SPH's dt
     if (c.sph.settle_time > 0) d.estimated_seconds += c.sph.settle_time / d.sph_dt * d.particles / rate;
   }

@@ -29,6 +29,11 @@ struct Derived {
   // (sph_dt); paper scheme: sph_dt is its step and sph_dt_advection 0
   double sph_dt_advection = 0.0;
   long sph_substeps = 0;  // acoustic (sub-)steps over the run
+  // the structures' ghosts: one per solid site within a kernel support of the surface and
+  // per face or vertex within two supports of it (sph/structure.hpp), so that a polygon's
+  // cost grows with its points
+  long structure_ghosts = 0;
+  long forced_steps = 0;  // steps that land on output times more often than the SPH's own
   double settle_time = 0.0;  // sph.settle_time (s before t = 0)
   // coupling.return_current with regular waves and one open end: the Stokes transport
   // g H^2 / (8 c) over the depth there, about what the current comes to (summary.json

@@ -88,6 +88,13 @@ struct Simulation::Impl : Models {
   }
 
   const sph::StripDecomposition* strips() const { return flume ? flume->decomposition() : nullptr; }
+  // a CSV row's time: microseconds, or finer when the outputs come more often than every
+  // 1e-3 s, so that no two rows show the same time
+  std::string stamp(double t) const {
+    const double every = c.fields_every > 0 ? std::min(c.gauges_every, c.fields_every) : c.gauges_every;
+    const int digits = every >= 1e-3 ? 6 : std::min(15, static_cast<int>(std::ceil(-std::log10(every))) + 3);
+    return fmt::format("{:.{}f}", t, digits);
+  }
   // whether this rank gives the value at x (one rank: always)
   bool gives(double x) const { return !strips() || strips()->owns(x); }
 
@@ -192,6 +199,28 @@ struct Simulation::Impl : Models {
   }
 };
 
+// Each rank's strip lies in the SPH domain and holds water (at least a column of particles):
+// with more ranks than the domain has room for between the places the cuts keep away from
+// (the walls, structures, chambers and open zones: docs/parallel.md), refused (exit 2)
+static void check_strips(const sph::StripDecomposition& d, const io::Case& c) {
+  const std::vector<double>& cuts = d.cuts();
+  const int n = static_cast<int>(cuts.size()) - 1;
+  int empty = 0;
+  double narrowest = INFINITY;
+  for (int r = 0; r < n; ++r) {
+    const double lo = r == 0 ? c.sph.x_min : cuts[r], hi = r == n - 1 ? c.sph.x_max : cuts[r + 1];
+    narrowest = std::min(narrowest, hi - lo);
+    empty += hi - lo < c.sph.dx || lo < c.sph.x_min - 1e-12 || hi > c.sph.x_max + 1e-12;
+  }
+  if (empty == 0) return;
+  throw InputError(std::vector<Diagnostic>{
+      {"mpirun", 0, 0, "-np",
+       fmt::format("{} MPI ranks: cut into {} strips, the SPH domain [{}, {}] leaves {} of them without a column "
+                   "of water (the narrowest {:.3g} m, dx = {}): the cuts keep away from the walls, structures, "
+                   "chambers and open zones (docs/parallel.md); use fewer ranks",
+                   n, n, c.sph.x_min, c.sph.x_max, empty, std::max(0.0, narrowest), c.sph.dx)}});
+}
+
 Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   impl_->c = std::move(c);
   impl_->derived = derive(impl_->c);
@@ -220,6 +249,7 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
       m.open->set_ranks(&m.comm);
     }
     m.flume->distribute(m.comm, m.c.sph.balance_every, m.c.sph.balance_relaxation, keep_out, !open_ends);
+    check_strips(*m.flume->decomposition(), m.c);
   }
   impl_->make_stepper();
 }
@@ -337,7 +367,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
   std::string names;
   for (const auto& g : c.gauges) names += "," + g.name;
   out.add(std::make_unique<CsvRecorder>(dir, "gauges.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
-    o << fmt::format("{:.6f}", t);
+    o << stamp(t);
     std::vector<double> eta;
     std::vector<std::uint8_t> mine;
     for (const auto& g : c.gauges) {
@@ -350,7 +380,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
   }, resume, comm.root()));
   if (theory)
     out.add(std::make_unique<CsvRecorder>(dir, "theory.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
-      o << fmt::format("{:.6f}", t);
+      o << stamp(t);
       for (const auto& g : c.gauges) o << fmt::format(",{:.8e}", theory->eta(g.x, t));
       o << "\n";
     }, resume, comm.root()));
@@ -359,7 +389,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
     for (const auto& p : c.probes) h += "," + p.name + ".p," + p.name + ".u," + p.name + ".w";
     rs.probe_dry.resize(c.probes.size(), 0);
     out.add(std::make_unique<CsvRecorder>(dir, "probes.csv", h + "\n", [this, &rs](std::ostream& o, double t) {
-      o << fmt::format("{:.6f}", t);
+      o << stamp(t);
       std::vector<double> v(3 * c.probes.size(), 0.0);
       std::vector<std::uint8_t> mine(v.size(), 0);
       for (std::size_t k = 0; k < c.probes.size(); ++k)
@@ -381,7 +411,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
         dir, "energy.csv", "t,kinetic,potential,compressible,total,particles,mass\n",
         [this](std::ostream& o, double t) {
           const auto e = flume->energy();
-          o << fmt::format("{:.6f},{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", t, e.kinetic,
+          o << stamp(t) << fmt::format(",{:.10e},{:.10e},{:.10e},{:.10e},{},{:.10e}\n", e.kinetic,
                            e.potential, e.compressible, e.total(), flume->fluid_count(), flume->fluid_mass());
         }, resume, comm.root()));
   // SPH: the work of each term of the right-hand side (output.budget; sph/dissipation.hpp)
@@ -392,7 +422,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
         "pressure_structures\n",
         [this](std::ostream& o, double t) {
           const auto w = flume->budget()->work();
-          o << fmt::format("{:.6f}", t);
+          o << stamp(t);
           for (double v : w.values()) o << fmt::format(",{:.10e}", v);
           o << "\n";
         }, resume, comm.root()));
@@ -401,7 +431,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
     std::string h = "t";
     for (const auto& b : flume->structures()->bodies()) h += "," + b.name + ".fx," + b.name + ".fz," + b.name + ".my";
     out.add(std::make_unique<CsvRecorder>(dir, "structures.csv", h + "\n", [this](std::ostream& o, double t) {
-      o << fmt::format("{:.6f}", t);
+      o << stamp(t);
       for (const auto& f : flume->structure_forces()) o << fmt::format(",{:.8e},{:.8e},{:.8e}", f.fx, f.fz, f.my);
       o << "\n";
     }, resume, comm.root()));
@@ -413,7 +443,7 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       h += "," + k.name + ".level," + k.name + ".flux," + k.name + ".pressure," + k.name + ".power," + k.name +
            ".flux_w";
     out.add(std::make_unique<CsvRecorder>(dir, "chamber.csv", h + "\n", [this](std::ostream& o, double t) {
-      o << fmt::format("{:.6f}", t);
+      o << stamp(t);
       for (const auto& s : flume->chambers()->states())
         o << fmt::format(",{:.8e},{:.8e},{:.8e},{:.8e},{:.8e}", s.level, s.flux, s.pressure, s.power(), s.flux_w);
       o << "\n";
@@ -436,12 +466,12 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
           const auto L = open->ledger();
           const double m = flume->fluid_mass();
           const auto M = flume->momentum();
-          o << fmt::format("{:.6f},{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", t, m, M[0],
+          o << stamp(t) << fmt::format(",{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", m, M[0],
                            M[1], L.mass_in, L.mass_out, L.surface_mass_in, L.surface_mass_out,
                            (m - (rs.M0_sph + L.mass_in - L.mass_out)) / rs.M0_sph);
         }, resume, comm.root()));
     out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
-      o << fmt::format("{:.6f}", t);
+      o << stamp(t);
       const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);
       const std::vector<double> net = open->net_inflow_per_end();
       for (std::size_t k = 0; k < q.size(); ++k)

@@ -541,7 +541,7 @@ class Checker {
   // A structure's polygon: distinct consecutive points, simple (no two edges meet but
   // neighbours at their shared point), counter-clockwise and convex. The ghosts of a face
   // mirror the water across it, and at a concave corner the water sees neither face's
-  // ghosts whole: an L block in still water moved at 0.3 m/s, and its lift at rest was 58 %
+  // ghosts whole: an L block drives a flow in still water and its lift at rest falls short
   // of its buoyancy (docs/validation/hostile_input.md).
   bool polygon_shape(const std::string& p, const Structure& st) {
     namespace pg = polygon;
@@ -591,7 +591,7 @@ class Checker {
 
   // Two structures neither overlap, touch nor hold one another, and stand a kernel support
   // apart: each one's ghosts would otherwise lie in the other's solid or among the water
-  // that the other's faces hold (overlapping blocks drove 0.46 m/s and 41 N/m in still water).
+  // that the other's faces hold (overlapping blocks drive a flow in still water).
   void structure_pairs() {
     if (c_.structures.size() < 2 || !sph_ok_ || !clean("sph.dx") || !(c_.sph.dx > 0)) return;
     const double support = (c_.sph.kernel == "wendland_c2" ? 2.0 : 3.0) * c_.sph.h_over_dx * c_.sph.dx;
@@ -671,8 +671,7 @@ class Checker {
             return side < 0 ? std::abs(r[0] - sph_.lo) <= tol : std::abs(r[1] - sph_.hi) <= tol;
           });
       if (std::abs(x - (side < 0 ? sph_.lo : sph_.hi)) <= tol) return !open_end;
-      const auto k = solid_at_surface(x - side * 0.5 * dx);  // just outside the chamber's end
-      return k.has_value();
+      return solid_at_surface(x + side * 1e-6 * dx).has_value();  // just outside the chamber's end
     };
     for (int side : {-1, 1}) {
       const double x = side < 0 ? ch.x_min : ch.x_max;
