@@ -222,3 +222,21 @@ TEST(RunIntegrity, ThreadCountsBeyondTheMachineAreRefused) {
     EXPECT_NE(r.output.find("give 0 (all cores) to"), std::string::npos) << r.output;
   }
 }
+
+TEST(RunIntegrity, TheFailedStatesFieldsCarryTheTimeItFailedAt) {
+  // the dam break at a fixed dt far beyond its stability: unstable at the second step
+  const std::string out = "/tmp/hywave_integrity_unstable";
+  fs::remove_all(out);
+  const Result r = run("run " + src("cases/verification/sph_dam_break.yaml") + " --out " + out +
+                       " --quiet --threads 1 --set time.dt=0.01 --set output.fields_every=0.05 --set time.end=2");
+  ASSERT_EQ(r.code, 3) << r.output;
+  const auto at = r.output.find("unstable at t = ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double t_failed = std::stod(r.output.substr(at + 16));
+  const std::string pvd = read_text(out + "/fields/sph.pvd");
+  const auto last = pvd.rfind("timestep=\"");
+  ASSERT_NE(last, std::string::npos) << pvd;
+  EXPECT_NEAR(std::stod(pvd.substr(last + 10)), t_failed, 1e-9) << pvd;
+  EXPECT_GT(t_failed, 0.0);
+  EXPECT_EQ(status_of(out), "unstable");
+}
