@@ -84,8 +84,8 @@ target_link_libraries(hywave_write_fault PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(hywave_tests PRIVATE HYWAVE_WRITE_FAULT="$<TARGET_FILE:hywave_write_fault>")
 include(GoogleTest)
 # ctest runs two tests at once (make test: -j 2); each test gets one OpenMP
-# thread, since two 2-thread teams on two cores spin against each other and
-# ran 10-100x slower (CI timed out on it).
+# thread, since two 2-thread teams on two cores spin against each other
+# (docs/performance.md, the wait policy).
 gtest_discover_tests(hywave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
   ENVIRONMENT OMP_NUM_THREADS=1)
 # the post-processing tools (gauge metrics, bar and irregular comparisons) on synthetic

@@ -52,5 +52,5 @@ int main() {
     std::printf("\n");
     std::fflush(stdout);
   }
-  std::printf("\nissue-2 point (32 points/L, nz = 10, order 6): %.2e\n", period_error(32, 10, 6));
+  std::printf("\nthe default resolution (32 points/L, nz = 10, order 6): %.2e\n", period_error(32, 10, 6));
 }

@@ -133,7 +133,8 @@ TEST(Laplace, SolutionConvergesAtStencilOrder) {
   }
 }
 
-// Issue 2: period error <= 1e-3 at 32 points per wavelength, 10 sigma levels, default order 6.
+// The default resolution: period error <= 1e-3 at 32 points per wavelength, 10 sigma levels,
+// order 6 (docs/validation/fnpf_standing_wave.md).
 TEST(StandingWave, PeriodWithinOnePerMilleAtDefaultResolution) {
   const StandingResult r = standing_wave(32, 10, 6);
   EXPECT_LT(std::abs(r.period_error), 1e-3);

@@ -45,8 +45,8 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02}
   // Mean bed pressure against rho0 g d. Part of the excess is physical: the hydrostatic
   // density of the weakly compressible column carries 1 + g d/(2 c0^2) = 1.005 times the
   // weight rho0 g d. Measured here (10 particle layers, t = 0.1-3 s): +0.9 % to +2.6 %,
-  // oscillating with the acoustic transient. The 1 % criterion is checked by the
-  // validation run (1 m x 0.5 m, dx = 0.01, 10 s: docs/validation.md), not by this test.
+  // oscillating with the acoustic transient. The 1 % criterion of the hydrostatic tank is
+  // checked by its validation run (1 m x 0.5 m, dx = 0.01, 10 s: docs/validation.md).
   EXPECT_LT(std::abs(bed_error_sum / bed_layer), 0.03);
   EXPECT_LT(vmax, 0.02 * std::sqrt(g * d));     // at rest (the start-up transient: < 2 %)
   EXPECT_NEAR(flume.fluid_mass(), m0, 1e-13 * m0);  // closed tank: mass exact (round-off)

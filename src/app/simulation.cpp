@@ -106,7 +106,7 @@ struct Simulation::Impl : Models {
   // at time t, the flume's time: with multi-rate stepping the FNPF runs up to one of its
   // steps ahead, so its gauges and probes are interpolated in time between its last two
   // states (the far field's records; linear: at most (omega dt_F)^2/8 of the amplitude low,
-  // 5e-4 at T/100). Read from the FNPF's own state, the gauges ran 0.02 s early in the demo.
+  // 5e-4 at T/100); the FNPF's own state would put them up to one FNPF step early.
   double eta_at(double x, double t) const {
     if (in_sph(x) || (flume && tanks.empty())) return flume->eta_at(x);
     const int d = tank_of(x);

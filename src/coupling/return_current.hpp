@@ -5,7 +5,7 @@
 // (Stokes drift, with no mean Eulerian current). The far field's velocity at an open end
 // brings that transport into the SPH through the segment mass flux (P14-P15). Where the
 // SPH domain ends at a wall (regular case 6, the demo) nothing takes it out again, and the
-// SPH fills: case 6 rose 4.4 mm at 25 m by 20-28 s and kept rising. A real flume has no
+// SPH fills (docs/theory.md, "The return current"). A real flume has no
 // net flux through any section once its waves are steady: the transport is returned by a
 // current under them. The FNPF lacks it (its absorbing zone swallows the transport).
 //
@@ -15,13 +15,11 @@
 // causal time mean and D the ends' summed still-water depths. The SPH's mean inflow is then
 // zero over the window, and the mean velocity it sees at an end is the far field's mean
 // current there less U_r: with one open end, minus the waves' transport over D, whatever
-// mean current the FNPF has at that end. The FNPF has one: toward its coupling zone and
-// its absorbing zone beyond L_b (the demo: 4 mm/s, so U_r came to 12.3 mm/s while the SPH
-// saw -8.2 mm/s, the waves' 0.00544 m^2/s over 0.66 m; open_boundary.csv has the flux
-// below and above the still level per end). Returning only the part above the still level
-// (the waves' transport) let that current into the SPH, which filled (the demo: 0.034 m^2
-// by 36-40 s, and rising: a higher SPH raises the FNPF's coupling zone, which drains
-// beyond L_b, which draws more through the open end).
+// mean current the FNPF has at that end. The FNPF has one, toward its coupling zone and
+// its absorbing zone beyond L_b (open_boundary.csv has the flux below and above the still
+// level per end). Returning only the part above the still level (the waves' transport)
+// would let that current into the SPH, which would fill: a higher SPH raises the FNPF's
+// coupling zone, which drains beyond L_b, which draws more through the open end.
 // The mean: two box means of length W in cascade (the response to a frequency f is
 // sinc^2(f W): zero at every multiple of 1/W, so exactly none for a periodic wave of
 // period W, and below (pi f W)^-2 otherwise).

@@ -374,10 +374,9 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
     const double drx = P.x[i] - xn, drz = P.z[i] - zn;
     // A node with a fluid fraction below 0.3 lies in a splash or above the surface: its
-    // ghost gets no pressure. Carrying the few neighbours' pressure (plus the hydrostatic
-    // term) there made the walls push splash particles away: the dam break's total energy
-    // rose by up to 103 J/m in one sample and particles flew out over the walls; with this
-    // rule (and the two velocity rules here) the run completes (docs/validation/sph_dam_break.md).
+    // ghost gets no pressure. The few neighbours' pressure carried there (plus the
+    // hydrostatic term) would make the walls push splash particles away, raising the
+    // energy and throwing particles over the walls (docs/validation/sph_dam_break.md).
     const bool splash = sw < 0.3;
     const double p = splash ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
     double un = val[1] - ux_wall, wn = val[2];
@@ -387,12 +386,10 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
       // sum_g V_i V_g F [p_g u_i + p_i (u_g - u_wall)].r_gi (pressure force plus the ghost
       // part of continuity, times p_i/rho_i^2), loses then the normal compression that no
       // ghost pressure balanced: with the mirrored normal velocity kept, the ghosts of a
-      // splash squeezed the impinging front (its compressible energy rose) while nothing
-      // took its kinetic energy back: +42 J/m in t = 0.74-0.78 s of the dam break
-      // (dx = 0.05), the largest energy rise, 17 J/m in one sample. Setting the whole
-      // velocity to the wall's (at rest) cancels that power exactly but drags the thin
-      // front sliding over those ghosts through the viscous term: at dx = 0.025 the
-      // dissipation and the wall work both grew and a 15 J/m rise appeared.
+      // splash squeeze the impinging front (its compressible energy rises) while nothing
+      // takes its kinetic energy back. The whole velocity set to the wall's would cancel
+      // that power exactly but drag the thin front sliding over those ghosts through the
+      // viscous term (docs/theory.md, "Ghosts in a splash").
       const double vn = un * nxg + wn * nzg;
       un -= vn * nxg;
       wn -= vn * nzg;
