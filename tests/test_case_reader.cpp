@@ -238,6 +238,16 @@ TEST(CaseReader, MinimalCaseGetsTheDefaults) {
   EXPECT_TRUE(c.gauges.empty());
   EXPECT_DOUBLE_EQ(c.gauges_every, 0.01);
   EXPECT_DOUBLE_EQ(c.fields_every, 0.0);
+  EXPECT_EQ(c.fields_format, "binary");
+}
+
+TEST(CaseReader, FieldsFormatIsBinaryOrAscii) {
+  EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", "ascii"}}).fields_format, "ascii");
+  EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", "binary"}}).fields_format, "binary");
+  const auto ds = problems_of_text(kMinimalCase, {{"output.fields_format", "base64"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_EQ(ds[0].key, "output.fields_format");
+  EXPECT_NE(ds[0].message.find("choices: binary, ascii"), std::string::npos) << dump(ds);
 }
 
 TEST(CaseReader, IrregularAndStandingWaves) {
@@ -718,6 +728,9 @@ TEST(CaseReader, PhysicsHashIgnoresKeyOrderEndTimeAndCheckpointKeysOnly) {
   };
   EXPECT_EQ(h(a), h(b));  // key order and time.end
   EXPECT_EQ(h(a), h(a, {{"output.checkpoint_wall", "5"}, {"output.progress_every", "1"}}));
+  // the fields' format changes no value (a run may go on in the other one)
+  EXPECT_EQ(h(a), h(a, {{"output.fields_format", "ascii"}}));
+  EXPECT_EQ(h(a), h(a, {{"output.fields_format", "binary"}}));
   EXPECT_NE(h(a), h(a, {{"fnpf.order", "4"}}));
   EXPECT_NE(h(a), h(a, {{"output.gauges_every", "0.02"}}));  // the steps land on output times
 }

@@ -37,15 +37,16 @@ def fnpf_snapshot_max(run):
     """Largest |eta| over every FNPF node of every fields/fnpf_*.vtu (all pieces); None
     when the run has no FNPF snapshots."""
     import glob
-    import re
     files = sorted(glob.glob(os.path.join(run, "fields", "fnpf_*.vtu")))
     if not files:
         return None
     worst = 0.0
     for f in files:
-        text = open(f).read()
-        for m in re.finditer(r'<DataArray[^>]*Name="eta"[^>]*>(.*?)</DataArray>', text, re.S):
-            worst = max(worst, float(np.max(np.abs(np.array(m.group(1).split(), dtype=float)))))
+        eta = runio.read_vtu(f).get("eta")
+        if eta is None:
+            raise runio.RunDataError("%s: no eta point data" % f)
+        if eta.size:
+            worst = max(worst, float(np.max(np.abs(eta))))
     return worst, len(files)
 
 

@@ -13,6 +13,7 @@ command-line scripts can print it and exit non-zero.
 
 import json
 import os
+import re
 import warnings
 
 import numpy as np
@@ -121,20 +122,106 @@ def parse_list(text, kind=str):
     return [kind(item.strip()) for item in text.split(",") if item.strip()]
 
 
-def read_vtu(path):
-    """An ASCII particle .vtu written by hywave (fields/sph_*.vtu): dict of 1-D arrays,
-    every point-data array by name plus ``x`` and ``z`` (the points are (x, 0, z))."""
-    import re
+# VTK's names of the DataArray types and numpy's (the byte order is added per file)
+_VTK_TYPES = {"Int8": "i1", "UInt8": "u1", "Int16": "i2", "UInt16": "u2", "Int32": "i4",
+              "UInt32": "u4", "Int64": "i8", "UInt64": "u8", "Float32": "f4", "Float64": "f8"}
+
+
+def _vtu_tree(path):
+    """The XML of a .vtu and its appended raw bytes (from the byte after the '_'; None
+    when it has none), the array dtypes' byte order ('<' or '>') and the binary headers'
+    dtype (UInt32, or header_type)."""
+    import xml.etree.ElementTree as ET
     try:
-        s = open(path).read()
+        with open(path, "rb") as f:
+            s = f.read()
     except OSError as e:
         raise RunDataError("%s: cannot read (%s)" % (path, e))
-    out = {}
-    for m in re.finditer(r'<DataArray[^>]*Name="([^"]+)"[^>]*>(.*?)</DataArray>', s, re.S):
-        out[m.group(1)] = np.array(m.group(2).split(), dtype=float)
-    m = re.search(r"<Points>\s*<DataArray[^>]*>(.*?)</DataArray>", s, re.S)
-    if not m:
-        raise RunDataError("%s: no <Points>" % path)
-    xyz = np.array(m.group(1).split(), dtype=float).reshape(-1, 3)
-    out["x"], out["z"] = xyz[:, 0], xyz[:, 2]
+    appended = None
+    i = s.find(b"<AppendedData")
+    if i >= 0:
+        m = re.compile(rb'<AppendedData\s+encoding="([^"]*)"\s*>\s*_').match(s, i)
+        if not m:
+            raise RunDataError("%s: <AppendedData> without its '_' marker" % path)
+        if m.group(1) != b"raw":
+            raise RunDataError("%s: AppendedData encoding '%s' (only raw is read)"
+                               % (path, m.group(1).decode()))
+        appended = memoryview(s)[m.end():]
+        s = s[:i] + b"</VTKFile>"
+    try:
+        root = ET.fromstring(s)
+    except ET.ParseError as e:
+        raise RunDataError("%s: not a VTK XML file (%s)" % (path, e))
+    if root.tag != "VTKFile":
+        raise RunDataError("%s: not a VTK XML file (<%s>)" % (path, root.tag))
+    if root.get("compressor"):
+        raise RunDataError("%s: compressed (%s): not read" % (path, root.get("compressor")))
+    order = ">" if root.get("byte_order") == "BigEndian" else "<"
+    header_type = root.get("header_type", "UInt32")
+    if header_type not in ("UInt32", "UInt64"):
+        raise RunDataError("%s: header_type '%s' (UInt32 or UInt64)" % (path, header_type))
+    header = np.dtype(order + _VTK_TYPES[header_type])
+    return root, appended, order, header
+
+
+def _vtu_array(path, a, appended, order, header):
+    """One DataArray's values (1-D; NumberOfComponents per point in a row when > 1)."""
+    kind = a.get("type")
+    if kind not in _VTK_TYPES:
+        raise RunDataError("%s: DataArray type '%s' not read" % (path, kind))
+    dtype = np.dtype(order + _VTK_TYPES[kind])
+    form = a.get("format", "ascii")
+    if form == "ascii":
+        v = np.array((a.text or "").split(), dtype=dtype.newbyteorder("="))
+    elif form == "appended":
+        if appended is None:
+            raise RunDataError("%s: an appended DataArray but no <AppendedData>" % path)
+        off = int(a.get("offset", "-1"))
+        if off < 0 or off + header.itemsize > len(appended):
+            raise RunDataError("%s: DataArray offset %d not in the appended data" % (path, off))
+        nbytes = int(np.frombuffer(appended, header, 1, off)[0])
+        off += header.itemsize
+        if nbytes % dtype.itemsize or off + nbytes > len(appended):
+            raise RunDataError("%s: DataArray at offset %d: %d bytes, truncated or not %s"
+                               % (path, off - header.itemsize, nbytes, kind))
+        v = np.frombuffer(appended, dtype, nbytes // dtype.itemsize, off)
+        v = v.astype(dtype.newbyteorder("="))
+    else:
+        raise RunDataError("%s: DataArray format '%s' (ascii and appended are read)"
+                           % (path, form))
+    n = int(a.get("NumberOfComponents", "1"))
+    return v.reshape(-1, n) if n > 1 else v
+
+
+def read_vtu_pieces(path):
+    """The pieces of a .vtu written by hywave (fields/sph_*.vtu, fnpf_*.vtu), in ASCII or
+    appended raw binary (UInt32 or UInt64 headers; output.fields_format): per piece a dict
+    of 1-D arrays, every point-data array by name, the cells' ``connectivity``,
+    ``offsets`` and ``types``, and ``x``, ``z`` (the points are (x, 0, z))."""
+    root, appended, order, header = _vtu_tree(path)
+    pieces = root.findall("./UnstructuredGrid/Piece")
+    if not pieces:
+        raise RunDataError("%s: no UnstructuredGrid <Piece>" % path)
+    out = []
+    for piece in pieces:
+        d = {}
+        for a in piece.findall("./PointData/DataArray") + piece.findall("./Cells/DataArray"):
+            d[a.get("Name")] = _vtu_array(path, a, appended, order, header)
+        pts = piece.find("./Points/DataArray")
+        if pts is None:
+            raise RunDataError("%s: no <Points>" % path)
+        xyz = _vtu_array(path, pts, appended, order, header).reshape(-1, 3)
+        d["x"], d["z"] = xyz[:, 0].astype(float), xyz[:, 2].astype(float)
+        out.append(d)
     return out
+
+
+def read_vtu(path):
+    """A .vtu written by hywave (ASCII or binary, as read_vtu_pieces): dict of 1-D arrays,
+    every point-data array by name plus ``x`` and ``z``, over all its pieces in order (the
+    FNPF's domains); one piece: its cells' arrays too."""
+    pieces = read_vtu_pieces(path)
+    if len(pieces) == 1:
+        return pieces[0]
+    names = [k for k in pieces[0] if k not in ("connectivity", "offsets", "types")]
+    return {k: np.concatenate([p[k] for p in pieces]) for k in names}

@@ -21,6 +21,8 @@ them:
     reflection, and of an irregular sea reflected at 30 %: K_r within 0.002
   * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
     hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
+  * fields in ASCII and appended raw binary .vtu (runio.read_vtu): the values written,
+    bit for bit in binary; truncated or other encodings refused
 Exits 1 when any check fails.
 """
 
@@ -366,6 +368,91 @@ def write_vtu(path, x, z, arrays):
         f.write('</DataArray></Points></Piece></UnstructuredGrid></VTKFile>\n')
 
 
+def write_vtu_binary(path, pieces, header="UInt64"):
+    """A .vtu as hywave writes it with output.fields_format: binary (VTK XML appended raw
+    data: for each DataArray, at its offset from the byte after the '_', a byte count of
+    type ``header`` and the little-endian values); ``pieces``: [(x, z, {name: values})],
+    each point a vertex cell."""
+    head = np.dtype("<u8" if header == "UInt64" else "<u4")
+    data, xml = bytearray(), []
+
+    def array(kind, values, dtype, extra=""):
+        b = np.ascontiguousarray(values, dtype=dtype).tobytes()
+        xml.append('<DataArray type="%s"%s format="appended" offset="%d"/>\n'
+                   % (kind, extra, len(data)))
+        data.extend(np.array([len(b)], dtype=head).tobytes() + b)
+
+    for x, z, arrays in pieces:
+        xml.append('<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<PointData>\n'
+                   % (x.size, x.size))
+        for name, a in arrays.items():
+            array("Float64", a, "<f8", ' Name="%s"' % name)
+        xml.append("</PointData>\n<Points>\n")
+        array("Float64", np.column_stack([x, 0 * x, z]), "<f8", ' NumberOfComponents="3"')
+        xml.append("</Points>\n<Cells>\n")
+        array("Int32", np.arange(x.size), "<i4", ' Name="connectivity"')
+        array("Int32", np.arange(1, x.size + 1), "<i4", ' Name="offsets"')
+        array("UInt8", np.ones(x.size), "u1", ' Name="types"')
+        xml.append("</Cells>\n</Piece>\n")
+    version = '1.0" header_type="UInt64' if header == "UInt64" else "0.1"
+    with open(path, "wb") as f:
+        f.write(('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="%s" '
+                 'byte_order="LittleEndian">\n<UnstructuredGrid>\n%s</UnstructuredGrid>\n'
+                 '<AppendedData encoding="raw">\n_' % (version, "".join(xml))).encode())
+        f.write(bytes(data))
+        f.write(b"\n</AppendedData>\n</VTKFile>\n")
+
+
+def test_vtu_reader(work):
+    """runio.read_vtu: appended raw binary .vtu files (UInt64 and UInt32 byte counts, two
+    pieces) read back bit for bit, the ASCII form to its printed digits; damaged files
+    refused with the file named."""
+    import runio
+    rng = np.random.default_rng(8)
+    special = np.array([0.0, -0.0, np.nan, np.inf, -np.inf, 5e-324, 1.7976931348623157e308])
+    pieces = []
+    for n in (37, 5):
+        x, z = rng.standard_normal(n), rng.standard_normal(n) * 1e-7
+        p = np.concatenate([special, rng.standard_normal(n - special.size)]) if n > 7 \
+            else rng.standard_normal(n)
+        pieces.append((x, z, {"p": p, "id": np.arange(n, dtype=float)}))
+    bits = lambda a: np.asarray(a, dtype="<f8").view("<u8")  # noqa: E731
+    for header in ("UInt64", "UInt32"):
+        path = os.path.join(work, "binary_%s.vtu" % header)
+        write_vtu_binary(path, pieces, header)
+        got = runio.read_vtu_pieces(path)
+        same = len(got) == 2 and all(
+            all(np.array_equal(bits(g[k]), bits(v)) for k, v in
+                list(arrays.items()) + [("x", x), ("z", z)])
+            and np.array_equal(g["connectivity"], np.arange(x.size))
+            and np.array_equal(g["types"], np.ones(x.size))
+            for g, (x, z, arrays) in zip(got, pieces))
+        check_true("read_vtu_pieces: binary (%s) bit for bit" % header, same)
+        both = runio.read_vtu(path)
+        check_true("read_vtu: binary (%s) pieces in order" % header,
+                   both["p"].size == 42 and np.array_equal(bits(both["x"][37:]), bits(pieces[1][0])))
+    x, z, arrays = pieces[0]
+    path = os.path.join(work, "ascii.vtu")
+    write_vtu(path, x, z, arrays)
+    a = runio.read_vtu(path)
+    printed = lambda v: np.array(["%.10g" % e for e in v], dtype=float)  # noqa: E731
+    check_true("read_vtu: ascii to its printed digits",
+               all(np.array_equal(a[k], printed(v), equal_nan=True)
+                   for k, v in list(arrays.items()) + [("x", x), ("z", z)]))
+    good = open(os.path.join(work, "binary_UInt64.vtu"), "rb").read()
+    for label, bad in (("truncated", good[:len(good) - 200]),
+                       ("base64", good.replace(b'encoding="raw"', b'encoding="base64"'))):
+        path = os.path.join(work, "bad_%s.vtu" % label)
+        with open(path, "wb") as f:
+            f.write(bad)
+        try:
+            runio.read_vtu(path)
+            ok, msg = False, "read"
+        except runio.RunDataError as e:
+            ok, msg = path in str(e), str(e)
+        check_true("read_vtu: a %s file refused" % label, ok, msg)
+
+
 def test_open_interfaces(work):
     """open_interfaces.py: the band noise of a hydrostatic lattice is zero, and a known
     particle-to-particle disorder in one band is recovered per snapshot and per period."""
@@ -536,8 +623,8 @@ def test_sph_hydrostatic(work):
               {"p": p, "rho": rho, "kind": zero, "u": zero, "w": zero})
     # the bed pressure 1 % of rho0 g d higher in the bed layer's first two particles
     p1 = p + np.where((z < -d + dx) & (x < 2 * dx), 0.01 * 1000.0 * g * d, 0.0)
-    write_vtu(os.path.join(run, "fields", "sph_000001.vtu"), x, z,
-              {"p": p1, "rho": rho, "kind": zero, "u": zero, "w": zero})
+    write_vtu_binary(os.path.join(run, "fields", "sph_000001.vtu"),  # the tools read both
+                     [(x, z, {"p": p1, "rho": rho, "kind": zero, "u": zero, "w": zero})])
     with open(os.path.join(run, "summary.json"), "w") as f:
         json.dump({"sph": {"c0": c0}}, f)
     rc, out, err = run_tool("sph_hydrostatic.py", run, "--depth", d)
@@ -662,6 +749,7 @@ def main():
         test_bar(work)
         test_plot_gauges(work, stokes_dir)
         test_irregular(work)
+        test_vtu_reader(work)
         test_open_interfaces(work)
         test_sph_standing_wave(work)
         test_sph_wave_decay(work)

@@ -131,6 +131,10 @@ struct Simulation::Impl : Models {
     }
   }
 
+  io::VtuFormat vtu_format() const {
+    return c.fields_format == "ascii" ? io::VtuFormat::ascii : io::VtuFormat::binary;
+  }
+
   // fields/sph_NNNNNN.vtu; under MPI each rank's particles (its water and the ghosts in
   // its strip) in sph_NNNNNN_<rank>.vtu, and rank 0's sph_NNNNNN.pvtu of them all.
   // pvd: rank 0's collection (nullptr on the others)
@@ -153,11 +157,12 @@ struct Simulation::Impl : Models {
     piece.point_data = {{"p", p}, {"rho", rho}, {"u", u}, {"w", w}, {"kind", kind}, {"free_surface", fs}, {"id", id}};
     const std::string name = fmt::format("sph_{:06d}.vtu", index);
     if (!d) {
-      io::write_vtu(dir + "/fields/" + name, {piece});
+      io::write_vtu(dir + "/fields/" + name, {piece}, vtu_format());
       pvd->add(t, name);
       return;
     }
-    io::write_vtu(dir + "/fields/" + fmt::format("sph_{:06d}_{}.vtu", index, comm.rank()), {piece});
+    io::write_vtu(dir + "/fields/" + fmt::format("sph_{:06d}_{}.vtu", index, comm.rank()), {piece},
+                  vtu_format());
     if (!comm.root()) return;
     std::vector<std::string> pieces, names;
     for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("sph_{:06d}_{}.vtu", index, r));
@@ -194,7 +199,7 @@ struct Simulation::Impl : Models {
       pieces.push_back(std::move(p));
     }
     const std::string name = fmt::format("fnpf_{:06d}.vtu", index);
-    io::write_vtu(dir + "/fields/" + name, pieces);
+    io::write_vtu(dir + "/fields/" + name, pieces, vtu_format());
     pvd.add(two_way ? two_way->fnpf_time() : t, name);  // multi-rate: the FNPF's own time
   }
 };

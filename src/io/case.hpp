@@ -206,6 +206,8 @@ struct Case {
   std::vector<Chamber> chambers;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
+  // the .vtu files' form (io::VtuFormat): "binary" (appended raw) or "ascii"
+  std::string fields_format = "binary";
   // sph_budget.csv: the work of each term of the SPH's right-hand side (sph/dissipation.hpp),
   // over the integrated particles within budget_window (empty: the whole SPH domain)
   bool budget = false;
@@ -217,8 +219,9 @@ struct Case {
   double checkpoint_every = 0.0;
   double checkpoint_wall = 30.0;
   // Hash of everything in the case that changes the run's steps or outputs (the case
-  // after the overrides, without time.end and the checkpoint and progress settings): a
-  // checkpoint is resumed only by the case it was written for.
+  // after the overrides, without time.end, the checkpoint and progress settings and the
+  // fields' format, which change no value): a checkpoint is resumed only by the case it
+  // was written for.
   std::uint64_t physics_hash = 0;
 
   // Bed elevation z_bed(x) (negative below still water), from water_depth or bathymetry.

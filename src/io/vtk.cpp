@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
+#include <stdexcept>
 #include <string_view>
 
 #include "core/atomic_file.hpp"
@@ -15,40 +20,123 @@ namespace {
 void commit(const std::string& path, const fmt::memory_buffer& b) {
   write_file_atomic(path, std::string_view(b.data(), b.size()));
 }
+
+// VTK's cell types: VTK_QUAD 9, VTK_LINE 3, VTK_VERTEX 1
+int cell_type(std::size_t points) { return points == 4 ? 9 : points == 2 ? 3 : 1; }
+
+// Every array of a piece has a value per point (per point and component for the points).
+void check_piece(const VtuPiece& p) {
+  const std::size_t np = p.x.size();
+  if (p.z.size() != np) throw std::invalid_argument("VtuPiece: x and z differ in length");
+  for (const auto& [name, v] : p.point_data)
+    if (v.size() != np)
+      throw std::invalid_argument(fmt::format("VtuPiece: point data '{}' has {} values for {} points",
+                                              name, v.size(), np));
+}
+
+void write_ascii_piece(fmt::memory_buffer& f, const VtuPiece& p) {
+  auto out = std::back_inserter(f);
+  const std::size_t np = p.x.size();
+  fmt::format_to(out, "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", np, p.cells.size());
+  fmt::format_to(out, "<PointData>\n");
+  for (const auto& [name, v] : p.point_data) {
+    fmt::format_to(out, "<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", name);
+    for (double x : v) fmt::format_to(out, "{:.9g} ", x);
+    fmt::format_to(out, "\n</DataArray>\n");
+  }
+  fmt::format_to(out, "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                      "format=\"ascii\">\n");
+  for (std::size_t i = 0; i < np; ++i) fmt::format_to(out, "{:.9g} 0 {:.9g}\n", p.x[i], p.z[i]);
+  fmt::format_to(out, "</DataArray>\n</Points>\n<Cells>\n"
+                      "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const auto& c : p.cells) {
+    for (int i : c) fmt::format_to(out, "{} ", i);
+    fmt::format_to(out, "\n");
+  }
+  fmt::format_to(out, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
+  std::size_t off = 0;
+  for (const auto& c : p.cells) fmt::format_to(out, "{} ", off += c.size());
+  fmt::format_to(out, "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  for (const auto& c : p.cells) fmt::format_to(out, "{} ", cell_type(c.size()));
+  fmt::format_to(out, "\n</DataArray>\n</Cells>\n</Piece>\n");
+}
+
+// The appended section's bytes after the '_': for each array, its size in bytes (UInt64)
+// and its values, little-endian (byte_order="LittleEndian" whatever the machine's order).
+class AppendedData {
+ public:
+  // the array's offset: where its size starts, counted from the byte after the '_'
+  template <class T>
+  std::size_t add(const std::vector<T>& v) {
+    const std::size_t offset = bytes_.size();
+    put(static_cast<std::uint64_t>(v.size() * sizeof(T)));
+    if constexpr (std::endian::native == std::endian::little)
+      bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    else
+      for (const T& x : v) put(x);
+    return offset;
+  }
+  std::string_view bytes() const { return bytes_; }
+
+ private:
+  template <class T>
+  void put(T x) {
+    char b[sizeof(T)];
+    std::memcpy(b, &x, sizeof(T));
+    if constexpr (std::endian::native == std::endian::big) std::reverse(b, b + sizeof(T));
+    bytes_.append(b, sizeof(T));
+  }
+  std::string bytes_;
+};
+
+void write_binary_piece(fmt::memory_buffer& f, AppendedData& data, const VtuPiece& p) {
+  auto out = std::back_inserter(f);
+  const std::size_t np = p.x.size();
+  fmt::format_to(out, "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n<PointData>\n", np, p.cells.size());
+  for (const auto& [name, v] : p.point_data)
+    fmt::format_to(out, "<DataArray type=\"Float64\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n",
+                   name, data.add(v));
+  std::vector<double> xyz(3 * np, 0.0);
+  for (std::size_t i = 0; i < np; ++i) xyz[3 * i] = p.x[i], xyz[3 * i + 2] = p.z[i];
+  fmt::format_to(out, "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                      "format=\"appended\" offset=\"{}\"/>\n</Points>\n<Cells>\n", data.add(xyz));
+  std::vector<std::int32_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+  for (const auto& c : p.cells) {
+    connectivity.insert(connectivity.end(), c.begin(), c.end());
+    offsets.push_back(static_cast<std::int32_t>(connectivity.size()));
+    types.push_back(static_cast<std::uint8_t>(cell_type(c.size())));
+  }
+  fmt::format_to(out, "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n",
+                 data.add(connectivity));
+  fmt::format_to(out, "<DataArray type=\"Int32\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n",
+                 data.add(offsets));
+  fmt::format_to(out, "<DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n",
+                 data.add(types));
+  fmt::format_to(out, "</Cells>\n</Piece>\n");
+}
 }  // namespace
 
-void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces) {
+void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces, VtuFormat format) {
+  for (const VtuPiece& p : pieces) check_piece(p);
   fmt::memory_buffer f;
   auto out = std::back_inserter(f);
-  fmt::format_to(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-                      "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n");
-  for (const VtuPiece& p : pieces) {
-    const std::size_t np = p.x.size();
-    fmt::format_to(out, "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", np, p.cells.size());
-    fmt::format_to(out, "<PointData>\n");
-    for (const auto& [name, v] : p.point_data) {
-      fmt::format_to(out, "<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", name);
-      for (double x : v) fmt::format_to(out, "{:.9g} ", x);
-      fmt::format_to(out, "\n</DataArray>\n");
-    }
-    fmt::format_to(out, "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-                        "format=\"ascii\">\n");
-    for (std::size_t i = 0; i < np; ++i) fmt::format_to(out, "{:.9g} 0 {:.9g}\n", p.x[i], p.z[i]);
-    fmt::format_to(out, "</DataArray>\n</Points>\n<Cells>\n"
-                        "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
-    for (const auto& c : p.cells) {
-      for (int i : c) fmt::format_to(out, "{} ", i);
-      fmt::format_to(out, "\n");
-    }
-    fmt::format_to(out, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
-    std::size_t off = 0;
-    for (const auto& c : p.cells) fmt::format_to(out, "{} ", off += c.size());
-    fmt::format_to(out, "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-    for (const auto& c : p.cells) fmt::format_to(out, "{} ", c.size() == 4 ? 9 : c.size() == 2 ? 3 : 1);
-    fmt::format_to(out, "\n</DataArray>\n</Cells>\n</Piece>\n");
+  if (format == VtuFormat::ascii) {
+    fmt::format_to(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+                        "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n");
+    for (const VtuPiece& p : pieces) write_ascii_piece(f, p);
+    fmt::format_to(out, "</UnstructuredGrid>\n</VTKFile>\n");
+    commit(path, f);
+    return;
   }
-  fmt::format_to(out, "</UnstructuredGrid>\n</VTKFile>\n");
-  commit(path, f);
+  // header_type (the byte counts' type) is a VTKFile attribute from version 1.0 on
+  fmt::format_to(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                      "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n");
+  AppendedData data;
+  for (const VtuPiece& p : pieces) write_binary_piece(f, data, p);
+  fmt::format_to(out, "</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_");
+  constexpr std::string_view tail = "\n</AppendedData>\n</VTKFile>\n";
+  write_file_atomic(path, {std::string_view(f.data(), f.size()), data.bytes(), tail});
 }
 
 void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
