@@ -3,7 +3,7 @@
 # Idempotent: packages already present are not touched, so a second run is quick.
 set -euo pipefail
 pkgs=(cmake make g++ pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
-      nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev
+      nlohmann-json3-dev zlib1g-dev googletest libgtest-dev libbenchmark-dev
       libopenmpi-dev openmpi-bin python3-numpy python3-matplotlib)
 missing=()
 for p in "${pkgs[@]}"; do

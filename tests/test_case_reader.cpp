@@ -238,16 +238,22 @@ TEST(CaseReader, MinimalCaseGetsTheDefaults) {
   EXPECT_TRUE(c.gauges.empty());
   EXPECT_DOUBLE_EQ(c.gauges_every, 0.01);
   EXPECT_DOUBLE_EQ(c.fields_every, 0.0);
-  EXPECT_EQ(c.fields_format, "binary");
+  EXPECT_EQ(c.fields_format, "compressed");
+  EXPECT_EQ(c.fields_precision, "single");
 }
 
-TEST(CaseReader, FieldsFormatIsBinaryOrAscii) {
-  EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", "ascii"}}).fields_format, "ascii");
-  EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", "binary"}}).fields_format, "binary");
-  const auto ds = problems_of_text(kMinimalCase, {{"output.fields_format", "base64"}});
+TEST(CaseReader, FieldsFormatIsCompressedBinaryOrAsciiInSingleOrDouble) {
+  for (const char* f : {"compressed", "binary", "ascii"})
+    EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", f}}).fields_format, f);
+  EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_precision", "double"}}).fields_precision,
+            "double");
+  auto ds = problems_of_text(kMinimalCase, {{"output.fields_format", "base64"}});
   ASSERT_EQ(ds.size(), 1u) << dump(ds);
   EXPECT_EQ(ds[0].key, "output.fields_format");
-  EXPECT_NE(ds[0].message.find("choices: binary, ascii"), std::string::npos) << dump(ds);
+  EXPECT_NE(ds[0].message.find("choices: compressed, binary, ascii"), std::string::npos) << dump(ds);
+  ds = problems_of_text(kMinimalCase, {{"output.fields_precision", "half"}});
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_NE(ds[0].message.find("choices: single, double"), std::string::npos) << dump(ds);
 }
 
 TEST(CaseReader, IrregularAndStandingWaves) {

@@ -1,8 +1,9 @@
-// io::write_vtu's two forms (output.fields_format): binary, VTK XML's appended raw data,
-// holds the values bit for bit, read back here by the specification (each DataArray's
-// offset from the byte after the '_' of <AppendedData encoding="raw"> to a UInt64 byte count
-// and the little-endian values); ascii is the text it always was. End to end, a dam break's
-// fields in both forms hold the same values to ASCII's %.9g.
+// io::write_vtu's forms (output.fields_format): binary, VTK XML's appended raw data, holds
+// the values bit for bit, read back here by the specification (each DataArray's offset from
+// the byte after the '_' of <AppendedData encoding="raw"> to a UInt64 byte count and the
+// little-endian values); compressed inflates (zlib, vtkZLibDataCompressor's blocks) to the
+// binary form's bytes; ascii is the text it always was. End to end, a dam break's fields hold
+// the same values in every form: to ASCII's %.9g in double precision, to Float32's in single.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -16,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <zlib.h>
+
 #include "cli_run.hpp"
 #include "io/vtk.hpp"
 
@@ -24,6 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using hywave::io::VtuFormat;
 using hywave::io::VtuPiece;
+using hywave::io::VtuReals;
 using hywave::io::write_vtu;
 using hywave_test::read_text;
 using hywave_test::Result;
@@ -63,6 +67,7 @@ Vtu parse_vtu(const std::string& file) {
   const std::string marker = "<AppendedData encoding=\"raw\">";
   const auto appended = file.find(marker);
   v.head = file.substr(0, appended);
+  const bool compressed = v.head.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos;
   std::size_t base = std::string::npos, end = 0;  // base: the byte after the '_'
   if (appended != std::string::npos) {
     base = file.find_first_not_of(" \t\r\n", appended + marker.size());
@@ -76,6 +81,25 @@ Vtu parse_vtu(const std::string& file) {
     if (attribute(a.tag, "format") == "appended") {
       if (base == std::string::npos) throw std::runtime_error("appended DataArray without <AppendedData>");
       a.offset = std::stoull(attribute(a.tag, "offset"));
+      if (compressed) {  // [blocks, block size, last block's size, compressed sizes], blocks
+        const std::size_t at = base + a.offset;
+        const std::uint64_t blocks = little_endian_u64(file, at), size = little_endian_u64(file, at + 8),
+                            last = little_endian_u64(file, at + 16);
+        std::size_t from = at + 24 + 8 * blocks;
+        for (std::uint64_t k = 0; k < blocks; ++k) {
+          const std::uint64_t n = little_endian_u64(file, at + 24 + 8 * k);
+          std::string block(k + 1 == blocks && last ? last : size, '\0');
+          uLongf got = block.size();
+          if (uncompress(reinterpret_cast<Bytef*>(block.data()), &got,
+                         reinterpret_cast<const Bytef*>(file.data() + from), n) != Z_OK || got != block.size())
+            throw std::runtime_error("a compressed block does not inflate to its size");
+          a.bytes += block;
+          from += n;
+        }
+        end = std::max<std::size_t>(end, from);
+        v.arrays.push_back(a);
+        continue;
+      }
       const std::uint64_t n = little_endian_u64(file, base + a.offset);
       a.bytes = file.substr(base + a.offset + 8, n);
       if (a.bytes.size() != n) throw std::runtime_error("appended data truncated");
@@ -160,6 +184,45 @@ TEST(Vtk, BinaryHoldsEveryValueBitForBitAtItsOffset) {
                              v.after.size());
 }
 
+TEST(Vtk, CompressedInflatesToTheBinaryFormsBytes) {
+  // the same pieces, with arrays longer than one block (kVtuBlockBytes) beside the sample's
+  std::vector<VtuPiece> pieces = sample_pieces();
+  VtuPiece big;
+  for (int i = 0; i < 20000; ++i) big.x.push_back(0.001 * i), big.z.push_back(-0.5 + 1e-5 * i), big.cells.push_back({i});
+  big.point_data = {{"p", big.x}, {"kind", std::vector<double>(big.x.size(), 3.0)}};
+  big.integers = {"kind"};
+  pieces.push_back(big);
+  for (VtuReals reals : {VtuReals::double_, VtuReals::single}) {
+    write_vtu("/tmp/hywave_vtk_raw.vtu", pieces, VtuFormat::binary, reals);
+    write_vtu("/tmp/hywave_vtk_zlib.vtu", pieces, VtuFormat::compressed, reals);
+    const std::string raw_file = read_text("/tmp/hywave_vtk_raw.vtu"), zlib_file = read_text("/tmp/hywave_vtk_zlib.vtu");
+    const Vtu raw = parse_vtu(raw_file), zlib = parse_vtu(zlib_file);
+    EXPECT_NE(zlib.head.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    ASSERT_EQ(raw.arrays.size(), zlib.arrays.size());
+    for (std::size_t k = 0; k < raw.arrays.size(); ++k) {
+      EXPECT_EQ(attribute(raw.arrays[k].tag, "type"), attribute(zlib.arrays[k].tag, "type"));
+      EXPECT_EQ(raw.arrays[k].bytes, zlib.arrays[k].bytes) << zlib.arrays[k].tag;
+    }
+    EXPECT_LT(zlib_file.size(), raw_file.size() / 3);  // the regular arrays pack well
+  }
+}
+
+TEST(Vtk, SinglePrecisionHoldsEachRealAsItsFloatAndIntegersWhole) {
+  std::vector<VtuPiece> pieces = sample_pieces();
+  pieces[0].integers = {"id"};
+  write_vtu("/tmp/hywave_vtk_single.vtu", pieces, VtuFormat::binary, VtuReals::single);
+  const Vtu v = parse_vtu(read_text("/tmp/hywave_vtk_single.vtu"));
+  ASSERT_EQ(v.arrays.size(), 12u);
+  EXPECT_EQ(attribute(v.arrays[0].tag, "type"), "Float32");
+  EXPECT_EQ(attribute(v.arrays[1].tag, "type"), "Int64");    // piece a's id: an integer array
+  EXPECT_EQ(attribute(v.arrays[2].tag, "type"), "Float32");  // the points
+  EXPECT_EQ(attribute(v.arrays[7].tag, "type"), "Float32");  // piece b's id: not marked
+  const auto& p = pieces[0].point_data[0].second;
+  std::vector<float> expected(p.begin(), p.end());
+  EXPECT_EQ(v.arrays[0].bytes, bytes_of(expected));
+  EXPECT_EQ(v.arrays[1].bytes, bytes_of(std::vector<std::int64_t>{0, 1, 2, 3, 4}));
+}
+
 TEST(Vtk, AsciiIsTheTextItWas) {
   std::vector<VtuPiece> pieces = sample_pieces();
   pieces.resize(1);
@@ -230,6 +293,8 @@ std::vector<std::string> printed(const Array& a) {
   };
   if (type == "Float64")
     for (double x : values(0.0)) out.push_back(fmt::format("{:.9g}", x));
+  else if (type == "Int64")
+    for (std::int64_t i : values(std::int64_t{0})) out.push_back(fmt::format("{}", i));
   else if (type == "Int32")
     for (std::int32_t i : values(std::int32_t{0})) out.push_back(fmt::format("{}", i));
   else if (type == "UInt8")
@@ -240,18 +305,21 @@ std::vector<std::string> printed(const Array& a) {
 }
 
 TEST(Vtk, ADamBreaksFieldsHoldTheSameValuesInBothFormats) {
-  // the dam break's 5153 particles (water and ghosts) at t = 0, 0.01, 0.02 s: binary
-  // 459861 bytes a frame (89 a particle: 7 Float64 point data, 3 Float64 coordinates,
-  // connectivity, offset and type), ASCII 302467, 420999 and 422929 (59 to 82 a particle)
+  // the dam break's 5153 particles (water and ghosts) at t = 0, 0.01, 0.02 s: binary in
+  // double precision 459861 bytes a frame (89 a particle: 4 Float64 point data, 3 Int64, 3
+  // Float64 coordinates, connectivity, offset and type), ASCII 302467, 420999 and 422929
+  // (59 to 82 a particle); compressed in single precision (the default) under a quarter
   const std::string args = " --quiet --threads 1 --set time.end=0.02 --set output.fields_every=0.01";
-  const std::string bin = "/tmp/hywave_vtk_binary", asc = "/tmp/hywave_vtk_ascii";
-  for (const auto& [dir, format] : {std::pair{bin, "binary"}, std::pair{asc, "ascii"}}) {
+  const std::string bin = "/tmp/hywave_vtk_binary", asc = "/tmp/hywave_vtk_ascii", zip = "/tmp/hywave_vtk_zlib";
+  for (const auto& [dir, format] : {std::pair{bin, "binary --set output.fields_precision=double"},
+                                    std::pair{asc, "ascii"}, std::pair{zip, "compressed"}}) {
     fs::remove_all(dir);
     const Result r = run("run " + src("cases/verification/sph_dam_break.yaml") + " --out " + dir + args +
                          " --set output.fields_format=" + format);
     ASSERT_EQ(r.code, 0) << r.output;
   }
   EXPECT_EQ(read_text(bin + "/gauges.csv"), read_text(asc + "/gauges.csv"));  // the same run
+  EXPECT_EQ(read_text(zip + "/gauges.csv"), read_text(asc + "/gauges.csv"));
   EXPECT_EQ(read_text(bin + "/fields/sph.pvd"), read_text(asc + "/fields/sph.pvd"));
   for (int k = 0; k < 3; ++k) {
     const std::string name = fmt::format("/fields/sph_{:06d}.vtu", k);
@@ -263,11 +331,24 @@ TEST(Vtk, ADamBreaksFieldsHoldTheSameValuesInBothFormats) {
       return v.head.substr(at, v.head.find('>', at) + 1 - at);
     };
     EXPECT_EQ(piece(b), piece(a)) << name;
+    const Vtu z = parse_vtu(read_text(zip + name));
+    ASSERT_EQ(z.arrays.size(), a.arrays.size()) << name;
     for (std::size_t i = 0; i < a.arrays.size(); ++i) {
       EXPECT_EQ(attribute(b.arrays[i].tag, "Name"), attribute(a.arrays[i].tag, "Name"));
-      EXPECT_EQ(attribute(b.arrays[i].tag, "type"), attribute(a.arrays[i].tag, "type"));
+      const std::string type = attribute(b.arrays[i].tag, "type");  // kind, free_surface, id: Int64
+      EXPECT_TRUE(type == attribute(a.arrays[i].tag, "type") || (i >= 4 && i <= 6 && type == "Int64")) << type;
       EXPECT_EQ(printed(b.arrays[i]), printed(a.arrays[i])) << name << " " << a.arrays[i].tag;
+      // single precision: each real the nearest float to the double
+      const std::string zt = attribute(z.arrays[i].tag, "type");
+      if (zt != "Float32") {
+        EXPECT_EQ(z.arrays[i].bytes, b.arrays[i].bytes) << name << " " << z.arrays[i].tag;
+        continue;
+      }
+      std::vector<double> d(b.arrays[i].bytes.size() / 8);
+      std::memcpy(d.data(), b.arrays[i].bytes.data(), b.arrays[i].bytes.size());
+      EXPECT_EQ(z.arrays[i].bytes, bytes_of(std::vector<float>(d.begin(), d.end()))) << name << " " << z.arrays[i].tag;
     }
+    EXPECT_LT(fs::file_size(zip + name), fs::file_size(asc + name) / 4) << name;
     const std::size_t points = std::stoul(attribute(b.head.substr(b.head.find("<Piece")), "NumberOfPoints"));
     EXPECT_EQ(points, 5153u);
     const std::size_t bytes = fs::file_size(bin + name);

@@ -154,17 +154,46 @@ def _vtu_tree(path):
         raise RunDataError("%s: not a VTK XML file (%s)" % (path, e))
     if root.tag != "VTKFile":
         raise RunDataError("%s: not a VTK XML file (<%s>)" % (path, root.tag))
-    if root.get("compressor"):
-        raise RunDataError("%s: compressed (%s): not read" % (path, root.get("compressor")))
+    if root.get("compressor") not in (None, "vtkZLibDataCompressor"):
+        raise RunDataError("%s: compressed by %s (vtkZLibDataCompressor is read)" % (path, root.get("compressor")))
     order = ">" if root.get("byte_order") == "BigEndian" else "<"
     header_type = root.get("header_type", "UInt32")
     if header_type not in ("UInt32", "UInt64"):
         raise RunDataError("%s: header_type '%s' (UInt32 or UInt64)" % (path, header_type))
     header = np.dtype(order + _VTK_TYPES[header_type])
-    return root, appended, order, header
+    return root, appended, order, header, root.get("compressor") is not None
 
 
-def _vtu_array(path, a, appended, order, header):
+def _inflated(path, appended, off, header):
+    """A zlib-compressed array's bytes (vtkZLibDataCompressor) from its header at `off`:
+    [blocks, block size, last block's size, each block's compressed size], then the blocks."""
+    import zlib
+    h = header.itemsize
+    if off < 0 or off + 3 * h > len(appended):
+        raise RunDataError("%s: DataArray offset %d not in the appended data" % (path, off))
+    blocks, size, last = (int(v) for v in np.frombuffer(appended, header, 3, off))
+    if off + (3 + blocks) * h > len(appended):
+        raise RunDataError("%s: DataArray at offset %d: truncated header" % (path, off))
+    sizes = np.frombuffer(appended, header, blocks, off + 3 * h).astype(np.int64)
+    at = off + (3 + blocks) * h
+    parts = []
+    for k, n in enumerate(sizes):
+        if at + n > len(appended):
+            raise RunDataError("%s: DataArray at offset %d: truncated block %d" % (path, off, k))
+        try:
+            b = zlib.decompress(appended[at:at + n])
+        except zlib.error as e:
+            raise RunDataError("%s: DataArray at offset %d: block %d: %s" % (path, off, k, e))
+        want = last if k == blocks - 1 and last else size
+        if len(b) != want:
+            raise RunDataError("%s: DataArray at offset %d: block %d inflates to %d bytes, not %d"
+                               % (path, off, k, len(b), want))
+        parts.append(b)
+        at += n
+    return b"".join(parts)
+
+
+def _vtu_array(path, a, appended, order, header, compressed=False):
     """One DataArray's values (1-D; NumberOfComponents per point in a row when > 1)."""
     kind = a.get("type")
     if kind not in _VTK_TYPES:
@@ -177,6 +206,13 @@ def _vtu_array(path, a, appended, order, header):
         if appended is None:
             raise RunDataError("%s: an appended DataArray but no <AppendedData>" % path)
         off = int(a.get("offset", "-1"))
+        if compressed:
+            raw = _inflated(path, appended, off, header)
+            if len(raw) % dtype.itemsize:
+                raise RunDataError("%s: DataArray at offset %d: %d bytes, not %s" % (path, off, len(raw), kind))
+            v = np.frombuffer(raw, dtype).astype(dtype.newbyteorder("="))
+            n = int(a.get("NumberOfComponents", "1"))
+            return v.reshape(-1, n) if n > 1 else v
         if off < 0 or off + header.itemsize > len(appended):
             raise RunDataError("%s: DataArray offset %d not in the appended data" % (path, off))
         nbytes = int(np.frombuffer(appended, header, 1, off)[0])
@@ -195,10 +231,11 @@ def _vtu_array(path, a, appended, order, header):
 
 def read_vtu_pieces(path):
     """The pieces of a .vtu written by hywave (fields/sph_*.vtu, fnpf_*.vtu), in ASCII or
-    appended raw binary (UInt32 or UInt64 headers; output.fields_format): per piece a dict
+    appended binary, raw or zlib-compressed (UInt32 or UInt64 headers; output.fields_format;
+    Float32 or Float64): per piece a dict
     of 1-D arrays, every point-data array by name, the cells' ``connectivity``,
     ``offsets`` and ``types``, and ``x``, ``z`` (the points are (x, 0, z))."""
-    root, appended, order, header = _vtu_tree(path)
+    root, appended, order, header, compressed = _vtu_tree(path)
     pieces = root.findall("./UnstructuredGrid/Piece")
     if not pieces:
         raise RunDataError("%s: no UnstructuredGrid <Piece>" % path)
@@ -206,11 +243,12 @@ def read_vtu_pieces(path):
     for piece in pieces:
         d = {}
         for a in piece.findall("./PointData/DataArray") + piece.findall("./Cells/DataArray"):
-            d[a.get("Name")] = _vtu_array(path, a, appended, order, header)
+            v = _vtu_array(path, a, appended, order, header, compressed)
+            d[a.get("Name")] = v.astype(float) if v.dtype.kind == "f" else v  # (Float32: to double)
         pts = piece.find("./Points/DataArray")
         if pts is None:
             raise RunDataError("%s: no <Points>" % path)
-        xyz = _vtu_array(path, pts, appended, order, header).reshape(-1, 3)
+        xyz = _vtu_array(path, pts, appended, order, header, compressed).reshape(-1, 3)
         d["x"], d["z"] = xyz[:, 0].astype(float), xyz[:, 2].astype(float)
         out.append(d)
     return out

@@ -368,11 +368,14 @@ def write_vtu(path, x, z, arrays):
         f.write('</DataArray></Points></Piece></UnstructuredGrid></VTKFile>\n')
 
 
-def write_vtu_binary(path, pieces, header="UInt64"):
+def write_vtu_binary(path, pieces, header="UInt64", compressed=False, real="Float64", block=4096):
     """A .vtu as hywave writes it with output.fields_format: binary (VTK XML appended raw
     data: for each DataArray, at its offset from the byte after the '_', a byte count of
-    type ``header`` and the little-endian values); ``pieces``: [(x, z, {name: values})],
-    each point a vertex cell."""
+    type ``header`` and the little-endian values) or compressed (there instead zlib blocks of
+    ``block`` bytes: [blocks, block size, last block's size, compressed sizes], then the
+    blocks); ``pieces``: [(x, z, {name: values})], each point a vertex cell; the reals
+    ``real`` (Float64 or Float32), the arrays named ``id`` Int64."""
+    import zlib
     head = np.dtype("<u8" if header == "UInt64" else "<u4")
     data, xml = bytearray(), []
 
@@ -380,21 +383,33 @@ def write_vtu_binary(path, pieces, header="UInt64"):
         b = np.ascontiguousarray(values, dtype=dtype).tobytes()
         xml.append('<DataArray type="%s"%s format="appended" offset="%d"/>\n'
                    % (kind, extra, len(data)))
-        data.extend(np.array([len(b)], dtype=head).tobytes() + b)
+        if not compressed:
+            data.extend(np.array([len(b)], dtype=head).tobytes() + b)
+            return
+        parts = [zlib.compress(b[k:k + block]) for k in range(0, len(b), block)]
+        last = len(b) - (len(parts) - 1) * block if parts else 0
+        data.extend(np.array([len(parts), block, last] + [len(c) for c in parts], dtype=head).tobytes())
+        data.extend(b"".join(parts))
 
+    rdt = "<f8" if real == "Float64" else "<f4"
     for x, z, arrays in pieces:
         xml.append('<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<PointData>\n'
                    % (x.size, x.size))
         for name, a in arrays.items():
-            array("Float64", a, "<f8", ' Name="%s"' % name)
+            if name == "id":
+                array("Int64", a, "<i8", ' Name="%s"' % name)
+            else:
+                array(real, a, rdt, ' Name="%s"' % name)
         xml.append("</PointData>\n<Points>\n")
-        array("Float64", np.column_stack([x, 0 * x, z]), "<f8", ' NumberOfComponents="3"')
+        array(real, np.column_stack([x, 0 * x, z]), rdt, ' NumberOfComponents="3"')
         xml.append("</Points>\n<Cells>\n")
         array("Int32", np.arange(x.size), "<i4", ' Name="connectivity"')
         array("Int32", np.arange(1, x.size + 1), "<i4", ' Name="offsets"')
         array("UInt8", np.ones(x.size), "u1", ' Name="types"')
         xml.append("</Cells>\n</Piece>\n")
     version = '1.0" header_type="UInt64' if header == "UInt64" else "0.1"
+    if compressed:
+        version += '" compressor="vtkZLibDataCompressor'
     with open(path, "wb") as f:
         f.write(('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="%s" '
                  'byte_order="LittleEndian">\n<UnstructuredGrid>\n%s</UnstructuredGrid>\n'
@@ -431,6 +446,17 @@ def test_vtu_reader(work):
         both = runio.read_vtu(path)
         check_true("read_vtu: binary (%s) pieces in order" % header,
                    both["p"].size == 42 and np.array_equal(bits(both["x"][37:]), bits(pieces[1][0])))
+    for header in ("UInt64", "UInt32"):  # zlib blocks, Float32 reals, Int64 ids
+        path = os.path.join(work, "zlib_%s.vtu" % header)
+        write_vtu_binary(path, pieces, header, compressed=True, real="Float32", block=64)
+        got = runio.read_vtu_pieces(path)
+        same = len(got) == 2 and all(
+            all(np.array_equal(g[k], np.asarray(v, dtype="<f4").astype(float), equal_nan=True)
+                for k, v in list(arrays.items()) + [("x", x), ("z", z)] if k != "id")
+            and np.array_equal(g["id"], arrays["id"]) and g["id"].dtype.kind == "i"
+            and g["p"].dtype == np.float64
+            for g, (x, z, arrays) in zip(got, pieces))
+        check_true("read_vtu_pieces: compressed (%s), Float32 and Int64" % header, same)
     x, z, arrays = pieces[0]
     path = os.path.join(work, "ascii.vtu")
     write_vtu(path, x, z, arrays)

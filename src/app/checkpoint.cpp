@@ -129,7 +129,7 @@ std::string read_checkpoint(const std::string& dir, std::uint64_t case_hash, int
   if (hash != case_hash)
     refuse(file, "the checkpoint was written for another case: the case file or a --set differs "
                  "from the run's (only time.end, output.checkpoint_every, output.checkpoint_wall, "
-                 "output.progress_every and output.fields_format may change on resume)");
+                 "output.progress_every, output.fields_format and output.fields_precision may change on resume)");
   if (bytes - kHeader != size)
     refuse(file, fmt::format("the checkpoint is truncated or damaged: {} of {} bytes{}", bytes - kHeader, size, prev));
   std::string payload(size, '\0');

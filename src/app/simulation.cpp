@@ -132,8 +132,11 @@ struct Simulation::Impl : Models {
   }
 
   io::VtuFormat vtu_format() const {
-    return c.fields_format == "ascii" ? io::VtuFormat::ascii : io::VtuFormat::binary;
+    return c.fields_format == "ascii" ? io::VtuFormat::ascii
+           : c.fields_format == "binary" ? io::VtuFormat::binary
+                                         : io::VtuFormat::compressed;
   }
+  io::VtuReals vtu_reals() const { return c.fields_precision == "double" ? io::VtuReals::double_ : io::VtuReals::single; }
 
   // fields/sph_NNNNNN.vtu; under MPI each rank's particles (its water and the ghosts in
   // its strip) in sph_NNNNNN_<rank>.vtu, and rank 0's sph_NNNNNN.pvtu of them all.
@@ -155,20 +158,22 @@ struct Simulation::Impl : Models {
       id.push_back(static_cast<double>(P.id[i]));
     }
     piece.point_data = {{"p", p}, {"rho", rho}, {"u", u}, {"w", w}, {"kind", kind}, {"free_surface", fs}, {"id", id}};
+    piece.integers = {"kind", "free_surface", "id"};
     const std::string name = fmt::format("sph_{:06d}.vtu", index);
     if (!d) {
-      io::write_vtu(dir + "/fields/" + name, {piece}, vtu_format());
+      io::write_vtu(dir + "/fields/" + name, {piece}, vtu_format(), vtu_reals());
       pvd->add(t, name);
       return;
     }
     io::write_vtu(dir + "/fields/" + fmt::format("sph_{:06d}_{}.vtu", index, comm.rank()), {piece},
                   vtu_format());
     if (!comm.root()) return;
-    std::vector<std::string> pieces, names;
+    std::vector<std::string> pieces;
     for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("sph_{:06d}_{}.vtu", index, r));
-    for (const auto& [n, v] : piece.point_data) names.push_back(n);
+
     const std::string all = fmt::format("sph_{:06d}.pvtu", index);
-    io::write_pvtu(dir + "/fields/" + all, pieces, names);
+    io::write_pvtu(dir + "/fields/" + all, pieces, io::vtu_point_types(piece, vtu_format(), vtu_reals()),
+                   io::vtu_points_type(vtu_format(), vtu_reals()));
     pvd->add(t, all);
   }
 
@@ -199,7 +204,7 @@ struct Simulation::Impl : Models {
       pieces.push_back(std::move(p));
     }
     const std::string name = fmt::format("fnpf_{:06d}.vtu", index);
-    io::write_vtu(dir + "/fields/" + name, pieces, vtu_format());
+    io::write_vtu(dir + "/fields/" + name, pieces, vtu_format(), vtu_reals());
     pvd.add(two_way ? two_way->fnpf_time() : t, name);  // multi-rate: the FNPF's own time
   }
 };

@@ -142,14 +142,11 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
       const double ddz = P.z[i] - (z_bed_open_ + (k + 0.5) * dx);
       // (P31) with the Neumann condition the paper states for the open boundary's pressure
       // (dp/dn = 0 across it): the node's value carried vertically with its dp/dz, not
-      // horizontally. Carried along x too, the one-sided fit's dp/dx (poorly determined at
-      // the edge of its data) put the open particles 2-3 kPa off hydrostatic 0.1 m from the
-      // nodes (dx = 0.04), and the relaxation side with them.
+      // horizontally: the one-sided fit's dp/dx is poorly determined at the edge of its data.
       p += wk * (f.p + ddz * f.dpdz);
-      // w: the nodes' values without the gradient carry. Carried with it, the noise of
-      // dw/dx (w is small in the relaxation zone, its gradient dominated by particle
-      // disorder) was amplified over the open zone's width and fed back: still water
-      // reached 0.029 m/s in 3 s, against 0.003 m/s without (docs/theory.md).
+      // w: the nodes' values without the gradient carry: w is small in the relaxation zone,
+      // its gradient dominated by particle disorder, which the carry would amplify over the
+      // open zone's width and feed back (docs/theory.md).
       w += wk * f.w;
     }
     P.p[i] = p;

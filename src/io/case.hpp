@@ -206,8 +206,10 @@ struct Case {
   std::vector<Chamber> chambers;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
-  // the .vtu files' form (io::VtuFormat): "binary" (appended raw) or "ascii"
-  std::string fields_format = "binary";
+  // the .vtu files' form (io::VtuFormat): "compressed" (appended, zlib), "binary" (appended
+  // raw) or "ascii"; the binary forms' reals (io::VtuReals): "single" or "double"
+  std::string fields_format = "compressed";
+  std::string fields_precision = "single";
   // sph_budget.csv: the work of each term of the SPH's right-hand side (sph/dissipation.hpp),
   // over the integrated particles within budget_window (empty: the whole SPH domain)
   bool budget = false;

@@ -335,7 +335,8 @@ void read_points(MapReader& r, Case& c) {
   if (auto o = r.map("output")) {
     o->number("gauges_every", c.gauges_every, Bounds::gt(0));
     o->number("fields_every", c.fields_every, Bounds::ge(0));
-    o->choice("fields_format", c.fields_format, {"binary", "ascii"}, false, "fields format");
+    o->choice("fields_format", c.fields_format, {"compressed", "binary", "ascii"}, false, "fields format");
+    o->choice("fields_precision", c.fields_precision, {"single", "double"}, false, "fields precision");
     o->number("progress_every", c.progress_every, Bounds::gt(0));
     o->number("checkpoint_every", c.checkpoint_every, Bounds::ge(0));
     o->number("checkpoint_wall", c.checkpoint_wall, Bounds::ge(0));
@@ -450,12 +451,12 @@ static void canonical(const YAML::Node& n, std::string& out) {
 
 // The case as it runs (after the overrides), less what may change between a run and its
 // resumption: time.end (raised to go on) and output.checkpoint_*, output.progress_every and
-// output.fields_format (the same values, in the other form).
+// output.fields_format and fields_precision (the fields in another form).
 static std::uint64_t physics_hash(const YAML::Node& root) {
   YAML::Node r = YAML::Clone(root);
   if (r["time"] && r["time"].IsMap()) r["time"].remove("end");
   if (r["output"] && r["output"].IsMap())
-    for (const char* k : {"checkpoint_every", "checkpoint_wall", "progress_every", "fields_format"})
+    for (const char* k : {"checkpoint_every", "checkpoint_wall", "progress_every", "fields_format", "fields_precision"})
       r["output"].remove(k);
   for (const char* k : {"time", "output"})  // (a section of only those keys: as if not given)
     if (r[k] && r[k].IsMap() && r[k].size() == 0) r.remove(k);

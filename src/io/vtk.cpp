@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <zlib.h>
+
 #include "core/atomic_file.hpp"
 
 namespace hywave::io {
@@ -61,45 +63,82 @@ void write_ascii_piece(fmt::memory_buffer& f, const VtuPiece& p) {
   fmt::format_to(out, "\n</DataArray>\n</Cells>\n</Piece>\n");
 }
 
-// The appended section's bytes after the '_': for each array, its size in bytes (UInt64)
-// and its values, little-endian (byte_order="LittleEndian" whatever the machine's order).
+// The appended section's bytes after the '_', array after array, little-endian
+// (byte_order="LittleEndian" whatever the machine's order): raw, each array's size in
+// bytes (UInt64) then its values; or compressed, vtkZLibDataCompressor's header and blocks.
 class AppendedData {
  public:
-  // the array's offset: where its size starts, counted from the byte after the '_'
+  explicit AppendedData(bool compress) : compress_(compress) {}
+  // the array's offset: where its header starts, counted from the byte after the '_'
   template <class T>
   std::size_t add(const std::vector<T>& v) {
     const std::size_t offset = bytes_.size();
-    put(static_cast<std::uint64_t>(v.size() * sizeof(T)));
-    if constexpr (std::endian::native == std::endian::little)
-      bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-    else
-      for (const T& x : v) put(x);
+    std::string raw;
+    raw.reserve(v.size() * sizeof(T));
+    for (const T& x : v) put(raw, x);
+    if (!compress_) {
+      put(bytes_, static_cast<std::uint64_t>(raw.size()));
+      bytes_ += raw;
+      return offset;
+    }
+    const std::size_t blocks = (raw.size() + kVtuBlockBytes - 1) / kVtuBlockBytes;
+    std::vector<std::string> packed(blocks);
+    for (std::size_t k = 0; k < blocks; ++k) {
+      const std::size_t at = k * kVtuBlockBytes, n = std::min(kVtuBlockBytes, raw.size() - at);
+      uLongf size = compressBound(static_cast<uLong>(n));
+      packed[k].resize(size);
+      if (compress2(reinterpret_cast<Bytef*>(packed[k].data()), &size,
+                    reinterpret_cast<const Bytef*>(raw.data() + at), static_cast<uLong>(n), kLevel) != Z_OK)
+        throw std::runtime_error("zlib: cannot compress a field array");
+      packed[k].resize(size);
+    }
+    put(bytes_, static_cast<std::uint64_t>(blocks));
+    put(bytes_, static_cast<std::uint64_t>(kVtuBlockBytes));
+    put(bytes_, static_cast<std::uint64_t>(blocks ? raw.size() - (blocks - 1) * kVtuBlockBytes : 0));
+    for (const auto& b : packed) put(bytes_, static_cast<std::uint64_t>(b.size()));
+    for (const auto& b : packed) bytes_ += b;
     return offset;
   }
   std::string_view bytes() const { return bytes_; }
 
  private:
+  static constexpr int kLevel = 1;  // zlib's fastest: within 1 % of level 6's size on particle fields
   template <class T>
-  void put(T x) {
+  static void put(std::string& out, T x) {
     char b[sizeof(T)];
     std::memcpy(b, &x, sizeof(T));
     if constexpr (std::endian::native == std::endian::big) std::reverse(b, b + sizeof(T));
-    bytes_.append(b, sizeof(T));
+    out.append(b, sizeof(T));
   }
+  bool compress_;
   std::string bytes_;
 };
 
-void write_binary_piece(fmt::memory_buffer& f, AppendedData& data, const VtuPiece& p) {
+bool is_integer_array(const VtuPiece& p, const std::string& name) {
+  return std::find(p.integers.begin(), p.integers.end(), name) != p.integers.end();
+}
+
+// a real array as the binary forms store it
+std::size_t add_reals(AppendedData& data, const std::vector<double>& v, VtuReals reals) {
+  if (reals == VtuReals::double_) return data.add(v);
+  return data.add(std::vector<float>(v.begin(), v.end()));
+}
+
+void write_binary_piece(fmt::memory_buffer& f, AppendedData& data, const VtuPiece& p, VtuReals reals) {
   auto out = std::back_inserter(f);
   const std::size_t np = p.x.size();
+  const char* real = reals == VtuReals::single ? "Float32" : "Float64";
   fmt::format_to(out, "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n<PointData>\n", np, p.cells.size());
-  for (const auto& [name, v] : p.point_data)
-    fmt::format_to(out, "<DataArray type=\"Float64\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n",
-                   name, data.add(v));
+  for (const auto& [name, v] : p.point_data) {
+    const bool integer = is_integer_array(p, name);
+    const std::size_t at = integer ? data.add(std::vector<std::int64_t>(v.begin(), v.end())) : add_reals(data, v, reals);
+    fmt::format_to(out, "<DataArray type=\"{}\" Name=\"{}\" format=\"appended\" offset=\"{}\"/>\n",
+                   integer ? "Int64" : real, name, at);
+  }
   std::vector<double> xyz(3 * np, 0.0);
   for (std::size_t i = 0; i < np; ++i) xyz[3 * i] = p.x[i], xyz[3 * i + 2] = p.z[i];
-  fmt::format_to(out, "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-                      "format=\"appended\" offset=\"{}\"/>\n</Points>\n<Cells>\n", data.add(xyz));
+  fmt::format_to(out, "</PointData>\n<Points>\n<DataArray type=\"{}\" NumberOfComponents=\"3\" "
+                      "format=\"appended\" offset=\"{}\"/>\n</Points>\n<Cells>\n", real, add_reals(data, xyz, reals));
   std::vector<std::int32_t> connectivity, offsets;
   std::vector<std::uint8_t> types;
   for (const auto& c : p.cells) {
@@ -117,7 +156,7 @@ void write_binary_piece(fmt::memory_buffer& f, AppendedData& data, const VtuPiec
 }
 }  // namespace
 
-void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces, VtuFormat format) {
+void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces, VtuFormat format, VtuReals reals) {
   for (const VtuPiece& p : pieces) check_piece(p);
   fmt::memory_buffer f;
   auto out = std::back_inserter(f);
@@ -130,23 +169,40 @@ void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces, Vtu
     return;
   }
   // header_type (the byte counts' type) is a VTKFile attribute from version 1.0 on
+  const bool compress = format == VtuFormat::compressed;
   fmt::format_to(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-                      "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n");
-  AppendedData data;
-  for (const VtuPiece& p : pieces) write_binary_piece(f, data, p);
+                      "byte_order=\"LittleEndian\" header_type=\"UInt64\"{}>\n<UnstructuredGrid>\n",
+                 compress ? " compressor=\"vtkZLibDataCompressor\"" : "");
+  AppendedData data(compress);
+  for (const VtuPiece& p : pieces) write_binary_piece(f, data, p, reals);
   fmt::format_to(out, "</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_");
   constexpr std::string_view tail = "\n</AppendedData>\n</VTKFile>\n";
   write_file_atomic(path, {std::string_view(f.data(), f.size()), data.bytes(), tail});
 }
 
+std::vector<std::pair<std::string, std::string>> vtu_point_types(const VtuPiece& piece, VtuFormat format,
+                                                                 VtuReals reals) {
+  std::vector<std::pair<std::string, std::string>> t;
+  for (const auto& [name, v] : piece.point_data)
+    t.emplace_back(name, format == VtuFormat::ascii ? "Float64"
+                         : is_integer_array(piece, name) ? "Int64"
+                                                         : vtu_points_type(format, reals));
+  return t;
+}
+
+std::string vtu_points_type(VtuFormat format, VtuReals reals) {
+  return format != VtuFormat::ascii && reals == VtuReals::single ? "Float32" : "Float64";
+}
+
 void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
-                const std::vector<std::string>& names) {
+                const std::vector<std::pair<std::string, std::string>>& arrays, const std::string& points_type) {
   fmt::memory_buffer f;
   auto out = std::back_inserter(f);
   fmt::format_to(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" "
                       "byte_order=\"LittleEndian\">\n<PUnstructuredGrid GhostLevel=\"0\">\n<PPointData>\n");
-  for (const auto& n : names) fmt::format_to(out, "<PDataArray type=\"Float64\" Name=\"{}\"/>\n", n);
-  fmt::format_to(out, "</PPointData>\n<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n");
+  for (const auto& [name, type] : arrays) fmt::format_to(out, "<PDataArray type=\"{}\" Name=\"{}\"/>\n", type, name);
+  fmt::format_to(out, "</PPointData>\n<PPoints>\n<PDataArray type=\"{}\" NumberOfComponents=\"3\"/>\n</PPoints>\n",
+                 points_type);
   for (const auto& p : pieces) fmt::format_to(out, "<Piece Source=\"{}\"/>\n", p);
   fmt::format_to(out, "</PUnstructuredGrid>\n</VTKFile>\n");
   commit(path, f);

@@ -2,6 +2,7 @@
 // ParaView output: VTK XML unstructured grids (.vtu, binary or ASCII) and a .pvd time
 // collection. Each file is written whole or not at all; failures throw OutputError
 // (core/error.hpp).
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,24 +13,40 @@ struct VtuPiece {
   std::vector<double> x, z;                 // point coordinates (y = 0)
   std::vector<std::vector<int>> cells;      // point indices; 4 = quad, 1 = vertex
   std::vector<std::pair<std::string, std::vector<double>>> point_data;
+  std::vector<std::string> integers;        // the point data whose values are integers (kind, id)
 };
 
-// How a .vtu holds its arrays (output.fields_format). binary: VTK XML's appended raw data
-// (VTKFile version 1.0, header_type UInt64): after </UnstructuredGrid>, an
-// <AppendedData encoding="raw"> whose '_' is followed, for each DataArray in the order
-// written, by its size in bytes (UInt64) and its values, little-endian; a DataArray's offset
-// counts from the byte after the '_' to its size. The values are the doubles' own bits,
-// 8 bytes each. ascii: text to 9 significant digits (%.9g), up to 16 characters a value.
-enum class VtuFormat { binary, ascii };
+// How a .vtu holds its arrays (output.fields_format).
+// - compressed: VTK XML's appended data (VTKFile version 1.0, header_type UInt64), each
+//   array zlib-compressed in blocks of kVtuBlockBytes (vtkZLibDataCompressor): its header
+//   [blocks, block size, last block's size, each block's compressed size] (UInt64), then the
+//   blocks.
+// - binary: the same appended data uncompressed: each array's size in bytes (UInt64), then
+//   its values.
+//   In both, after </UnstructuredGrid> an <AppendedData encoding="raw"> whose '_' is followed
+//   by the arrays in the order written; a DataArray's offset counts from the byte after the
+//   '_' to its header; values little-endian.
+// - ascii: text to 9 significant digits (%.9g), every array Float64.
+enum class VtuFormat { compressed, binary, ascii };
+// The real arrays (points and point data) of the binary forms: Float32 (single, about 7
+// significant digits) or Float64 (double, every bit). Integer arrays are Int64, the cells'
+// connectivity and offsets Int32, their types UInt8 (VTK_VERTEX 1, VTK_LINE 3, VTK_QUAD 9).
+enum class VtuReals { single, double_ };
+inline constexpr std::size_t kVtuBlockBytes = std::size_t{1} << 16;
 
-// Points Float64 (x, 0, z), point data Float64, cells' connectivity and offsets Int32, their
-// types UInt8 (VTK_VERTEX 1, VTK_LINE 3, VTK_QUAD 9), in either format.
-void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces, VtuFormat format);
+void write_vtu(const std::string& path, const std::vector<VtuPiece>& pieces, VtuFormat format,
+               VtuReals reals = VtuReals::double_);
+// The VTK type of each point-data array of `piece` (name, type) and of its points, as
+// write_vtu writes them: what a .pvtu over such pieces must list.
+std::vector<std::pair<std::string, std::string>> vtu_point_types(const VtuPiece& piece, VtuFormat format,
+                                                                 VtuReals reals);
+std::string vtu_points_type(VtuFormat format, VtuReals reals);
 // A parallel collection (.pvtu) of .vtu files (relative to it), each with the point data
-// `names` (Float64): ParaView opens them as one data set (the ranks' pieces of the SPH).
-// It holds no data: the pieces' types, the same in both formats, are all it lists.
+// `arrays` (name, VTK type) and points of `points_type`: ParaView opens them as one data set
+// (the ranks' pieces of the SPH). It holds no data.
 void write_pvtu(const std::string& path, const std::vector<std::string>& pieces,
-                const std::vector<std::string>& names);
+                const std::vector<std::pair<std::string, std::string>>& arrays,
+                const std::string& points_type = "Float64");
 
 // Keeps the list of (time, file) and rewrites the .pvd after each addition, so a run
 // that stops early still leaves a readable collection.
