@@ -53,6 +53,19 @@ run "$mpiexec" -np 2 --bind-to none "$hywave" run "$case" --out "$dir/part" --re
 cmp -s "$dir/np2/gauges.csv" "$dir/part/gauges.csv" || fail "the resumed -np 2 run's gauges differ from the uninterrupted run's"
 grep -q '<Piece Source="sph_000000_1.vtu"/>' "$dir/np2/fields/sph_000000.pvtu" || fail "no .pvtu of the ranks' pieces"
 grep -q 'sph_000000.pvtu' "$dir/np2/fields/sph.pvd" || fail "sph.pvd does not list the .pvtu"
+# the .pvtu lists the types its pieces hold (ParaView reads the pieces by them)
+/usr/bin/python3 - "$dir/np2/fields" <<'PY' || fail "the .pvtu's types differ from its pieces'"
+import re, sys
+d = sys.argv[1]
+whole = open(d + "/sph_000000.pvtu").read()
+listed = dict((n, t) for t, n in re.findall(r'<PDataArray type="([^"]+)" Name="([^"]+)"', whole))
+points = re.search(r'<PPoints>\s*<PDataArray type="([^"]+)"', whole).group(1)
+for k in range(2):
+    head = open("%s/sph_000000_%d.vtu" % (d, k), "rb").read().split(b"<AppendedData")[0].decode()
+    held = dict((n, t) for t, n in re.findall(r'<DataArray type="([^"]+)" Name="([^"]+)"', head))
+    assert all(held[n] == t for n, t in listed.items()), (listed, held)
+    assert re.search(r'<Points>\s*<DataArray type="([^"]+)"', head).group(1) == points
+PY
 echo "-np 2 resumed: the uninterrupted run's gauges; fields: a .vtu per rank and a .pvtu"
 # the coupled flume (FNPF -> open end -> SPH -> feedback) on two ranks
 "$hywave" run "$coupled" --out "$dir/c1" --quiet --threads 1 --set time.end=3 || fail "coupled serial run failed"

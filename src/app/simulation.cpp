@@ -166,7 +166,7 @@ struct Simulation::Impl : Models {
       return;
     }
     io::write_vtu(dir + "/fields/" + fmt::format("sph_{:06d}_{}.vtu", index, comm.rank()), {piece},
-                  vtu_format());
+                  vtu_format(), vtu_reals());
     if (!comm.root()) return;
     std::vector<std::string> pieces;
     for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("sph_{:06d}_{}.vtu", index, r));
