@@ -3,6 +3,7 @@
 // mass_flux.cpp (P14-P19), relaxation_zone.cpp (P20-P21, Fig. 4), open_particles.cpp
 // (P22-P31).
 #include "coupling/open_boundary.hpp"
+#include "sph/fluid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -57,7 +58,7 @@ double OpenEnd::alpha(double x) const {
 }
 
 double OpenEnd::rho_at(double z, double eta) const {
-  return s_.rho0 * std::exp(s_.g * std::max(0.0, eta - z) / (s_.c0 * s_.c0));
+  return sph::Fluid{s_.rho0, s_.c0, s_.g}.hydrostatic_density(std::max(0.0, eta - z));
 }
 
 // Open particles move with the far field's velocity, (u^F, w^F) at mid-step (docs/theory.md).
@@ -198,7 +199,7 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   }
   for (const auto& a : ch.add) {
     const std::int64_t id = P.next_id + next[static_cast<std::size_t>(a.group)]++;
-    P.append(a.x, a.z, a.u, a.w, a.rho, s_.c0 * s_.c0 * (a.rho - s_.rho0), a.m, a.kind, 0, id);
+    P.append(a.x, a.z, a.u, a.w, a.rho, sph::Fluid{s_.rho0, s_.c0, s_.g}.pressure(a.rho), a.m, a.kind, 0, id);
     ledger_.mass_in += a.m;
     end_net_[end_of(a.x)] += a.m;
   }

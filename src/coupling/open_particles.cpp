@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coupling/open_boundary.hpp"
+#include "sph/fluid.hpp"
 
 namespace hywave::coupling {
 
@@ -151,7 +152,7 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
     }
     P.p[i] = p;
     P.w[i] = w;
-    P.rho[i] = s_.rho0 + p / (s_.c0 * s_.c0);
+    P.rho[i] = sph::Fluid{s_.rho0, s_.c0, s_.g}.density(p);
   }
 }
 

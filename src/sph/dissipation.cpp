@@ -1,6 +1,7 @@
 // The energy budget of the right-hand side (dissipation.hpp): the reference sums of
 // rhs_reference.cpp, each term's power kept apart.
 #include "sph/dissipation.hpp"
+#include "sph/fluid.hpp"
 
 #include <cmath>
 #include <vector>
@@ -43,13 +44,14 @@ TermPowers term_powers(const Particles& P, const Kernel& K, const RhsParams& prm
     }
   }
   const double delta_hc = prm.delta * prm.h * prm.c0;
+  const Fluid fluid{prm.rho0, prm.c0, 0.0};
   double v_w = 0, v_b = 0, d_w = 0, d_b = 0, p_w = 0, p_b = 0, air = 0, v_s = 0, d_s = 0, p_s = 0;
 #pragma omp parallel for schedule(static) reduction(+ : v_w, v_b, d_w, d_b, p_w, p_b, air, v_s, d_s, p_s)
   for (std::size_t i = 0; i < n; ++i) {
     if (!integrated(P.kind[i]) || P.x[i] < x_min || P.x[i] > x_max) continue;
     const double rho_i = P.rho[i], ui = P.u[i], wi = P.w[i], m = P.m[i];
     if (a_air_x) air += m * (ui * a_air_x[i] + wi * a_air_z[i]);
-    const double e_rho = m * prm.c0 * prm.c0 * (rho_i - prm.rho0) / (rho_i * rho_i);  // m p / rho^2
+    const double e_rho = m * fluid.pressure(rho_i) / (rho_i * rho_i);  // m p / rho^2
     cells.for_each_near(P.x[i], P.z[i], [&](std::size_t j) {
       if (j == i || (region && !regions_meet(region[i], region[j]))) return;
       const double rx = P.x[j] - P.x[i], rz = P.z[j] - P.z[i], r2 = rx * rx + rz * rz;

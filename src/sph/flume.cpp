@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "sph/free_surface.hpp"
 #include "sph/gauge.hpp"
+#include "sph/fluid.hpp"
 
 namespace hywave::sph {
 
@@ -103,7 +104,7 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     // no water inside a structure, nor nearer to it than half a spacing
     if (structures_ && structures_->inside(q[0], q[1], 0.5 * dx * (1.0 - 1e-6))) continue;
     if (cfg_.start == Start::water_column && q[0] > cfg_.column_x_max) continue;
-    const double rho = cfg.rho0 * std::exp(g * (eta - q[1]) / (cfg.c0 * cfg.c0));
+    const double rho = Fluid{cfg.rho0, cfg.c0, g}.hydrostatic_density(eta - q[1]);
     P.add(q[0], q[1], 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
   ghosts_->create(P);
@@ -125,7 +126,8 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
       return true;
     });
   }
-  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = cfg.c0 * cfg.c0 * (P.rho[i] - cfg.rho0);
+  const Fluid fluid{cfg.rho0, cfg.c0, g};
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = fluid.pressure(P.rho[i]);
   const double margin = 2.0 * d + 1.0;
   cfg.x_min = cfg_.x_min - margin;
   cfg.x_max = cfg_.x_max + margin;

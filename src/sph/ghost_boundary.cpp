@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sph/node_fit.hpp"
+#include "sph/fluid.hpp"
 
 namespace hywave::sph {
 
@@ -403,7 +404,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
       P.w[i] = wn - 2.0 * vn * nz_[g];
     }
     P.p[i] = p;
-    P.rho[i] = s_.rho0 + p / (s_.c0 * s_.c0);
+    P.rho[i] = Fluid{s_.rho0, s_.c0, 0.0}.density(p);
     // the ghost's volume m/rho stays its lattice cell dx^2 at any pressure (see the header)
     P.m[i] = P.rho[i] * dx2;
   }

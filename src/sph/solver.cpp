@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "sph/fluid.hpp"
 
 namespace hywave::sph {
 
@@ -68,10 +69,10 @@ Solver::Solver(const SolverConfig& config, Particles particles)
 
 void Solver::apply_equation_of_state() {
   const std::size_t n = P_.size();
-  const double c2 = cfg_.c0 * cfg_.c0, rho0 = cfg_.rho0;
+  const Fluid fluid{cfg_.rho0, cfg_.c0, 0.0};
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (integrated(P_.kind[i])) P_.p[i] = c2 * (P_.rho[i] - rho0);  // (P5)
+    if (integrated(P_.kind[i])) P_.p[i] = fluid.pressure(P_.rho[i]);
 }
 
 void Solver::serialize(Archive& a) {
@@ -503,7 +504,7 @@ double Solver::step_dual(double t_stop) {
   double* __restrict w = P_.w.data();
   double* __restrict rho = P_.rho.data();
   double* __restrict p = P_.p.data();
-  const double c2 = cfg_.c0 * cfg_.c0, rho_ref = cfg_.rho0;
+  const Fluid fluid{cfg_.rho0, cfg_.c0, 0.0};
   D_.resize(n);
   // One parallel region for all the sub-steps: the threads share each loop (orphaned
   // `omp for`, whose barriers order the phases); the thread 0 keeps the timers.
@@ -521,7 +522,7 @@ double Solver::step_dual(double t_stop) {
         for (std::size_t i = 0; i < n; ++i) {
           if (!integrated(P_.kind[i])) continue;
           rho[i] += kick * drho[i];
-          p[i] = c2 * (rho[i] - rho_ref);  // (P5)
+          p[i] = fluid.pressure(rho[i]);
           x[i] += hdt * u[i];
           z[i] += hdt * w[i];
         }
@@ -555,7 +556,7 @@ double Solver::step_dual(double t_stop) {
     for (std::size_t i = 0; i < n; ++i)
       if (integrated(P_.kind[i])) {
         rho[i] += hdt * drho[i];  // rho^N, the last sub-step's closing half-kick
-        p[i] = c2 * (rho[i] - rho_ref);
+        p[i] = fluid.pressure(rho[i]);
       }
     if (lead) stats_.integration.stop();
   }
@@ -608,16 +609,17 @@ void Solver::check(double dt) const {
 std::size_t add_fluid_block(Particles& P, double x0, double x1, double z0, double z1, double dx,
                             double rho0, double c0, double g) {
   const std::size_t first = P.size();
+  const Fluid fluid{rho0, c0, g};
   const long nx = std::lround(std::floor((x1 - x0) / dx + 1e-9));
   const long nz = std::lround(std::floor((z1 - z0) / dx + 1e-9));
   P.reserve(first + static_cast<std::size_t>(std::max(0L, nx) * std::max(0L, nz)));
   for (long k = 0; k < nz; ++k) {
     const double z = z0 + (k + 0.5) * dx;
-    const double rho = rho0 * std::exp(g * (z1 - z) / (c0 * c0));  // exact hydrostatic
+    const double rho = fluid.hydrostatic_density(z1 - z);
     for (long i = 0; i < nx; ++i)
       P.add(x0 + (i + 0.5) * dx, z, 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
-  for (std::size_t i = first; i < P.size(); ++i) P.p[i] = c0 * c0 * (P.rho[i] - rho0);
+  for (std::size_t i = first; i < P.size(); ++i) P.p[i] = fluid.pressure(P.rho[i]);
   return first;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sph/node_fit.hpp"
+#include "sph/fluid.hpp"
 
 namespace hywave::sph {
 
@@ -233,7 +234,7 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
     index_size_ = P.size();
   }
   const double sup2 = K.support2(), gx = s_.gx, gz = s_.gz, dx2 = s_.dx * s_.dx, h = K.h();
-  const double c2 = s_.c0 * s_.c0;
+  const Fluid fluid{s_.rho0, s_.c0, 0.0};
   const std::size_t ng = index_.size();
 #pragma omp for schedule(static)
   for (std::size_t k = 0; k < ng; ++k) {
@@ -287,7 +288,7 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
       P.w[i] = wn - vn * mz;
     }
     P.p[i] = p;
-    P.rho[i] = s_.rho0 + p / c2;
+    P.rho[i] = fluid.density(p);
     P.m[i] = P.rho[i] * dx2;
   }
 }
