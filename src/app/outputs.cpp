@@ -96,6 +96,15 @@ void Simulation::Impl::write_grids(const std::string& dir, io::PvdCollection& pv
 // The CSV recorders of the case's outputs, each with its row
 CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& rs, const Extents* resume) {
   CsvRecorders out;
+  add_surface_recorders(out, dir, rs, resume);
+  if (flume) add_sph_recorders(out, dir, resume);
+  if (open && !open->empty()) add_open_recorders(out, dir, rs, resume);
+  return out;
+}
+
+// The gauges, the theory at them and the probes
+void Simulation::Impl::add_surface_recorders(CsvRecorders& out, const std::string& dir, RunState& rs,
+                                             const Extents* resume) {
   std::string names;
   for (const auto& g : c.gauges) names += "," + g.name;
   out.add(std::make_unique<CsvRecorder>(dir, "gauges.csv", "t" + names + "\n", [this](std::ostream& o, double t) {
@@ -137,6 +146,10 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       o << "\n";
     }, resume, comm.root()));
   }
+}
+
+// The SPH's energy, its budget, the structures' forces and the chambers
+void Simulation::Impl::add_sph_recorders(CsvRecorders& out, const std::string& dir, const Extents* resume) {
   // SPH: energy budget (kinetic, potential, compressible)
   if (flume)
     out.add(std::make_unique<CsvRecorder>(
@@ -181,38 +194,39 @@ CsvRecorders Simulation::Impl::csv_recorders(const std::string& dir, RunState& r
       o << "\n";
     }, resume, comm.root()));
   }
+}
+
+void Simulation::Impl::add_open_recorders(CsvRecorders& out, const std::string& dir, RunState& rs,
+                                          const Extents* resume) {
   // Open ends: each end's far-field inflow and the SPH's net mass in through it, and the
   // return current (docs/case-format.md, open_boundary.csv)
-  if (open && !open->empty()) {
-    std::string h = "t";
-    for (const auto& e : open->ends()) {
-      const std::string side = e->geometry().side > 0 ? "left" : "right";
-      h += "," + side + "_q_below," + side + "_q_above," + side + "_mass_in";
-    }
-    // the SPH's mass and momentum with the open boundaries' ledger: mass = M0_sph +
-    // mass_in - mass_out, residual its relative error (the paper's Fig. 25)
-    out.add(std::make_unique<CsvRecorder>(
-        dir, "sph_ledger.csv",
-        "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual\n",
-        [this, &rs](std::ostream& o, double t) {
-          const auto L = open->ledger();
-          const double m = flume->fluid_mass();
-          const auto M = flume->momentum();
-          o << stamp(t) << fmt::format(",{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", m, M[0],
-                           M[1], L.mass_in, L.mass_out, L.surface_mass_in, L.surface_mass_out,
-                           (m - (rs.M0_sph + L.mass_in - L.mass_out)) / rs.M0_sph);
-        }, resume, comm.root()));
-    out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
-      o << stamp(t);
-      const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);
-      const std::vector<double> net = open->net_inflow_per_end();
-      for (std::size_t k = 0; k < q.size(); ++k)
-        o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
-      const auto* rc = open->return_current();
-      o << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
-    }, resume, comm.root()));
+  std::string h = "t";
+  for (const auto& e : open->ends()) {
+    const std::string side = e->geometry().side > 0 ? "left" : "right";
+    h += "," + side + "_q_below," + side + "_q_above," + side + "_mass_in";
   }
-  return out;
+  // the SPH's mass and momentum with the open boundaries' ledger: mass = M0_sph +
+  // mass_in - mass_out, residual its relative error (the paper's Fig. 25)
+  out.add(std::make_unique<CsvRecorder>(
+      dir, "sph_ledger.csv",
+      "t,mass,momentum_x,momentum_z,mass_in,mass_out,surface_mass_in,surface_mass_out,residual\n",
+      [this, &rs](std::ostream& o, double t) {
+        const auto L = open->ledger();
+        const double m = flume->fluid_mass();
+        const auto M = flume->momentum();
+        o << stamp(t) << fmt::format(",{:.12e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.4e}\n", m, M[0],
+                         M[1], L.mass_in, L.mass_out, L.surface_mass_in, L.surface_mass_out,
+                         (m - (rs.M0_sph + L.mass_in - L.mass_out)) / rs.M0_sph);
+      }, resume, comm.root()));
+  out.add(std::make_unique<CsvRecorder>(dir, "open_boundary.csv", h + ",U_r\n", [this](std::ostream& o, double t) {
+    o << stamp(t);
+    const std::vector<coupling::EndInflow> q = open->far_inflow_per_end(t);
+    const std::vector<double> net = open->net_inflow_per_end();
+    for (std::size_t k = 0; k < q.size(); ++k)
+      o << fmt::format(",{:.8e},{:.8e},{:.8e}", q[k].below, q[k].above, net[k]);
+    const auto* rc = open->return_current();
+    o << fmt::format(",{:.8e}\n", rc ? rc->velocity() : 0.0);
+  }, resume, comm.root()));
 }
 
 // summary.json "mpi": the strips' cuts now and, per rank, its particles, halo and messages

@@ -170,6 +170,36 @@ static bool due(double t, double& next, double every, double eps) {
   return true;
 }
 
+// The run's end: a checkpoint to go on from when it completed or was stopped (a raised
+// time.end, or the rest; an unstable state is not one, and the last good checkpoint stays),
+// then summary.json; a failure is rethrown after both
+void Simulation::Impl::finish(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& fields, RunEnd& end,
+                              double wall) {
+  rs.end_off_grid = end.status == "completed" && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > rs.eps &&
+                    !(c.fields_every > 0 && std::abs(rs.t - (rs.next_field - c.fields_every)) <= rs.eps);
+  if ((end.status == "completed" || end.status == "stopped") && !try_checkpoint(dir, rs, csv, fields, wall)) {
+    end.fail("output_error",
+             fmt::format("the final checkpoint, {}, could not be written (log.txt gives the reason)",
+                         checkpoint_path(dir, comm.rank())),
+             std::make_exception_ptr(OutputError(checkpoint_path(dir, comm.rank()), "see log.txt")));
+  }
+  if (end.status != "output_error" && comm.root() && !log.good()) {
+    end.fail("output_error", "log.txt could not be written",
+             std::make_exception_ptr(OutputError(dir + "/log.txt", os_reason(errno))));
+  }
+  try {
+    write_summary(dir, rs, end.status, end.failure, end.stopped_by, wall);
+  } catch (const OutputError& e) {
+    std::cerr << "hywave: " << e.what() << "\n";
+    if (!end.failure_ptr) throw;  // a run that did not fail otherwise fails here (exit 4)
+  }
+  if (!end.failure.empty()) {
+    log << end.failure << "\n";
+    log.flush();
+    std::rethrow_exception(end.failure_ptr);
+  }
+}
+
 int Simulation::run(const RunOptions& opt) {
   Impl& m = *impl_;
   const io::Case& c = m.c;
@@ -193,9 +223,7 @@ int Simulation::run(const RunOptions& opt) {
     csv.sample(t);
   };
   const double wall0 = wall_now();
-  std::string status = "completed", failure;
-  std::exception_ptr failure_ptr;
-  int stopped_by = 0;
+  RunEnd end;
   const auto stop_requested = [&m] {
     return m.comm.size() > 1 ? static_cast<int>(m.comm.max(double(stop_signal()))) : stop_signal();
   };
@@ -230,8 +258,8 @@ int Simulation::run(const RunOptions& opt) {
         last_checkpoint = wall_now();
       }
       // every rank stops at the same step (mpirun passes the signal on to each)
-      if ((stopped_by = stop_requested()) != 0) {
-        status = "stopped";
+      if ((end.stopped_by = stop_requested()) != 0) {
+        end.status = "stopped";
         break;
       }
       if (now - last_progress > c.progress_every) {
@@ -245,47 +273,17 @@ int Simulation::run(const RunOptions& opt) {
         last_progress = now;
       }
     }
-    if (status == "completed") m.last_fields(dir, fields, rs, false, rs.t);
+    if (end.status == "completed") m.last_fields(dir, fields, rs, false, rs.t);
     csv.flush();
   } catch (const UnstableError& e) {
-    status = "unstable";
-    failure = e.what();
-    failure_ptr = std::current_exception();
+    end.fail("unstable", e.what(), std::current_exception());
     m.last_fields(dir, fields, rs, true, e.time());
   } catch (const OutputError& e) {  // the outputs after the last checkpoint are not whole
-    status = "output_error";
-    failure = e.what();
-    failure_ptr = std::current_exception();
+    end.fail("output_error", e.what(), std::current_exception());
   }
   if (opt.progress && m.comm.root()) std::cerr << "\n";
-  // completed or stopped: a checkpoint to go on from (a raised time.end, or the rest);
-  // an unstable state is not one, and the last good checkpoint stays
-  const double wall = rs.wall + (wall_now() - wall0);
-  rs.end_off_grid = status == "completed" && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > eps &&
-                    !(c.fields_every > 0 && std::abs(rs.t - (rs.next_field - c.fields_every)) <= eps);
-  if ((status == "completed" || status == "stopped") && !m.try_checkpoint(dir, rs, csv, fields, wall)) {
-    status = "output_error";
-    failure = fmt::format("the final checkpoint, {}, could not be written (log.txt gives the reason)",
-                          checkpoint_path(dir, m.comm.rank()));
-    failure_ptr = std::make_exception_ptr(OutputError(checkpoint_path(dir, m.comm.rank()), "see log.txt"));
-  }
-  if (status != "output_error" && m.comm.root() && !m.log.good()) {
-    status = "output_error";
-    failure = "log.txt could not be written";
-    failure_ptr = std::make_exception_ptr(OutputError(dir + "/log.txt", os_reason(errno)));
-  }
-  try {
-    m.write_summary(dir, rs, status, failure, stopped_by, wall);
-  } catch (const OutputError& e) {
-    std::cerr << "hywave: " << e.what() << "\n";
-    if (!failure_ptr) throw;  // a run that did not fail otherwise fails here (exit 4)
-  }
-  if (!failure.empty()) {
-    m.log << failure << "\n";
-    m.log.flush();
-    std::rethrow_exception(failure_ptr);
-  }
-  return stopped_by;
+  m.finish(dir, rs, csv, fields, end, rs.wall + (wall_now() - wall0));
+  return end.stopped_by;
 }
 
 }  // namespace hywave

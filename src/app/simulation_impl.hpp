@@ -2,6 +2,7 @@
 // The run of a case inside app/: the models with the run's own state (RunState), its output
 // writers and its checkpoints, shared by simulation.cpp (set-up and the time loop),
 // outputs.cpp (the CSVs, fields, summary.json) and run_state.cpp (checkpoints and resume).
+#include <exception>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -57,6 +58,17 @@ struct RunState {
 struct RunState;
 
 // A stop signal while the SPH settles (before t = 0): the run ends with no checkpoint
+// How a run ended: its status, the failure (with its exception, rethrown once the summary is
+// written) and the signal that stopped it
+struct RunEnd {
+  std::string status = "completed", failure;
+  std::exception_ptr failure_ptr;
+  int stopped_by = 0;
+  void fail(const std::string& why, const std::string& what, std::exception_ptr e) {
+    status = why, failure = what, failure_ptr = std::move(e);
+  }
+};
+
 struct SettlingStopped {
   int signal;
 };
@@ -71,6 +83,9 @@ struct Simulation::Impl : Models {
   std::ofstream log;
 
   CsvRecorders csv_recorders(const std::string& dir, RunState& rs, const Extents* resume);
+  void add_surface_recorders(CsvRecorders& out, const std::string& dir, RunState& rs, const Extents* resume);
+  void add_sph_recorders(CsvRecorders& out, const std::string& dir, const Extents* resume);
+  void add_open_recorders(CsvRecorders& out, const std::string& dir, RunState& rs, const Extents* resume);
   void settle(RunState& rs, bool progress, const StopQuery& stop);
   double fnpf_mass() const;
   double sph_mass() const;
@@ -89,6 +104,7 @@ struct Simulation::Impl : Models {
   bool begin(const std::string& dir, RunState& rs, bool resume, double t_end);
   bool try_checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
   void last_fields(const std::string& dir, Fields& f, RunState& rs, bool failed, double t_failed);
+  void finish(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, RunEnd& end, double wall);
   // the last checkpoint written (or resumed from) by this run: its time and step; step < 0: none
   double checkpoint_t = 0.0;
   std::int64_t checkpoint_step = -1;
