@@ -100,24 +100,26 @@ static void stop_if_signalled(const hywave::MpiEnvironment& mpi, const char* pha
   std::exit(128 + sig);
 }
 
-int main(int argc, char** argv) {
-  use_passive_wait_policy(argv);
-  hywave::MpiEnvironment mpi(argc, argv);  // MPI only under a launcher (core/mpi_environment.hpp)
-  hywave::install_stop_handlers();  // before the case is read and the models are built
-  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit: writes fail (EFBIG, exit 4), not the process
-  CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
-  app.require_subcommand(1);
+// The command line: its options, as CLI11 fills them
+struct Command {
   std::string case_path, out_dir;
   std::vector<std::string> sets;
   int threads = 0;
   bool quiet = false, resume = false, force = false;
   hywave::RunLimits limits;
   double max_memory_gb = 0.0;
-  auto* run = app.add_subcommand("run", "run a case");
-  run->add_option("CASE", case_path, "case file (YAML)")->required();
-  run->add_option("--out", out_dir, "output directory (default out/<case name>)");
-  run->add_option("--set", sets, "override a case key, e.g. --set fnpf.domains.0.nx=900");
-  run->add_option("--threads", threads, "OpenMP threads (default: all)")
+  CLI::App* run = nullptr;
+  CLI::App* check = nullptr;
+};
+
+static void add_options(CLI::App& app, Command& cmd) {
+  app.require_subcommand(1);
+  cmd.run = app.add_subcommand("run", "run a case");
+  CLI::App* run = cmd.run;
+  run->add_option("CASE", cmd.case_path, "case file (YAML)")->required();
+  run->add_option("--out", cmd.out_dir, "output directory (default out/<case name>)");
+  run->add_option("--set", cmd.sets, "override a case key, e.g. --set fnpf.domains.0.nx=900");
+  run->add_option("--threads", cmd.threads, "OpenMP threads (default: all)")
       ->check(CLI::Validator(
           [](std::string& v) -> std::string {
             int n = 0;
@@ -129,81 +131,97 @@ int main(int argc, char** argv) {
                                     std::max(1u, std::thread::hardware_concurrency()), kMaxThreads);
           },
           "0..N", "thread count"));
-  run->add_flag("--quiet", quiet, "no progress line");
-  run->add_flag("--resume", resume,
+  run->add_flag("--quiet", cmd.quiet, "no progress line");
+  run->add_flag("--resume", cmd.resume,
                 "go on from the checkpoint in --out DIR (the same case; time.end may be raised)");
-  auto* check = app.add_subcommand("check", "validate a case and print derived quantities");
-  check->add_option("CASE", case_path, "case file (YAML)")->required();
-  check->add_option("--set", sets, "override a case key");
-  for (CLI::App* sub : {run, check}) {
-    sub->add_flag("--force", force,
+  cmd.check = app.add_subcommand("check", "validate a case and print derived quantities");
+  cmd.check->add_option("CASE", cmd.case_path, "case file (YAML)")->required();
+  cmd.check->add_option("--set", cmd.sets, "override a case key");
+  for (CLI::App* sub : {run, cmd.check}) {
+    sub->add_flag("--force", cmd.force,
                   "run (or pass) a case beyond the limits below; run: replace an earlier run's outputs in --out");
-    sub->add_option("--max-particles", limits.particles, "refuse more SPH particles (default 2e7)");
-    sub->add_option("--max-nodes", limits.nodes, "refuse more FNPF nodes (default 2e7)");
-    sub->add_option("--max-steps", limits.steps, "refuse more time steps (default 1e8)");
-    sub->add_option("--max-memory", max_memory_gb, "refuse more memory, GB (default 80 % of this machine's)");
+    sub->add_option("--max-particles", cmd.limits.particles, "refuse more SPH particles (default 2e7)");
+    sub->add_option("--max-nodes", cmd.limits.nodes, "refuse more FNPF nodes (default 2e7)");
+    sub->add_option("--max-steps", cmd.limits.steps, "refuse more time steps (default 1e8)");
+    sub->add_option("--max-memory", cmd.max_memory_gb, "refuse more memory, GB (default 80 % of this machine's)");
   }
+}
+
+// `hywave run`: the folder locked, the models built, the run, and what to do next when it
+// stopped or could not write (exit 128 + the signal, or 4)
+static int run_case(const hywave::MpiEnvironment& mpi, const Command& cmd, hywave::io::Case c) {
+  namespace fs = std::filesystem;
+  const std::string out = cmd.out_dir.empty() ? "out/" + c.name : cmd.out_dir;
+  if (!cmd.force) hywave::check_limits(hywave::derive(c), cmd.limits);
+  const hywave::Communicator world = hywave::Communicator::world();
+  hywave::RunFolder folder(out, world, cmd.resume, cmd.force);  // locked until the process ends
+  warn_of_binding(mpi, cmd.threads);
+  hywave::Simulation sim(std::move(c));
+  stop_if_signalled(mpi, "while the models were built");
+  hywave::RunOptions opt;
+  opt.out_dir = cmd.out_dir;
+  opt.threads = cmd.threads;
+  opt.progress = !cmd.quiet;
+  opt.resume = cmd.resume;
+  // the command that goes on with this run (the same case, or it is refused)
+  std::string again = (mpi.size() > 1 ? fmt::format("mpirun -np {} ", mpi.size()) : std::string()) +
+                      "hywave run " + cmd.case_path + " --out " + out;
+  for (const auto& s : cmd.sets) again += " --set '" + s + "'";
+  if (cmd.threads > 0) again += fmt::format(" --threads {}", cmd.threads);
+  const std::string state = out + "/checkpoint/state.bin";
+  const bool checkpointed = fs::exists(state);
+  try {
+    const int signal = sim.run(opt);
+    if (signal != 0 && mpi.rank() == 0) {
+      if (fs::exists(state))
+        std::cerr << fmt::format("hywave: stopped by signal {}; go on with: {} --resume\n", signal, again);
+      else
+        std::cerr << fmt::format("hywave: stopped by signal {} before the run's first step; there is no "
+                                 "checkpoint to go on from: run it again with {} --force\n",
+                                 signal, again);
+    }
+    return signal != 0 ? 128 + signal : 0;
+  } catch (const hywave::OutputError& e) {
+    if (mpi.rank() != 0) return 4;
+    std::cerr << "hywave: " << e.what() << "\n";
+    if (fs::exists(state))
+      std::cerr << fmt::format("hywave: the last good checkpoint is {}{}; once the output can be written, go "
+                               "on with: {} --resume\n",
+                               state, checkpointed && cmd.resume ? " (the one resumed from, or later)" : "", again);
+    else
+      std::cerr << fmt::format("hywave: no checkpoint was written; once the output can be written, run "
+                               "again with: {} --force\n", again);
+    return 4;
+  }
+}
+
+int main(int argc, char** argv) {
+  use_passive_wait_policy(argv);
+  hywave::MpiEnvironment mpi(argc, argv);  // MPI only under a launcher (core/mpi_environment.hpp)
+  hywave::install_stop_handlers();  // before the case is read and the models are built
+  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit: writes fail (EFBIG, exit 4), not the process
+  CLI::App app{"hywave: a coupled SPH / fully nonlinear potential-flow numerical wave tank"};
+  Command cmd;
+  add_options(app, cmd);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
+  const std::string& case_path = cmd.case_path;
   try {
-    hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(sets));
+    hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(cmd.sets));
     stop_if_signalled(mpi, "while the case was read");
     check_ranks(mpi, c);
-    limits.memory_bytes = max_memory_gb * 1e9;
-    if (check->parsed()) {
-      const hywave::Derived d = hywave::derive(c);
-      if (!force) hywave::check_limits(d, limits);
-      if (mpi.rank() != 0) return 0;  // one report per launch
-      std::cout << fmt::format("{}: valid case '{}'\n", case_path, c.name);
-      for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
-      return 0;
-    }
-    const std::string out = out_dir.empty() ? "out/" + c.name : out_dir;
-    if (!force) hywave::check_limits(hywave::derive(c), limits);
-    const hywave::Communicator world = hywave::Communicator::world();
-    hywave::RunFolder folder(out, world, resume, force);  // locked until the process ends
-    warn_of_binding(mpi, threads);
-    hywave::Simulation sim(std::move(c));
-    stop_if_signalled(mpi, "while the models were built");
-    hywave::RunOptions opt;
-    opt.out_dir = out_dir;
-    opt.threads = threads;
-    opt.progress = !quiet;
-    opt.resume = resume;
-    // the command that goes on with this run (the same case, or it is refused)
-    std::string again = (mpi.size() > 1 ? fmt::format("mpirun -np {} ", mpi.size()) : std::string()) +
-                        "hywave run " + case_path + " --out " + out;
-    for (const auto& s : sets) again += " --set '" + s + "'";
-    if (threads > 0) again += fmt::format(" --threads {}", threads);
-    const bool checkpointed = std::filesystem::exists(out + "/checkpoint/state.bin");
-    try {
-      const int signal = sim.run(opt);
-      if (signal != 0 && mpi.rank() == 0) {
-        if (std::filesystem::exists(out + "/checkpoint/state.bin"))
-          std::cerr << fmt::format("hywave: stopped by signal {}; go on with: {} --resume\n", signal, again);
-        else
-          std::cerr << fmt::format("hywave: stopped by signal {} before the run's first step; there is no "
-                                   "checkpoint to go on from: run it again with {} --force\n",
-                                   signal, again);
-      }
-      return signal != 0 ? 128 + signal : 0;
-    } catch (const hywave::OutputError& e) {
-      if (mpi.rank() != 0) return 4;
-      std::cerr << "hywave: " << e.what() << "\n";
-      const bool have = std::filesystem::exists(out + "/checkpoint/state.bin");
-      if (have)
-        std::cerr << fmt::format("hywave: the last good checkpoint is {}/checkpoint/state.bin{}; once the "
-                                 "output can be written, go on with: {} --resume\n",
-                                 out, checkpointed && resume ? " (the one resumed from, or later)" : "", again);
-      else
-        std::cerr << fmt::format("hywave: no checkpoint was written; once the output can be written, run "
-                                 "again with: {} --force\n", again);
-      return 4;
-    }
+    cmd.limits.memory_bytes = cmd.max_memory_gb * 1e9;
+    if (!cmd.check->parsed()) return run_case(mpi, cmd, std::move(c));
+    const hywave::Derived d = hywave::derive(c);
+    if (!cmd.force) hywave::check_limits(d, cmd.limits);
+    if (mpi.rank() != 0) return 0;  // one report per launch
+    std::cout << fmt::format("{}: valid case '{}'\n", case_path, c.name);
+    for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
+    return 0;
   } catch (const hywave::InputError& e) {
     if (mpi.rank() != 0) return 2;  // one report per launch
     for (const auto& d : e.diagnostics()) {
