@@ -150,6 +150,69 @@ static long structure_ghosts(const io::Case& c, double support) {
   return ghosts;
 }
 
+// derive()'s SPH part: the sound speed, h, the steps and sub-steps (outputs more often than
+// the SPH's step force their own), the still water's particles, the structures' ghosts, the
+// return current it expects; `dt` is lowered to the SPH's step unless the case fixes it
+static void derive_sph(Derived& d, const io::Case& c, const waves::WaveTheory* theory, double c_wave, double& dt) {
+  const auto& sp = c.sph;
+  d.settle_time = sp.settle_time;
+  const double H = theory ? theory->height() : 0.0;
+  const double hs = c.max_depth(sp.x_min, sp.x_max);
+  d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
+  d.h = sp.h_over_dx * sp.dx;
+  if (sp.scheme == "dual") {  // sph/solver.hpp: at rest, where |u| <= U_ref
+    const double u_ref = sp.reference_speed ? *sp.reference_speed : 0.1 * d.c0;
+    d.sph_dt_advection = sp.cfl_advection * d.h / u_ref;
+    const double n = std::ceil(d.sph_dt_advection / (sp.cfl_acoustic * d.h / d.c0) - 1e-9);
+    d.sph_dt = d.sph_dt_advection / n;
+  } else {
+    d.sph_dt = c.cfl * d.h / d.c0;
+  }
+  if (H > 0) d.height_over_dx = H / sp.dx;
+  // one open end (the other a wall or a sponge): all the transport is returned there
+  if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != waves::WaveType::jonswap &&
+      c.coupling.regions.size() == 1) {
+    const double depth = -c.bed(c.coupling.regions.front()[0]);
+    d.return_current = c.gravity * H * H / (8.0 * c_wave * depth);
+    d.return_window = c.coupling.return_current_window;
+  }
+  double area = 0.0;  // still-water area of the SPH domain
+  for (int k = 0; k < 400; ++k) {
+    const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;
+    if (c.initial == "water_column" && x > c.column_x_max) continue;  // dry part
+    area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
+  }
+  for (const auto& st : c.structures) {  // less the structures' parts below the still level
+    const auto& q = st.polygon;
+    const double z0 = std::min_element(q.begin(), q.end(), [](auto& a, auto& b) { return a[1] < b[1]; })->at(1);
+    // the polygon clipped to z <= 0 (Sutherland-Hodgman against one line), then its area
+    std::vector<std::array<double, 2>> clip;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      const auto& a = q[k];
+      const auto& b = q[(k + 1) % q.size()];
+      if (a[1] <= 0.0) clip.push_back(a);
+      if ((a[1] < 0.0) != (b[1] < 0.0) && a[1] != b[1])
+        clip.push_back({a[0] + (b[0] - a[0]) * (0.0 - a[1]) / (b[1] - a[1]), 0.0});
+    }
+    double a2 = 0.0;
+    for (std::size_t k = 0; k < clip.size(); ++k)
+      a2 += clip[k][0] * clip[(k + 1) % clip.size()][1] - clip[(k + 1) % clip.size()][0] * clip[k][1];
+    if (z0 < 0.0) area -= std::max(0.0, 0.5 * a2);
+  }
+  d.particles = static_cast<long>(std::max(0.0, area) / (sp.dx * sp.dx));
+  d.structure_ghosts = structure_ghosts(c, (sp.kernel == "wendland_c2" ? 2.0 : 3.0) * d.h);
+  if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
+  d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
+  // the SPH's steps land on each output time (gauges, fields): outputs more often than
+  // its own step force steps of their own
+  const double every = c.fields_every > 0 ? std::min(c.gauges_every, c.fields_every) : c.gauges_every;
+  const double own = c.dt ? *c.dt : (d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
+  if (every < own) {
+    d.forced_steps = static_cast<long>(std::min(1e12, std::ceil(c.t_end / every - 1e-6)));
+    d.sph_substeps = std::max(d.sph_substeps, d.forced_steps);
+  }
+}
+
 Derived derive(const io::Case& c) {
   Derived d;
   std::unique_ptr<waves::WaveTheory> theory;
@@ -173,65 +236,7 @@ Derived derive(const io::Case& c) {
       d.fnpf_nodes += static_cast<long>(dom.nx) * dom.nz;
     }
   }
-  if (c.sph.present) {
-    const auto& sp = c.sph;
-    d.settle_time = sp.settle_time;
-    const double H = theory ? theory->height() : 0.0;
-    const double hs = c.max_depth(sp.x_min, sp.x_max);
-    d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
-    d.h = sp.h_over_dx * sp.dx;
-    if (sp.scheme == "dual") {  // sph/solver.hpp: at rest, where |u| <= U_ref
-      const double u_ref = sp.reference_speed ? *sp.reference_speed : 0.1 * d.c0;
-      d.sph_dt_advection = sp.cfl_advection * d.h / u_ref;
-      const double n = std::ceil(d.sph_dt_advection / (sp.cfl_acoustic * d.h / d.c0) - 1e-9);
-      d.sph_dt = d.sph_dt_advection / n;
-    } else {
-      d.sph_dt = c.cfl * d.h / d.c0;
-    }
-    if (H > 0) d.height_over_dx = H / sp.dx;
-    // one open end (the other a wall or a sponge): all the transport is returned there
-    if (c.coupling.present && c.coupling.return_current && theory && c.waves->type != waves::WaveType::jonswap &&
-        c.coupling.regions.size() == 1) {
-      const double depth = -c.bed(c.coupling.regions.front()[0]);
-      d.return_current = c.gravity * H * H / (8.0 * c_wave * depth);
-      d.return_window = c.coupling.return_current_window;
-    }
-    double area = 0.0;  // still-water area of the SPH domain
-    for (int k = 0; k < 400; ++k) {
-      const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;
-      if (c.initial == "water_column" && x > c.column_x_max) continue;  // dry part
-      area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
-    }
-    for (const auto& st : c.structures) {  // less the structures' parts below the still level
-      const auto& q = st.polygon;
-      const double z0 = std::min_element(q.begin(), q.end(), [](auto& a, auto& b) { return a[1] < b[1]; })->at(1);
-      // the polygon clipped to z <= 0 (Sutherland-Hodgman against one line), then its area
-      std::vector<std::array<double, 2>> clip;
-      for (std::size_t k = 0; k < q.size(); ++k) {
-        const auto& a = q[k];
-        const auto& b = q[(k + 1) % q.size()];
-        if (a[1] <= 0.0) clip.push_back(a);
-        if ((a[1] < 0.0) != (b[1] < 0.0) && a[1] != b[1])
-          clip.push_back({a[0] + (b[0] - a[0]) * (0.0 - a[1]) / (b[1] - a[1]), 0.0});
-      }
-      double a2 = 0.0;
-      for (std::size_t k = 0; k < clip.size(); ++k)
-        a2 += clip[k][0] * clip[(k + 1) % clip.size()][1] - clip[(k + 1) % clip.size()][0] * clip[k][1];
-      if (z0 < 0.0) area -= std::max(0.0, 0.5 * a2);
-    }
-    d.particles = static_cast<long>(std::max(0.0, area) / (sp.dx * sp.dx));
-    d.structure_ghosts = structure_ghosts(c, (sp.kernel == "wendland_c2" ? 2.0 : 3.0) * d.h);
-    if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
-    d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
-    // the SPH's steps land on each output time (gauges, fields): outputs more often than
-    // its own step force steps of their own
-    const double every = c.fields_every > 0 ? std::min(c.gauges_every, c.fields_every) : c.gauges_every;
-    const double own = c.dt ? *c.dt : (d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
-    if (every < own) {
-      d.forced_steps = static_cast<long>(std::min(1e12, std::ceil(c.t_end / every - 1e-6)));
-      d.sph_substeps = std::max(d.sph_substeps, d.forced_steps);
-    }
-  }
+  if (c.sph.present) derive_sph(d, c, theory.get(), c_wave, dt);
   if (dt >= 1e30) dt = 0.01;
   const double steps = std::max(std::ceil(c.t_end / dt - 1e-6), static_cast<double>(d.forced_steps));
   if (!(steps <= 1e10))

@@ -270,6 +270,25 @@ static void write_balance_history(const std::string& dir, const sph::StripDecomp
   write_file_atomic(dir + "/decomposition.csv", f.str());
 }
 
+// summary.json "mass" (and "mass_by_model" when coupled): the ledger from the start
+// (collective: the ranks' sums)
+void Simulation::Impl::mass_report(nlohmann::json& js, const RunState& rs) const {
+  // net_inflow: what the FNPF relaxation zones or the SPH open boundaries added (SPH
+  // flumes with walls are closed)
+  double inflow_fnpf = 0.0;
+  for (const auto& tank : tanks) inflow_fnpf += c.rho0 * tank->relaxation_inflow();
+  const double in_sph = open ? open->net_inflow() : 0.0, inflow = inflow_fnpf + in_sph;
+  const double M1_sph = sph_mass(), M1_fnpf = fnpf_mass(), M1 = M1_sph + M1_fnpf;
+  js["mass"] = {{"initial", rs.M0}, {"final", M1}, {"net_inflow", inflow},
+                {"relative_error", (M1 - rs.M0 - inflow) / rs.M0}};
+  if (two_way)
+    js["mass_by_model"] = {
+        {"sph", {{"initial", rs.M0_sph}, {"final", M1_sph}, {"net_inflow", in_sph},
+                 {"relative_error", (M1_sph - rs.M0_sph - in_sph) / rs.M0_sph}}},
+        {"fnpf", {{"initial", rs.M0_fnpf}, {"final", M1_fnpf}, {"net_inflow", inflow_fnpf},
+                  {"relative_error", (M1_fnpf - rs.M0_fnpf - inflow_fnpf) / rs.M0_fnpf}}}};
+}
+
 void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs, const std::string& status,
                                      const std::string& failure, int stopped_by, double wall) {
   const double t = rs.t;
@@ -316,20 +335,7 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
                            {"kinetic_peak", rs.settle_kinetic_peak},
                            {"kinetic_end", rs.settle_kinetic_end},
                            {"wall_seconds", rs.settle_wall}};
-  // net_inflow: what the FNPF relaxation zones or the SPH open boundaries added (SPH
-  // flumes with walls are closed)
-  double inflow_fnpf = 0.0;
-  for (const auto& tank : tanks) inflow_fnpf += c.rho0 * tank->relaxation_inflow();
-  const double in_sph = open ? open->net_inflow() : 0.0, inflow = inflow_fnpf + in_sph;
-  const double M1_sph = sph_mass(), M1_fnpf = fnpf_mass(), M1 = M1_sph + M1_fnpf;
-  js["mass"] = {{"initial", rs.M0}, {"final", M1}, {"net_inflow", inflow},
-                {"relative_error", (M1 - rs.M0 - inflow) / rs.M0}};
-  if (two_way)
-    js["mass_by_model"] = {
-        {"sph", {{"initial", rs.M0_sph}, {"final", M1_sph}, {"net_inflow", in_sph},
-                 {"relative_error", (M1_sph - rs.M0_sph - in_sph) / rs.M0_sph}}},
-        {"fnpf", {{"initial", rs.M0_fnpf}, {"final", M1_fnpf}, {"net_inflow", inflow_fnpf},
-                  {"relative_error", (M1_fnpf - rs.M0_fnpf - inflow_fnpf) / rs.M0_fnpf}}}};
+  mass_report(js, rs);
   nlohmann::json gj = nlohmann::json::array();
   for (const auto& g : c.gauges) gj.push_back({{"name", g.name}, {"x", g.x}});
   js["gauges"] = gj;

@@ -200,6 +200,15 @@ void Simulation::Impl::finish(const std::string& dir, RunState& rs, CsvRecorders
   }
 }
 
+// the progress line: simulated time, steps per second, the time left, the models' shares
+void Simulation::Impl::progress_line(const RunState& rs, double t_end, double t0, std::int64_t step0,
+                                     double el) const {
+  const double t = rs.t;
+  std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ", t, t_end,
+                           (rs.step - step0) / el, (t_end - t) / ((t - t0) / el), split(rs.wall + el))
+            << std::flush;
+}
+
 int Simulation::run(const RunOptions& opt) {
   Impl& m = *impl_;
   const io::Case& c = m.c;
@@ -264,12 +273,7 @@ int Simulation::run(const RunOptions& opt) {
       }
       if (now - last_progress > c.progress_every) {
         csv.flush();  // current files for long runs
-        const double el = now - wall0;
-        if (opt.progress && m.comm.root())
-          std::cerr << fmt::format("\r[hywave] t = {:8.3f} / {:.3f} s  {:7.1f} steps/s  ETA {:6.0f} s{} ",
-                                   t, t_end, (rs.step - step0) / el, (t_end - t) / ((t - t0) / el),
-                                   m.split(rs.wall + el))
-                    << std::flush;
+        if (opt.progress && m.comm.root()) m.progress_line(rs, t_end, t0, step0, now - wall0);
         last_progress = now;
       }
     }

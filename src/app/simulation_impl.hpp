@@ -4,6 +4,7 @@
 // outputs.cpp (the CSVs, fields, summary.json) and run_state.cpp (checkpoints and resume).
 #include <exception>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <functional>
 #include <memory>
 #include <string>
@@ -93,6 +94,8 @@ struct Simulation::Impl : Models {
   void write_summary(const std::string& dir, const RunState& rs, const std::string& status,
                      const std::string& failure, int stopped_by, double wall);
   void write_running(const std::string& dir);
+  void mass_report(nlohmann::json& js, const RunState& rs) const;
+  void progress_line(const RunState& rs, double t_end, double t0, std::int64_t step0, double elapsed) const;
   struct Fields;
   void write_fields(const std::string& dir, Fields& f, RunState& rs, double t);
   void checkpoint(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& f, double wall);
