@@ -177,11 +177,17 @@ TEST(CaseFuzz, RandomStructuresChambersAndSetOverridesAreAcceptedOrRefused) {
       "structures",                "chambers"};
   static const std::vector<std::string> values = {
       "0", "-1", "1e300", ".nan", "abc", "[]", "{}", "~", "[1, 2]", "[[0, 0], [1, 0], [1, 1]]", "1.01", ".", "linear"};
-  std::mt19937_64 rng(20261225ull);
+  // HYWAVE_FUZZ_SEED and HYWAVE_FUZZ_SECONDS (default 20261225, 3 s) as for the test above
+  const char* seed_env = std::getenv("HYWAVE_FUZZ_SEED");
+  const char* seconds_env = std::getenv("HYWAVE_FUZZ_SECONDS");
+  const double seconds = seconds_env ? std::atof(seconds_env) : 3.0;
+  const long max_inputs = seconds_env ? 1L << 40 : 20000;
+  std::mt19937_64 rng(seed_env ? std::strtoull(seed_env, nullptr, 10) : 20261225ull);
   auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
   const auto t0 = std::chrono::steady_clock::now();
   long tried = 0, refused = 0;
-  while (tried < 20000 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 3.0) {
+  while (tried < max_inputs &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds) {
     const Base& b = bases[pick(bases.size())];
     std::ifstream f(std::string(HYWAVE_SOURCE_DIR) + "/" + b.file);
     std::stringstream ss;

@@ -244,6 +244,7 @@ inline constexpr std::size_t kMaxCaseFileBytes = std::size_t{4} << 20;
 inline constexpr std::size_t kMaxCaseNameLength = 128;  // it names out/<name>
 inline constexpr std::size_t kMaxPolygonPoints = 200;  // a structure's points (each face costs every step)
 inline constexpr double kMinChamberCells = 4;  // a chamber's least width, in dx
+inline constexpr double kMaxStructureHeight = 100.0;  // [m] a structure's points from the still water
 
 // Reads and validates a case file. Throws InputError listing every problem found
 // (file, line, column, key, what was expected, "did you mean").

@@ -578,15 +578,28 @@ class Checker {
   }
 
   // A structure that does not reach into the SPH domain at all is named as such (the
-  // clearance check below speaks of the parts near its ends)
+  // clearance check below speaks of the parts near its ends); one with a point outside it
+  // is refused too (the checks below walk its edges in steps of dx/4)
   bool within_sph(const std::string& p, const Structure& st) {
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& q : st.polygon) lo = std::min(lo, q[0]), hi = std::max(hi, q[0]);
-    if (hi > sph_.lo && lo < sph_.hi) return true;
-    rd_.error(p + ".polygon", fmt::format("structure '{}' spans x = [{}, {}], outside the SPH domain {}: "
-                                          "structures stand in the SPH's water",
-                                          st.name, lo, hi, show(sph_)));
-    return false;
+    if (!(hi > sph_.lo && lo < sph_.hi)) {
+      rd_.error(p + ".polygon", fmt::format("structure '{}' spans x = [{}, {}], outside the SPH domain {}: "
+                                            "structures stand in the SPH's water",
+                                            st.name, lo, hi, show(sph_)));
+      return false;
+    }
+    // every point within the domain, and within kMaxStructureHeight of the still water
+    for (std::size_t k = 0; k < st.polygon.size(); ++k) {
+      const auto& q = st.polygon[k];
+      if (q[0] >= sph_.lo && q[0] <= sph_.hi && std::abs(q[1]) <= kMaxStructureHeight) continue;
+      rd_.error(p + ".polygon", fmt::format("structure '{}': point {} ({}, {}) lies outside the SPH domain {} "
+                                            "or more than {} m from the still water: a structure stands in "
+                                            "the SPH's water",
+                                            st.name, k, q[0], q[1], show(sph_), kMaxStructureHeight));
+      return false;
+    }
+    return true;
   }
 
   // Two structures neither overlap, touch nor hold one another, and stand a kernel support
