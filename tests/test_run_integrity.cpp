@@ -37,10 +37,12 @@ std::string status_of(const std::string& dir) {
   return at == std::string::npos ? "" : s.substr(at + 11, s.find('"', at + 11) - at - 11);
 }
 
-// the uninterrupted run, once for all tests here
+// the uninterrupted run, once per test process (ctest runs the tests at once, each in its
+// own process: each its own folder)
 const std::string& reference() {
   static const std::string dir = [] {
-    const std::string d = "/tmp/hywave_integrity_ref";
+    const std::string d = std::string("/tmp/hywave_integrity_ref_") +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(d);
     const Result r = run("run " + kCase + " --out " + d + kArgs);
     EXPECT_EQ(r.code, 0) << r.output;

@@ -51,6 +51,11 @@ static void check_strips(const sph::StripDecomposition& d, const io::Case& c) {
 Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   impl_->c = std::move(c);
   impl_->derived = derive(impl_->c);
+  {
+    const io::Case& k = impl_->c;
+    const double every = k.fields_every > 0 ? std::min(k.gauges_every, k.fields_every) : k.gauges_every;
+    impl_->stamp_digits = every >= 1e-3 ? 6 : std::min(15, static_cast<int>(std::ceil(-std::log10(every))) + 3);
+  }
   assemble_into(*impl_, impl_->c);
   impl_->comm = Communicator::world();
   // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not

@@ -125,11 +125,8 @@ struct Simulation::Impl : Models {
   const sph::StripDecomposition* strips() const { return flume ? flume->decomposition() : nullptr; }
   // a CSV row's time: microseconds, or finer when the outputs come more often than every
   // 1e-3 s, so that no two rows show the same time
-  std::string stamp(double t) const {
-    const double every = c.fields_every > 0 ? std::min(c.gauges_every, c.fields_every) : c.gauges_every;
-    const int digits = every >= 1e-3 ? 6 : std::min(15, static_cast<int>(std::ceil(-std::log10(every))) + 3);
-    return fmt::format("{:.{}f}", t, digits);
-  }
+  std::string stamp(double t) const { return fmt::format("{:.{}f}", t, stamp_digits); }
+  int stamp_digits = 6;  // set with the case (Simulation::Simulation)
   // whether this rank gives the value at x (one rank: always)
   bool gives(double x) const { return !strips() || strips()->owns(x); }
 

@@ -74,8 +74,12 @@ class AppendedData {
   std::size_t add(const std::vector<T>& v) {
     const std::size_t offset = bytes_.size();
     std::string raw;
-    raw.reserve(v.size() * sizeof(T));
-    for (const T& x : v) put(raw, x);
+    if constexpr (std::endian::native == std::endian::little) {
+      raw.assign(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    } else {
+      raw.reserve(v.size() * sizeof(T));
+      for (const T& x : v) put(raw, x);
+    }
     if (!compress_) {
       put(bytes_, static_cast<std::uint64_t>(raw.size()));
       bytes_ += raw;

@@ -2,6 +2,8 @@
 // and writev(2) to regular files fail with ENOSPC, as on a full disk, once
 // HYWAVE_FAULT_AFTER bytes have gone to the files whose path contains HYWAVE_FAULT_PATH
 // (every regular file when it is unset). Without HYWAVE_FAULT_AFTER it changes nothing.
+// A fixture, not a test: the tests that load it assert that the fault took effect (exit 4
+// and "No space left on device" naming the file), so a shim that injected nothing fails them.
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <sys/stat.h>
