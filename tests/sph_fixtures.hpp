@@ -33,4 +33,22 @@ inline Particles perturbed_block(double dx, int nx, int nz, unsigned seed, bool 
   return P;
 }
 
+// A solver's configuration without gravity: the tests of the schemes' own properties.
+inline SolverConfig weightless(Scheme scheme, double dx, KernelType kernel = KernelType::gaussian) {
+  SolverConfig c;
+  c.scheme = scheme;
+  c.dx = dx;
+  c.kernel = kernel;
+  c.gz = 0.0;
+  return c;
+}
+
+// A block of fluid at rest on the lattice of c.dx, at the uniform density c.rho0 (no
+// gravity), filling [x0, x1] x [z0, z1].
+inline Particles still_block(const SolverConfig& c, double x0, double x1, double z0, double z1) {
+  Particles P;
+  add_fluid_block(P, x0, x1, z0, z1, c.dx, c.rho0, c.c0, 0.0);
+  return P;
+}
+
 }  // namespace hywave::sph::test

@@ -148,7 +148,7 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   ASSERT_TRUE(c.dt.has_value());
   EXPECT_DOUBLE_EQ(*c.dt, 0.001);
   EXPECT_DOUBLE_EQ(c.cfl, 0.2);
-  EXPECT_EQ(c.initial, "still");
+  EXPECT_EQ(hywave::io::word_of(c.initial), "still");
 
   ASSERT_TRUE(c.waves.has_value());
   EXPECT_EQ(c.waves->type, hywave::waves::WaveType::stream_function);
@@ -165,19 +165,18 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   EXPECT_DOUBLE_EQ(f.domains[0].x_max, 19.6);
   EXPECT_EQ(f.domains[0].nx, 900);
   EXPECT_EQ(f.domains[0].nz, 10);
-  EXPECT_EQ(f.domains[0].sides, "walls");
+  EXPECT_EQ(hywave::io::word_of(f.domains[0].sides), "walls");
   EXPECT_EQ(f.order, 4);
-  EXPECT_EQ(f.sigma, "clustered");
+  EXPECT_EQ(hywave::io::word_of(f.sigma), "clustered");
   EXPECT_DOUBLE_EQ(f.sigma_stretch, 2.0);
   ASSERT_EQ(f.relaxation_zones.size(), 2u);
-  EXPECT_EQ(f.relaxation_zones[0].kind, "generate");
-  EXPECT_DOUBLE_EQ(f.relaxation_zones[0].beta, 3.5);  // default
-  EXPECT_EQ(f.relaxation_zones[1].kind, "coupling");
-  EXPECT_DOUBLE_EQ(f.relaxation_zones[1].relaxation_time, 0.1);
+  EXPECT_EQ(hywave::io::word_of(f.relaxation_zones[0].kind), "generate");
+  EXPECT_DOUBLE_EQ(f.relaxation_zones[0].beta.value(), 3.5);  // default
+  EXPECT_EQ(hywave::io::word_of(f.relaxation_zones[1].kind), "coupling");
+  EXPECT_DOUBLE_EQ(f.relaxation_zones[1].relaxation_time.value(), 0.1);
   EXPECT_DOUBLE_EQ(f.tolerance, 1e-9);
   EXPECT_EQ(f.max_iterations, 40);
   EXPECT_EQ(f.restart, 15);
-  EXPECT_EQ(f.time_step, "0.004");
   ASSERT_TRUE(f.time_step_seconds.has_value());
   EXPECT_DOUBLE_EQ(*f.time_step_seconds, 0.004);
   EXPECT_DOUBLE_EQ(f.courant, 0.8);
@@ -189,7 +188,7 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   EXPECT_DOUBLE_EQ(c.sph.x_min, 15.0);
   EXPECT_DOUBLE_EQ(c.sph.dx, 0.01);
   EXPECT_DOUBLE_EQ(c.sph.h_over_dx, 1.5);
-  EXPECT_EQ(c.sph.kernel, "wendland_c2");
+  EXPECT_EQ(hywave::io::word_of(c.sph.kernel), "wendland_c2");
   ASSERT_TRUE(c.sph.c0.has_value());
   EXPECT_DOUBLE_EQ(*c.sph.c0, 30.0);
   EXPECT_DOUBLE_EQ(c.sph.delta, 0.12);
@@ -197,12 +196,12 @@ TEST(CaseReader, FullCaseReadsEverySection) {
   ASSERT_EQ(c.sph.damping_zones.size(), 1u);
   EXPECT_DOUBLE_EQ(c.sph.damping_zones[0][0], 35.0);
   EXPECT_TRUE(c.sph.wave_maker);
-  EXPECT_EQ(c.sph.wave_maker_type, "piston");
+  EXPECT_EQ(hywave::io::word_of(c.sph.wave_maker_type), "piston");
   EXPECT_DOUBLE_EQ(c.sph.wave_maker_x, 15.5);
   EXPECT_EQ(c.sph.wave_maker_order, 1);
 
   EXPECT_TRUE(c.coupling.present);
-  EXPECT_EQ(c.coupling.source, "fnpf");
+  EXPECT_EQ(hywave::io::word_of(c.coupling.source), "fnpf");
   ASSERT_EQ(c.coupling.regions.size(), 1u);
   EXPECT_DOUBLE_EQ(c.coupling.regions[0][1], 19.6);
   EXPECT_DOUBLE_EQ(c.coupling.beta, 3.0);
@@ -225,12 +224,11 @@ TEST(CaseReader, MinimalCaseGetsTheDefaults) {
   EXPECT_FALSE(c.bathymetry.has_value());
   EXPECT_FALSE(c.dt.has_value());
   EXPECT_DOUBLE_EQ(c.cfl, 0.25);
-  EXPECT_EQ(c.initial, "still");
+  EXPECT_EQ(hywave::io::word_of(c.initial), "still");
   EXPECT_FALSE(c.waves.has_value());
   ASSERT_TRUE(c.fnpf.has_value());
   EXPECT_EQ(c.fnpf->order, 6);
-  EXPECT_EQ(c.fnpf->domains[0].sides, "walls");
-  EXPECT_EQ(c.fnpf->time_step, "same");
+  EXPECT_EQ(hywave::io::word_of(c.fnpf->domains[0].sides), "walls");
   EXPECT_FALSE(c.fnpf->time_step_seconds.has_value());
   EXPECT_EQ(c.fnpf->max_iterations, 50);
   EXPECT_FALSE(c.sph.present);
@@ -238,14 +236,15 @@ TEST(CaseReader, MinimalCaseGetsTheDefaults) {
   EXPECT_TRUE(c.gauges.empty());
   EXPECT_DOUBLE_EQ(c.gauges_every, 0.01);
   EXPECT_DOUBLE_EQ(c.fields_every, 0.0);
-  EXPECT_EQ(c.fields_format, "compressed");
-  EXPECT_EQ(c.fields_precision, "single");
+  EXPECT_EQ(hywave::io::word_of(c.fields_format), "compressed");
+  EXPECT_EQ(hywave::io::word_of(c.fields_precision), "single");
 }
 
 TEST(CaseReader, FieldsFormatIsCompressedBinaryOrAsciiInSingleOrDouble) {
   for (const char* f : {"compressed", "binary", "ascii"})
-    EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", f}}).fields_format, f);
-  EXPECT_EQ(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_precision", "double"}}).fields_precision,
+    EXPECT_EQ(hywave::io::word_of(read_case_text(kMinimalCase, "min.yaml", {{"output.fields_format", f}}).fields_format), f);
+  EXPECT_EQ(hywave::io::word_of(
+                read_case_text(kMinimalCase, "min.yaml", {{"output.fields_precision", "double"}}).fields_precision),
             "double");
   auto ds = problems_of_text(kMinimalCase, {{"output.fields_format", "base64"}});
   ASSERT_EQ(ds.size(), 1u) << dump(ds);
@@ -276,7 +275,7 @@ TEST(CaseReader, IrregularAndStandingWaves) {
 
   const Case s = read_case_text(kMinimalCase, "s.yaml",
                                 {{"initial", "{type: standing_wave, amplitude: 0.01, wavelength: 2}"}});
-  EXPECT_EQ(s.initial, "standing_wave");
+  EXPECT_EQ(hywave::io::word_of(s.initial), "standing_wave");
   EXPECT_DOUBLE_EQ(s.standing_amplitude, 0.01);
   EXPECT_DOUBLE_EQ(s.standing_wavelength, 2.0);
   const auto ds2 = problems_of_text(kMinimalCase, {{"initial.type", "standing_wave"}});
@@ -495,7 +494,7 @@ TEST(CaseReaderOverrides, ValuesAndIndexPaths) {
                                  {"output.fields_every", "0"}});
   EXPECT_EQ(c.fnpf->domains[0].nx, 1200);
   EXPECT_FALSE(c.dt.has_value());
-  EXPECT_EQ(c.sph.kernel, "gaussian");
+  EXPECT_EQ(hywave::io::word_of(c.sph.kernel), "gaussian");
   ASSERT_EQ(c.gauges.size(), 1u);
   EXPECT_EQ(c.gauges[0].name, "a");
   EXPECT_DOUBLE_EQ(c.fnpf->tolerance, 1e-6);
@@ -506,14 +505,14 @@ TEST(CaseReader, ReturnCurrentDefaultsOnWithTheWavePeriodAsItsWindow) {
   // kFullCase: regular waves of T = 2 s
   Case c = read_case_text(kFullCase, "full.yaml");
   EXPECT_TRUE(c.coupling.return_current);
-  EXPECT_DOUBLE_EQ(c.coupling.return_current_window, 2.0);
+  EXPECT_DOUBLE_EQ(c.coupling.return_current_window.value(), 2.0);
   c = read_case_text(kFullCase, "full.yaml",
                      {{"coupling.return_current", "false"}, {"coupling.return_current_window", "6"}});
   EXPECT_FALSE(c.coupling.return_current);
-  EXPECT_DOUBLE_EQ(c.coupling.return_current_window, 6.0);
+  EXPECT_DOUBLE_EQ(c.coupling.return_current_window.value(), 6.0);
   c = read_case_text(kFullCase, "full.yaml",
                      {{"waves", "{type: jonswap, hs: 0.1, tp: 1.8, seed: 1, components: 32}"}});
-  EXPECT_DOUBLE_EQ(c.coupling.return_current_window, 9.0);  // 5 T_p
+  EXPECT_DOUBLE_EQ(c.coupling.return_current_window.value(), 9.0);  // 5 T_p
   const auto ds = problems_of_text(kFullCase, {{"coupling.return_current", "maybe"},
                                                {"coupling.return_current_window", "-1"}});
   ASSERT_EQ(ds.size(), 2u) << dump(ds);
@@ -525,12 +524,13 @@ namespace {
 
 // A choice key of the full case: its default, another value taken, an unknown one refused
 // with a diagnostic on the key.
-void expect_choice(const std::string& key, std::string hywave::io::CouplingSettings::*field,
+template <class E>
+void expect_choice(const std::string& key, E hywave::io::CouplingSettings::*field,
                    const std::string& dflt, const std::string& other, const std::string& bad) {
   Case c = read_case_text(kFullCase, "full.yaml");
-  EXPECT_EQ(c.coupling.*field, dflt);
+  EXPECT_EQ(hywave::io::word_of(c.coupling.*field), dflt);
   c = read_case_text(kFullCase, "full.yaml", {{key, other}});
-  EXPECT_EQ(c.coupling.*field, other);
+  EXPECT_EQ(hywave::io::word_of(c.coupling.*field), other);
   const auto ds = problems_of_text(kFullCase, {{key, bad}});
   ASSERT_EQ(ds.size(), 1u) << dump(ds);
   EXPECT_NE(with_key(ds, key), nullptr) << dump(ds);
@@ -575,7 +575,7 @@ TEST(CaseReaderOverrides, NewKeysAndSections) {
   ASSERT_TRUE(c.waves.has_value());
   EXPECT_DOUBLE_EQ(c.waves->height, 0.05);
   EXPECT_EQ(c.fnpf->relaxation_zones.size(), 1u);
-  EXPECT_EQ(c.fnpf->domains[0].sides, "periodic");
+  EXPECT_EQ(hywave::io::word_of(c.fnpf->domains[0].sides), "periodic");
 }
 
 TEST(CaseReaderOverrides, FixesABrokenFile) {

@@ -17,6 +17,8 @@
 
 using namespace hywave::sph;
 using hywave::sph::test::perturbed_block;
+using hywave::sph::test::still_block;
+using hywave::sph::test::weightless;
 
 namespace {
 
@@ -208,6 +210,7 @@ TEST(SphRhs, MomentumConservedToRoundOff) {
   for (Viscosity v : kViscosities)
   for (KernelType t : kKernels) {
     SolverConfig c;
+    c.scheme = Scheme::paper;  // the predictor-corrector (P5)
     c.viscosity = v;
     c.dx = dx;
     c.kernel = t;
@@ -246,12 +249,8 @@ TEST(SphRhs, MomentumConservedToRoundOff) {
 
 TEST(SphSolver, LatticeAtRestStaysAtRest) {
   for (KernelType t : kKernels) {
-    SolverConfig c;
-    c.dx = 0.01;
-    c.kernel = t;
-    c.gz = 0.0;
-    Particles P;
-    add_fluid_block(P, 0.0, 0.3, 0.0, 0.2, c.dx, c.rho0, c.c0, 0.0);
+    const SolverConfig c = weightless(Scheme::paper, 0.01, t);  // the predictor-corrector (P5)
+    Particles P = still_block(c, 0.0, 0.3, 0.0, 0.2);
     const Particles start = P;
     Solver S(c, std::move(P));
     for (int s = 0; s < 10; ++s) S.step();
@@ -281,15 +280,11 @@ TEST(SphSolver, PredictorCorrectorIsSecondOrder) {
   // A circular patch without gravity, initial velocity (x, -z) (Monaghan's elliptic drop):
   // the end state for dt, dt/2, dt/4; successive differences shrink by 2^p.
   auto run = [](int refine) {
-    SolverConfig c;
-    c.dx = 0.02;
-    c.gz = 0.0;
+    SolverConfig c = weightless(Scheme::paper, 0.02, KernelType::wendland_c2);  // (P5)
     c.c0 = 10.0;
-    c.kernel = KernelType::wendland_c2;
     const double R = 0.2, h = c.h();
     c.fixed_dt = 0.25 * h / c.c0 / refine;
-    Particles P;
-    add_fluid_block(P, -R, R, -R, R, c.dx, c.rho0, c.c0, 0.0);
+    Particles P = still_block(c, -R, R, -R, R);
     std::vector<std::size_t> outside;
     for (std::size_t i = 0; i < P.size(); ++i)
       if (std::hypot(P.x[i], P.z[i]) > R) outside.push_back(i);
@@ -322,15 +317,12 @@ TEST(SphSolver, PredictorCorrectorIsSecondOrder) {
 }
 
 TEST(SphSolver, BlowUpAndEscapeThrowUnstable) {
-  SolverConfig c;
-  c.dx = 0.01;
-  c.gz = 0.0;
+  SolverConfig c = weightless(Scheme::paper, 0.01);  // the predictor-corrector (P5)
   c.x_min = -1.0;
   c.x_max = 1.0;
   c.z_min = -1.0;
   c.z_max = 1.0;
-  Particles P;
-  add_fluid_block(P, 0.0, 0.1, 0.0, 0.1, c.dx, c.rho0, c.c0, 0.0);
+  Particles P = still_block(c, 0.0, 0.1, 0.0, 0.1);
   P.add(0.5, 0.5, 1e4, 0.0, c.rho0, c.rho0 * c.dx * c.dx, Kind::fluid);  // isolated, escapes
   SolverConfig c_fixed = c;
   c_fixed.fixed_dt = 1e-3;
@@ -355,6 +347,7 @@ TEST(SphSolver, SkinRebuildsMatchRebuildingEveryStep) {
   // round-off (pairs beyond the support add exactly zero; only summation order differs).
   for (KernelType t : kKernels) {
     SolverConfig c;
+    c.scheme = Scheme::paper;  // the predictor-corrector (P5)
     c.dx = 0.01;
     c.kernel = t;
     c.c0 = 20.0;
@@ -441,15 +434,9 @@ TEST(SphConfiguration, GivesTheFastRhsWhereItWasFormedAndIsThreadDeterministic) 
 
 TEST(SphSolver, DualSchemeKeepsRestAndMomentumAndTakesSeveralSubSteps) {
   for (KernelType t : kKernels) {
-    SolverConfig c;
-    c.scheme = Scheme::dual;
-    c.dx = 0.01;
-    c.kernel = t;
-    c.gz = 0.0;
+    SolverConfig c = weightless(Scheme::dual, 0.01, t);
     {
-      Particles P;
-      add_fluid_block(P, 0.0, 0.3, 0.0, 0.2, c.dx, c.rho0, c.c0, 0.0);
-      Solver S(c, std::move(P));
+      Solver S(c, still_block(c, 0.0, 0.3, 0.0, 0.2));
       for (int s = 0; s < 5; ++s) S.step();
       const Particles& Q = S.particles();
       EXPECT_EQ(max_abs(Q.u), 0.0);
@@ -489,18 +476,13 @@ TEST(SphSolver, DualSubStepsKeepTheEnergyOfSoundWherePredictorCorrectorGainsIt) 
   // (the explicit midpoint rule, whose amplification is > 1 for every oscillation) run at
   // the same dt gains it.
   auto energy_growth = [](Scheme scheme) {
-    SolverConfig c;
-    c.scheme = scheme;
-    c.dx = 0.02;
-    c.kernel = KernelType::wendland_c2;
-    c.gz = 0.0;
+    SolverConfig c = weightless(scheme, 0.02, KernelType::wendland_c2);
     c.c0 = 20.0;
     c.alpha = 0.0;
     c.delta = 0.0;
     c.cfl = 0.6;
     c.cfl_acoustic = 0.6;
-    Particles P;
-    add_fluid_block(P, -0.3, 0.3, -0.3, 0.3, c.dx, c.rho0, c.c0, 0.0);
+    Particles P = still_block(c, -0.3, 0.3, -0.3, 0.3);
     for (std::size_t i = 0; i < P.size(); ++i) {
       P.rho[i] = c.rho0 * (1.0 + 2e-3 * std::exp(-(P.x[i] * P.x[i] + P.z[i] * P.z[i]) / 0.01));
       P.m[i] = P.rho[i] * c.dx * c.dx;

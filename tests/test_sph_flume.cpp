@@ -116,7 +116,7 @@ sph: {x_min: 0.0, x_max: 5.366, dx: 0.05, kernel: wendland_c2, c0: 31.3}
   // both schemes; the dual one's energy is checked after each advection step
   for (const char* scheme : {"paper", "dual"}) {
     SCOPED_TRACE(scheme);
-    c.sph.scheme = scheme;
+    hywave::io::value_of(scheme, c.sph.scheme);
     sph::Flume flume(flume_config(c));
     double e_prev = flume.energy().total();
     const double e0 = e_prev, tol = 1e-10 * std::abs(e0);
@@ -129,7 +129,7 @@ sph: {x_min: 0.0, x_max: 5.366, dx: 0.05, kernel: wendland_c2, c0: 31.3}
       if (e - e_prev > worst) worst = e - e_prev, t_worst = flume.time();
       e_prev = e;
     }
-    EXPECT_GT(flume.solver().stats().substeps, c.sph.scheme == "paper" ? 1000 : 400);
+    EXPECT_GT(flume.solver().stats().substeps, c.sph.scheme == hywave::io::SphScheme::paper ? 1000 : 400);
     EXPECT_EQ(rises, 0) << "largest rise " << worst << " J/m at t = " << t_worst << " s";
     EXPECT_LT(e_prev, e0 - 10.0);  // it did dissipate (about 60 J/m by 0.6 s)
   }
@@ -165,7 +165,7 @@ initial: {type: standing_wave, amplitude: 0.04, wavelength: 2.0}
 sph: {x_min: 0.0, x_max: 1.0, dx: 0.05, kernel: wendland_c2, alpha: 0.01}
 )", "small_standing_wave.yaml");
   auto kinetic_ratio = [&](const char* scheme) {
-    c.sph.scheme = scheme;
+    hywave::io::value_of(scheme, c.sph.scheme);
     sph::Flume flume(flume_config(c));
     double early = 0.0, late = 0.0;
     int ne = 0, nl = 0;

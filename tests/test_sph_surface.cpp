@@ -114,7 +114,7 @@ sph: {x_min: 0.0, x_max: 0.4, dx: 0.02, surface_reading: volume}
 )";
   const io::Case c = io::read_case_text(text, "small_still.yaml");
   io::Case cf = c;
-  cf.sph.surface_reading = "fraction";
+  cf.sph.surface_reading = io::SurfaceReading::fraction;
   Flume volume(hywave::flume_config(c)), fraction(hywave::flume_config(cf));
   auto tank_mean = [](const Flume& f) {
     double s = 0.0;

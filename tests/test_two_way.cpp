@@ -511,7 +511,7 @@ gauges: [{name: g1, x: 1.0}]
 output: {gauges_every: 0.5}
 )";
   const io::Case c = io::read_case_text(text, "inline");
-  EXPECT_EQ(c.coupling.feedback_over, "sph");
+  EXPECT_EQ(hywave::io::word_of(c.coupling.feedback_over), "sph");
   const std::string out = ::testing::TempDir() + "/hywave_two_way_over";
   const nlohmann::json s = run_and_summarise(c, out);
   EXPECT_EQ(s["status"], "completed");

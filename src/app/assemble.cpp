@@ -26,11 +26,29 @@ namespace {
 // (docs/performance.md): seconds per node per step, by stencil order.
 double fnpf_seconds_per_node_step(int order) { return (0.2 + 0.075 * (order + 1)) * 1e-6; }
 
-// sph.kernel (the case reader has checked the name)
-sph::KernelType kernel_type(const std::string& name) {
-  if (name == "gaussian") return sph::KernelType::gaussian;
-  if (name == "wendland_c2") return sph::KernelType::wendland_c2;
-  throw InputError("sph.kernel", "unknown SPH kernel '" + name + "' (use gaussian or wendland_c2)");
+// The case's choices as the models' own types
+sph::KernelType kernel_type(io::SphKernel k) {
+  return k == io::SphKernel::wendland_c2 ? sph::KernelType::wendland_c2 : sph::KernelType::gaussian;
+}
+
+sph::ChamberConfig::Pto pto_of(io::ChamberPto p) {
+  using Pto = sph::ChamberConfig::Pto;
+  switch (p) {
+    case io::ChamberPto::constant: return Pto::constant;
+    case io::ChamberPto::linear: return Pto::linear;
+    case io::ChamberPto::quadratic: return Pto::quadratic;
+    case io::ChamberPto::open: break;
+  }
+  return Pto::open;
+}
+
+coupling::FeedbackKind feedback_of(io::Feedback f) {
+  switch (f) {
+    case io::Feedback::eta_w: return coupling::FeedbackKind::eta_w;
+    case io::Feedback::eta_phi: return coupling::FeedbackKind::eta_phi;
+    case io::Feedback::eta: break;
+  }
+  return coupling::FeedbackKind::eta;
 }
 
 }  // namespace
@@ -157,16 +175,15 @@ static void derive_sph(Derived& d, const io::Case& c, const waves::WaveTheory* t
   const auto& sp = c.sph;
   d.settle_time = sp.settle_time;
   const double H = theory ? theory->height() : 0.0;
-  const double hs = c.max_depth(sp.x_min, sp.x_max);
-  d.c0 = sp.c0 ? *sp.c0 : 10.0 * std::sqrt(c.gravity * (hs + H));
-  d.h = sp.h_over_dx * sp.dx;
-  if (sp.scheme == "dual") {  // sph/solver.hpp: at rest, where |u| <= U_ref
-    const double u_ref = sp.reference_speed ? *sp.reference_speed : 0.1 * d.c0;
-    d.sph_dt_advection = sp.cfl_advection * d.h / u_ref;
-    const double n = std::ceil(d.sph_dt_advection / (sp.cfl_acoustic * d.h / d.c0) - 1e-9);
+  const sph::SolverConfig sc = flume_config(c).solver;  // what the run's SPH is built with
+  d.c0 = sc.c0;
+  d.h = sc.h();
+  if (sc.scheme == sph::Scheme::dual) {  // sph/solver.hpp: at rest, where |u| <= U_ref
+    d.sph_dt_advection = sc.cfl_advection * d.h / sph::reference_speed(sc);
+    const double n = std::ceil(d.sph_dt_advection / (sc.cfl_acoustic * d.h / d.c0) - 1e-9);
     d.sph_dt = d.sph_dt_advection / n;
   } else {
-    d.sph_dt = c.cfl * d.h / d.c0;
+    d.sph_dt = sc.cfl * d.h / d.c0;
   }
   if (H > 0) d.height_over_dx = H / sp.dx;
   // one open end (the other a wall or a sponge): all the transport is returned there
@@ -174,12 +191,12 @@ static void derive_sph(Derived& d, const io::Case& c, const waves::WaveTheory* t
       c.coupling.regions.size() == 1) {
     const double depth = -c.bed(c.coupling.regions.front()[0]);
     d.return_current = c.gravity * H * H / (8.0 * c_wave * depth);
-    d.return_window = c.coupling.return_current_window;
+    d.return_window = c.coupling.return_current_window.value();
   }
   double area = 0.0;  // still-water area of the SPH domain
   for (int k = 0; k < 400; ++k) {
     const double x = sp.x_min + (sp.x_max - sp.x_min) * (k + 0.5) / 400;
-    if (c.initial == "water_column" && x > c.column_x_max) continue;  // dry part
+    if (c.initial == io::Initial::water_column && x > c.column_x_max) continue;  // dry part
     area += -c.bed(x) * (sp.x_max - sp.x_min) / 400;
   }
   for (const auto& st : c.structures) {  // less the structures' parts below the still level
@@ -200,7 +217,7 @@ static void derive_sph(Derived& d, const io::Case& c, const waves::WaveTheory* t
     if (z0 < 0.0) area -= std::max(0.0, 0.5 * a2);
   }
   d.particles = static_cast<long>(std::max(0.0, area) / (sp.dx * sp.dx));
-  d.structure_ghosts = structure_ghosts(c, (sp.kernel == "wendland_c2" ? 2.0 : 3.0) * d.h);
+  d.structure_ghosts = structure_ghosts(c, io::support_over_h(sp.kernel) * d.h);
   if (!c.dt) dt = std::min(dt, d.sph_dt_advection > 0 ? d.sph_dt_advection : d.sph_dt);
   d.sph_substeps = static_cast<long>(std::ceil(c.t_end / (c.dt ? *c.dt : d.sph_dt) - 1e-6));
   // the SPH's steps land on each output time (gauges, fields): outputs more often than
@@ -229,7 +246,7 @@ Derived derive(const io::Case& c) {
   if (c.fnpf) {
     const auto& f = *c.fnpf;
     for (const auto& dom : f.domains) {
-      const bool periodic = dom.sides == "periodic";
+      const bool periodic = dom.sides == io::Sides::periodic;
       const double dx = (dom.x_max - dom.x_min) / (periodic ? dom.nx : dom.nx - 1);
       if (!c.dt) dt = std::min(dt, f.courant * dx / c_wave);
       if (theory) d.points_per_wavelength.push_back(d.wavelength / dx);
@@ -262,7 +279,7 @@ Derived derive(const io::Case& c) {
   d.estimated_bytes = 15e6 + 3000.0 * static_cast<double>(d.particles + d.structure_ghosts) +
                       1000.0 * static_cast<double>(d.fnpf_nodes);
   if (d.particles > 0) {
-    const bool gauss = c.sph.kernel == "gaussian", dual = c.sph.scheme == "dual";
+    const bool gauss = c.sph.kernel == io::SphKernel::gaussian, dual = c.sph.scheme == io::SphScheme::dual;
     const double rate = dual ? (gauss ? 3.2e6 : 4.8e6) : (gauss ? 0.8e6 : 1.25e6);
     // a structure's ghost costs about kGhostCost fluid particles: its node's sum over its
     // neighbours at every sub-step, and its own pairs (docs/validation/hostile_input.md)
@@ -299,19 +316,20 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   cfg.c0 = s.c0 ? *s.c0 : 10.0 * std::sqrt(c.gravity * (d + f.wave_height));  // docs/design.md §3
   cfg.gz = -c.gravity;
   cfg.delta = s.delta;
-  cfg.alpha = s.alpha.value_or(s.viscosity == "riemann" ? 0.0 : 0.01);
-  cfg.viscosity = s.viscosity == "riemann" ? sph::Viscosity::riemann : sph::Viscosity::artificial;
+  const bool riemann = s.viscosity == io::SphViscosity::riemann;
+  cfg.alpha = s.alpha.value_or(riemann ? 0.0 : 0.01);
+  cfg.viscosity = riemann ? sph::Viscosity::riemann : sph::Viscosity::artificial;
   cfg.riemann_limiter = s.riemann_limiter;
   cfg.cfl = c.cfl;
-  cfg.scheme = s.scheme == "paper" ? sph::Scheme::paper : sph::Scheme::dual;
+  cfg.scheme = s.scheme == io::SphScheme::paper ? sph::Scheme::paper : sph::Scheme::dual;
   cfg.cfl_advection = s.cfl_advection;
   cfg.cfl_acoustic = s.cfl_acoustic;
   if (s.reference_speed) cfg.reference_speed = *s.reference_speed;
   if (c.dt) cfg.fixed_dt = *c.dt;
   using Start = sph::FlumeConfig::Start;
-  f.start = c.initial == "standing_wave" ? Start::standing_wave
-            : c.initial == "water_column" ? Start::water_column
-                                          : Start::still;
+  f.start = c.initial == io::Initial::standing_wave  ? Start::standing_wave
+            : c.initial == io::Initial::water_column ? Start::water_column
+                                                     : Start::still;
   f.standing_amplitude = c.standing_amplitude;
   f.standing_wavelength = c.standing_wavelength;
   f.column_x_max = c.column_x_max;
@@ -320,19 +338,16 @@ sph::FlumeConfig flume_config(const io::Case& c) {
     f.piston = sph::FlumeConfig::Piston{theory->height(), theory->period(), c.ramp_time, s.wave_maker_order};
   }
   for (const auto& z : s.damping_zones) f.damping_zones.push_back({z[0], z[1]});
-  f.surface_reading = s.surface_reading == "volume" ? sph::SurfaceReading::volume : sph::SurfaceReading::fraction;
-  f.ghost_mls = s.ghost_interpolation == "mls";
+  f.surface_reading = s.surface_reading == io::SurfaceReading::volume ? sph::SurfaceReading::volume
+                                                                     : sph::SurfaceReading::fraction;
+  f.ghost_mls = s.ghost_interpolation == io::GhostInterpolation::mls;
   if (c.budget) f.budget_window = c.budget_window.value_or(std::array<double, 2>{s.x_min, s.x_max});
   for (const auto& st : c.structures) f.structures.push_back({st.name, st.polygon});
   for (const auto& ch : c.chambers) {
     sph::ChamberConfig k;
     k.name = ch.name;
     k.x_min = ch.x_min, k.x_max = ch.x_max, k.ceiling = ch.ceiling;
-    using Pto = sph::ChamberConfig::Pto;
-    k.pto = ch.pto == "constant"    ? Pto::constant
-            : ch.pto == "linear"    ? Pto::linear
-            : ch.pto == "quadratic" ? Pto::quadratic
-                                    : Pto::open;
+    k.pto = pto_of(ch.pto);
     k.pressure = ch.pressure, k.ramp_time = ch.ramp_time, k.coefficient = ch.coefficient;
     k.opening_ratio = ch.opening_ratio, k.discharge_coefficient = ch.discharge_coefficient;
     k.compressible = ch.compressible, k.p_atm = ch.p_atm, k.gamma = ch.gamma;
@@ -343,17 +358,18 @@ sph::FlumeConfig flume_config(const io::Case& c) {
 }
 
 std::unique_ptr<coupling::FarField> analytic_far_field(const io::Case& c, double depth) {
-  const std::string& s = c.coupling.source;
-  const double ramp = c.coupling.ramp_time;
-  if (s == "still") return std::make_unique<coupling::StillWater>();
-  if (s == "current") return std::make_unique<coupling::UniformCurrent>(c.coupling.current, std::max(0.0, ramp));
-  if (s == "theory") {
+  const io::FarField s = c.coupling.source;
+  const std::optional<double> ramp = c.coupling.ramp_time;
+  if (s == io::FarField::still) return std::make_unique<coupling::StillWater>();
+  if (s == io::FarField::current)
+    return std::make_unique<coupling::UniformCurrent>(c.coupling.current, ramp.value_or(0.0));
+  if (s == io::FarField::theory) {
     if (!c.waves) throw InputError("coupling.source", "source 'theory' needs a waves: section");
     return std::make_unique<coupling::TheoryFarField>(io::make_wave_theory(c, depth),
-                                                      ramp >= 0.0 ? ramp : c.ramp_time);
+                                                      ramp.value_or(c.ramp_time));
   }
-  throw InputError("coupling.source",
-                   "source '" + s + "' is not an analytic far field (theory, still or current)");
+  throw InputError("coupling.source", "source '" + std::string(io::word_of(s)) +
+                                          "' is not an analytic far field (theory, still or current)");
 }
 
 coupling::OpenLayout open_layout(const io::Case& c) {
@@ -377,17 +393,19 @@ std::shared_ptr<coupling::OpenBoundaries> attach_open_boundaries(const io::Case&
   s.c0 = S.config().c0;
   s.g = c.gravity;
   s.z_top = flume.z_top();
-  s.fit_terms = c.coupling.open_fit == "linear" ? 3 : c.coupling.open_fit == "shepard" ? 1 : 6;
+  s.fit_terms = c.coupling.open_fit == io::OpenFit::linear    ? 3
+                : c.coupling.open_fit == io::OpenFit::shepard ? 1
+                                                              : 6;
   s.relax_w = c.coupling.relax_w;
   s.surface_particles = c.coupling.surface_particles;
   // the dual scheme's advection steps blend as the paper scheme's steps would over them
   if (S.config().scheme == sph::Scheme::dual) s.blend_dt = c.cfl * S.config().h() / S.config().c0;
-  s.inflow = c.coupling.open_inflow == "segments" ? coupling::OpenBoundarySettings::Inflow::segments
-                                                  : coupling::OpenBoundarySettings::Inflow::rows;
+  s.inflow = c.coupling.open_inflow == io::OpenInflow::segments ? coupling::OpenBoundarySettings::Inflow::segments
+                                                                 : coupling::OpenBoundarySettings::Inflow::rows;
   sph::WallGeometry bed;  // the bed, as the flume has it
   bed.bed = flume.config().bed;
   return coupling::attach_open_boundaries(s, [bed](double x) { return bed.bed_z(x); },
-                                          c.coupling.return_current ? c.coupling.return_current_window : 0.0,
+                                          c.coupling.return_current ? c.coupling.return_current_window.value() : 0.0,
                                           flume, layout, std::move(far));
 }
 
@@ -416,7 +434,8 @@ static fnpf::RelaxationZone coupling_zone(const coupling::OpenEndGeometry& g, do
   return rz;
 }
 
-static void build_tanks(Models& m, const io::Case& c) {
+// The FNPF tanks, one per domain (fnpf.domains)
+static void build_tank_domains(Models& m, const io::Case& c) {
   const double h_max = c.max_depth(c.tank_x_min, c.tank_x_max);
   if (c.waves) m.theory = io::make_wave_theory(c, h_max);
   const auto& f = *c.fnpf;
@@ -426,9 +445,9 @@ static void build_tanks(Models& m, const io::Case& c) {
     tc.x_max = dom.x_max;
     tc.nx = dom.nx;
     tc.nz = dom.nz;
-    tc.periodic = dom.sides == "periodic";
+    tc.periodic = dom.sides == io::Sides::periodic;
     tc.order = f.order;
-    tc.clustered = f.sigma == "clustered";
+    tc.clustered = f.sigma == io::SigmaSpacing::clustered;
     tc.stretch = f.sigma_stretch;
     tc.gravity = c.gravity;
     tc.solver = {f.tolerance, f.max_iterations, f.restart};
@@ -449,15 +468,43 @@ static void build_tanks(Models& m, const io::Case& c) {
       throw InputError(std::move(d));
     }
   }
+}
+
+// An FNPF generation or absorption zone of the case (P20), in `tank`
+static fnpf::RelaxationZone own_zone(const io::RelaxationZone& z, const fnpf::Tank& tank,
+                                     const waves::WaveTheory* th, double tr) {
+  fnpf::RelaxationZone rz;
+  rz.x_min = z.x_min;
+  rz.x_max = z.x_max;
+  rz.kind = z.kind == io::ZoneType::generate ? fnpf::ZoneKind::generate : fnpf::ZoneKind::absorb;
+  rz.beta = z.beta.value();  // defaults resolved by the case reader
+  rz.tau = z.relaxation_time.value();
+  // the interior is on the side away from the nearer end of the domain
+  rz.interior_at_max =
+      (z.x_min - tank.config().x_min) <= (tank.config().x_max - z.x_max);
+  if (z.kind == io::ZoneType::generate) {
+    rz.target = [th, tr](double x, double t, double& eta, double& phi) {
+      const double r = waves::ramp(t, tr);
+      const double e = th->eta(x, t);
+      eta = r * e;
+      phi = r * th->potential(x, e, t);
+    };
+  }
+  return rz;
+}
+
+// The tanks' relaxation zones: the case's own, and a coupling zone per open end
+static void add_relaxation_zones(Models& m, const io::Case& c) {
+  const auto& f = *c.fnpf;
   // coupled: the open ends' geometry gives the coupling zones
   std::vector<coupling::OpenEndGeometry> ends;
-  if (c.sph.present && c.coupling.present && c.coupling.source == "fnpf")
+  if (c.sph.present && c.coupling.present && c.coupling.source == io::FarField::fnpf)
     ends = open_layout(c).zones;
   std::vector<bool> end_has_zone(ends.size(), false);
   // coupling.feedback_over: sph, each zone's far end: the SPH's other end, or half-way
   // to the other region's fluid side; within the FNPF domain holding the region
   auto far_of = [&](std::size_t e) -> std::optional<double> {
-    if (c.coupling.feedback_over != "sph") return std::nullopt;
+    if (c.coupling.feedback_over != io::FeedbackOver::sph) return std::nullopt;
     const auto& g = ends[e];
     double x = g.side > 0 ? c.sph.x_max : c.sph.x_min;
     if (ends.size() == 2) x = 0.5 * (ends[0].x_fluid + ends[1].x_fluid);
@@ -478,7 +525,7 @@ static void build_tanks(Models& m, const io::Case& c) {
     const auto& z = f.relaxation_zones[zi];
     const int d = m.tank_of(0.5 * (z.x_min + z.x_max));
     fnpf::Tank& tank = *m.tanks[d];
-    if (z.kind == "coupling") {
+    if (z.kind == io::ZoneType::coupling) {
       const int e = end_of(z.x_min, z.x_max);
       if (e < 0)
         throw InputError(fmt::format("fnpf.relaxation_zones[{}]", zi),
@@ -487,29 +534,10 @@ static void build_tanks(Models& m, const io::Case& c) {
                                      "each region makes its own)",
                                      z.x_min, z.x_max));
       end_has_zone[e] = true;
-      tank.add_zone(coupling_zone(ends[e], z.beta, z.relaxation_time, far_of(e)));
+      tank.add_zone(coupling_zone(ends[e], z.beta.value(), z.relaxation_time.value(), far_of(e)));
       continue;
     }
-    fnpf::RelaxationZone rz;
-    rz.x_min = z.x_min;
-    rz.x_max = z.x_max;
-    rz.kind = z.kind == "generate" ? fnpf::ZoneKind::generate : fnpf::ZoneKind::absorb;
-    rz.beta = z.beta;                 // defaults resolved by the case reader
-    rz.tau = z.relaxation_time;
-    // the interior is on the side away from the nearer end of the domain
-    rz.interior_at_max =
-        (z.x_min - tank.config().x_min) <= (tank.config().x_max - z.x_max);
-    if (z.kind == "generate") {
-      const waves::WaveTheory* th = m.theory.get();
-      const double tr = c.ramp_time;
-      rz.target = [th, tr](double x, double t, double& eta, double& phi) {
-        const double r = waves::ramp(t, tr);
-        const double e = th->eta(x, t);
-        eta = r * e;
-        phi = r * th->potential(x, e, t);
-      };
-    }
-    tank.add_zone(std::move(rz));
+    tank.add_zone(own_zone(z, tank, m.theory.get(), c.ramp_time));
   }
   for (std::size_t e = 0; e < ends.size(); ++e) {
     if (end_has_zone[e]) continue;
@@ -518,31 +546,37 @@ static void build_tanks(Models& m, const io::Case& c) {
     if (d < 0)
       throw InputError("coupling.regions",
                        fmt::format("coupling region around x = {} m is not inside an FNPF domain", xm));
-    m.tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time, far_of(e)));
+    m.tanks[d]->add_zone(coupling_zone(ends[e], c.coupling.beta, c.coupling.relaxation_time.value(), far_of(e)));
   }
-  // an extended coupling zone must not run into the FNPF's own zones
-  if (c.coupling.feedback_over == "sph")
-    for (const auto& tank : m.tanks)
-      for (const auto& a : tank->zones()) {
-        if (a.kind != fnpf::ZoneKind::coupling) continue;
-        for (const auto& b : tank->zones())
-          if (&a != &b && b.kind != fnpf::ZoneKind::coupling && b.x_min < a.x_max - 1e-9 && b.x_max > a.x_min + 1e-9)
-            throw InputError("coupling.feedback_over",
-                             fmt::format("with feedback_over: sph the FNPF coupling zone covers "
-                                         "[{}, {}] m, which the FNPF {} zone [{}, {}] overlaps; "
-                                         "start that zone at or beyond {} m",
-                                         a.x_min, a.x_max, fnpf::to_string(b.kind), b.x_min, b.x_max,
-                                         b.x_min > a.x_min ? a.x_max : a.x_min));
-      }
+}
+
+// coupling.feedback_over: sph: an extended coupling zone must not run into the FNPF's own zones
+static void check_extended_zones(const Models& m) {
+  for (const auto& tank : m.tanks)
+    for (const auto& a : tank->zones()) {
+      if (a.kind != fnpf::ZoneKind::coupling) continue;
+      for (const auto& b : tank->zones())
+        if (&a != &b && b.kind != fnpf::ZoneKind::coupling && b.x_min < a.x_max - 1e-9 && b.x_max > a.x_min + 1e-9)
+          throw InputError("coupling.feedback_over",
+                           fmt::format("with feedback_over: sph the FNPF coupling zone covers "
+                                       "[{}, {}] m, which the FNPF {} zone [{}, {}] overlaps; "
+                                       "start that zone at or beyond {} m",
+                                       a.x_min, a.x_max, fnpf::to_string(b.kind), b.x_min, b.x_max,
+                                       b.x_min > a.x_min ? a.x_max : a.x_min));
+    }
+}
+
+// The tanks' surface at t = 0 (initial.type)
+static void set_initial_state(Models& m, const io::Case& c) {
   for (auto& tank : m.tanks) {
     const int nx = tank->grid().nx;
     std::vector<double> eta(nx, 0.0), phi(nx, 0.0);
     for (int i = 0; i < nx; ++i) {
       const double x = tank->grid().x(i);
-      if (c.initial == "waves") {
+      if (c.initial == io::Initial::waves) {
         eta[i] = m.theory->eta(x, 0.0);
         phi[i] = m.theory->potential(x, eta[i], 0.0);
-      } else if (c.initial == "standing_wave") {
+      } else if (c.initial == io::Initial::standing_wave) {
         eta[i] = c.standing_amplitude * std::cos(2 * M_PI * x / c.standing_wavelength);
       }
     }
@@ -550,9 +584,16 @@ static void build_tanks(Models& m, const io::Case& c) {
   }
 }
 
+static void build_tanks(Models& m, const io::Case& c) {
+  build_tank_domains(m, c);
+  add_relaxation_zones(m, c);
+  if (c.coupling.feedback_over == io::FeedbackOver::sph) check_extended_zones(m);
+  set_initial_state(m, c);
+}
+
 void assemble_into(Models& m, const io::Case& c) {
   const bool coupled = c.sph.present && c.fnpf;
-  if (c.sph.present && c.fnpf && !(c.coupling.present && c.coupling.source == "fnpf"))
+  if (c.sph.present && c.fnpf && !(c.coupling.present && c.coupling.source == io::FarField::fnpf))
     throw InputError("coupling.source", "a case with both fnpf: and sph: sections couples them: "
                                         "add coupling: {source: fnpf, regions: [...]}");
   if (c.fnpf) build_tanks(m, c);
@@ -574,16 +615,13 @@ void assemble_into(Models& m, const io::Case& c) {
   }
   std::vector<fnpf::Tank*> mtanks;
   for (auto& k : m.tanks) mtanks.push_back(k.get());
-  if (c.initial != "still")
+  if (c.initial != io::Initial::still)
     throw InputError("initial.type", "a coupled run starts from still water (initial: {type: "
                                      "still}); the waves come in through the generation zone");
   m.far = std::make_shared<coupling::FnpfFarField>(mtanks);
   const double fnpf_dt = c.fnpf->time_step_seconds ? *c.fnpf->time_step_seconds : 0.0;
-  const double smoothing = c.coupling.feedback_smoothing >= 0 ? c.coupling.feedback_smoothing
-                                                               : c.sph.h_over_dx * c.sph.dx;
-  const auto kind = c.coupling.feedback == "eta_w"     ? coupling::FeedbackKind::eta_w
-                    : c.coupling.feedback == "eta_phi" ? coupling::FeedbackKind::eta_phi
-                                                       : coupling::FeedbackKind::eta;
+  const double smoothing = c.coupling.feedback_smoothing.value_or(c.sph.h_over_dx * c.sph.dx);
+  const auto kind = feedback_of(c.coupling.feedback);
   m.open = attach_open_boundaries(c, *m.flume, layout, m.far);
   m.two_way = std::make_unique<coupling::TwoWayCoupling>(*m.flume, *m.open, mtanks, m.far, fnpf_dt,
                                                        smoothing, kind);  // records t = 0

@@ -107,9 +107,8 @@ void Simulation::Impl::settle(RunState& rs, bool progress, const StopQuery& stop
   // seiche, omega_1 = pi sqrt(g d) / (2 L) with one end held (open) and one wall: slower
   // damping lets the seiche ring, faster freezes the particles' rearrangement
   const double depth = c.max_depth(c.sph.x_min, c.sph.x_max);
-  const double tau = c.sph.settle_damping_time > 0
-                         ? c.sph.settle_damping_time
-                         : (c.sph.x_max - c.sph.x_min) / (M_PI * std::sqrt(c.gravity * depth));
+  const double tau = c.sph.settle_damping_time.value_or((c.sph.x_max - c.sph.x_min) /
+                                                        (M_PI * std::sqrt(c.gravity * depth)));
   const double w0 = wall_now();
   double last_progress = w0;
   // after each step: the open boundaries, a stop signal (SettlingStopped), the progress line

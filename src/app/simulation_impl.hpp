@@ -164,11 +164,13 @@ struct Simulation::Impl : Models {
   }
 
   io::VtuFormat vtu_format() const {
-    return c.fields_format == "ascii" ? io::VtuFormat::ascii
-           : c.fields_format == "binary" ? io::VtuFormat::binary
-                                         : io::VtuFormat::compressed;
+    return c.fields_format == io::FieldsFormat::ascii    ? io::VtuFormat::ascii
+           : c.fields_format == io::FieldsFormat::binary ? io::VtuFormat::binary
+                                                         : io::VtuFormat::compressed;
   }
-  io::VtuReals vtu_reals() const { return c.fields_precision == "double" ? io::VtuReals::double_ : io::VtuReals::single; }
+  io::VtuReals vtu_reals() const {
+    return c.fields_precision == io::FieldsPrecision::double_ ? io::VtuReals::double_ : io::VtuReals::single;
+  }
 
   // fields/sph_NNNNNN.vtu; under MPI each rank's particles (its water and the ghosts in
   // its strip) in sph_NNNNNN_<rank>.vtu, and rank 0's sph_NNNNNN.pvtu of them all.

@@ -161,6 +161,11 @@ class OpenEnd {
   bool claims(double x) const { return geo_.where(x) != OpenEndGeometry::Where::fluid; }
   // the mass of a removed particle at height z goes to the two nearest segments (P16-P19)
   void give_to_segments(double z, double m);
+  // set_open's stages: the MLS reconstruction at the interface nodes into fit_, then the
+  // open particles' values from it
+  void fit_interface_nodes(const sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K,
+                           double t, OpenBoundaryLedger& L) const;
+  void carry_to_open_particles(sph::Particles& P, double t) const;
   // the two inflows of mass_flux()
   void segment_inflow(const sph::Particles& P, double t, double dt, Changes& ch, OpenBoundaryLedger& L);
   void row_inflow(const sph::Particles& P, double t, Changes& ch, OpenBoundaryLedger& L) const;

@@ -71,6 +71,13 @@ bool solve_fit(const std::vector<std::array<double, 5>>& nb, double h, const Pla
 
 void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph::Kernel& K,
                        double t, OpenBoundaryLedger& L) const {
+  fit_interface_nodes(P, cells, K, t, L);
+  carry_to_open_particles(P, t);
+}
+
+// The reconstruction (P22-P30) at each interface node into fit_: MLS, or Shepard where it fails
+void OpenEnd::fit_interface_nodes(const sph::Particles& P, const sph::CellList& cells,
+                                  const sph::Kernel& K, double t, OpenBoundaryLedger& L) const {
   // The weight W_q (P24): the renormalised Gaussian with the run's h (the paper's), whatever
   // the run's kernel: Wendland C2's 2h support holds too few particles on the node's one
   // (relaxation) side for six coefficients, and the fit falls back to linear at about half
@@ -121,6 +128,13 @@ void OpenEnd::set_open(sph::Particles& P, const sph::CellList& cells, const sph:
     // Shepard value, hydrostatic gradient
     f = {true, swp / sw, 0.0, -s_.rho0 * s_.g, sww / sw, 0.0, 0.0};
   }
+}
+
+// Each open particle's u_x = u_x^F, and its w and p from the two nodes bracketing it (P31)
+void OpenEnd::carry_to_open_particles(sph::Particles& P, double t) const {
+  const double dx = s_.dx;
+  const std::vector<NodeFit>& fit = fit_;
+  const long nnodes = static_cast<long>(fit.size());
   int top = -1;
   for (long k = 0; k < nnodes; ++k)
     if (fit[static_cast<std::size_t>(k)].ok) top = static_cast<int>(k);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/choices.hpp"
 #include "waves/wave_theory.hpp"
 
 namespace hywave::io {
@@ -23,32 +24,33 @@ struct FnpfDomain {
   double x_min = 0.0, x_max = 0.0;
   int nx = 0;  // grid points in x (including both ends)
   int nz = 0;  // sigma levels (including bed and surface)
-  std::string sides = "walls";  // walls | periodic
+  Sides sides = Sides::walls;
 };
 
 struct RelaxationZone {
   double x_min = 0.0, x_max = 0.0;
-  std::string kind;  // generate | absorb | coupling
-  // Exponent of the relaxation function (P20). 0 (not given): 3.5 (the paper) for
-  // generate and coupling zones, 2.0 for absorb zones (least reflection, docs/validation/fnpf_absorbing_zone.md).
-  double beta = 0.0;
+  ZoneType kind = ZoneType::absorb;  // required in the case file
+  // Exponent of the relaxation function (P20). Not given: 3.5 (the paper) for generate and
+  // coupling zones, 2.0 for absorb zones (least reflection, docs/validation/fnpf_absorbing_zone.md);
+  // set by the reader.
+  std::optional<double> beta;
   // Relaxation time tau [s]: > 0 relaxes at the rate (1 - gamma)/tau, independent of dt;
-  // 0 applies gamma once per step (Larsen & Dancy 1983, the paper). Negative (not given):
-  // 0 for generate and coupling zones, T/10 for absorb zones (0.2 s without waves).
-  double relaxation_time = -1.0;
+  // 0 applies gamma once per step (Larsen & Dancy 1983, the paper). Not given: 0 for
+  // generate zones, coupling.relaxation_time for coupling zones, T/10 for absorb zones
+  // (0.2 s without waves); set by the reader.
+  std::optional<double> relaxation_time;
 };
 
 struct FnpfSettings {
   std::vector<FnpfDomain> domains;
   int order = 6;                         // FD order (stencil width order + 1)
-  std::string sigma = "uniform";         // uniform | clustered
+  SigmaSpacing sigma = SigmaSpacing::uniform;
   double sigma_stretch = 1.5;            // clustering strength (0 = uniform)
   std::vector<RelaxationZone> relaxation_zones;
   double tolerance = 1e-8;               // GMRES relative residual
   int max_iterations = 50;
   int restart = 20;
-  std::string time_step = "same";        // same | <seconds>
-  std::optional<double> time_step_seconds;  // time_step as a number; empty: same
+  std::optional<double> time_step_seconds;  // fnpf.time_step [s]; empty: same (the SPH's)
   double courant = 1.0;                  // dt = courant * dx / c when time.dt is auto
   // Savitzky-Golay smoothing of eta and phi_s
   int filter_every = 0;                  // steps between filter passes (0: off)
@@ -59,30 +61,30 @@ struct FnpfSettings {
 struct SphSettings {  // the near field (docs/design.md §3)
   bool present = false;
   double x_min = 0.0, x_max = 0.0, dx = 0.0, h_over_dx = 1.33;
-  std::string kernel = "gaussian";
+  SphKernel kernel = SphKernel::gaussian;
   // Time stepping (sph/solver.hpp): dual (dual-criteria: advection steps of frozen
   // geometry, acoustic kick-drift-kick sub-steps) | paper (the predictor-corrector (P5) at
   // the acoustic dt, time.cfl)
-  std::string scheme = "dual";
+  SphScheme scheme = SphScheme::dual;
   double cfl_advection = 0.25, cfl_acoustic = 0.6;
   std::optional<double> reference_speed;  // U_ref [m/s], a floor of |u|max in dt_ad; empty: c0 / 10
-  std::string surface_reading = "fraction";  // fraction | volume (sph/gauge.hpp)
-  std::string ghost_interpolation = "shepard";  // shepard | mls (values at the ghosts' nodes)
+  SurfaceReading surface_reading = SurfaceReading::fraction;  // sph/gauge.hpp
+  GhostInterpolation ghost_interpolation = GhostInterpolation::shepard;  // values at the ghosts' nodes
   std::optional<double> c0;  // empty: auto
   double delta = 0.1;
   std::optional<double> alpha;  // empty: 0.01 with the artificial viscosity, 0 with riemann
-  std::string viscosity = "artificial";  // artificial (alpha, P4) | riemann (sph/rhs.hpp)
+  SphViscosity viscosity = SphViscosity::artificial;  // artificial (alpha, P4) | riemann (sph/rhs.hpp)
   double riemann_limiter = 3.0;
   std::vector<std::array<double, 2>> damping_zones;
   bool wave_maker = false;
-  std::string wave_maker_type = "piston";  // piston
+  WaveMakerType wave_maker_type = WaveMakerType::piston;
   double wave_maker_x = 0.0;                // rest position of the paddle [m]
   int wave_maker_order = 2;                 // 1: linear, 2: second order (Madsen 1971)
   // Settling of the start lattice before t = 0 (sph::Flume::settle): the SPH alone from
   // t = -settle_time, its velocities relaxed with the time scale settle_damping_time
-  // (< 0: L / (pi sqrt(g d)), about critical for the domain's gravest seiche); 0: none.
+  // (not given: L / (pi sqrt(g d)), about critical for the domain's gravest seiche); 0: none.
   double settle_time = 0.0;
-  double settle_damping_time = -1.0;
+  std::optional<double> settle_damping_time;
   // Under mpirun -np N > 1 (sph/decomposition.hpp): advection steps between the strips'
   // load balancing (0: the start's cuts kept), and the fraction of the way each cut moves
   // to the balanced one per balancing.
@@ -92,49 +94,49 @@ struct SphSettings {  // the near field (docs/design.md §3)
 
 struct CouplingSettings {
   bool present = false;
-  std::string source = "fnpf";
+  FarField source = FarField::fnpf;
   double current = 0.0;
   std::vector<std::array<double, 2>> regions;
   double beta = 3.5;
-  // start-up ramp of the analytic far field (s); < 0: the waves' ramp_time (theory), none
-  // for still water and the current
-  double ramp_time = -1.0;
+  // start-up ramp of the analytic far field (s); not given: the waves' ramp_time (theory),
+  // none for still water and the current
+  std::optional<double> ramp_time;
   // Gaussian smoothing length (standard deviation, m) of the SPH surface data fed back to
-  // the FNPF along its coupling zone; < 0 (not given): the SPH smoothing length h. The
+  // the FNPF along its coupling zone; not given: the SPH smoothing length h. The
   // particles' disorder puts grid-scale noise on eta^S and w~^S, which the FNPF (no
   // dissipation) would accumulate; at sigma = h a 2 m wave loses 0.1 % of its height.
-  double feedback_smoothing = -1.0;
+  std::optional<double> feedback_smoothing;
   // Relaxation time [s] of the FNPF coupling zones made from the regions (and the default
-  // of explicit ones): < 0 (not given): T/10 (0.2 s without waves).
-  double relaxation_time = -1.0;
+  // of explicit ones); not given: T/10 (0.2 s without waves); set by the reader.
+  std::optional<double> relaxation_time;
   // What the FNPF receives (paper §4.2.4): eta (eta^S, relaxed into its coupling zone) |
   // eta_w (also w~^S (P32) blended into the kinematic condition, the paper's; unstable at
   // an FNPF wall at L_b: docs/theory.md).
-  std::string feedback = "eta";
+  Feedback feedback = Feedback::eta;
   // Where the FNPF is relaxed toward the SPH: region (the coupling region [L_a, L_b], the
   // paper's) | sph (on from L_b over the SPH's fluid zone, with the SPH's weight 1 there,
   // to the SPH's far end, or half-way to the next region, within the FNPF domain), so that
   // a wave reflected in the SPH is in the FNPF before it reaches the region.
-  std::string feedback_over = "region";
+  FeedbackOver feedback_over = FeedbackOver::region;
   // The return current at the SPH's open ends (coupling/return_current.hpp): the far
   // field's mean net inflow into the SPH returned by a depth-uniform current, so that the
   // waves' mass transport does not fill an SPH domain that ends at a wall; false: the
   // paper's boundary (the far field's velocity as it is).
   bool return_current = true;
-  // Its averaging window W [s]: two box means of length W in cascade; < 0 (auto): the
+  // Its averaging window W [s]: two box means of length W in cascade; auto (not given): the
   // wave period T, 5 T_p for JONSWAP waves (sidelobes (pi f W)^-2 below 0.5 %), 10 s
-  // without waves.
-  double return_current_window = -1.0;
+  // without waves; set by the reader.
+  std::optional<double> return_current_window;
   // The open particles' p and w from the interface nodes (P23-P31): quadratic (the paper's
   // MLS, six terms) | linear (three) | shepard (the kernel average carried hydrostatically
   // to the node, dp/dz = -rho0 g): fewer terms, less of the one-sided extrapolation's noise.
-  std::string open_fit = "quadratic";
+  OpenFit open_fit = OpenFit::quadratic;
   // How particles enter through the outer open boundary (coupling/mass_flux.cpp): rows (a
   // particle one dx behind each row's outermost open particle once it has moved a dx in:
   // the open zone's lattice stays whole) | segments (the paper's mass budget per segment,
   // P14-P15, injecting at the segment centres: under waves its injections fall out of step
   // with the rows and the open zone loses water, docs/validation/open_interface_noise.md).
-  std::string open_inflow = "rows";
+  OpenInflow open_inflow = OpenInflow::rows;
   // (P21) on the relaxation particles' vertical velocity as well as on u_x (the paper
   // relaxes u_x and eta only): w <- alpha_r w + (1 - alpha_r) w^F. It makes the left open
   // interfaces as smooth as the fluid side (the bar 7 -> 2.6-3.2 x the interior) but takes
@@ -161,7 +163,7 @@ struct Probe {
 struct Chamber {
   std::string name;
   double x_min = 0.0, x_max = 0.0, ceiling = 0.0;
-  std::string pto = "open";  // constant | linear | quadratic | open
+  ChamberPto pto = ChamberPto::open;
   double pressure = 0.0, ramp_time = 0.0;                    // constant
   double coefficient = 0.0;                                  // linear
   double opening_ratio = 0.0, discharge_coefficient = 0.6;  // quadratic
@@ -191,7 +193,7 @@ struct Case {
   std::optional<double> dt;  // empty: auto
   double cfl = 0.25;
   // initial state
-  std::string initial = "still";  // still | waves | standing_wave | water_column
+  Initial initial = Initial::still;
   double standing_amplitude = 0.0, standing_wavelength = 0.0;
   double column_x_max = 0.0;  // water_column: the column's right edge (dam break)
   // waves
@@ -206,10 +208,10 @@ struct Case {
   std::vector<Chamber> chambers;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
-  // the .vtu files' form (io::VtuFormat): "compressed" (appended, zlib), "binary" (appended
-  // raw) or "ascii"; the binary forms' reals (io::VtuReals): "single" or "double"
-  std::string fields_format = "compressed";
-  std::string fields_precision = "single";
+  // the .vtu files' form: compressed (appended, zlib), binary (appended raw) or ascii; the
+  // binary forms' reals: single or double
+  FieldsFormat fields_format = FieldsFormat::compressed;
+  FieldsPrecision fields_precision = FieldsPrecision::single;
   // sph_budget.csv: the work of each term of the SPH's right-hand side (sph/dissipation.hpp),
   // over the integrated particles within budget_window (empty: the whole SPH domain)
   bool budget = false;

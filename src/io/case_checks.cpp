@@ -145,12 +145,12 @@ class Checker {
         }
       }
       zones.emplace_back(j, s);
-      if (clean(p + ".kind") && z.kind == "generate" && !present("waves"))
+      if (clean(p + ".kind") && z.kind == ZoneType::generate && !present("waves"))
         rd_.error(p + ".kind", "a generate zone needs a waves: section (the incident wave)");
-      if (clean(p + ".kind") && z.kind == "coupling" && !present("coupling"))
+      if (clean(p + ".kind") && z.kind == ZoneType::coupling && !present("coupling"))
         rd_.error(p + ".kind", "a coupling zone needs a coupling: section (and sph:)");
       // a coupling zone's weight is 1 - alpha_r of its SPH open end (P20): coupling.beta
-      if (clean(p + ".kind") && z.kind == "coupling" && present(p + ".beta"))
+      if (clean(p + ".kind") && z.kind == ZoneType::coupling && present(p + ".beta"))
         rd_.error(p + ".beta", "a coupling zone's weight is that of the SPH's open end, 1 - alpha_r "
                                "(P20): set its exponent with coupling.beta, not here");
     }
@@ -179,7 +179,7 @@ class Checker {
     const bool right_open = c_.coupling.present &&
         std::any_of(c_.coupling.regions.begin(), c_.coupling.regions.end(),
                     [&](const auto& r) { return std::abs(r[1] - d.hi) <= tol; });
-    const bool right_wet = !(c_.initial == "water_column" && c_.column_x_max < d.hi - s.dx);
+    const bool right_wet = !(c_.initial == Initial::water_column && c_.column_x_max < d.hi - s.dx);
     // the lattice's rows start dx/2 above the deepest bed: unless that depth is a whole
     // number of dx, the top row is not dx/2 below z = 0 and the SPH still-water level is off
     // by up to dx/2 (the demo at dx = 0.04 in 0.66 m stood 2 cm high)
@@ -225,61 +225,81 @@ class Checker {
     const auto& k = c_.coupling;
     if (!present("sph"))
       rd_.error("coupling", "coupling needs an sph: section (the near field it couples)");
-    if (clean("coupling.source") && k.source == "fnpf" && !present("fnpf"))
+    if (clean("coupling.source") && k.source == FarField::fnpf && !present("fnpf"))
       rd_.error("coupling.source", "source 'fnpf' needs an fnpf: section; without one use "
                                    "source: theory, still or current");
-    if (clean("coupling.source") && k.source == "theory" && !present("waves"))
+    if (clean("coupling.source") && k.source == FarField::theory && !present("waves"))
       rd_.error("coupling.source", "source 'theory' needs a waves: section");
-    for (std::size_t i = 0; i < k.regions.size(); ++i) {
-      const std::string p = index_path("coupling.regions", i);
-      const Span r{k.regions[i][0], k.regions[i][1]};
-      if (!valid_span(p, r, "a coupling region's")) continue;
-      if (sph_ok_ && !inside(r, sph_))
-        rd_.error(p, fmt::format("coupling region {} is not inside the SPH domain {}", show(r),
-                                 show(sph_)));
-      else if (sph_ok_ && !touches_end(r, sph_))
-        rd_.error(p, fmt::format("coupling region {} must start at the SPH domain's x_min or end "
-                                 "at its x_max {}: it is the relaxation zone of an open end",
-                                 show(r), show(sph_)));
-      else if (sph_ok_ && c_.sph.dx > 0 && !flat_bed(r))
-        rd_.error(p, fmt::format("coupling region {} and its open zone lie over a sloping bed "
-                                 "(z from {:.4f} to {:.4f} m): the open boundary fills its open "
-                                 "zone from one bed level, which is unstable at a sloping bed; "
-                                 "move the region (and the SPH domain's end) onto flat bed",
-                                 show(r), bed_lo_, bed_hi_));
-      else if (k.source == "fnpf" && c_.fnpf && domains_ok_ &&
-               std::none_of(domains_.begin(), domains_.end(),
-                            [&](const Span& d) { return inside(r, d); }))
-        rd_.error(p, fmt::format("coupling region {} is not inside an FNPF domain ({})", show(r),
-                                 show_all(domains_)));
-      else if (k.source == "fnpf" && c_.fnpf && domains_ok_ && sph_ok_) {
-        // the FNPF domain ends where the SPH takes over, at L_b (the paper's layouts): an
-        // FNPF stretch beyond it, under the SPH's fluid zone, rings against its wall and
-        // goes unstable (docs/theory.md) ... unless it goes on to an absorbing zone
-        const bool left = std::abs(r.lo - sph_.lo) <= 1e-9 * std::max(1.0, sph_.hi - sph_.lo);
-        for (const auto& d : domains_) {
-          if (!inside(r, d)) continue;
-          const double end = left ? d.hi : d.lo, lb = left ? r.hi : r.lo;
-          const bool absorbed = std::any_of(
-              c_.fnpf->relaxation_zones.begin(), c_.fnpf->relaxation_zones.end(),
-              [&](const RelaxationZone& z) {
-                // a generation zone absorbs too: it relaxes toward the incident wave
-                return (z.kind == "absorb" || z.kind == "generate") &&
-                       std::abs((left ? z.x_max : z.x_min) - end) <= eps_ &&
-                       (left ? z.x_min >= lb - eps_ : z.x_max <= lb + eps_);
-              });
-          // ... or, with feedback_over: sph, ends within the SPH (relaxed toward it throughout)
-          const bool covered = k.feedback_over == "sph" && (left ? end <= sph_.hi + eps_ : end >= sph_.lo - eps_);
-          if (std::abs(end - lb) > eps_ && !absorbed && !covered)
-            rd_.error(p, fmt::format("the FNPF domain {} must end at this coupling region's SPH "
-                                     "side, x = {} (L_b), where the SPH takes over, or go on to "
-                                     "an absorb (or generate) zone at its end; it ends at {}",
-                                     show(d), lb, end));
-          break;
-        }
-      }
+    for (std::size_t i = 0; i < k.regions.size(); ++i) coupling_region(i);
+    regions_one_per_end();
+    if (clean("coupling.source") && k.source == FarField::fnpf && clean("initial.type") && c_.initial != Initial::still)
+      rd_.error("initial.type", "a coupled run starts from still water (initial: {type: still}); "
+                                "the waves come in through the generation zone");
+    if (c_.fnpf && k.source == FarField::fnpf && k.feedback_over == FeedbackOver::sph && sph_ok_ && domains_ok_)
+      feedback_over_zones();
+    if (c_.fnpf && k.source == FarField::fnpf) explicit_coupling_zones();
+  }
+
+  // coupling.regions[i]: inside the SPH domain at one of its ends, over flat bed, inside an
+  // FNPF domain that ends at its L_b
+  void coupling_region(std::size_t i) {
+    const auto& k = c_.coupling;
+    const std::string p = index_path("coupling.regions", i);
+    const Span r{k.regions[i][0], k.regions[i][1]};
+    if (!valid_span(p, r, "a coupling region's")) return;
+    if (sph_ok_ && !inside(r, sph_))
+      rd_.error(p, fmt::format("coupling region {} is not inside the SPH domain {}", show(r),
+                               show(sph_)));
+    else if (sph_ok_ && !touches_end(r, sph_))
+      rd_.error(p, fmt::format("coupling region {} must start at the SPH domain's x_min or end "
+                               "at its x_max {}: it is the relaxation zone of an open end",
+                               show(r), show(sph_)));
+    else if (sph_ok_ && c_.sph.dx > 0 && !flat_bed(r))
+      rd_.error(p, fmt::format("coupling region {} and its open zone lie over a sloping bed "
+                               "(z from {:.4f} to {:.4f} m): the open boundary fills its open "
+                               "zone from one bed level, which is unstable at a sloping bed; "
+                               "move the region (and the SPH domain's end) onto flat bed",
+                               show(r), bed_lo_, bed_hi_));
+    else if (k.source == FarField::fnpf && c_.fnpf && domains_ok_ &&
+             std::none_of(domains_.begin(), domains_.end(),
+                          [&](const Span& d) { return inside(r, d); }))
+      rd_.error(p, fmt::format("coupling region {} is not inside an FNPF domain ({})", show(r),
+                               show_all(domains_)));
+    else if (k.source == FarField::fnpf && c_.fnpf && domains_ok_ && sph_ok_)
+      fnpf_ends_at(p, r);
+  }
+
+  void fnpf_ends_at(const std::string& p, const Span& r) {
+    const auto& k = c_.coupling;
+    // the FNPF domain ends where the SPH takes over, at L_b (the paper's layouts): an
+    // FNPF stretch beyond it, under the SPH's fluid zone, rings against its wall and
+    // goes unstable (docs/theory.md) ... unless it goes on to an absorbing zone
+    const bool left = std::abs(r.lo - sph_.lo) <= 1e-9 * std::max(1.0, sph_.hi - sph_.lo);
+    for (const auto& d : domains_) {
+      if (!inside(r, d)) continue;
+      const double end = left ? d.hi : d.lo, lb = left ? r.hi : r.lo;
+      const bool absorbed = std::any_of(
+          c_.fnpf->relaxation_zones.begin(), c_.fnpf->relaxation_zones.end(),
+          [&](const RelaxationZone& z) {
+            // a generation zone absorbs too: it relaxes toward the incident wave
+            return (z.kind == ZoneType::absorb || z.kind == ZoneType::generate) &&
+                   std::abs((left ? z.x_max : z.x_min) - end) <= eps_ &&
+                   (left ? z.x_min >= lb - eps_ : z.x_max <= lb + eps_);
+          });
+      // ... or, with feedback_over: sph, ends within the SPH (relaxed toward it throughout)
+      const bool covered = k.feedback_over == FeedbackOver::sph && (left ? end <= sph_.hi + eps_ : end >= sph_.lo - eps_);
+      if (std::abs(end - lb) > eps_ && !absorbed && !covered)
+        rd_.error(p, fmt::format("the FNPF domain {} must end at this coupling region's SPH "
+                                 "side, x = {} (L_b), where the SPH takes over, or go on to "
+                                 "an absorb (or generate) zone at its end; it ends at {}",
+                                 show(d), lb, end));
+      break;
     }
-    // one region per open end
+  }
+
+  // one region per open end
+  void regions_one_per_end() {
+    const auto& k = c_.coupling;
     for (std::size_t i = 0; i < k.regions.size() && sph_ok_; ++i)
       for (std::size_t j = 0; j < i; ++j) {
         const Span a{k.regions[j][0], k.regions[j][1]}, b{k.regions[i][0], k.regions[i][1]};
@@ -291,55 +311,58 @@ class Checker {
                                 "coupling.regions[{}] {}: one region per open end",
                                 show(b), j, show(a)));
       }
-    if (clean("coupling.source") && k.source == "fnpf" && clean("initial.type") && c_.initial != "still")
-      rd_.error("initial.type", "a coupled run starts from still water (initial: {type: still}); "
-                                "the waves come in through the generation zone");
-    // feedback_over: sph extends each coupling zone from its open end to the SPH's far end
-    // (two regions: half-way between their fluid sides), within its FNPF domain; no FNPF
-    // zone of its own may lie there
-    if (c_.fnpf && k.source == "fnpf" && k.feedback_over == "sph" && sph_ok_ && domains_ok_)
-      for (std::size_t i = 0; i < k.regions.size(); ++i) {
-        const Span r{k.regions[i][0], k.regions[i][1]};
-        const bool left = std::abs(r.lo - sph_.lo) <= eps_;
-        double x_far = left ? sph_.hi : sph_.lo;
-        if (k.regions.size() == 2) {
-          const auto& o = k.regions[1 - i];
-          const double fluid_o = std::abs(o[0] - sph_.lo) <= eps_ ? o[1] : o[0];
-          x_far = 0.5 * ((left ? r.hi : r.lo) + fluid_o);
-        }
-        const double mid = 0.5 * (r.lo + r.hi);
-        const auto d = std::find_if(domains_.begin(), domains_.end(), [&](const Span& s) { return contains(s, mid); });
-        if (d == domains_.end()) continue;
-        x_far = std::clamp(x_far, d->lo, d->hi);
-        const double x_open = left ? r.lo : r.hi;
-        const Span zone{std::min(x_open, x_far), std::max(x_open, x_far)};
-        for (std::size_t j = 0; j < c_.fnpf->relaxation_zones.size(); ++j) {
-          const auto& z = c_.fnpf->relaxation_zones[j];
-          if (z.kind == "coupling" || !contains(*d, 0.5 * (z.x_min + z.x_max))) continue;
-          if (z.x_min < zone.hi - eps_ && z.x_max > zone.lo + eps_)
-            rd_.error("coupling.feedback_over",
-                      fmt::format("with feedback_over: sph the FNPF coupling zone covers {} m, which "
-                                  "the FNPF {} zone fnpf.relaxation_zones[{}] [{}, {}] overlaps; start "
-                                  "that zone at or beyond {} m",
-                                  show(zone), z.kind, j, z.x_min, z.x_max,
-                                  z.x_min > zone.lo ? zone.hi : zone.lo));
-        }
+  }
+
+  // feedback_over: sph extends each coupling zone from its open end to the SPH's far end
+  // (two regions: half-way between their fluid sides), within its FNPF domain; no FNPF
+  // zone of its own may lie there
+  void feedback_over_zones() {
+    const auto& k = c_.coupling;
+    for (std::size_t i = 0; i < k.regions.size(); ++i) {
+      const Span r{k.regions[i][0], k.regions[i][1]};
+      const bool left = std::abs(r.lo - sph_.lo) <= eps_;
+      double x_far = left ? sph_.hi : sph_.lo;
+      if (k.regions.size() == 2) {
+        const auto& o = k.regions[1 - i];
+        const double fluid_o = std::abs(o[0] - sph_.lo) <= eps_ ? o[1] : o[0];
+        x_far = 0.5 * ((left ? r.hi : r.lo) + fluid_o);
       }
-    // an explicit coupling zone is one of the regions (each region makes its own otherwise)
-    if (c_.fnpf && k.source == "fnpf")
+      const double mid = 0.5 * (r.lo + r.hi);
+      const auto d = std::find_if(domains_.begin(), domains_.end(), [&](const Span& s) { return contains(s, mid); });
+      if (d == domains_.end()) continue;
+      x_far = std::clamp(x_far, d->lo, d->hi);
+      const double x_open = left ? r.lo : r.hi;
+      const Span zone{std::min(x_open, x_far), std::max(x_open, x_far)};
       for (std::size_t j = 0; j < c_.fnpf->relaxation_zones.size(); ++j) {
         const auto& z = c_.fnpf->relaxation_zones[j];
-        if (z.kind != "coupling") continue;
-        const bool region = std::any_of(k.regions.begin(), k.regions.end(), [&](const auto& r) {
-          return std::abs(r[0] - z.x_min) <= eps_ && std::abs(r[1] - z.x_max) <= eps_;
-        });
-        if (!region)
-          rd_.error(index_path("fnpf.relaxation_zones", j),
-                    fmt::format("coupling zone [{}, {}] is not one of coupling.regions: a coupling "
-                                "zone is a coupling region (and may be left out: each region makes "
-                                "its own)",
-                                z.x_min, z.x_max));
+        if (z.kind == ZoneType::coupling || !contains(*d, 0.5 * (z.x_min + z.x_max))) continue;
+        if (z.x_min < zone.hi - eps_ && z.x_max > zone.lo + eps_)
+          rd_.error("coupling.feedback_over",
+                    fmt::format("with feedback_over: sph the FNPF coupling zone covers {} m, which "
+                                "the FNPF {} zone fnpf.relaxation_zones[{}] [{}, {}] overlaps; start "
+                                "that zone at or beyond {} m",
+                                show(zone), z.kind, j, z.x_min, z.x_max,
+                                z.x_min > zone.lo ? zone.hi : zone.lo));
       }
+    }
+  }
+
+  // an explicit coupling zone is one of the regions (each region makes its own otherwise)
+  void explicit_coupling_zones() {
+    const auto& k = c_.coupling;
+    for (std::size_t j = 0; j < c_.fnpf->relaxation_zones.size(); ++j) {
+      const auto& z = c_.fnpf->relaxation_zones[j];
+      if (z.kind != ZoneType::coupling) continue;
+      const bool region = std::any_of(k.regions.begin(), k.regions.end(), [&](const auto& r) {
+        return std::abs(r[0] - z.x_min) <= eps_ && std::abs(r[1] - z.x_max) <= eps_;
+      });
+      if (!region)
+        rd_.error(index_path("fnpf.relaxation_zones", j),
+                  fmt::format("coupling zone [{}, {}] is not one of coupling.regions: a coupling "
+                              "zone is a coupling region (and may be left out: each region makes "
+                              "its own)",
+                              z.x_min, z.x_max));
+    }
   }
 
   // The bed over a coupling region and its open zone (three smoothing lengths beyond the
@@ -428,7 +451,7 @@ class Checker {
       return;
     }
     const auto& s = c_.sph;
-    const double support = (s.kernel == "wendland_c2" ? 2.0 : 3.0) * s.h_over_dx * s.dx;
+    const double support = support_over_h(s.kernel) * s.h_over_dx * s.dx;
     const bool bed_ok = clean("water_depth") && clean("bathymetry");
     names("structures", "structure", c_.structures.size(), [&](std::size_t i) { return c_.structures[i].name; });
     for (std::size_t i = 0; i < c_.structures.size(); ++i) {
@@ -446,94 +469,113 @@ class Checker {
       if (!polygon_shape(p, st)) continue;
       if (sph_ok_ && !within_sph(p, st)) continue;
       if (!sph_ok_ || !clean("sph.dx") || !(s.dx > 0)) continue;
-      // A structure stands on the bed when one of its edges lies on it: the bed must then be
-      // flat beneath it and a support either side, and no point may lie below it (the
-      // bed's ghosts beneath it mirror into the water beside it: Structures::mirror_out).
-      const double tol = 1e-6;
-      const auto on_bed = [&](const std::array<double, 2>& q) { return std::abs(q[1] - c_.bed(q[0])) < tol; };
-      bool standing = false;
-      if (bed_ok) {
-        double x_lo = poly[0][0], x_hi = poly[0][0];
-        for (std::size_t k = 0; k < n; ++k) {
-          const auto& a = poly[k];
-          const auto& b = poly[(k + 1) % n];
-          standing |= on_bed(a) && on_bed(b);
-          x_lo = std::min(x_lo, a[0]), x_hi = std::max(x_hi, a[0]);
-        }
-        if (standing) {
-          const double zb = c_.bed(x_lo);
-          bool flat = true, above = true;
-          for (double x = x_lo - support; x <= x_hi + support; x += 0.25 * s.dx)
-            flat &= std::abs(c_.bed(x) - zb) < tol;
-          for (const auto& a : poly) above &= a[1] > c_.bed(a[0]) - tol;
-          if (!flat || !above) {
-            rd_.error(p + ".polygon",
-                      fmt::format("structure '{}' stands on the bed: {}", st.name,
-                                  !above ? "no point may lie below the bed"
-                                         : fmt::format("the bed must be flat beneath it and {:.3g} m "
-                                                       "(a kernel support) either side", support)));
-            continue;
-          }
-        }
-      }
-      // A face along x or z in the water lies on a line of the SPH lattice (x_min + i dx,
-      // -d + k dx, d the deepest water over the SPH domain), midway between its sites: the
-      // water then starts dx/2 from the face and the body's ghosts dx/2 inside it, as at the
-      // walls. A face
-      // through the sites leaves a gap of 1.5 dx (the flow it drives reached 0.3 m/s in
-      // still water: docs/validation/sph_structures.md).
-      bool off_lattice = false;
-      if (bed_ok) {
-        const double z0 = -c_.max_depth(s.x_min, s.x_max);
-        for (std::size_t k = 0; k < n && !off_lattice; ++k) {
-          const auto& a = poly[k];
-          const auto& b = poly[(k + 1) % n];
-          const int axis = a[0] == b[0] ? 0 : (a[1] == b[1] ? 1 : -1);
-          if (axis < 0) continue;
-          // a foot on the bed and a top above the still water meet no water's lattice
-          if (axis == 1 && (a[1] > 0.0 || (standing && on_bed(a)))) continue;
-          const double origin = axis == 0 ? s.x_min : z0, v = a[axis];
-          const double q = (v - origin) / s.dx;
-          if (std::abs(q - std::round(q)) <= 0.1) continue;
-          rd_.error(p + ".polygon",
-                    fmt::format("structure '{}': its face at {} = {:.6g} m lies between the SPH "
-                                "lattice's lines {} = {:.6g} + k dx: put it on one, e.g. {:.6g} or "
-                                "{:.6g} m, so that the water starts dx/2 from it",
-                                st.name, axis == 0 ? "x" : "z", v, axis == 0 ? "x" : "z", origin,
-                                origin + std::floor(q) * s.dx, origin + std::ceil(q) * s.dx));
-          off_lattice = true;
-        }
-      }
-      if (off_lattice) continue;
-      // each edge sampled every dx/4: its clearance from the ends, the bed and the regions
-      // (of a standing structure, the bed's clearance of the edges that do not touch it: a
-      // sill lower than a support would let the water on it see the bed's ghosts beneath)
-      bool reported = false;
-      for (std::size_t k = 0; k < n && !reported; ++k) {
-        const auto& a = poly[k];
-        const auto& b = poly[(k + 1) % n];
-        const bool foot = standing && (on_bed(a) || on_bed(b));
-        const int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.25 * s.dx))));
-        for (int q = 0; q <= m && !reported; ++q) {
-          const double x = a[0] + (b[0] - a[0]) * q / m, z = a[1] + (b[1] - a[1]) * q / m;
-          std::string why;
-          if (x < sph_.lo + support || x > sph_.hi - support)
-            why = fmt::format("within {:.3g} m of the SPH domain's end {}", support, show(sph_));
-          else if (bed_ok && !foot && z < c_.bed(x) + support)
-            why = fmt::format("within {:.3g} m of the bed (z = {:.4g} m there)", support, c_.bed(x));
-          else if (c_.coupling.present)
-            for (const auto& r : c_.coupling.regions)
-              if (x > r[0] - support && x < r[1] + support)
-                why = fmt::format("within {:.3g} m of the coupling region [{}, {}]", support, r[0], r[1]);
-          if (why.empty()) continue;
-          rd_.error(p + ".polygon",
-                    fmt::format("structure '{}' reaches ({:.4g}, {:.4g}) m, {}: a structure must "
-                                "stay a kernel support (3h Gaussian, 2h Wendland C2) clear of the "
-                                "end walls and the coupling regions, and of the bed unless it "
-                                "stands on it (an edge along the bed)",
-                                st.name, x, z, why));
-          reported = true;
-        }
+      bool stands_ok = true;
+      const bool standing = bed_ok && stands_on_bed(p, st, support, stands_ok);
+      if (!stands_ok) continue;
+      if (bed_ok && !faces_on_lattice(p, st, standing)) continue;
+      structure_clearance(p, st, support, standing, bed_ok);
+    }
+  }
+
+  bool on_bed(const std::array<double, 2>& q) const { return std::abs(q[1] - c_.bed(q[0])) < 1e-6; }
+
+  // A structure stands on the bed when one of its edges lies on it: the bed must then be
+  // flat beneath it and a support either side, and no point may lie below it (the
+  // bed's ghosts beneath it mirror into the water beside it: Structures::mirror_out).
+  // ok: false when it stands there wrongly (reported).
+  bool stands_on_bed(const std::string& p, const Structure& st, double support, bool& ok) {
+    const auto& poly = st.polygon;
+    const std::size_t n = poly.size();
+    bool standing = false;
+    double x_lo = poly[0][0], x_hi = poly[0][0];
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& a = poly[k];
+      const auto& b = poly[(k + 1) % n];
+      standing |= on_bed(a) && on_bed(b);
+      x_lo = std::min(x_lo, a[0]), x_hi = std::max(x_hi, a[0]);
+    }
+    if (!standing) return false;
+    const double tol = 1e-6, zb = c_.bed(x_lo);
+    bool flat = true, above = true;
+    for (double x = x_lo - support; x <= x_hi + support; x += 0.25 * c_.sph.dx)
+      flat &= std::abs(c_.bed(x) - zb) < tol;
+    for (const auto& a : poly) above &= a[1] > c_.bed(a[0]) - tol;
+    if (!flat || !above) {
+      rd_.error(p + ".polygon",
+                fmt::format("structure '{}' stands on the bed: {}", st.name,
+                            !above ? "no point may lie below the bed"
+                                   : fmt::format("the bed must be flat beneath it and {:.3g} m "
+                                                 "(a kernel support) either side", support)));
+      ok = false;
+    }
+    return true;
+  }
+
+  // A face along x or z in the water lies on a line of the SPH lattice (x_min + i dx,
+  // -d + k dx, d the deepest water over the SPH domain), midway between its sites: the
+  // water then starts dx/2 from the face and the body's ghosts dx/2 inside it, as at the
+  // walls. A face
+  // through the sites leaves a gap of 1.5 dx (the flow it drives reached 0.3 m/s in
+  // still water: docs/validation/sph_structures.md).
+  // true: every such face lies on one (or none there), false: one reported
+  bool faces_on_lattice(const std::string& p, const Structure& st, bool standing) {
+    const auto& s = c_.sph;
+    const auto& poly = st.polygon;
+    const std::size_t n = poly.size();
+    const double z0 = -c_.max_depth(s.x_min, s.x_max);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& a = poly[k];
+      const auto& b = poly[(k + 1) % n];
+      const int axis = a[0] == b[0] ? 0 : (a[1] == b[1] ? 1 : -1);
+      if (axis < 0) continue;
+      // a foot on the bed and a top above the still water meet no water's lattice
+      if (axis == 1 && (a[1] > 0.0 || (standing && on_bed(a)))) continue;
+      const double origin = axis == 0 ? s.x_min : z0, v = a[axis];
+      const double q = (v - origin) / s.dx;
+      if (std::abs(q - std::round(q)) <= 0.1) continue;
+      rd_.error(p + ".polygon",
+                fmt::format("structure '{}': its face at {} = {:.6g} m lies between the SPH "
+                            "lattice's lines {} = {:.6g} + k dx: put it on one, e.g. {:.6g} or "
+                            "{:.6g} m, so that the water starts dx/2 from it",
+                            st.name, axis == 0 ? "x" : "z", v, axis == 0 ? "x" : "z", origin,
+                            origin + std::floor(q) * s.dx, origin + std::ceil(q) * s.dx));
+      return false;
+    }
+    return true;
+  }
+
+  // each edge sampled every dx/4: its clearance from the ends, the bed and the regions
+  // (of a standing structure, the bed's clearance of the edges that do not touch it: a
+  // sill lower than a support would let the water on it see the bed's ghosts beneath)
+  void structure_clearance(const std::string& p, const Structure& st, double support, bool standing, bool bed_ok) {
+    const auto& s = c_.sph;
+    const auto& poly = st.polygon;
+    const std::size_t n = poly.size();
+    bool reported = false;
+    for (std::size_t k = 0; k < n && !reported; ++k) {
+      const auto& a = poly[k];
+      const auto& b = poly[(k + 1) % n];
+      const bool foot = standing && (on_bed(a) || on_bed(b));
+      const int m = std::max(1, static_cast<int>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / (0.25 * s.dx))));
+      for (int q = 0; q <= m && !reported; ++q) {
+        const double x = a[0] + (b[0] - a[0]) * q / m, z = a[1] + (b[1] - a[1]) * q / m;
+        std::string why;
+        if (x < sph_.lo + support || x > sph_.hi - support)
+          why = fmt::format("within {:.3g} m of the SPH domain's end {}", support, show(sph_));
+        else if (bed_ok && !foot && z < c_.bed(x) + support)
+          why = fmt::format("within {:.3g} m of the bed (z = {:.4g} m there)", support, c_.bed(x));
+        else if (c_.coupling.present)
+          for (const auto& r : c_.coupling.regions)
+            if (x > r[0] - support && x < r[1] + support)
+              why = fmt::format("within {:.3g} m of the coupling region [{}, {}]", support, r[0], r[1]);
+        if (why.empty()) continue;
+        rd_.error(p + ".polygon",
+                  fmt::format("structure '{}' reaches ({:.4g}, {:.4g}) m, {}: a structure must "
+                              "stay a kernel support (3h Gaussian, 2h Wendland C2) clear of the "
+                              "end walls and the coupling regions, and of the bed unless it "
+                              "stands on it (an edge along the bed)",
+                              st.name, x, z, why));
+        reported = true;
       }
     }
   }
@@ -607,7 +649,7 @@ class Checker {
   // that the other's faces hold (overlapping blocks drive a flow in still water).
   void structure_pairs() {
     if (c_.structures.size() < 2 || !sph_ok_ || !clean("sph.dx") || !(c_.sph.dx > 0)) return;
-    const double support = (c_.sph.kernel == "wendland_c2" ? 2.0 : 3.0) * c_.sph.h_over_dx * c_.sph.dx;
+    const double support = support_over_h(c_.sph.kernel) * c_.sph.h_over_dx * c_.sph.dx;
     for (std::size_t i = 0; i < c_.structures.size(); ++i)
       for (std::size_t j = i + 1; j < c_.structures.size(); ++j) {
         const auto &a = c_.structures[i], &b = c_.structures[j];
@@ -671,7 +713,7 @@ class Checker {
   void chamber_walls(const std::string& p, const Chamber& ch) {
     if (!sph_ok_ || !clean("sph.dx") || !(c_.sph.dx > 0)) return;
     const double dx = c_.sph.dx, tol = 0.5 * dx;
-    const double support = (c_.sph.kernel == "wendland_c2" ? 2.0 : 3.0) * c_.sph.h_over_dx * dx;
+    const double support = support_over_h(c_.sph.kernel) * c_.sph.h_over_dx * dx;
     if (ch.x_max - ch.x_min < kMinChamberCells * dx) {
       rd_.error(p + ".x_max", fmt::format("chamber '{}' is {:.3g} m wide, less than {} particle spacings "
                                           "(dx = {}): its level is read from the water beneath it",
@@ -821,7 +863,7 @@ class Checker {
       rd_.error("", "a case with both fnpf: and sph: sections couples them: add coupling: "
                     "{source: fnpf, regions: [...]}");
     if (present("fnpf") && present("sph") && present("coupling") && clean("coupling.source") &&
-        c_.coupling.source != "fnpf")
+        c_.coupling.source != FarField::fnpf)
       rd_.error("coupling.source", fmt::format("a case with both fnpf: and sph: sections couples "
                                                "them: source fnpf (got '{}'); without fnpf: use "
                                                "the analytic far field",
@@ -834,7 +876,7 @@ class Checker {
                                              waves::to_string(c_.waves->type)));
     if (!present("fnpf") && !present("sph"))
       rd_.error("", "nothing to run: add an fnpf: or sph: section");
-    if (clean("initial.type") && c_.initial == "waves" && !present("waves"))
+    if (clean("initial.type") && c_.initial == Initial::waves && !present("waves"))
       rd_.error("initial.type", "initial type 'waves' needs a waves: section");
     if (c_.sph.wave_maker && !present("waves"))
       rd_.error("sph.wave_maker", "a wave maker needs a waves: section (its height and period)");
@@ -846,7 +888,7 @@ class Checker {
   // far field is not stepped then: it stays at its still start.
   void settling() {
     if (!c_.sph.present || !(c_.sph.settle_time > 0) || !clean("sph.settle_time")) return;
-    if (clean("initial.type") && c_.initial != "still")
+    if (clean("initial.type") && c_.initial != Initial::still)
       rd_.error("sph.settle_time",
                 fmt::format("settling is for a start from still water; the initial state '{}' "
                             "would be lost in it: drop settle_time or use initial: {{type: still}}",
@@ -862,9 +904,9 @@ class Checker {
     };
     if (c_.sph.wave_maker && !(c_.ramp_time > 0)) unramped("wave maker", "waves.ramp_time");
     const auto& cp = c_.coupling;
-    if (cp.present && (cp.source == "theory" || cp.source == "current")) {
-      const bool current = cp.source == "current", own = cp.ramp_time >= 0;
-      const double ramp = own ? cp.ramp_time : current ? 0.0 : c_.ramp_time;
+    if (cp.present && (cp.source == FarField::theory || cp.source == FarField::current)) {
+      const bool current = cp.source == FarField::current, own = cp.ramp_time.has_value();
+      const double ramp = own ? *cp.ramp_time : current ? 0.0 : c_.ramp_time;
       if ((current || c_.waves) && !(ramp > 0))
         unramped("far field", own || current ? "coupling.ramp_time" : "waves.ramp_time");
     }
@@ -909,9 +951,9 @@ class Checker {
 double generation_depth(const Case& c) {
   if (c.fnpf) {
     for (const auto& z : c.fnpf->relaxation_zones)
-      if (z.kind == "generate") return -c.bed(0.5 * (z.x_min + z.x_max));
+      if (z.kind == ZoneType::generate) return -c.bed(0.5 * (z.x_min + z.x_max));
   }
-  if (c.coupling.present && c.coupling.source == "theory" && !c.coupling.regions.empty()) {
+  if (c.coupling.present && c.coupling.source == FarField::theory && !c.coupling.regions.empty()) {
     const auto& r = c.coupling.regions.front();
     return -c.bed(0.5 * (r[0] + r[1]));
   }

@@ -94,13 +94,12 @@ void read_time(MapReader& r, Case& c) {
 void read_initial(MapReader& r, Case& c) {
   auto i = r.map("initial");
   if (!i) return;
-  i->choice("type", c.initial, {"still", "waves", "standing_wave", "water_column"}, false,
-            "initial type");
-  const bool standing = c.initial == "standing_wave";
+  i->choice("type", c.initial, false, "initial type");
+  const bool standing = c.initial == Initial::standing_wave;
   i->number("amplitude", c.standing_amplitude, Bounds::gt(0), standing);
   i->number("wavelength", c.standing_wavelength, Bounds::gt(0), standing);
   // water_column (dam break): still water up to z = 0 only for x <= x_max, dry beyond
-  i->number("x_max", c.column_x_max, {}, c.initial == "water_column");
+  i->number("x_max", c.column_x_max, {}, c.initial == Initial::water_column);
 }
 
 void read_waves(MapReader& r, Case& c) {
@@ -145,7 +144,7 @@ void read_fnpf(MapReader& r, Case& c) {
     d.number("x_max", dom.x_max, {}, true);
     d.integer("nx", dom.nx, {}, true);
     d.integer("nz", dom.nz, {}, true);
-    d.choice("sides", dom.sides, {"walls", "periodic"}, false, "sides condition");
+    d.choice("sides", dom.sides, false, "sides condition");
     f.domains.push_back(dom);
   }
   const YAML::Node dn = fn->get("domains");
@@ -153,13 +152,13 @@ void read_fnpf(MapReader& r, Case& c) {
     fn->error("domains", "needs at least one domain {x_min, x_max, nx, nz}");
   if (fn->integer("order", f.order, Bounds::in(2, 10)) && f.order % 2 != 0)
     fn->error("order", fmt::format("must be even (2, 4, 6, 8 or 10), got {}", f.order));
-  fn->choice("sigma", f.sigma, {"uniform", "clustered"}, false, "sigma spacing");
+  fn->choice("sigma", f.sigma, false, "sigma spacing");
   fn->number("sigma_stretch", f.sigma_stretch, Bounds::ge(0));
   for (auto& z : fn->maps("relaxation_zones", "{x_min, x_max, kind}")) {
     RelaxationZone zone;
     z.number("x_min", zone.x_min, {}, true);
     z.number("x_max", zone.x_max, {}, true);
-    z.choice("kind", zone.kind, {"generate", "absorb", "coupling"}, true, "kind");
+    z.choice("kind", zone.kind, true, "kind");
     z.number("beta", zone.beta, Bounds::gt(0));
     z.number("relaxation_time", zone.relaxation_time, Bounds::ge(0));
     f.relaxation_zones.push_back(zone);
@@ -169,8 +168,7 @@ void read_fnpf(MapReader& r, Case& c) {
     s->integer("max_iterations", f.max_iterations, Bounds::ge(1));
     s->integer("restart", f.restart, Bounds::in(1, 60));
   }
-  if (fn->number_or("time_step", f.time_step_seconds, "same", Bounds::gt(0)))
-    f.time_step = f.time_step_seconds ? fmt::format("{}", *f.time_step_seconds) : "same";
+  fn->number_or("time_step", f.time_step_seconds, "same", Bounds::gt(0));
   fn->number("courant", f.courant, Bounds::gt(0));
   if (auto flt = fn->map("filter")) {
     flt->integer("every", f.filter_every, Bounds::ge(0));
@@ -201,22 +199,20 @@ void read_sph(MapReader& r, Case& c) {
   s->number("x_max", p.x_max, {}, true);
   s->number("dx", p.dx, Bounds::gt(0), true);
   s->number("h_over_dx", p.h_over_dx, Bounds::gt(0));
-  s->choice("kernel", p.kernel, {"gaussian", "wendland_c2"}, false, "kernel");
-  s->choice("scheme", p.scheme, {"dual", "paper"}, false, "time-stepping scheme");
+  s->choice("kernel", p.kernel, false, "kernel");
+  s->choice("scheme", p.scheme, false, "time-stepping scheme");
   s->number("cfl_advection", p.cfl_advection, Bounds::in(0, 0.5, true, false));
   s->number("cfl_acoustic", p.cfl_acoustic, Bounds::in(0, 1, true, false));
   s->number_or("reference_speed", p.reference_speed, "auto", Bounds::gt(0));
-  s->choice("ghost_interpolation", p.ghost_interpolation, {"shepard", "mls"}, false,
-            "ghost interpolation");
-  s->choice("surface_reading", p.surface_reading, {"fraction", "volume"}, false,
-            "surface reading");
+  s->choice("ghost_interpolation", p.ghost_interpolation, false, "ghost interpolation");
+  s->choice("surface_reading", p.surface_reading, false, "surface reading");
   s->number_or("c0", p.c0, "auto", Bounds::gt(0));
   s->number("delta", p.delta, Bounds::ge(0));
   {
     double a = 0.0;
     if (s->number("alpha", a, Bounds::ge(0))) p.alpha = a;
   }
-  s->choice("viscosity", p.viscosity, {"artificial", "riemann"}, false, "viscosity");
+  s->choice("viscosity", p.viscosity, false, "viscosity");
   s->number("riemann_limiter", p.riemann_limiter, Bounds::gt(0));
   s->number("settle_time", p.settle_time, Bounds::ge(0));
   s->number("settle_damping_time", p.settle_damping_time, Bounds::gt(0));
@@ -229,7 +225,7 @@ void read_sph(MapReader& r, Case& c) {
   }
   if (auto w = s->map("wave_maker")) {
     p.wave_maker = true;
-    w->choice("type", p.wave_maker_type, {"piston"}, false, "wave maker type");
+    w->choice("type", p.wave_maker_type, false, "wave maker type");
     w->number("x", p.wave_maker_x);
     w->integer("order", p.wave_maker_order, Bounds::in(1, 2));
   }
@@ -240,8 +236,7 @@ void read_coupling(MapReader& r, Case& c) {
   if (!m) return;
   CouplingSettings& p = c.coupling;
   p.present = true;
-  m->choice("source", p.source, {"fnpf", "theory", "still", "current"}, false,
-            "coupling source");
+  m->choice("source", p.source, false, "coupling source");
   m->number("current", p.current);
   for (auto& z : m->maps("regions", "{x_min, x_max}", true)) {
     std::array<double, 2> iv{0.0, 0.0};
@@ -255,21 +250,14 @@ void read_coupling(MapReader& r, Case& c) {
   m->number("ramp_time", p.ramp_time, Bounds::ge(0));
   m->number("feedback_smoothing", p.feedback_smoothing, Bounds::ge(0));
   m->number("relaxation_time", p.relaxation_time, Bounds::ge(0));
-  m->choice("feedback", p.feedback, {"eta_phi", "eta_w", "eta"}, false, "feedback");
-  m->choice("feedback_over", p.feedback_over, {"region", "sph"}, false, "feedback extent");
-  m->choice("open_fit", p.open_fit, {"quadratic", "linear", "shepard"}, false, "open-boundary fit");
-  m->choice("open_inflow", p.open_inflow, {"rows", "segments"}, false, "open-boundary inflow");
-  const auto flag = [&m](const char* key, bool& value) {  // true | false
-    std::string v = value ? "true" : "false";
-    if (m->choice(key, v, {"true", "false"}, false, std::string(key) + " (true or false)"))
-      value = v == "true";
-  };
-  flag("relax_w", p.relax_w);
-  flag("surface_particles", p.surface_particles);
-  flag("return_current", p.return_current);
-  std::optional<double> window;
-  if (m->number_or("return_current_window", window, "auto", Bounds::gt(0)) && window)
-    p.return_current_window = *window;
+  m->choice("feedback", p.feedback, false, "feedback");
+  m->choice("feedback_over", p.feedback_over, false, "feedback extent");
+  m->choice("open_fit", p.open_fit, false, "open-boundary fit");
+  m->choice("open_inflow", p.open_inflow, false, "open-boundary inflow");
+  m->flag("relax_w", p.relax_w);
+  m->flag("surface_particles", p.surface_particles);
+  m->flag("return_current", p.return_current);
+  m->number_or("return_current_window", p.return_current_window, "auto", Bounds::gt(0));
 }
 
 void read_points(MapReader& r, Case& c) {
@@ -301,33 +289,32 @@ void read_points(MapReader& r, Case& c) {
     m.integer("samples", ch.samples, Bounds::in(1, 1000));
     m.number("filter_time", ch.filter_time, Bounds::ge(0));
     if (auto p = m.map("pto", true)) {
-      p->choice("type", ch.pto, {"constant", "linear", "quadratic", "open"}, true, "power take-off");
-      p->number("pressure", ch.pressure, {}, ch.pto == "constant");
+      p->choice("type", ch.pto, true, "power take-off");
+      p->number("pressure", ch.pressure, {}, ch.pto == ChamberPto::constant);
       p->number("ramp_time", ch.ramp_time, Bounds::ge(0));
-      p->number("coefficient", ch.coefficient, Bounds::ge(0), ch.pto == "linear");
-      p->number("opening_ratio", ch.opening_ratio, Bounds::gt(0), ch.pto == "quadratic");
+      p->number("coefficient", ch.coefficient, Bounds::ge(0), ch.pto == ChamberPto::linear);
+      p->number("opening_ratio", ch.opening_ratio, Bounds::gt(0), ch.pto == ChamberPto::quadratic);
       p->number("discharge_coefficient", ch.discharge_coefficient, Bounds::gt(0));
       // a key of another type's law is a mistake, not a setting that does nothing
-      const std::vector<std::pair<std::string, std::string>> own = {
-          {"pressure", "constant"}, {"ramp_time", "constant"}, {"coefficient", "linear"},
-          {"opening_ratio", "quadratic"}, {"discharge_coefficient", "quadratic"}};
+      const std::vector<std::pair<std::string, ChamberPto>> own = {
+          {"pressure", ChamberPto::constant}, {"ramp_time", ChamberPto::constant},
+          {"coefficient", ChamberPto::linear}, {"opening_ratio", ChamberPto::quadratic},
+          {"discharge_coefficient", ChamberPto::quadratic}};
       for (const auto& [key, type] : own)
         if (ch.pto != type && p->has(key))
           p->error(key, fmt::format("'{}' belongs to a {} pto, and this one is {}: remove it, or set "
                                     "pto.type: {}",
-                                    key, type, ch.pto, type));
+                                    key, word_of(type), word_of(ch.pto), word_of(type)));
     }
     if (auto a = m.map("air")) {
-      std::string v = ch.compressible ? "true" : "false";
-      if (a->choice("compressible", v, {"true", "false"}, false, "compressible (true or false)"))
-        ch.compressible = v == "true";
+      a->flag("compressible", ch.compressible);
       a->number("p_atm", ch.p_atm, Bounds::gt(0));
       a->number("gamma", ch.gamma, Bounds::gt(0));
-      if (ch.compressible && ch.pto == "linear" && !(ch.coefficient > 0.0))
+      if (ch.compressible && ch.pto == ChamberPto::linear && !(ch.coefficient > 0.0))
         a->error("compressible", "compressible air with a linear pto needs pto.coefficient > 0 "
                                  "(K = 0 leaves the chamber open): set it, or pto.type: open");
-      if (ch.compressible && ch.pto != "linear" && ch.pto != "quadratic")
-        a->error("compressible", "compressible air needs a linear or quadratic pto (a " + ch.pto +
+      if (ch.compressible && ch.pto != ChamberPto::linear && ch.pto != ChamberPto::quadratic)
+        a->error("compressible", "compressible air needs a linear or quadratic pto (a " + std::string(word_of(ch.pto)) +
                                      " pto fixes the pressure): set pto.type or air.compressible: false");
     }
     c.chambers.push_back(ch);
@@ -335,13 +322,12 @@ void read_points(MapReader& r, Case& c) {
   if (auto o = r.map("output")) {
     o->number("gauges_every", c.gauges_every, Bounds::gt(0));
     o->number("fields_every", c.fields_every, Bounds::ge(0));
-    o->choice("fields_format", c.fields_format, {"compressed", "binary", "ascii"}, false, "fields format");
-    o->choice("fields_precision", c.fields_precision, {"single", "double"}, false, "fields precision");
+    o->choice("fields_format", c.fields_format, false, "fields format");
+    o->choice("fields_precision", c.fields_precision, false, "fields precision");
     o->number("progress_every", c.progress_every, Bounds::gt(0));
     o->number("checkpoint_every", c.checkpoint_every, Bounds::ge(0));
     o->number("checkpoint_wall", c.checkpoint_wall, Bounds::ge(0));
-    std::string b = c.budget ? "true" : "false";
-    if (o->choice("budget", b, {"true", "false"}, false, "budget (true or false)")) c.budget = b == "true";
+    o->flag("budget", c.budget);
     if (c.budget && !c.sph.present)
       o->error("budget", "the budget is the SPH's right-hand side: the case has no sph section");
     if (auto w = o->map("budget_window")) {
@@ -406,17 +392,17 @@ void resolve_relaxation_defaults(Case& c) {
   // coupling zones: a relaxation at the rate (1 - gamma)/tau, tau = T/10 (docs/theory.md:
   // gamma once per step slaved the FNPF surface to the SPH's within a few steps over the
   // whole zone, and the two models rang against each other at 2 omega)
-  if (c.coupling.relaxation_time < 0) c.coupling.relaxation_time = T > 0 ? 0.1 * T : 0.2;
-  if (c.coupling.return_current_window < 0)
+  if (!c.coupling.relaxation_time) c.coupling.relaxation_time = T > 0 ? 0.1 * T : 0.2;
+  if (!c.coupling.return_current_window)
     c.coupling.return_current_window =
         T > 0 ? (c.waves->type == waves::WaveType::jonswap ? 5.0 * T : T) : 10.0;
   if (!c.fnpf) return;
   for (auto& z : c.fnpf->relaxation_zones) {
-    const bool absorb = z.kind == "absorb";
-    if (z.beta <= 0) z.beta = absorb ? 2.0 : 3.5;
-    if (z.relaxation_time < 0)
+    const bool absorb = z.kind == ZoneType::absorb;
+    if (!z.beta) z.beta = absorb ? 2.0 : 3.5;
+    if (!z.relaxation_time)
       z.relaxation_time = absorb ? (T > 0 ? 0.1 * T : 0.2)
-                                 : (z.kind == "coupling" ? c.coupling.relaxation_time : 0.0);
+                                 : (z.kind == ZoneType::coupling ? *c.coupling.relaxation_time : 0.0);
   }
 }
 }  // namespace

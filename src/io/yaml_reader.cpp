@@ -330,6 +330,14 @@ bool MapReader::choice(const std::string& key, std::string& out,
   return true;
 }
 
+bool MapReader::flag(const std::string& key, bool& out, const std::string& what) {
+  std::string v = out ? "true" : "false";
+  if (!choice(key, v, {"true", "false"}, false, what.empty() ? key + " (true or false)" : what))
+    return false;
+  out = v == "true";
+  return true;
+}
+
 bool MapReader::number_or(const std::string& key, std::optional<double>& out,
                           const std::string& keyword, const Bounds& b) {
   const YAML::Node n = get(key);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/choices.hpp"
 
 namespace hywave::io {
 
@@ -101,6 +102,14 @@ class MapReader {
   YAML::Node get(const std::string& key);
 
   bool number(const std::string& key, double& out, const Bounds& b = {}, bool required = false);
+  // The same into an optional (empty: not given), which keeps its value otherwise.
+  bool number(const std::string& key, std::optional<double>& out, const Bounds& b = {},
+              bool required = false) {
+    double v = out.value_or(0.0);
+    if (!number(key, v, b, required)) return false;
+    out = v;
+    return true;
+  }
   bool integer(const std::string& key, int& out, const Bounds& b = {}, bool required = false);
   bool integer(const std::string& key, long long& out, const Bounds& b = {},
                bool required = false);
@@ -108,6 +117,15 @@ class MapReader {
   // One of `choices`; `what` names it in messages ("not a valid <what>"), default the key.
   bool choice(const std::string& key, std::string& out, const std::vector<std::string>& choices,
               bool required = false, const std::string& what = "");
+  // One of an enum's words (io/choices.hpp): the value stored in out.
+  template <class E>
+  bool choice(const std::string& key, E& out, bool required = false, const std::string& what = "") {
+    std::string word(word_of(out));
+    if (!choice(key, word, words_of<E>(), required, what)) return false;
+    return value_of(word, out);
+  }
+  // true | false
+  bool flag(const std::string& key, bool& out, const std::string& what = "");
   // A number, or the word `keyword` (dt: auto), which stores an empty optional.
   bool number_or(const std::string& key, std::optional<double>& out, const std::string& keyword,
                  const Bounds& b = {});

@@ -24,6 +24,110 @@ void Configuration::form(const Particles& P, const Kernel& K, const RhsParams& p
       : form_t<KernelType::wendland_c2, false>(P, K, prm, cells, region);
 }
 
+// Particle i's pairs within the support, compacted from its cells' candidates into b.j: their count
+template <bool REGIONS>
+inline std::size_t Configuration::select_pairs(const CellList& cells, const std::uint16_t* region,
+                                               double r2_max, std::size_t i, double xi, double zi,
+                                               std::size_t before, Buffer& b) const {
+  const std::size_t* __restrict ord = cells.order().data();
+  std::size_t m = 0;
+  cells.for_each_near_row(xi, zi, [&](std::size_t k0, std::size_t k1) {
+    // branch-free: every candidate is written, the count advances where it is inside
+    b.j.resize(before + m + (k1 - k0));
+    std::uint32_t* __restrict out = b.j.data() + before;
+    const double* __restrict xs = xs_.data();
+    const double* __restrict zs = zs_.data();
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::size_t j = ord[k];
+      const double dx = xs[k] - xi, dz = zs[k] - zi;
+      out[m] = static_cast<std::uint32_t>(j);
+      bool keep = (dx * dx + dz * dz < r2_max) & (j != i);
+      if constexpr (REGIONS) keep = keep & regions_meet(region[i], region[j]);
+      m += static_cast<std::size_t>(keep);
+    }
+  });
+  return m;
+}
+
+// The m pairs' F, r_ji, F / r^2 into b, and B_i = -sum F V r_ji r_ji^T: one vectorised loop
+template <KernelType T>
+inline void Configuration::pair_factors(const Particles& P, const Kernel& K, double xi, double zi,
+                                        std::size_t before, std::size_t m, Buffer& b, double& bxx,
+                                        double& bxz, double& bzz) const {
+  const double* __restrict x = P.x.data();
+  const double* __restrict z = P.z.data();
+  b.j.resize(before + m);
+  b.fv.resize(before + m);
+  b.rx.resize(before + m);
+  b.rz.resize(before + m);
+  b.fvr2.resize(before + m);
+  const std::uint32_t* __restrict jj = b.j.data() + before;
+  real* __restrict fv = b.fv.data() + before;
+  real* __restrict rx = b.rx.data() + before;
+  real* __restrict rz = b.rz.data() + before;
+  real* __restrict fvr2 = b.fvr2.data() + before;
+  const double* __restrict mass = P.m.data();
+  const double* __restrict rho = P.rho.data();
+#pragma omp simd reduction(+ : bxx, bxz, bzz)
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::uint32_t j = jj[q];
+    const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
+    const double F = K.template F_of<T>(r2), f = F * (mass[j] / rho[j]);
+    fv[q] = static_cast<real>(F);
+    rx[q] = static_cast<real>(dx);
+    rz[q] = static_cast<real>(dz);
+    fvr2[q] = static_cast<real>(F / r2);
+    bxx -= f * dx * dx;
+    bxz -= f * dx * dz;
+    bzz -= f * dz * dz;
+  }
+}
+
+// Particle i's pairs appended to b, its 1/rho_i, V_i, lambda_i and L_i (B_i^-1, or I)
+template <KernelType T, bool REGIONS>
+inline void Configuration::form_particle(const Particles& P, const Kernel& K, const RhsParams& prm,
+                                         const CellList& cells, const std::uint16_t* region,
+                                         double r2_max, std::size_t i, Buffer& b) {
+  const double xi = P.x[i], zi = P.z[i];
+  double bxx = 0.0, bxz = 0.0, bzz = 0.0;
+  const std::size_t before = b.j.size();
+  // the candidates within the support (scalar: a compaction), then their kernel values
+  // and the renormalisation sums in one vectorised loop
+  const std::size_t m = select_pairs<REGIONS>(cells, region, r2_max, i, xi, zi, before, b);
+  pair_factors<T>(P, K, xi, zi, before, m, b, bxx, bxz, bzz);
+  off_[i + 1] = m;
+  inv_rho_[i] = 1.0 / P.rho[i];
+  vol_[i] = P.m[i] / P.rho[i];
+  const double mean = 0.5 * (bxx + bzz), half = 0.5 * (bxx - bzz);
+  const double lambda = mean - std::sqrt(half * half + bxz * bxz);
+  lambda_[i] = lambda;
+  if (lambda >= prm.renorm_lambda_min) {  // L = B^-1
+    const double inv_det = 1.0 / (bxx * bzz - bxz * bxz);
+    lxx_[i] = bzz * inv_det;
+    lxz_[i] = -bxz * inv_det;
+    lzz_[i] = bxx * inv_det;
+  } else {  // ill-conditioned: L = I
+    lxx_[i] = 1.0;
+    lxz_[i] = 0.0;
+    lzz_[i] = 1.0;
+  }
+}
+
+// The per-particle arrays for n particles and one pair buffer per thread (capacity kept)
+void Configuration::resize_per_particle(std::size_t n) {
+  off_.resize(n + 1);
+  lxx_.resize(n);
+  lxz_.resize(n);
+  lzz_.resize(n);
+  lambda_.resize(n);
+  inv_rho_.resize(n);
+  vol_.resize(n);
+  off_[0] = 0;
+  local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  xs_.resize(n);
+  zs_.resize(n);
+}
+
 // One scan of the 3 x 3 cells around each particle: each thread appends the pairs of its
 // contiguous block of i to its own buffers (kept between advection steps), then copies
 // them to their place (the same cache for any thread count).
@@ -36,17 +140,7 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
   const double* __restrict z = P.z.data();
   const std::size_t* __restrict ord = cells.order().data();
   const double r2_max = K.support2();
-  off_.resize(n + 1);
-  lxx_.resize(n);
-  lxz_.resize(n);
-  lzz_.resize(n);
-  lambda_.resize(n);
-  inv_rho_.resize(n);
-  vol_.resize(n);
-  off_[0] = 0;
-  local_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  xs_.resize(n);
-  zs_.resize(n);
+  resize_per_particle(n);
 #pragma omp parallel
   {
     // the candidates' positions contiguous in cell order: the scan below streams them
@@ -61,68 +155,7 @@ void Configuration::form_t(const Particles& P, const Kernel& K, const RhsParams&
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
       if (i_begin == n) i_begin = i;
-      const double xi = x[i], zi = z[i];
-      double bxx = 0.0, bxz = 0.0, bzz = 0.0;
-      const std::size_t before = b.j.size();
-      // the candidates within the support (scalar: a compaction), then their kernel values
-      // and the renormalisation sums in one vectorised loop
-      std::size_t m = 0;
-      cells.for_each_near_row(xi, zi, [&](std::size_t k0, std::size_t k1) {
-        // branch-free: every candidate is written, the count advances where it is inside
-        b.j.resize(before + m + (k1 - k0));
-        std::uint32_t* __restrict out = b.j.data() + before;
-        const double* __restrict xs = xs_.data();
-        const double* __restrict zs = zs_.data();
-        for (std::size_t k = k0; k < k1; ++k) {
-          const std::size_t j = ord[k];
-          const double dx = xs[k] - xi, dz = zs[k] - zi;
-          out[m] = static_cast<std::uint32_t>(j);
-          bool keep = (dx * dx + dz * dz < r2_max) & (j != i);
-          if constexpr (REGIONS) keep = keep & regions_meet(region[i], region[j]);
-          m += static_cast<std::size_t>(keep);
-        }
-      });
-      b.j.resize(before + m);
-      b.fv.resize(before + m);
-      b.rx.resize(before + m);
-      b.rz.resize(before + m);
-      b.fvr2.resize(before + m);
-      const std::uint32_t* __restrict jj = b.j.data() + before;
-      real* __restrict fv = b.fv.data() + before;
-      real* __restrict rx = b.rx.data() + before;
-      real* __restrict rz = b.rz.data() + before;
-      real* __restrict fvr2 = b.fvr2.data() + before;
-      const double* __restrict mass = P.m.data();
-      const double* __restrict rho = P.rho.data();
-#pragma omp simd reduction(+ : bxx, bxz, bzz)
-      for (std::size_t q = 0; q < m; ++q) {
-        const std::uint32_t j = jj[q];
-        const double dx = x[j] - xi, dz = z[j] - zi, r2 = dx * dx + dz * dz;
-        const double F = K.template F_of<T>(r2), f = F * (mass[j] / rho[j]);
-        fv[q] = static_cast<real>(F);
-        rx[q] = static_cast<real>(dx);
-        rz[q] = static_cast<real>(dz);
-        fvr2[q] = static_cast<real>(F / r2);
-        bxx -= f * dx * dx;
-        bxz -= f * dx * dz;
-        bzz -= f * dz * dz;
-      }
-      off_[i + 1] = m;
-      inv_rho_[i] = 1.0 / P.rho[i];
-      vol_[i] = P.m[i] / P.rho[i];
-      const double mean = 0.5 * (bxx + bzz), half = 0.5 * (bxx - bzz);
-      const double lambda = mean - std::sqrt(half * half + bxz * bxz);
-      lambda_[i] = lambda;
-      if (lambda >= prm.renorm_lambda_min) {  // L = B^-1
-        const double inv_det = 1.0 / (bxx * bzz - bxz * bxz);
-        lxx_[i] = bzz * inv_det;
-        lxz_[i] = -bxz * inv_det;
-        lzz_[i] = bxx * inv_det;
-      } else {  // ill-conditioned: L = I
-        lxx_[i] = 1.0;
-        lxz_[i] = 0.0;
-        lzz_[i] = 1.0;
-      }
+      form_particle<T, REGIONS>(P, K, prm, cells, region, r2_max, i, b);
     }
 #pragma omp barrier
 #pragma omp single

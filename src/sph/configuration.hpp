@@ -88,6 +88,26 @@ class Configuration {
     PairVector<real> fv, rx, rz, fvr2;
     void clear() { j.clear(), fv.clear(), rx.clear(), rz.clear(), fvr2.clear(); }
   };
+  // form_t's stages (configuration.cpp), inlined into its hot loop over the particles:
+  // particle i's pairs within the support, selected from its cells' candidates,
+  template <bool REGIONS>
+  [[gnu::always_inline]] inline std::size_t select_pairs(const CellList& cells,
+                                                         const std::uint16_t* region, double r2_max,
+                                                         std::size_t i, double xi, double zi,
+                                                         std::size_t before, Buffer& b) const;
+  // their kernel factors and the renormalisation sums,
+  template <KernelType T>
+  [[gnu::always_inline]] inline void pair_factors(const Particles& P, const Kernel& K, double xi,
+                                                  double zi, std::size_t before, std::size_t m,
+                                                  Buffer& b, double& bxx, double& bxz,
+                                                  double& bzz) const;
+  // and the whole particle: its pairs, then its per-particle values and L_i
+  template <KernelType T, bool REGIONS>
+  [[gnu::always_inline]] inline void form_particle(const Particles& P, const Kernel& K,
+                                                   const RhsParams& prm, const CellList& cells,
+                                                   const std::uint16_t* region, double r2_max,
+                                                   std::size_t i, Buffer& b);
+  void resize_per_particle(std::size_t n);  // the per-particle arrays and the threads' buffers
   std::vector<Buffer> local_;
   std::vector<std::size_t> off_;          // CSR offsets (n + 1)
   PairVector<std::uint32_t> j_;          // neighbours within the support

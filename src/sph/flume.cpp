@@ -37,7 +37,28 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   if (cfg_.bed.empty()) throw std::invalid_argument("sph::Flume: the bed needs a point");
   const double d = cfg_.max_depth(), H = cfg_.wave_height, g = -cfg_.solver.gz;
   SolverConfig cfg = cfg_.solver;
-  const double dx = cfg.dx;
+  using Start = FlumeConfig::Start;
+  const double amp = cfg_.start == Start::standing_wave ? cfg_.standing_amplitude : 0.0;
+  const WallGeometry geo = wall_geometry(ends, cfg, d, H, amp);
+  z_bottom_ = -d;
+  reading_ = cfg_.surface_reading;
+  make_walls(geo, cfg, d, g);
+  Particles P = initial_water(cfg, g, amp);
+  add_boundary_particles(P);
+  const Fluid fluid{cfg.rho0, cfg.c0, g};
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = fluid.pressure(P.rho[i]);
+  const double margin = 2.0 * d + 1.0;
+  cfg.x_min = cfg_.x_min - margin;
+  cfg.x_max = cfg_.x_max + margin;
+  cfg.z_min = -d - margin;
+  cfg.z_max = geo.z_top + margin;
+  solver_ = std::make_unique<Solver>(cfg, std::move(P));
+  connect_hooks();
+}
+
+// The walls of the SPH domain: the bed, the end walls where the ends are not open, their height
+WallGeometry Flume::wall_geometry(const FlumeEnds& ends, const SolverConfig& cfg, double d, double H,
+                                  double amp) const {
   // Geometry: the bed over the SPH domain, walls at the ends that are not open.
   WallGeometry geo;
   geo.wall_left = !ends.left_outer;
@@ -49,13 +70,15 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     for (const auto& p : cfg_.bed)
       if (p[0] > geo.x_left && p[0] < geo.x_right) geo.bed.push_back(p);
   geo.bed.push_back({geo.x_right, cfg_.bed_z(geo.x_right)});
-  z_bottom_ = -d;
-  reading_ = cfg_.surface_reading;
-  using Start = FlumeConfig::Start;
-  const double amp = cfg_.start == Start::standing_wave ? cfg_.standing_amplitude : 0.0;
   geo.z_top = std::max({0.5 * d, 3.0 * H, 3.0 * amp}) + 4.0 * cfg.h();
   // dam break: a square tank (walls as high as the tank is long); the surge runs up the far wall
-  if (cfg_.start == Start::water_column) geo.z_top = (cfg_.x_max - cfg_.x_min) - d;
+  if (cfg_.start == FlumeConfig::Start::water_column) geo.z_top = (cfg_.x_max - cfg_.x_min) - d;
+  return geo;
+}
+
+// The piston wave maker, the walls' ghost boundary and the structures, on the lattice of cfg
+void Flume::make_walls(const WallGeometry& geo, const SolverConfig& cfg, double d, double g) {
+  const double dx = cfg.dx;
   // the wave maker's stroke moves the left wall: keep it clear of the ghosts' reach
   if (cfg_.piston)
     piston_ = std::make_unique<PistonWaveMaker>(cfg_.piston->height, cfg_.piston->period, d, g,
@@ -89,6 +112,12 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     ss.mls = cfg_.ghost_mls;
     structures_ = std::make_unique<Structures>(cfg_.structures, ss);
   }
+}
+
+// The start's water on the walls' lattice, up to the surface of amplitude amp
+Particles Flume::initial_water(const SolverConfig& cfg, double g, double amp) const {
+  using Start = FlumeConfig::Start;
+  const double dx = cfg.dx;
   // Fluid: the lattice below the initial surface, hydrostatic density (exact for the
   // equation of state, as sph::add_fluid_block).
   Particles P;
@@ -107,6 +136,11 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
     const double rho = Fluid{cfg.rho0, cfg.c0, g}.hydrostatic_density(eta - q[1]);
     P.add(q[0], q[1], 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
+  return P;
+}
+
+// The walls' and the structures' ghosts appended to P, their nodes kept out of each other's solid
+void Flume::add_boundary_particles(Particles& P) {
   ghosts_->create(P);
   if (structures_) {
     structures_->create(P);
@@ -126,14 +160,10 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
       return true;
     });
   }
-  const Fluid fluid{cfg.rho0, cfg.c0, g};
-  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = fluid.pressure(P.rho[i]);
-  const double margin = 2.0 * d + 1.0;
-  cfg.x_min = cfg_.x_min - margin;
-  cfg.x_max = cfg_.x_max + margin;
-  cfg.z_min = -d - margin;
-  cfg.z_max = geo.z_top + margin;
-  solver_ = std::make_unique<Solver>(cfg, std::move(P));
+}
+
+// The solver's hooks (walls, structures, chambers, frozen stencils, damping, piston), the budget
+void Flume::connect_hooks() {
   GhostBoundary* gh = ghosts_.get();
   solver_->before_rhs_shared.push_back([gh](Particles& Pp, const CellList& cells, const Kernel& Kk,
                                             double) { gh->update_shared(Pp, cells, Kk); });

@@ -154,6 +154,14 @@ class Flume {
   }
 
  private:
+  // the constructor's stages (flume.cpp): the walls' geometry, the wave maker, ghosts and
+  // structures, the start's water, the boundary particles, the solver's hooks
+  WallGeometry wall_geometry(const FlumeEnds& ends, const SolverConfig& cfg, double d, double H,
+                             double amp) const;
+  void make_walls(const WallGeometry& geo, const SolverConfig& cfg, double d, double g);
+  Particles initial_water(const SolverConfig& cfg, double g, double amp) const;
+  void add_boundary_particles(Particles& P);
+  void connect_hooks();
   double advance(double t_stop);  // the solver's step, and the strips' exchange after it
   double reduced(double v) const { return decomp_ ? decomp_->comm().sum(v) : v; }
   // f(x) from the rank whose strip holds x (collective when distributed; NaN carried)

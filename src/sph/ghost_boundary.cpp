@@ -290,6 +290,103 @@ void GhostBoundary::build_node_lists(const Particles& P, const CellList& cells) 
   nb_layout_ = P.layout;
 }
 
+// update_t's stages for one ghost, always inlined into its hot loop over the ghosts
+
+// The Shepard sums sw, swf (and the MLS moments) of the water in the node's list [k0, k1)
+template <KernelType T, bool MLS, bool FROZEN>
+inline void GhostBoundary::node_sums(const Particles& P, const Kernel& K, const NodeFrame& nf,
+                                     const UpdateConstants& c, std::size_t k0, std::size_t k1,
+                                     const std::uint32_t* list, double& sw, double (&swf)[4],
+                                     LinearNodeFit& fit) const {
+  const double ux_wall = nf.ux_wall, xn = nf.xn, zn = nf.zn, d_node = nf.d_node;
+  const double nxg = nf.nx, nzg = nf.nz;
+  const double sup2 = c.sup2, h = c.h, gx = c.gx, gz = c.gz;
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::size_t j = list[k];
+    if constexpr (FROZEN) {
+      // the stencil of freeze(): W V_j, the hydrostatic carry, the normal-velocity carry
+      const double wv = fz_w_[k];
+      const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
+      const double lose = vn_j * fz_l_[k];
+      sw += wv;
+      swf[0] += wv * (P.p[j] - P.rho[j] * fz_c_[k]);
+      swf[1] += wv * (P.u[j] - lose * nxg);
+      swf[2] += wv * (P.w[j] - lose * nzg);
+      swf[3] += wv * P.rho[j];
+      continue;
+    }
+    if (!is_water(P.kind[j])) continue;
+    const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
+    if (r2 >= sup2) continue;
+    const double wv = K.W_of<T>(r2) * P.m[j] / P.rho[j];
+    // Normal velocity (relative to the wall) carried linearly from zero at the wall:
+    // impermeability gives v_n(d) = d dv_n/dd + O(d^2) near it, so neighbour j, at
+    // distance d_j from the wall, contributes v_n,j d_node/d_j. The plain average of the
+    // one-sided neighbourhood sits farther from the wall than the node and overestimated
+    // |v_n| there (as it did p before the hydrostatic carry): the mirrored ghost then
+    // approached the fluid faster than its image, and the continuity term
+    // -rho_i (u_g - u_i).gradW V_g compressed the near-wall fluid more than the ghost
+    // pressure decelerated it. That pair work, V_i V_g F [p_g u_i + p_i u_g].r_gi, summed
+    // to +28 J/m over the dam break's collapse (t = 0.1-0.3 s, dx = 0.05): the energy
+    // rose there. d_j is kept >= dx/4 (a particle touching the wall would amplify).
+    const double d_j = std::max(d_node + dxj * nxg + dzj * nzg, 0.25 * s_.dx);
+    const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
+    const double lose = vn_j * (1.0 - d_node / d_j);
+    // (the Shepard sums only: linear MLS has no such bias and keeps the raw values)
+    const double f[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
+    sw += wv;
+    swf[0] += wv * (f[0] - P.rho[j] * (gx * dxj + gz * dzj));
+    swf[1] += wv * (f[1] - lose * nxg);
+    swf[2] += wv * (f[2] - lose * nzg);
+    swf[3] += wv * f[3];
+    if constexpr (MLS) fit.add(wv, dxj / h, dzj / h, f);
+  }
+}
+
+// Ghost i's p, u, w, rho, m from its node's values val (the header's carries and mirror)
+inline void GhostBoundary::set_ghost(Particles& P, std::size_t i, std::size_t g,
+                                     const NodeFrame& nf, const UpdateConstants& c, double sw,
+                                     const double (&val)[4]) const {
+  const double ux_wall = nf.ux_wall, ax_wall = nf.ax_wall, xn = nf.xn, zn = nf.zn;
+  const double nxg = nf.nx, nzg = nf.nz;
+  const double gx = c.gx, gz = c.gz, dx2 = c.dx2;
+  const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
+  const double drx = P.x[i] - xn, drz = P.z[i] - zn;
+  // A node with a fluid fraction below 0.3 lies in a splash or above the surface: its
+  // ghost gets no pressure. The few neighbours' pressure carried there (plus the
+  // hydrostatic term) would make the walls push splash particles away, raising the
+  // energy and throwing particles over the walls (docs/validation/sph_dam_break.md).
+  const bool splash = sw < 0.3;
+  const double p = splash ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
+  double un = val[1] - ux_wall, wn = val[2];
+  if (splash) {
+    // ... and no normal velocity relative to the wall (the tangential one is kept: free
+    // slip), consistently with its zero pressure. The wall's power on fluid particle i,
+    // sum_g V_i V_g F [p_g u_i + p_i (u_g - u_wall)].r_gi (pressure force plus the ghost
+    // part of continuity, times p_i/rho_i^2), loses then the normal compression that no
+    // ghost pressure balanced: with the mirrored normal velocity kept, the ghosts of a
+    // splash squeeze the impinging front (its compressible energy rises) while nothing
+    // takes its kinetic energy back. The whole velocity set to the wall's would cancel
+    // that power exactly but drag the thin front sliding over those ghosts through the
+    // viscous term (docs/theory.md, "Ghosts in a splash").
+    const double vn = un * nxg + wn * nzg;
+    un -= vn * nxg;
+    wn -= vn * nzg;
+  }
+  if (s_.no_slip) {
+    P.u[i] = ux_wall - un;
+    P.w[i] = -wn;
+  } else {
+    const double vn = un * nx_[g] + wn * nz_[g];
+    P.u[i] = ux_wall + un - 2.0 * vn * nx_[g];
+    P.w[i] = wn - 2.0 * vn * nz_[g];
+  }
+  P.p[i] = p;
+  P.rho[i] = Fluid{s_.rho0, s_.c0, 0.0}.density(p);
+  // the ghost's volume m/rho stays its lattice cell dx^2 at any pressure (see the header)
+  P.m[i] = P.rho[i] * dx2;
+}
+
 template <KernelType T, bool MLS, bool FROZEN>
 void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& K) {
   static_assert(!(MLS && FROZEN), "the frozen stencil is Shepard's");
@@ -301,66 +398,29 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
   const std::uint32_t* start = FROZEN ? fz_start_.data() : nb_start_.data();
   const std::uint32_t* list = FROZEN ? fz_j_.data() : nb_.data();
   const std::size_t n = P.size();
-  const double sup2 = K.support() * K.support(), h = K.h();
-  const double gx = s_.gx, gz = s_.gz;
-  const double dx2 = s_.dx * s_.dx;
+  UpdateConstants c;
+  c.sup2 = K.support() * K.support(), c.h = K.h();
+  c.gx = s_.gx, c.gz = s_.gz;
+  c.dx2 = s_.dx * s_.dx;
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!own(P, i)) continue;
     const std::size_t g = static_cast<std::size_t>(P.id[i] - first_id_);
     const bool moving = on_left_wall_[g];
-    const double ux_wall = moving ? wall_u_ : 0.0, ax_wall = moving ? wall_a_ : 0.0;
-    const double xn = node_x_[g] + (moving ? left_shift_ : 0.0), zn = node_z_[g];
+    NodeFrame nf;
+    nf.ux_wall = moving ? wall_u_ : 0.0, nf.ax_wall = moving ? wall_a_ : 0.0;
+    nf.xn = node_x_[g] + (moving ? left_shift_ : 0.0), nf.zn = node_z_[g];
     // the node's distance to the wall (half the ghost-node distance; to the corner for a
     // point reflection) and the wall normal, for the velocity carry below
-    const double d_node = 0.5 * std::hypot(P.x[i] - xn, P.z[i] - zn);
-    const double nxg = nx_[g], nzg = nz_[g];
+    nf.d_node = 0.5 * std::hypot(P.x[i] - nf.xn, P.z[i] - nf.zn);
+    nf.nx = nx_[g], nf.nz = nz_[g];
     // Shepard sums (pressure carried hydrostatically from each neighbour to the node:
     // exact for a hydrostatic field, where the plain average is biased next to a wall,
     // whose neighbours all lie on one side: 3.6 % of rho g d in a 0.2 m tank)
     double sw = 0.0, swf[4] = {0, 0, 0, 0};
     LinearNodeFit fit;  // linear MLS about the node (node_fit.hpp)
     const std::size_t s = static_cast<std::size_t>(slot[i]);
-    for (std::size_t k = start[s]; k < start[s + 1]; ++k) {
-      const std::size_t j = list[k];
-      if constexpr (FROZEN) {
-        // the stencil of freeze(): W V_j, the hydrostatic carry, the normal-velocity carry
-        const double wv = fz_w_[k];
-        const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
-        const double lose = vn_j * fz_l_[k];
-        sw += wv;
-        swf[0] += wv * (P.p[j] - P.rho[j] * fz_c_[k]);
-        swf[1] += wv * (P.u[j] - lose * nxg);
-        swf[2] += wv * (P.w[j] - lose * nzg);
-        swf[3] += wv * P.rho[j];
-        continue;
-      }
-      if (!is_water(P.kind[j])) continue;
-      const double dxj = P.x[j] - xn, dzj = P.z[j] - zn, r2 = dxj * dxj + dzj * dzj;
-      if (r2 >= sup2) continue;
-      const double wv = K.W_of<T>(r2) * P.m[j] / P.rho[j];
-      // Normal velocity (relative to the wall) carried linearly from zero at the wall:
-      // impermeability gives v_n(d) = d dv_n/dd + O(d^2) near it, so neighbour j, at
-      // distance d_j from the wall, contributes v_n,j d_node/d_j. The plain average of the
-      // one-sided neighbourhood sits farther from the wall than the node and overestimated
-      // |v_n| there (as it did p before the hydrostatic carry): the mirrored ghost then
-      // approached the fluid faster than its image, and the continuity term
-      // -rho_i (u_g - u_i).gradW V_g compressed the near-wall fluid more than the ghost
-      // pressure decelerated it. That pair work, V_i V_g F [p_g u_i + p_i u_g].r_gi, summed
-      // to +28 J/m over the dam break's collapse (t = 0.1-0.3 s, dx = 0.05): the energy
-      // rose there. d_j is kept >= dx/4 (a particle touching the wall would amplify).
-      const double d_j = std::max(d_node + dxj * nxg + dzj * nzg, 0.25 * s_.dx);
-      const double vn_j = (P.u[j] - ux_wall) * nxg + P.w[j] * nzg;
-      const double lose = vn_j * (1.0 - d_node / d_j);
-      // (the Shepard sums only: linear MLS has no such bias and keeps the raw values)
-      const double f[4] = {P.p[j], P.u[j], P.w[j], P.rho[j]};
-      sw += wv;
-      swf[0] += wv * (f[0] - P.rho[j] * (gx * dxj + gz * dzj));
-      swf[1] += wv * (f[1] - lose * nxg);
-      swf[2] += wv * (f[2] - lose * nzg);
-      swf[3] += wv * f[3];
-      if constexpr (MLS) fit.add(wv, dxj / h, dzj / h, f);
-    }
+    node_sums<T, MLS, FROZEN>(P, K, nf, c, start[s], start[s + 1], list, sw, swf, fit);
     double val[4] = {0.0, 0.0, 0.0, s_.rho0};
     if (sw > 0.0) {
       for (int k = 0; k < 4; ++k) val[k] = swf[k] / sw;  // Shepard
@@ -372,41 +432,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
         fit.apply(sw, out);
       }
     }
-    const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
-    const double drx = P.x[i] - xn, drz = P.z[i] - zn;
-    // A node with a fluid fraction below 0.3 lies in a splash or above the surface: its
-    // ghost gets no pressure. The few neighbours' pressure carried there (plus the
-    // hydrostatic term) would make the walls push splash particles away, raising the
-    // energy and throwing particles over the walls (docs/validation/sph_dam_break.md).
-    const bool splash = sw < 0.3;
-    const double p = splash ? 0.0 : val[0] + rho_n * ((gx - ax_wall) * drx + gz * drz);
-    double un = val[1] - ux_wall, wn = val[2];
-    if (splash) {
-      // ... and no normal velocity relative to the wall (the tangential one is kept: free
-      // slip), consistently with its zero pressure. The wall's power on fluid particle i,
-      // sum_g V_i V_g F [p_g u_i + p_i (u_g - u_wall)].r_gi (pressure force plus the ghost
-      // part of continuity, times p_i/rho_i^2), loses then the normal compression that no
-      // ghost pressure balanced: with the mirrored normal velocity kept, the ghosts of a
-      // splash squeeze the impinging front (its compressible energy rises) while nothing
-      // takes its kinetic energy back. The whole velocity set to the wall's would cancel
-      // that power exactly but drag the thin front sliding over those ghosts through the
-      // viscous term (docs/theory.md, "Ghosts in a splash").
-      const double vn = un * nxg + wn * nzg;
-      un -= vn * nxg;
-      wn -= vn * nzg;
-    }
-    if (s_.no_slip) {
-      P.u[i] = ux_wall - un;
-      P.w[i] = -wn;
-    } else {
-      const double vn = un * nx_[g] + wn * nz_[g];
-      P.u[i] = ux_wall + un - 2.0 * vn * nx_[g];
-      P.w[i] = wn - 2.0 * vn * nz_[g];
-    }
-    P.p[i] = p;
-    P.rho[i] = Fluid{s_.rho0, s_.c0, 0.0}.density(p);
-    // the ghost's volume m/rho stays its lattice cell dx^2 at any pressure (see the header)
-    P.m[i] = P.rho[i] * dx2;
+    set_ghost(P, i, g, nf, c, sw, val);
   }
 }
 

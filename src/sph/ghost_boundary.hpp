@@ -31,6 +31,8 @@
 
 namespace hywave::sph {
 
+struct LinearNodeFit;  // node_fit.hpp
+
 // The solid walls of a tank: the bed polyline (x increasing) and optional vertical walls
 // at x_left / x_right rising to z_top. The fluid lies above the bed, between the walls.
 struct WallGeometry {
@@ -117,6 +119,26 @@ class GhostBoundary {
  private:
   template <KernelType T, bool MLS, bool FROZEN>
   void update_t(Particles& P, const CellList& cells, const Kernel& K);
+  // update_t's loop constants: the support squared, h, gravity, the lattice cell dx^2
+  struct UpdateConstants {
+    double sup2, h, gx, gz, dx2;
+  };
+  // a ghost's node for update_t: the wall's velocity and acceleration there (the piston's,
+  // else 0), the node, its distance to the wall and the wall normal
+  struct NodeFrame {
+    double ux_wall, ax_wall, xn, zn, d_node, nx, nz;
+  };
+  // update_t's stages for one ghost, inlined into its hot loop: the sums over the node's list,
+  template <KernelType T, bool MLS, bool FROZEN>
+  [[gnu::always_inline]] inline void node_sums(const Particles& P, const Kernel& K,
+                                               const NodeFrame& nf, const UpdateConstants& c,
+                                               std::size_t k0, std::size_t k1,
+                                               const std::uint32_t* list, double& sw,
+                                               double (&swf)[4], LinearNodeFit& fit) const;
+  // then the ghost's values from the node's
+  [[gnu::always_inline]] inline void set_ghost(Particles& P, std::size_t i, std::size_t g,
+                                               const NodeFrame& nf, const UpdateConstants& c,
+                                               double sw, const double (&val)[4]) const;
   template <KernelType T>
   void freeze_t(const Particles& P, const CellList& cells, const Kernel& K);
   void build_node_lists(const Particles& P, const CellList& cells);

@@ -308,10 +308,13 @@ double Solver::acoustic_dt(double u, double a) const {
   return dt;
 }
 
+double reference_speed(const SolverConfig& c) {
+  return c.reference_speed > 0.0 ? c.reference_speed : 0.1 * c.c0;
+}
+
 double Solver::advection_dt(double u, double a) const {
   const double h = cfg_.h();
-  const double u_ref = cfg_.reference_speed > 0.0 ? cfg_.reference_speed : 0.1 * cfg_.c0;
-  double dt = cfg_.cfl_advection * h / std::max(u, u_ref);
+  double dt = cfg_.cfl_advection * h / std::max(u, reference_speed(cfg_));
   if (a > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / a));  // force bound
   // viscous bound: the artificial viscosity's nu = alpha h c0 / 8 (2D), dt <= h^2 / (8 nu)
   if (cfg_.alpha > 0.0) dt = std::min(dt, h / (cfg_.alpha * cfg_.c0));
@@ -474,36 +477,12 @@ double Solver::step_dual(double t_stop) {
   }
   double dt_ad, dt;
   long substeps;
-  {
-    ScopedTimer T(stats_.integration);
-    double u_max, a_max;  // one reduction for both criteria
-    max_speed_and_acceleration(D_, u_max, a_max);
-    const double dt_ac = acoustic_dt(u_max, a_max);
-    dt_ad = std::min(advection_dt(u_max, a_max), cfg_.max_dt);
-    if (!std::isfinite(dt_ad)) dt_ad = dt_ac;  // nothing moves: one sub-step
-    const double left = t_stop - t_;
-    if (std::isfinite(left) && left > 1e-9 * dt_ad)
-      dt_ad = left / std::ceil(left / dt_ad * (1.0 - 1e-12));
-    if (cfg_.fixed_dt > 0.0) {
-      substeps = std::max(1L, static_cast<long>(std::floor(dt_ad / cfg_.fixed_dt + 1e-9)));
-      dt = cfg_.fixed_dt;
-      dt_ad = substeps * dt;
-    } else {
-      substeps = std::max(1L, static_cast<long>(std::ceil(dt_ad / dt_ac - 1e-9)));
-      dt = dt_ad / substeps;
-    }
-  }
+  dual_step_sizes(t_stop, dt_ad, dt, substeps);
   // the geometry frozen at the advection step's midpoint, r^n + dt_ad/2 u^n
   form_configuration(0.5 * dt_ad);
   lists_fresh_ = false;
   const double t0 = t_;
   const double hdt = 0.5 * dt;
-  double* __restrict x = P_.x.data();
-  double* __restrict z = P_.z.data();
-  double* __restrict u = P_.u.data();
-  double* __restrict w = P_.w.data();
-  double* __restrict rho = P_.rho.data();
-  double* __restrict p = P_.p.data();
   const Fluid fluid{cfg_.rho0, cfg_.c0, 0.0};
   D_.resize(n);
   // One parallel region for all the sub-steps: the threads share each loop (orphaned
@@ -511,53 +490,9 @@ double Solver::step_dual(double t_stop) {
 #pragma omp parallel
   {
     const bool lead = omp_get_thread_num() == 0;
-    for (long k = 0; k < substeps; ++k) {
-      if (lead) stats_.integration.start();
-      {
-        const double* __restrict drho = D_.drho.data();
-        // rho^{k+1/2}: from rho^k by a half step on the first sub-step, from rho^{k-1/2} by
-        // a whole one after (the previous sub-step's closing half-kick merged with this one's)
-        const double kick = k == 0 ? hdt : dt;
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          if (!integrated(P_.kind[i])) continue;
-          rho[i] += kick * drho[i];
-          p[i] = fluid.pressure(rho[i]);
-          x[i] += hdt * u[i];
-          z[i] += hdt * w[i];
-        }
-      }
-      if (lead) stats_.integration.stop(), stats_.hooks.start();
-      run_before_rhs_shared(t0 + (k + 0.5) * dt);
-      if (lead) stats_.hooks.stop(), stats_.rhs.start();
-      conf_.momentum_shared(P_, prm_, D_);
-      if (lead) stats_.rhs.stop(), stats_.integration.start();
-      {
-        const double* __restrict du = D_.du.data();
-        const double* __restrict dw = D_.dw.data();
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          if (!integrated(P_.kind[i])) continue;
-          u[i] += dt * du[i];  // u^{k+1}
-          w[i] += dt * dw[i];
-          x[i] += hdt * u[i];
-          z[i] += hdt * w[i];
-        }
-      }
-      if (lead) stats_.integration.stop(), stats_.hooks.start();
-      run_before_rhs_shared(t0 + (k + 1) * dt);
-      if (lead) stats_.hooks.stop(), stats_.rhs.start();
-      conf_.continuity_shared(P_, prm_, D_);
-      if (lead) stats_.rhs.stop();
-    }
+    for (long k = 0; k < substeps; ++k) acoustic_substep(k, t0, dt, hdt, fluid, lead);
     if (lead) stats_.integration.start();
-    const double* __restrict drho = D_.drho.data();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (integrated(P_.kind[i])) {
-        rho[i] += hdt * drho[i];  // rho^N, the last sub-step's closing half-kick
-        p[i] = fluid.pressure(rho[i]);
-      }
+    close_density(hdt, fluid);
     if (lead) stats_.integration.stop();
   }
   D_layout_ = P_.layout;
@@ -571,6 +506,100 @@ double Solver::step_dual(double t_stop) {
   count_step();
   stats_.mean_neighbours = conf_.mean_neighbours();
   return dt_ad;
+}
+
+// Step 2 of step_dual: dt_ad from |u|max and |a|max (up to t_stop), its sub-steps and their dt
+void Solver::dual_step_sizes(double t_stop, double& dt_ad, double& dt, long& substeps) {
+  ScopedTimer T(stats_.integration);
+  double u_max, a_max;  // one reduction for both criteria
+  max_speed_and_acceleration(D_, u_max, a_max);
+  const double dt_ac = acoustic_dt(u_max, a_max);
+  dt_ad = std::min(advection_dt(u_max, a_max), cfg_.max_dt);
+  if (!std::isfinite(dt_ad)) dt_ad = dt_ac;  // nothing moves: one sub-step
+  const double left = t_stop - t_;
+  if (std::isfinite(left) && left > 1e-9 * dt_ad)
+    dt_ad = left / std::ceil(left / dt_ad * (1.0 - 1e-12));
+  if (cfg_.fixed_dt > 0.0) {
+    substeps = std::max(1L, static_cast<long>(std::floor(dt_ad / cfg_.fixed_dt + 1e-9)));
+    dt = cfg_.fixed_dt;
+    dt_ad = substeps * dt;
+  } else {
+    substeps = std::max(1L, static_cast<long>(std::ceil(dt_ad / dt_ac - 1e-9)));
+    dt = dt_ad / substeps;
+  }
+}
+
+// Step 3 of step_dual: sub-step k of the leapfrog, by every thread of its region (lead: the timers)
+void Solver::acoustic_substep(long k, double t0, double dt, double hdt, const Fluid& fluid,
+                              bool lead) {
+  if (lead) stats_.integration.start();
+  // rho^{k+1/2}: from rho^k by a half step on the first sub-step, from rho^{k-1/2} by
+  // a whole one after (the previous sub-step's closing half-kick merged with this one's)
+  kick_density_and_drift(k == 0 ? hdt : dt, hdt, fluid);
+  if (lead) stats_.integration.stop(), stats_.hooks.start();
+  run_before_rhs_shared(t0 + (k + 0.5) * dt);
+  if (lead) stats_.hooks.stop(), stats_.rhs.start();
+  conf_.momentum_shared(P_, prm_, D_);
+  if (lead) stats_.rhs.stop(), stats_.integration.start();
+  kick_velocity_and_drift(dt, hdt);
+  if (lead) stats_.integration.stop(), stats_.hooks.start();
+  run_before_rhs_shared(t0 + (k + 1) * dt);
+  if (lead) stats_.hooks.stop(), stats_.rhs.start();
+  conf_.continuity_shared(P_, prm_, D_);
+  if (lead) stats_.rhs.stop();
+}
+
+// rho^{k+1/2} = rho + kick D, p from (P5), r^{k+1/2} = r^k + dt/2 u^k (an orphaned omp for)
+void Solver::kick_density_and_drift(double kick, double hdt, const Fluid& fluid) {
+  const std::size_t n = P_.size();
+  double* __restrict x = P_.x.data();
+  double* __restrict z = P_.z.data();
+  const double* __restrict u = P_.u.data();
+  const double* __restrict w = P_.w.data();
+  double* __restrict rho = P_.rho.data();
+  double* __restrict p = P_.p.data();
+  const double* __restrict drho = D_.drho.data();
+#pragma omp for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!integrated(P_.kind[i])) continue;
+    rho[i] += kick * drho[i];
+    p[i] = fluid.pressure(rho[i]);
+    x[i] += hdt * u[i];
+    z[i] += hdt * w[i];
+  }
+}
+
+// u^{k+1} = u^k + dt a, r^{k+1} = r^{k+1/2} + dt/2 u^{k+1} (an orphaned omp for)
+void Solver::kick_velocity_and_drift(double dt, double hdt) {
+  const std::size_t n = P_.size();
+  double* __restrict x = P_.x.data();
+  double* __restrict z = P_.z.data();
+  double* __restrict u = P_.u.data();
+  double* __restrict w = P_.w.data();
+  const double* __restrict du = D_.du.data();
+  const double* __restrict dw = D_.dw.data();
+#pragma omp for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!integrated(P_.kind[i])) continue;
+    u[i] += dt * du[i];  // u^{k+1}
+    w[i] += dt * dw[i];
+    x[i] += hdt * u[i];
+    z[i] += hdt * w[i];
+  }
+}
+
+// rho^N = rho^{N-1/2} + dt/2 D^N (the closing half-kick) and p (an orphaned omp for)
+void Solver::close_density(double hdt, const Fluid& fluid) {
+  const std::size_t n = P_.size();
+  double* __restrict rho = P_.rho.data();
+  double* __restrict p = P_.p.data();
+  const double* __restrict drho = D_.drho.data();
+#pragma omp for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (integrated(P_.kind[i])) {
+      rho[i] += hdt * drho[i];  // rho^N, the last sub-step's closing half-kick
+      p[i] = fluid.pressure(rho[i]);
+    }
 }
 
 void Solver::check(double dt) const {

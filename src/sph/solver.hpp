@@ -41,6 +41,8 @@
 
 namespace hywave::sph {
 
+struct Fluid;  // fluid.hpp
+
 // How a step advances the particles:
 //   paper: Monaghan's predictor-corrector (P5) at the acoustic dt, every quantity
 //          re-evaluated at both stages (two right-hand sides per step);
@@ -55,7 +57,7 @@ namespace hywave::sph {
 enum class Scheme { paper, dual };
 
 struct SolverConfig {
-  Scheme scheme = Scheme::paper;
+  Scheme scheme = Scheme::dual;  // the case file's default (sph.scheme)
   double dx = 0.01;            // initial particle spacing [m]
   double h_over_dx = 1.33;     // smoothing length h = h_over_dx dx
   KernelType kernel = KernelType::gaussian;
@@ -89,6 +91,10 @@ struct SolverConfig {
   double z_max = std::numeric_limits<double>::infinity();
   double h() const { return h_over_dx * dx; }
 };
+
+// U_ref [m/s] of the dual scheme's advection step: reference_speed, or c0 / 10 (the speed
+// c0 is chosen for) where that is not set.
+double reference_speed(const SolverConfig& c);
 
 // The skin of the pair lists and cells, in h, that a solver of this configuration uses
 // (the dual scheme: at least the reach of an advection step).
@@ -183,6 +189,13 @@ class Solver {
  private:
   double step_paper();
   double step_dual(double t_stop);
+  // step_dual's stages (solver.cpp); those after dual_step_sizes are called by every thread
+  // of its parallel region and share their loops (orphaned `omp for`)
+  void dual_step_sizes(double t_stop, double& dt_ad, double& dt, long& substeps);
+  void acoustic_substep(long k, double t0, double dt, double hdt, const Fluid& fluid, bool lead);
+  void kick_density_and_drift(double kick, double hdt, const Fluid& fluid);
+  void kick_velocity_and_drift(double dt, double hdt);
+  void close_density(double hdt, const Fluid& fluid);
   void rebuild_neighbours(bool sort);
   bool neighbours_stale() const;
   void evaluate(double t);

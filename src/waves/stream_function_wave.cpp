@@ -242,31 +242,9 @@ Eigen::VectorXd linear_state(const Problem& P, double h) {
   return x;
 }
 
-}  // namespace
-
-StreamFunctionWave::StreamFunctionWave(double height, double period, double depth, double g,
-                                       double x_ref, int order, double eulerian_current)
-    : height_(height), period_(period), depth_(depth), g_(g), x_ref_(x_ref) {
-  if (order < 1 || order > kMaxOrder) {
-    throw ParameterError("order", "stream-function order N must be in 1.." +
-                                      std::to_string(kMaxOrder) + " (got " +
-                                      std::to_string(order) + "); 20 suits most waves");
-  }
-  if (!(std::isfinite(height) && height > 0.0)) {
-    throw ParameterError("height", "wave height must be positive (got " + num(height) + " m)");
-  }
-  const double hb = breaking_height(period, depth, g);
-  const std::string what = "stream-function wave H = " + num(height) + " m, T = " + num(period) +
-                           " s in d = " + num(depth) + " m (H/H_break = " + num(height / hb) + ")";
-  if (height >= hb) {
-    throw ParameterError("height",
-                         what + " is at or beyond the highest possible wave, H_break = " + num(hb) +
-                             " m (Fenton 1990 fit with the linear wavelength); lower the height "
-                             "below " + num(hb) + " m or raise the period");
-  }
-  const double sqrt_gd = std::sqrt(g * depth);
-  Problem P(order, height / depth, period * std::sqrt(g / depth), eulerian_current / sqrt_gd);
-
+// The solution at H/d = P.height by height stepping from the flat state, and its residual
+Eigen::VectorXd step_up_height(const Problem& P, double height, double hb, const std::string& what,
+                               int order, double& residual) {
   // Height stepping (Fenton 1988): more steps for steeper and for longer waves (Ursell
   // number U = H L^2 / d^3 of the linear wave), and a step is halved when Newton fails or lands
   // on another solution branch (a surface that is not single-crested).
@@ -275,7 +253,8 @@ StreamFunctionWave::StreamFunctionWave(double height, double period, double dept
   const double ursell = P.height * lin_l * lin_l;
   const int steps = 1 + static_cast<int>(10.0 * ratio * ratio + ursell / 400.0);
   const double H = P.height;
-  double dh = H / steps, h_done = 0.0, h_prev = 0.0, h_prev2 = 0.0, residual = 0.0;
+  double dh = H / steps, h_done = 0.0, h_prev = 0.0, h_prev2 = 0.0;
+  residual = 0.0;
   Eigen::VectorXd x_prev2 = flat_state(P), x_prev = x_prev2, x;
   bool have_solution = false;
   while (h_done < H) {
@@ -312,7 +291,35 @@ StreamFunctionWave::StreamFunctionWave(double height, double period, double dept
       }
     }
   }
-  x = x_prev;
+  return x_prev;
+}
+
+}  // namespace
+
+StreamFunctionWave::StreamFunctionWave(double height, double period, double depth, double g,
+                                       double x_ref, int order, double eulerian_current)
+    : height_(height), period_(period), depth_(depth), g_(g), x_ref_(x_ref) {
+  if (order < 1 || order > kMaxOrder) {
+    throw ParameterError("order", "stream-function order N must be in 1.." +
+                                      std::to_string(kMaxOrder) + " (got " +
+                                      std::to_string(order) + "); 20 suits most waves");
+  }
+  if (!(std::isfinite(height) && height > 0.0)) {
+    throw ParameterError("height", "wave height must be positive (got " + num(height) + " m)");
+  }
+  const double hb = breaking_height(period, depth, g);
+  const std::string what = "stream-function wave H = " + num(height) + " m, T = " + num(period) +
+                           " s in d = " + num(depth) + " m (H/H_break = " + num(height / hb) + ")";
+  if (height >= hb) {
+    throw ParameterError("height",
+                         what + " is at or beyond the highest possible wave, H_break = " + num(hb) +
+                             " m (Fenton 1990 fit with the linear wavelength); lower the height "
+                             "below " + num(hb) + " m or raise the period");
+  }
+  const double sqrt_gd = std::sqrt(g * depth);
+  Problem P(order, height / depth, period * std::sqrt(g / depth), eulerian_current / sqrt_gd);
+  double residual;
+  const Eigen::VectorXd x = step_up_height(P, height, hb, what, order, residual);
   newton_residual_ = residual;
   const int n = order;
 
@@ -331,17 +338,27 @@ StreamFunctionWave::StreamFunctionWave(double height, double period, double dept
   }
   eta_m_.resize(n + 1);
   for (int m = 0; m <= n; ++m) eta_m_[m] = x[Problem::ieta(m)] * depth;
-  // Cosine (DCT-I) coefficients of eta - d: e_j = (2/N) sum''_m (eta_m - d) cos(j m pi / N).
+  surface_coefficients(P.cos_t);
+  check_no_stagnation(what);
+}
+
+// Cosine (DCT-I) coefficients of eta - d: e_j = (2/N) sum''_m (eta_m - d) cos(j m pi / N).
+void StreamFunctionWave::surface_coefficients(const std::vector<double>& cos_t) {
+  const int n = order();
   e_.assign(n + 1, 0.0);
   for (int j = 0; j <= n; ++j) {
     double s = 0.0;
     for (int m = 0; m <= n; ++m) {
       const double w = (m == 0 || m == n) ? 0.5 : 1.0;
-      s += w * (eta_m_[m] - depth) * P.cos_t[(j * m) % (2 * n)];
+      s += w * (eta_m_[m] - depth_) * cos_t[(j * m) % (2 * n)];
     }
     e_[j] = 2.0 * s / n;
   }
-  // The crest must move slower than the wave (no stagnation point on the surface).
+}
+
+// The crest must move slower than the wave (no stagnation point on the surface).
+void StreamFunctionWave::check_no_stagnation(const std::string& what) const {
+  const int n = order();
   for (int m = 0; m <= n; ++m) {
     const Sums s = sums(m * std::numbers::pi / (n * k_), eta_m_[m]);
     if (!(-ubar_ + s.u < 0.0)) {

@@ -48,6 +48,8 @@ class StreamFunctionWave : public WaveTheory {
   };
   Sums sums(double X, double Y) const;
   double surface_y(double X) const;  // Y of the free surface (streamline psi = -Q)
+  void surface_coefficients(const std::vector<double>& cos_t);  // e_ from eta_m_ (DCT-I)
+  void check_no_stagnation(const std::string& what) const;  // throws where the crest is too fast
 
   double height_, period_, depth_, g_, x_ref_;
   double k_ = 0.0, c_ = 0.0, ubar_ = 0.0, q_ = 0.0, r_ = 0.0, drift_rate_ = 0.0;
