@@ -6,7 +6,11 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "fnpf/tank.hpp"
 #include "io/case.hpp"
+#include "sph/chamber.hpp"
+#include "sph/flume.hpp"
+#include "sph/solver.hpp"
 
 namespace {
 
@@ -800,4 +804,50 @@ structures:
   const auto ds = problems_of_text(wall("[[0.96, -0.5], [1.02, -0.5], [1.02, -0.21], [0.96, -0.21]]"));
   ASSERT_EQ(ds.size(), 1u) << dump(ds);
   EXPECT_NE(ds[0].message.find("lies between the SPH lattice's lines"), std::string::npos) << dump(ds);
+}
+
+// The case's defaults are the models' own: a key left out of a case gives the model what
+// it would take by itself (docs/case-format.md lists them once).
+TEST(CaseReader, DefaultsAreTheModelsDefaults) {
+  const hywave::io::Case c;
+  const hywave::io::SphSettings s;
+  const hywave::sph::SolverConfig sc;
+  EXPECT_EQ(c.rho0, sc.rho0);
+  EXPECT_EQ(-c.gravity, sc.gz);
+  EXPECT_EQ(c.cfl, sc.cfl);
+  EXPECT_EQ(s.h_over_dx, sc.h_over_dx);
+  EXPECT_EQ(s.cfl_advection, sc.cfl_advection);
+  EXPECT_EQ(s.cfl_acoustic, sc.cfl_acoustic);
+  EXPECT_EQ(s.delta, sc.delta);
+  EXPECT_EQ(s.riemann_limiter, sc.riemann_limiter);
+  EXPECT_EQ(s.alpha.value_or(0.01), sc.alpha);
+  EXPECT_EQ(s.scheme == hywave::io::SphScheme::dual, sc.scheme == hywave::sph::Scheme::dual);
+  EXPECT_EQ(s.kernel == hywave::io::SphKernel::gaussian, sc.kernel == hywave::sph::KernelType::gaussian);
+  EXPECT_EQ(s.viscosity == hywave::io::SphViscosity::artificial,
+            sc.viscosity == hywave::sph::Viscosity::artificial);
+  const hywave::sph::FlumeConfig fc;
+  EXPECT_EQ(s.surface_reading == hywave::io::SurfaceReading::fraction,
+            fc.surface_reading == hywave::sph::SurfaceReading::fraction);
+  EXPECT_EQ(s.ghost_interpolation == hywave::io::GhostInterpolation::mls, fc.ghost_mls);
+  const hywave::io::FnpfSettings f;
+  const hywave::fnpf::TankConfig tc;
+  EXPECT_EQ(f.order, tc.order);
+  EXPECT_EQ(f.sigma_stretch, tc.stretch);
+  EXPECT_EQ(f.sigma == hywave::io::SigmaSpacing::clustered, tc.clustered);
+  EXPECT_EQ(f.tolerance, tc.solver.tolerance);
+  EXPECT_EQ(f.max_iterations, tc.solver.max_iterations);
+  EXPECT_EQ(f.restart, tc.solver.restart);
+  EXPECT_EQ(f.filter_every, tc.filter_every);
+  EXPECT_EQ(f.filter_half_width, tc.filter_half_width);
+  EXPECT_EQ(f.filter_order, tc.filter_order);
+  EXPECT_EQ(c.gravity, tc.gravity);
+  const hywave::io::Chamber ch;
+  const hywave::sph::ChamberConfig cc;
+  EXPECT_EQ(ch.pto == hywave::io::ChamberPto::open, cc.pto == hywave::sph::ChamberConfig::Pto::open);
+  EXPECT_EQ(ch.discharge_coefficient, cc.discharge_coefficient);
+  EXPECT_EQ(ch.p_atm, cc.p_atm);
+  EXPECT_EQ(ch.gamma, cc.gamma);
+  EXPECT_EQ(ch.samples, cc.samples);
+  EXPECT_EQ(ch.filter_time, cc.filter_time);
+  EXPECT_EQ(ch.compressible, cc.compressible);
 }
