@@ -39,7 +39,7 @@ OpenEndGeometry left_end() {  // open zone [0.94, 1.0], relaxation [1.0, 2.0]
 OpenBoundarySettings settings() {
   OpenBoundarySettings s;
   s.dx = kDx;
-  s.c0 = 22.0;
+  s.fluid.c0 = 22.0;
   s.z_top = 0.2;
   return s;
 }

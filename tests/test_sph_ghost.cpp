@@ -33,7 +33,7 @@ Tank make_tank(const std::vector<std::array<double, 2>>& bed = {{0.0, -0.5}, {1.
   GhostSettings s;
   s.dx = dx;
   s.support = K.support();
-  s.c0 = 25.0;
+  s.fluid.c0 = 25.0;
   s.mls = mls;
   s.x_origin = 0.0;
   s.z_origin = -0.5;

@@ -389,9 +389,7 @@ std::shared_ptr<coupling::OpenBoundaries> attach_open_boundaries(const io::Case&
   const sph::Solver& S = flume.solver();
   coupling::OpenBoundarySettings s;
   s.dx = c.sph.dx;
-  s.rho0 = c.rho0;
-  s.c0 = S.config().c0;
-  s.g = c.gravity;
+  s.fluid = sph::Fluid{c.rho0, S.config().c0, c.gravity};
   s.z_top = flume.z_top();
   s.fit_terms = c.coupling.open_fit == io::OpenFit::linear    ? 3
                 : c.coupling.open_fit == io::OpenFit::shepard ? 1

@@ -58,7 +58,7 @@ double OpenEnd::alpha(double x) const {
 }
 
 double OpenEnd::rho_at(double z, double eta) const {
-  return sph::Fluid{s_.rho0, s_.c0, s_.g}.hydrostatic_density(std::max(0.0, eta - z));
+  return s_.fluid.hydrostatic_density(std::max(0.0, eta - z));
 }
 
 // Open particles move with the far field's velocity, (u^F, w^F) at mid-step (docs/theory.md).
@@ -199,7 +199,7 @@ void OpenBoundaries::apply(sph::Particles& P, const sph::CellList& cells, const 
   }
   for (const auto& a : ch.add) {
     const std::int64_t id = P.next_id + next[static_cast<std::size_t>(a.group)]++;
-    P.append(a.x, a.z, a.u, a.w, a.rho, sph::Fluid{s_.rho0, s_.c0, s_.g}.pressure(a.rho), a.m, a.kind, 0, id);
+    P.append(a.x, a.z, a.u, a.w, a.rho, s_.fluid.pressure(a.rho), a.m, a.kind, 0, id);
     ledger_.mass_in += a.m;
     end_net_[end_of(a.x)] += a.m;
   }

@@ -41,6 +41,7 @@
 #include "coupling/far_field.hpp"
 #include "coupling/return_current.hpp"
 #include "sph/cell_list.hpp"
+#include "sph/fluid.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 
@@ -65,7 +66,7 @@ struct OpenEndGeometry {
 
 struct OpenBoundarySettings {
   double dx = 0.01;
-  double rho0 = 1000.0, c0 = 20.0, g = 9.81;
+  sph::Fluid fluid;  // rho0, c0, g
   double z_top = 1.0;  // highest segment centre considered (the top of the SPH domain)
   // terms of the interface nodes' fit (coupling.open_fit): 6 quadratic MLS (P23), 3
   // linear, 1 the Shepard average with the hydrostatic carry

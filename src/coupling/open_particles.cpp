@@ -96,7 +96,7 @@ void OpenEnd::fit_interface_nodes(const sph::Particles& P, const sph::CellList& 
     const double zn = z_bed_open_ + (k + 0.5) * dx;
     nb.clear();
     double sw = 0.0, swp = 0.0, sww = 0.0;
-    Plausible ok{1e300, -1e300, 1e300, -1e300, 2.0 * s_.rho0 * s_.g};
+    Plausible ok{1e300, -1e300, 1e300, -1e300, 2.0 * s_.fluid.rho0 * s_.fluid.g};
     // relaxation particles, and the bed's ghosts (their mirrored values give the fit its
     // lower half next to the bed; paper: relaxation particles only)
     cells.for_each_within(xn, zn, Wq.support() + (cells.cell() - K.support()), [&](std::size_t j) {
@@ -106,7 +106,7 @@ void OpenEnd::fit_interface_nodes(const sph::Particles& P, const sph::CellList& 
       const double wq = Wq.W(r2) * P.m[j] / P.rho[j];  // W_q V_j
       nb.push_back({dxj / h, dzj / h, wq, P.p[j], P.w[j]});
       sw += wq;
-      swp += wq * (P.p[j] + P.rho[j] * s_.g * dzj);  // carried hydrostatically to the node
+      swp += wq * (P.p[j] + P.rho[j] * s_.fluid.g * dzj);  // carried hydrostatically to the node
       sww += wq * P.w[j];
       ok.pmin = std::min(ok.pmin, P.p[j]);
       ok.pmax = std::max(ok.pmax, P.p[j]);
@@ -126,7 +126,7 @@ void OpenEnd::fit_interface_nodes(const sph::Particles& P, const sph::CellList& 
       if (s_.fit_terms == 3) ++L.mls_fallbacks;
     }
     // Shepard value, hydrostatic gradient
-    f = {true, swp / sw, 0.0, -s_.rho0 * s_.g, sww / sw, 0.0, 0.0};
+    f = {true, swp / sw, 0.0, -s_.fluid.rho0 * s_.fluid.g, sww / sw, 0.0, 0.0};
   }
 }
 
@@ -166,7 +166,7 @@ void OpenEnd::carry_to_open_particles(sph::Particles& P, double t) const {
     }
     P.p[i] = p;
     P.w[i] = w;
-    P.rho[i] = sph::Fluid{s_.rho0, s_.c0, s_.g}.density(p);
+    P.rho[i] = s_.fluid.density(p);
   }
 }
 

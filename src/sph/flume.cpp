@@ -43,9 +43,9 @@ Flume::Flume(const FlumeConfig& config, const FlumeEnds& ends) : cfg_(config) {
   z_bottom_ = -d;
   reading_ = cfg_.surface_reading;
   make_walls(geo, cfg, d, g);
-  Particles P = initial_water(cfg, g, amp);
+  Particles P = initial_water(cfg, amp);
   add_boundary_particles(P);
-  const Fluid fluid{cfg.rho0, cfg.c0, g};
+  const Fluid fluid = cfg.fluid();
   for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = fluid.pressure(P.rho[i]);
   const double margin = 2.0 * d + 1.0;
   cfg.x_min = cfg_.x_min - margin;
@@ -91,8 +91,7 @@ void Flume::make_walls(const WallGeometry& geo, const SolverConfig& cfg, double 
   gs.dx = dx;
   Kernel K(cfg.kernel, cfg.h());
   gs.support = K.support();
-  gs.rho0 = cfg.rho0;
-  gs.c0 = cfg.c0;
+  gs.fluid = cfg.fluid();
   gs.gz = cfg.gz;
   gs.mls = cfg_.ghost_mls;
   gs.x_origin = cfg_.x_min;
@@ -103,8 +102,7 @@ void Flume::make_walls(const WallGeometry& geo, const SolverConfig& cfg, double 
     ss.dx = dx;
     ss.support = K.support();
     ss.reach = K.support() + list_skin_over_h(cfg) * cfg.h() + dx;  // the pair lists' radius
-    ss.rho0 = cfg.rho0;
-    ss.c0 = cfg.c0;
+    ss.fluid = cfg.fluid();
     ss.gx = cfg.gx;
     ss.gz = cfg.gz;
     ss.x_origin = gs.x_origin;
@@ -115,7 +113,7 @@ void Flume::make_walls(const WallGeometry& geo, const SolverConfig& cfg, double 
 }
 
 // The start's water on the walls' lattice, up to the surface of amplitude amp
-Particles Flume::initial_water(const SolverConfig& cfg, double g, double amp) const {
+Particles Flume::initial_water(const SolverConfig& cfg, double amp) const {
   using Start = FlumeConfig::Start;
   const double dx = cfg.dx;
   // Fluid: the lattice below the initial surface, hydrostatic density (exact for the
@@ -133,7 +131,7 @@ Particles Flume::initial_water(const SolverConfig& cfg, double g, double amp) co
     // no water inside a structure, nor nearer to it than half a spacing
     if (structures_ && structures_->inside(q[0], q[1], 0.5 * dx * (1.0 - 1e-6))) continue;
     if (cfg_.start == Start::water_column && q[0] > cfg_.column_x_max) continue;
-    const double rho = Fluid{cfg.rho0, cfg.c0, g}.hydrostatic_density(eta - q[1]);
+    const double rho = cfg.fluid().hydrostatic_density(eta - q[1]);
     P.add(q[0], q[1], 0.0, 0.0, rho, rho * dx * dx, Kind::fluid);
   }
   return P;

@@ -159,7 +159,7 @@ class Flume {
   WallGeometry wall_geometry(const FlumeEnds& ends, const SolverConfig& cfg, double d, double H,
                              double amp) const;
   void make_walls(const WallGeometry& geo, const SolverConfig& cfg, double d, double g);
-  Particles initial_water(const SolverConfig& cfg, double g, double amp) const;
+  Particles initial_water(const SolverConfig& cfg, double amp) const;
   void add_boundary_particles(Particles& P);
   void connect_hooks();
   double advance(double t_stop);  // the solver's step, and the strips' exchange after it

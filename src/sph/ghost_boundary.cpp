@@ -97,7 +97,7 @@ void GhostBoundary::create(Particles& P) {
   const long j0 = static_cast<long>(std::floor((z0 - s_.z_origin) / dx));
   const long j1 = static_cast<long>(std::ceil((z1 - s_.z_origin) / dx));
   first_id_ = P.next_id;
-  const double m = s_.rho0 * dx * dx;
+  const double m = s_.fluid.rho0 * dx * dx;
   for (long i = i0; i <= i1; ++i) {
     double x = s_.x_origin + (i + 0.5) * dx;
     // beyond the right wall the lattice is aligned with that wall, so that the first ghost
@@ -124,7 +124,7 @@ void GhostBoundary::create(Particles& P) {
         nx_.push_back(wall ? 1.0 : 0.0);
         nz_.push_back(wall ? 0.0 : 1.0);
         on_left_wall_.push_back(wall);
-        P.add(x, z, 0.0, 0.0, s_.rho0, m, Kind::ghost);
+        P.add(x, z, 0.0, 0.0, s_.fluid.rho0, m, Kind::ghost);
         continue;
       }
       const double sd = signed_distance(x, z);
@@ -138,7 +138,7 @@ void GhostBoundary::create(Particles& P) {
       nx_.push_back((nxn - x) / len);
       nz_.push_back((nzn - z) / len);
       on_left_wall_.push_back(geo_.wall_left && x < geo_.x_left && z > geo_.bed_z(geo_.x_left) - sup);
-      P.add(x, z, 0.0, 0.0, s_.rho0, m, Kind::ghost);
+      P.add(x, z, 0.0, 0.0, s_.fluid.rho0, m, Kind::ghost);
     }
   }
 }
@@ -350,7 +350,7 @@ inline void GhostBoundary::set_ghost(Particles& P, std::size_t i, std::size_t g,
   const double ux_wall = nf.ux_wall, ax_wall = nf.ax_wall, xn = nf.xn, zn = nf.zn;
   const double nxg = nf.nx, nzg = nf.nz;
   const double gx = c.gx, gz = c.gz, dx2 = c.dx2;
-  const double rho_n = sw > 0.0 ? val[3] : s_.rho0;
+  const double rho_n = sw > 0.0 ? val[3] : s_.fluid.rho0;
   const double drx = P.x[i] - xn, drz = P.z[i] - zn;
   // A node with a fluid fraction below 0.3 lies in a splash or above the surface: its
   // ghost gets no pressure. The few neighbours' pressure carried there (plus the
@@ -382,7 +382,7 @@ inline void GhostBoundary::set_ghost(Particles& P, std::size_t i, std::size_t g,
     P.w[i] = wn - 2.0 * vn * nz_[g];
   }
   P.p[i] = p;
-  P.rho[i] = Fluid{s_.rho0, s_.c0, 0.0}.density(p);
+  P.rho[i] = s_.fluid.density(p);
   // the ghost's volume m/rho stays its lattice cell dx^2 at any pressure (see the header)
   P.m[i] = P.rho[i] * dx2;
 }
@@ -421,7 +421,7 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     LinearNodeFit fit;  // linear MLS about the node (node_fit.hpp)
     const std::size_t s = static_cast<std::size_t>(slot[i]);
     node_sums<T, MLS, FROZEN>(P, K, nf, c, start[s], start[s + 1], list, sw, swf, fit);
-    double val[4] = {0.0, 0.0, 0.0, s_.rho0};
+    double val[4] = {0.0, 0.0, 0.0, s_.fluid.rho0};
     if (sw > 0.0) {
       for (int k = 0; k < 4; ++k) val[k] = swf[k] / sw;  // Shepard
       // MLS where its rule allows (node_fit.hpp). Even so the dam break leaked through the

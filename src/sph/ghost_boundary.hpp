@@ -26,6 +26,7 @@
 
 #include "core/archive.hpp"
 #include "sph/cell_list.hpp"
+#include "sph/fluid.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 
@@ -46,7 +47,7 @@ struct WallGeometry {
 struct GhostSettings {
   double dx = 0.01;          // lattice spacing (the fluid's)
   double support = 0.04;     // kernel support radius
-  double rho0 = 1000.0, c0 = 20.0;
+  Fluid fluid;                // rho0, c0 (the equation of state)
   double gx = 0.0, gz = -9.81;
   bool no_slip = false;
   bool mls = false;          // linear MLS at the nodes (else Shepard); see update()

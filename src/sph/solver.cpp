@@ -69,7 +69,7 @@ Solver::Solver(const SolverConfig& config, Particles particles)
 
 void Solver::apply_equation_of_state() {
   const std::size_t n = P_.size();
-  const Fluid fluid{cfg_.rho0, cfg_.c0, 0.0};
+  const Fluid fluid = cfg_.fluid();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (integrated(P_.kind[i])) P_.p[i] = fluid.pressure(P_.rho[i]);
@@ -483,7 +483,7 @@ double Solver::step_dual(double t_stop) {
   lists_fresh_ = false;
   const double t0 = t_;
   const double hdt = 0.5 * dt;
-  const Fluid fluid{cfg_.rho0, cfg_.c0, 0.0};
+  const Fluid fluid = cfg_.fluid();
   D_.resize(n);
   // One parallel region for all the sub-steps: the threads share each loop (orphaned
   // `omp for`, whose barriers order the phases); the thread 0 keeps the timers.

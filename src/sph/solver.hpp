@@ -26,6 +26,7 @@
 // remove particles; only after_step hooks and edit_particles may (Particles::layout
 // changes, and the lists are rebuilt before they return, so that cells() indexes the
 // particles as they are).
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -35,6 +36,7 @@
 #include "core/timer.hpp"
 #include "sph/cell_list.hpp"
 #include "sph/configuration.hpp"
+#include "sph/fluid.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 #include "sph/rhs.hpp"
@@ -90,6 +92,8 @@ struct SolverConfig {
   double z_min = -std::numeric_limits<double>::infinity();
   double z_max = std::numeric_limits<double>::infinity();
   double h() const { return h_over_dx * dx; }
+  // the water: rho0, c0 and the magnitude of gravity (the equation of state, sph/fluid.hpp)
+  Fluid fluid() const { return Fluid{rho0, c0, std::hypot(gx, gz)}; }
 };
 
 // U_ref [m/s] of the dual scheme's advection step: reference_speed, or c0 / 10 (the speed

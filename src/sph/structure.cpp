@@ -157,7 +157,7 @@ bool Structures::on_side(const Feature& f, double xn, double zn, double x, doubl
 void Structures::create(Particles& P) {
   const double dx = s_.dx, sup = s_.support;
   first_id_ = P.next_id;
-  const double m = s_.rho0 * dx * dx;
+  const double m = s_.fluid.rho0 * dx * dx;
   for (int b = 0; b < static_cast<int>(bodies_.size()); ++b) {
     const auto& bb = bbox_[b];
     const long i0 = static_cast<long>(std::floor((bb[0] - s_.x_origin) / dx)) - 1;
@@ -181,7 +181,7 @@ void Structures::create(Particles& P) {
             if (!(len > 1e-9 * dx)) continue;
             mx = (xn - f.ax) / len, mz = (zn - f.az) / len;
           }
-          P.add(x, z, 0.0, 0.0, s_.rho0, m, Kind::ghost);
+          P.add(x, z, 0.0, 0.0, s_.fluid.rho0, m, Kind::ghost);
           feature_.push_back(static_cast<std::uint16_t>(k + 1));
           node_x_.push_back(xn);
           node_z_.push_back(zn);
@@ -234,7 +234,7 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
     index_size_ = P.size();
   }
   const double sup2 = K.support2(), gx = s_.gx, gz = s_.gz, dx2 = s_.dx * s_.dx, h = K.h();
-  const Fluid fluid{s_.rho0, s_.c0, 0.0};
+  const Fluid& fluid = s_.fluid;
   const std::size_t ng = index_.size();
 #pragma omp for schedule(static)
   for (std::size_t k = 0; k < ng; ++k) {
@@ -268,7 +268,7 @@ void Structures::update_shared(Particles& P, const CellList& cells, const Kernel
         fit.add(wv, dxj / h, dzj / h, fv);
       }
     });
-    double p = 0.0, un = 0.0, wn = 0.0, rhon = s_.rho0;
+    double p = 0.0, un = 0.0, wn = 0.0, rhon = s_.fluid.rho0;
     if (sw > 0.0) un = su / sw, wn = sv / sw, rhon = sr / sw;
     double p_node = sw > 0.0 ? sp / sw : 0.0;
     if (s_.mls && sw > 0.0) {  // the MLS value where its rule allows, else Shepard's

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "sph/cell_list.hpp"
+#include "sph/fluid.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 #include "sph/rhs.hpp"
@@ -54,7 +55,7 @@ struct StructureSettings {
   double support = 0.04;  // kernel support radius
   double reach = 0.05;    // the pair lists' radius (support + skin): water nearer than
                           // this to a body gets its region
-  double rho0 = 1000.0, c0 = 20.0;
+  Fluid fluid;            // rho0, c0 (the equation of state)
   double gx = 0.0, gz = -9.81;
   double x_origin = 0.0, z_origin = 0.0;  // a lattice corner: sites at origin + (k + 1/2) dx
   // linear MLS at the nodes where well conditioned and within the neighbours' range, as
