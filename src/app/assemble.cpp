@@ -175,7 +175,7 @@ static void derive_sph(Derived& d, const io::Case& c, const waves::WaveTheory* t
   const auto& sp = c.sph;
   d.settle_time = sp.settle_time;
   const double H = theory ? theory->height() : 0.0;
-  const sph::SolverConfig sc = flume_config(c).solver;  // what the run's SPH is built with
+  const sph::SolverConfig sc = flume_config(c, theory).solver;  // what the run's SPH is built with
   d.c0 = sc.c0;
   d.h = sc.h();
   if (sc.scheme == sph::Scheme::dual) {  // sph/solver.hpp: at rest, where |u| <= U_ref
@@ -293,7 +293,7 @@ Derived derive(const io::Case& c) {
 }
 
 
-sph::FlumeConfig flume_config(const io::Case& c) {
+sph::FlumeConfig flume_config(const io::Case& c, const waves::WaveTheory* waves) {
   const io::SphSettings& s = c.sph;
   sph::FlumeConfig f;
   f.x_min = s.x_min;
@@ -303,11 +303,10 @@ sph::FlumeConfig flume_config(const io::Case& c) {
   else
     f.bed = {{s.x_min, -c.water_depth}};
   const double d = c.max_depth(s.x_min, s.x_max);
-  std::unique_ptr<waves::WaveTheory> theory;
-  if (c.waves) {
-    theory = io::make_wave_theory(c, d);
-    f.wave_height = theory->height();
-  }
+  std::unique_ptr<waves::WaveTheory> own;
+  if (c.waves && !waves) own = io::make_wave_theory(c, d);
+  const waves::WaveTheory* theory = waves ? waves : own.get();
+  if (theory) f.wave_height = theory->height();
   sph::SolverConfig& cfg = f.solver;
   cfg.dx = s.dx;
   cfg.h_over_dx = s.h_over_dx;
@@ -602,11 +601,11 @@ void assemble_into(Models& m, const io::Case& c) {
   if (c.waves && !m.theory)
     m.theory = io::make_wave_theory(c, c.max_depth(c.sph.x_min, c.sph.x_max));
   if (!c.coupling.present) {
-    m.flume = std::make_unique<sph::Flume>(flume_config(c));
+    m.flume = std::make_unique<sph::Flume>(flume_config(c, m.theory.get()));
     return;
   }
   const coupling::OpenLayout layout = open_layout(c);
-  m.flume = std::make_unique<sph::Flume>(flume_config(c), layout.ends);
+  m.flume = std::make_unique<sph::Flume>(flume_config(c, m.theory.get()), layout.ends);
   if (!coupled) {
     m.open = attach_open_boundaries(c, *m.flume, layout, analytic_far_field(c, io::generation_depth(c)));
     return;
@@ -626,6 +625,55 @@ void assemble_into(Models& m, const io::Case& c) {
   for (auto& k : m.tanks)
     for (std::size_t z = 0; z < k->zones().size(); ++z)
       if (k->zones()[z].kind == fnpf::ZoneKind::coupling) m.two_way->feedback().add_zone(*k, z, *m.flume);
+}
+
+// Each rank's strip lies in the SPH domain and holds water (at least a column of particles):
+// with more ranks than the domain has room for between the places the cuts keep away from
+// (the walls, structures, chambers and open zones: docs/parallel.md), refused (exit 2)
+static void check_strips(const sph::StripDecomposition& d, const io::Case& c) {
+  const std::vector<double>& cuts = d.cuts();
+  const int n = static_cast<int>(cuts.size()) - 1;
+  int empty = 0;
+  double narrowest = INFINITY;
+  for (int r = 0; r < n; ++r) {
+    const double lo = r == 0 ? c.sph.x_min : cuts[r], hi = r == n - 1 ? c.sph.x_max : cuts[r + 1];
+    narrowest = std::min(narrowest, hi - lo);
+    empty += hi - lo < c.sph.dx || lo < c.sph.x_min - 1e-12 || hi > c.sph.x_max + 1e-12;
+  }
+  if (empty == 0) return;
+  throw InputError(std::vector<Diagnostic>{
+      {"mpirun", 0, 0, "-np",
+       fmt::format("{} MPI ranks: cut into {} strips, the SPH domain [{}, {}] leaves {} of them without a column "
+                   "of water (the narrowest {:.3g} m, dx = {}): the cuts keep away from the walls, structures, "
+                   "chambers and open zones (docs/parallel.md); use fewer ranks",
+                   n, n, c.sph.x_min, c.sph.x_max, empty, std::max(0.0, narrowest), c.sph.dx)}});
+}
+
+void distribute_strips(Models& m, const io::Case& c, const Communicator& comm) {
+  // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not
+  // carry). Each open end's open zone and interface fits stay on one rank; the strips
+  // exchange after the open boundaries' update; the FNPF runs on every rank, from the same
+  // feedback (docs/parallel.md).
+  if (comm.size() > 1 && m.flume) {
+    std::vector<std::array<double, 2>> keep_out;
+    const bool open_ends = m.open && !m.open->empty();
+    const double halo = m.flume->keep_out_margin();
+    if (open_ends) {
+      const double dx = c.sph.dx;
+      // an end's open zone, the fits at its interface (a Gaussian support, 3h, into the
+      // relaxation zone) and the margin; the relaxation zone beyond may be cut
+      // (OpenEnd::relax reads its columns over all ranks)
+      for (const auto& e : m.open->ends()) {
+        const auto& g = e->geometry();
+        const double reach = g.open_width() + 3.0 * m.flume->solver().config().h() + 4.0 * dx + halo;
+        keep_out.push_back(g.side > 0 ? std::array<double, 2>{g.x_outer, g.x_outer + reach}
+                                      : std::array<double, 2>{g.x_outer - reach, g.x_outer});
+      }
+      m.open->set_ranks(&comm);
+    }
+    m.flume->distribute(comm, c.sph.balance_every, c.sph.balance_relaxation, keep_out, !open_ends);
+    check_strips(*m.flume->decomposition(), c);
+  }
 }
 
 }  // namespace hywave

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/communicator.hpp"
 #include "coupling/far_field.hpp"
 #include "coupling/fnpf_far_field.hpp"
 #include "coupling/two_way.hpp"
@@ -67,10 +68,14 @@ struct Models {
 };
 // Builds every model of the case into m (empty).
 void assemble_into(Models& m, const io::Case& c);
+// Under mpirun -np N > 1: the SPH's strips, one per rank (docs/parallel.md); refuses (exit 2)
+// more ranks than the domain holds. One rank: nothing.
+void distribute_strips(Models& m, const io::Case& c, const Communicator& comm);
 
 // The SPH flume of the case's sph: section (the bed, the start, the scheme, c0, the
-// paddle and the sponges).
-sph::FlumeConfig flume_config(const io::Case& c);
+// paddle and the sponges). waves: the run's wave theory (its height sets c0 and the side
+// walls, the paddle follows it), or nullptr: one at the SPH's depth, built here.
+sph::FlumeConfig flume_config(const io::Case& c, const waves::WaveTheory* waves = nullptr);
 // The analytic far field of coupling.source theory | still | current, for the SPH's open
 // ends (depth: the generation depth).
 std::unique_ptr<coupling::FarField> analytic_far_field(const io::Case& c, double depth);

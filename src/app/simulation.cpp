@@ -26,28 +26,6 @@ namespace hywave {
 
 namespace fs = std::filesystem;
 
-// Each rank's strip lies in the SPH domain and holds water (at least a column of particles):
-// with more ranks than the domain has room for between the places the cuts keep away from
-// (the walls, structures, chambers and open zones: docs/parallel.md), refused (exit 2)
-static void check_strips(const sph::StripDecomposition& d, const io::Case& c) {
-  const std::vector<double>& cuts = d.cuts();
-  const int n = static_cast<int>(cuts.size()) - 1;
-  int empty = 0;
-  double narrowest = INFINITY;
-  for (int r = 0; r < n; ++r) {
-    const double lo = r == 0 ? c.sph.x_min : cuts[r], hi = r == n - 1 ? c.sph.x_max : cuts[r + 1];
-    narrowest = std::min(narrowest, hi - lo);
-    empty += hi - lo < c.sph.dx || lo < c.sph.x_min - 1e-12 || hi > c.sph.x_max + 1e-12;
-  }
-  if (empty == 0) return;
-  throw InputError(std::vector<Diagnostic>{
-      {"mpirun", 0, 0, "-np",
-       fmt::format("{} MPI ranks: cut into {} strips, the SPH domain [{}, {}] leaves {} of them without a column "
-                   "of water (the narrowest {:.3g} m, dx = {}): the cuts keep away from the walls, structures, "
-                   "chambers and open zones (docs/parallel.md); use fewer ranks",
-                   n, n, c.sph.x_min, c.sph.x_max, empty, std::max(0.0, narrowest), c.sph.dx)}});
-}
-
 Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   impl_->c = std::move(c);
   impl_->derived = derive(impl_->c);
@@ -58,31 +36,7 @@ Simulation::Simulation(io::Case c) : impl_(std::make_unique<Impl>()) {
   }
   assemble_into(*impl_, impl_->c);
   impl_->comm = Communicator::world();
-  // mpirun -np N: the SPH's strips, one per rank (main.cpp refuses the cases they do not
-  // carry). Each open end's open zone and interface fits stay on one rank; the strips
-  // exchange after the open boundaries' update; the FNPF runs on every rank, from the same
-  // feedback (docs/parallel.md).
-  Impl& m = *impl_;
-  if (m.comm.size() > 1 && m.flume) {
-    std::vector<std::array<double, 2>> keep_out;
-    const bool open_ends = m.open && !m.open->empty();
-    const double halo = m.flume->keep_out_margin();
-    if (open_ends) {
-      const double dx = m.c.sph.dx;
-      // an end's open zone, the fits at its interface (a Gaussian support, 3h, into the
-      // relaxation zone) and the margin; the relaxation zone beyond may be cut
-      // (OpenEnd::relax reads its columns over all ranks)
-      for (const auto& e : m.open->ends()) {
-        const auto& g = e->geometry();
-        const double reach = g.open_width() + 3.0 * m.flume->solver().config().h() + 4.0 * dx + halo;
-        keep_out.push_back(g.side > 0 ? std::array<double, 2>{g.x_outer, g.x_outer + reach}
-                                      : std::array<double, 2>{g.x_outer - reach, g.x_outer});
-      }
-      m.open->set_ranks(&m.comm);
-    }
-    m.flume->distribute(m.comm, m.c.sph.balance_every, m.c.sph.balance_relaxation, keep_out, !open_ends);
-    check_strips(*m.flume->decomposition(), m.c);
-  }
+  distribute_strips(*impl_, impl_->c, impl_->comm);
   impl_->make_stepper();
 }
 
