@@ -98,6 +98,10 @@ set_tests_properties(Tools.SelfTest PROPERTIES TIMEOUT 300)
 add_test(NAME Tools.OwcLinear COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/owc_linear.py
   --depth 0.5 --draft 0.125 --width 0.5 --check)
 set_tests_properties(Tools.OwcLinear PROPERTIES TIMEOUT 120)
+# a floating rectangle's linear theory (tools/body_linear.py): energy, symmetry, Haskind,
+# the radiated energy, the long-wave and fixed-body limits, convergence in the modes
+add_test(NAME Tools.BodyLinear COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/body_linear.py --check)
+set_tests_properties(Tools.BodyLinear PROPERTIES TIMEOUT 120)
 
 # the binary under an MPI launcher: -np 1 is the serial run; -np 2 and 3 split the dam break
 # into strips and give the serial run's gauges to the byte, as -np 2 does the coupled flume;
