@@ -167,3 +167,20 @@ TEST(Cli, CaseBeyondTheLimitsIsRefusedUnlessForced) {
   const Result r = run("run --quiet " + src("cases/demo.yaml") + " --out /tmp/hywave_cli_limits --max-steps 10");
   EXPECT_EQ(r.code, 2) << r.output;
 }
+
+TEST(Cli, CheckWarnsOutsideTheCouplingGuidesMeasuredRange) {
+  // coupled_wave_short: a region of 0.77 L, beta 3.5, kh 1.30, H/L 0.021, H/dx 1.6: inside
+  // every range docs/coupling_guide.md measured; a region of 0.15 L is not
+  const std::string c = src("cases/verification/coupled_wave_short.yaml");
+  Result r = run("check " + c);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  r = run("check " + c + " --set 'coupling.regions=[{x_min: 3.0, x_max: 3.3}]'");
+  ASSERT_EQ(r.code, 0) << r.output;  // a warning, not a refusal
+  EXPECT_NE(r.output.find("warning: 'coupling.regions[0]': the region's length is 0.155 L"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("coupling_guide.md recommends"), std::string::npos) << r.output;
+  r = run("check " + c + " --set coupling.beta=8");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: 'coupling.beta'"), std::string::npos) << r.output;
+}

@@ -16,6 +16,7 @@
 #include <iostream>
 #include <thread>
 
+#include "app/coupling_advice.hpp"
 #include "app/run_folder.hpp"
 #include "app/simulation.hpp"
 #include "app/stop_signal.hpp"
@@ -149,6 +150,12 @@ static void add_options(CLI::App& app, Command& cmd) {
 
 // `hywave run`: the folder locked, the models built, the run, and what to do next when it
 // stopped or could not write (exit 128 + the signal, or 4)
+// The coupling guide's warnings (app/coupling_advice.hpp): printed, never refused
+static void print_advice(const std::string& case_path, const hywave::io::Case& c) {
+  for (const auto& a : hywave::coupling_advice(c))
+    std::cerr << fmt::format("{}: warning: '{}': {}\n", case_path, a.key, a.message);
+}
+
 static int run_case(const hywave::MpiEnvironment& mpi, const Command& cmd, hywave::io::Case c) {
   namespace fs = std::filesystem;
   const std::string out = cmd.out_dir.empty() ? "out/" + c.name : cmd.out_dir;
@@ -156,6 +163,7 @@ static int run_case(const hywave::MpiEnvironment& mpi, const Command& cmd, hywav
   const hywave::Communicator world = hywave::Communicator::world();
   hywave::RunFolder folder(out, world, cmd.resume, cmd.force);  // locked until the process ends
   warn_of_binding(mpi, cmd.threads);
+  if (mpi.rank() == 0) print_advice(cmd.case_path, c);
   hywave::Simulation sim(std::move(c));
   stop_if_signalled(mpi, "while the models were built");
   hywave::RunOptions opt;
@@ -221,6 +229,7 @@ int main(int argc, char** argv) {
     if (mpi.rank() != 0) return 0;  // one report per launch
     std::cout << fmt::format("{}: valid case '{}'\n", case_path, c.name);
     for (const auto& l : d.lines()) std::cout << "  " << l << "\n";
+    print_advice(case_path, c);
     return 0;
   } catch (const hywave::InputError& e) {
     if (mpi.rank() != 0) return 2;  // one report per launch

@@ -424,9 +424,8 @@ void GhostBoundary::update_t(Particles& P, const CellList& cells, const Kernel& 
     double val[4] = {0.0, 0.0, 0.0, s_.fluid.rho0};
     if (sw > 0.0) {
       for (int k = 0; k < 4; ++k) val[k] = swf[k] / sw;  // Shepard
-      // MLS where its rule allows (node_fit.hpp). Even so the dam break leaked through the
-      // bed corner with MLS (dx = 0.05, t = 3.4 s) and not with Shepard, hence Shepard by
-      // default.
+      // MLS where its rule allows (node_fit.hpp); Shepard by default, being the more robust
+      // at impacts (docs/validation/sph_dam_break.md).
       if constexpr (MLS) {
         double* const out[4] = {&val[0], &val[1], &val[2], &val[3]};
         fit.apply(sw, out);
