@@ -2,11 +2,12 @@
 # hywave under an MPI launcher (core/mpi_environment.hpp, app/main.cpp, sph/decomposition.hpp).
 #   - mpirun -np 1 runs a case as the serial run does, to the byte;
 #   - mpirun -np 2 and -np 3 split the dam break into strips (with the load balancing every
-#     5 steps) and give the serial run's gauges and probes to the byte, its particle count
-#     and mass at every output, and its energies to 1e-9;
+#     5 steps) and give the serial run's gauges, probes and energies (particle count, mass,
+#     each energy) to the byte;
 #   - a -np 2 run stopped at 0.5 s and resumed from its per-rank checkpoints gives the
 #     uninterrupted run's gauges to the byte; the fields are one .vtu per rank and a .pvtu;
-#   - the coupled flume on two ranks gives the serial run's gauges and energies to the byte,
+#   - the coupled flume on two ranks gives the serial run's gauges and energies to the byte
+#     (also with the riemann viscosity and MLS ghosts),
 #     and on three (a cut through its coupling region, feedback eta_w) its gauges;
 #   - mpirun -np 2 on a case without SPH (FNPF only) is refused with exit 2 and the
 #     reason, before anything is written.
@@ -32,19 +33,11 @@ for n in 2 3; do
   done
   grep -q "\"ranks\": $n" "$dir/np$n/summary.json" || fail "-np $n: summary.json has no mpi.ranks = $n"
   [ "$(wc -l < "$dir/np$n/decomposition.csv")" -gt 2 ] || fail "-np $n: no load balancing in decomposition.csv"
-  /usr/bin/python3 - "$dir/serial/energy.csv" "$dir/np$n/energy.csv" <<'PY' || fail "-np $n: energy.csv differs"
-import csv, sys
-a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
-assert len(a) == len(b) and len(a) > 50, (len(a), len(b))
-for ra, rb in zip(a, b):
-    assert ra["particles"] == rb["particles"], (ra["t"], ra["particles"], rb["particles"])
-    assert ra["mass"] == rb["mass"], (ra["t"], ra["mass"], rb["mass"])
-    for k in ("kinetic", "potential", "compressible", "total"):
-        x, y = float(ra[k]), float(rb[k])
-        assert abs(x - y) <= 1e-9 * (abs(x) + abs(y) + 1.0), (ra["t"], k, x, y)
-PY
+  # the energies and the mass are exact sums (core/exact_sum.hpp): the same bytes
+  cmp -s "$dir/serial/energy.csv" "$dir/np$n/energy.csv" || fail "-np $n: energy.csv differs from the serial run"
+  [ "$(wc -l < "$dir/np$n/energy.csv")" -gt 50 ] || fail "-np $n: energy.csv has too few rows"
 done
-echo "-np 2, 3: the serial run's gauges and probes to the byte"
+echo "-np 2, 3: the serial run's gauges, probes and energies to the byte"
 # stopped at 0.5 s and resumed on the same two ranks
 "$mpiexec" -np 2 --bind-to none "$hywave" run "$case" --out "$dir/part" --quiet --threads 1 --set time.end=0.5 \
   --set sph.balance_every=5 || fail "-np 2 to 0.5 s failed"
@@ -75,6 +68,16 @@ for f in gauges.csv energy.csv; do
   cmp -s "$dir/c1/$f" "$dir/c2/$f" || fail "coupled: $f differs between the serial run and mpirun -np 2"
 done
 echo "coupled -np 2: the serial run's gauges and energies to the byte"
+# the same with the riemann viscosity and MLS ghosts (energies and masses are exact sums:
+# core/exact_sum.hpp)
+rm_set="--set sph.viscosity=riemann --set sph.ghost_interpolation=mls"
+"$hywave" run "$coupled" --out "$dir/m1" --quiet --threads 1 --set time.end=3 $rm_set || fail "coupled riemann serial run failed"
+"$mpiexec" -np 2 --bind-to none "$hywave" run "$coupled" --out "$dir/m2" --quiet --threads 1 --set time.end=3 $rm_set ||
+  fail "coupled riemann -np 2 failed"
+for f in gauges.csv energy.csv; do
+  cmp -s "$dir/m1/$f" "$dir/m2/$f" || fail "coupled, riemann and MLS ghosts: $f differs between the serial run and mpirun -np 2"
+done
+echo "coupled, riemann and MLS ghosts, -np 2: the serial run's gauges and energies to the byte"
 # three ranks put a cut through the coupling region, where the FNPF reads the SPH's surface
 # velocity (feedback eta_w) from a strip's water and its neighbour's halo copies
 fb="--set coupling.feedback=eta_w"

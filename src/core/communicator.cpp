@@ -50,6 +50,13 @@ void Communicator::sum(double* v, int n) const {
 #endif
 }
 
+void Communicator::sum(std::int64_t* v, int n) const {
+#ifdef HYWAVE_HAVE_MPI
+  if (mpi_ && size_ > 1) all_reduce(v, n, MPI_INT64_T, MPI_SUM, wait_);
+#endif
+  (void)v, (void)n;
+}
+
 std::int64_t Communicator::sum(std::int64_t v) const {
 #ifdef HYWAVE_HAVE_MPI
   if (mpi_ && size_ > 1) all_reduce(&v, 1, MPI_INT64_T, MPI_SUM, wait_);

@@ -26,6 +26,7 @@ class Communicator {
   double max(double v) const { max(&v, 1); return v; }
   double sum(double v) const { sum(&v, 1); return v; }
   std::int64_t sum(std::int64_t v) const;
+  void sum(std::int64_t* v, int n) const;
   // Each v[k] from the one rank with mine[k] set (the others' v[k] are not read), NaN
   // carried: every rank then holds the owners' values. One rank: v as it is.
   void from_owners(std::vector<double>& v, const std::vector<std::uint8_t>& mine) const;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/exact_sum.hpp"
 #include "sph/free_surface.hpp"
 #include "sph/gauge.hpp"
 #include "sph/fluid.hpp"
@@ -417,38 +418,38 @@ void Flume::surface_feedback_at(const std::vector<double>& xs, std::vector<doubl
 
 double Flume::fluid_mass() const {
   const Particles& P = solver_->particles();
-  double m = 0.0;
+  ExactSum m;  // independent of the particles' order and of the strips
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (owned_water(P.kind[i])) m += P.m[i];
-  return reduced(m);
+    if (owned_water(P.kind[i])) m.add(P.m[i]);
+  if (decomp_) ExactSum::sum_over_ranks(&m, 1, decomp_->comm());
+  return m.value();
 }
 
 std::array<double, 2> Flume::momentum() const {
   const Particles& P = solver_->particles();
-  std::array<double, 2> M{0.0, 0.0};
+  ExactSum M[2];
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (owned_water(P.kind[i])) M[0] += P.m[i] * P.u[i], M[1] += P.m[i] * P.w[i];
-  if (decomp_) decomp_->comm().sum(M.data(), 2);
-  return M;
+    if (owned_water(P.kind[i])) M[0].add(P.m[i] * P.u[i]), M[1].add(P.m[i] * P.w[i]);
+  if (decomp_) ExactSum::sum_over_ranks(M, 2, decomp_->comm());
+  return {M[0].value(), M[1].value()};
 }
 
 Flume::Energy Flume::energy() const {
   const Particles& P = solver_->particles();
   const double rho0 = cfg_.solver.rho0, c2 = solver_->config().c0 * solver_->config().c0,
                g = -cfg_.solver.gz;
-  Energy e;
+  // sums independent of the particles' order and of the strips (core/exact_sum.hpp)
+  ExactSum s[3];
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!owned_water(P.kind[i])) continue;
-    e.kinetic += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]);
-    e.potential += P.m[i] * g * P.z[i];
+    s[0].add(0.5 * P.m[i] * (P.u[i] * P.u[i] + P.w[i] * P.w[i]));
+    s[1].add(P.m[i] * g * P.z[i]);
     const double r = P.rho[i] / rho0;
-    e.compressible += P.m[i] * c2 * (std::log(r) + 1.0 / r - 1.0);
+    s[2].add(P.m[i] * c2 * (std::log(r) + 1.0 / r - 1.0));
   }
-  if (decomp_) {
-    double v[3] = {e.kinetic, e.potential, e.compressible};
-    decomp_->comm().sum(v, 3);
-    e.kinetic = v[0], e.potential = v[1], e.compressible = v[2];
-  }
+  if (decomp_) ExactSum::sum_over_ranks(s, 3, decomp_->comm());
+  Energy e;
+  e.kinetic = s[0].value(), e.potential = s[1].value(), e.compressible = s[2].value();
   return e;
 }
 
