@@ -107,6 +107,13 @@ run_case bar25_h042_fnpf cases/paper/bar_T25_fnpf.yaml --set waves.height=0.042
 run_case bar25_coupled cases/paper/bar_T25_H022_coupled.yaml
 run_case bar25_h042_coupled cases/paper/bar_T25_H042_coupled.yaml
 run_case jonswap_coupled cases/paper/jonswap_coupled.yaml
+# the coupling region's settings, one at a time (docs/coupling_guide.md; restartable)
+if [ -z "$CASES" ] || [[ " $CASES " == *" coupling_study "* ]]; then
+  $PY tools/coupling_study.py "$OUT/coupling_study" --hywave "$BIN" --jobs 2 ||
+    echo "validate: the coupling study did not complete"
+  $PY tools/coupling_study.py "$OUT/coupling_study" --report --json docs/validation/coupling_study.json \
+      --png docs/figures/coupling_study.png || true
+fi
 
 have() { [ -f "$OUT/$1/gauges.csv" ]; }
 for k in short_wendland short_gaussian; do
