@@ -1,11 +1,11 @@
 # The paper's core claim in seconds: a wave made in the FNPF crosses the coupling region
 # into the SPH and arrives at a gauge past the region as the FNPF alone carries it there.
 # 0.4 m deep flume, linear waves H = 0.04 m, T = 1.2 s (L = 1.9 m, kh = 1.3), generated in
-# 0-2 m; FNPF 0-8 m with an absorbing zone from 6.5 m; the SPH from 4 m to the wall at
-# 8 m (dx = 0.025, H/dx = 1.6) with a sponge from 6.5 m; coupling region 4-5.5 m. Gauge g6
+# 0-2 m; FNPF 0-8.5 m with an absorbing zone from 5.5 m; the SPH from 3 m to the wall at
+# 7 m (dx = 0.025, H/dx = 1.6) with a sponge from 5.5 m; coupling region 3-4.5 m. Gauge g5
 # is 0.5 m past L_b; coupled_wave_short_fnpf.yaml is the same flume without the SPH. A
 # test in make test (Coupled.WaveCrossesTheCouplingRegionAsInTheFnpf) runs both to 7 s.
-#   tools/wavemetrics.py OUT --gauge g6 --period 1.2 --window 4.6 7 --reference OUT_FNPF
+#   tools/wavemetrics.py OUT --gauge g5 --period 1.2 --window 4.6 7 --reference OUT_FNPF
 name: coupled_wave_short
 water_depth: 0.4
 tank: {x_min: 0.0, x_max: 8.5}
