@@ -289,13 +289,13 @@ void Simulation::Impl::mass_report(nlohmann::json& js, const RunState& rs) const
                   {"relative_error", (M1_fnpf - rs.M0_fnpf - inflow_fnpf) / rs.M0_fnpf}}}};
 }
 
-void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs, const std::string& status,
+void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs, RunStatus status,
                                      const std::string& failure, int stopped_by, double wall) {
   const double t = rs.t;
   const std::int64_t step = rs.step;
   nlohmann::json js;
   js["case"] = c.name;
-  js["status"] = status;
+  js["status"] = word_of(status);
   if (!failure.empty()) js["failure"] = failure;
   if (stopped_by)
     js["stopped_by"] = stopped_by == SIGTERM   ? "SIGTERM"
@@ -357,7 +357,7 @@ void Simulation::Impl::write_summary(const std::string& dir, const RunState& rs,
                    {"depth", theory->depth()}};
   if (!comm.root()) return;  // (the sums above are the ranks' together)
   if (strips()) write_balance_history(dir, *strips());
-  log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", status, step, t, wall);
+  log << fmt::format("status {} after {} steps, t = {:.4f} s, wall {:.2f} s\n", word_of(status), step, t, wall);
   log.flush();
   write_file_atomic(dir + "/summary.json", js.dump(2) + "\n");  // last: a summary names only what is there
 }

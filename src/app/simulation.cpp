@@ -133,16 +133,16 @@ static bool due(double t, double& next, double every, double eps) {
 // then summary.json; a failure is rethrown after both
 void Simulation::Impl::finish(const std::string& dir, RunState& rs, CsvRecorders& csv, Fields& fields, RunEnd& end,
                               double wall) {
-  rs.end_off_grid = end.status == "completed" && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > rs.eps &&
+  rs.end_off_grid = end.status == RunStatus::completed && std::abs(rs.t - (rs.next_gauge - c.gauges_every)) > rs.eps &&
                     !(c.fields_every > 0 && std::abs(rs.t - (rs.next_field - c.fields_every)) <= rs.eps);
-  if ((end.status == "completed" || end.status == "stopped") && !try_checkpoint(dir, rs, csv, fields, wall)) {
-    end.fail("output_error",
+  if ((end.status == RunStatus::completed || end.status == RunStatus::stopped) && !try_checkpoint(dir, rs, csv, fields, wall)) {
+    end.fail(RunStatus::output_error,
              fmt::format("the final checkpoint, {}, could not be written (log.txt gives the reason)",
                          checkpoint_path(dir, comm.rank())),
              std::make_exception_ptr(OutputError(checkpoint_path(dir, comm.rank()), "see log.txt")));
   }
-  if (end.status != "output_error" && comm.root() && !log.good()) {
-    end.fail("output_error", "log.txt could not be written",
+  if (end.status != RunStatus::output_error && comm.root() && !log.good()) {
+    end.fail(RunStatus::output_error, "log.txt could not be written",
              std::make_exception_ptr(OutputError(dir + "/log.txt", os_reason(errno))));
   }
   try {
@@ -198,7 +198,7 @@ int Simulation::run(const RunOptions& opt) {
     try {
       m.start(rs, opt.progress, stop_requested);
     } catch (const SettlingStopped& s) {  // nothing to checkpoint yet: the run starts after it
-      m.write_summary(dir, rs, "stopped", "stopped while settling, before t = 0: nothing to resume", s.signal,
+      m.write_summary(dir, rs, RunStatus::stopped, "stopped while settling, before t = 0: nothing to resume", s.signal,
                       wall_now() - wall0);
       return s.signal;
     }
@@ -226,7 +226,7 @@ int Simulation::run(const RunOptions& opt) {
       }
       // every rank stops at the same step (mpirun passes the signal on to each)
       if ((end.stopped_by = stop_requested()) != 0) {
-        end.status = "stopped";
+        end.status = RunStatus::stopped;
         break;
       }
       if (now - last_progress > c.progress_every) {
@@ -235,13 +235,13 @@ int Simulation::run(const RunOptions& opt) {
         last_progress = now;
       }
     }
-    if (end.status == "completed") m.last_fields(dir, fields, rs, false, rs.t);
+    if (end.status == RunStatus::completed) m.last_fields(dir, fields, rs, false, rs.t);
     csv.flush();
   } catch (const UnstableError& e) {
-    end.fail("unstable", e.what(), std::current_exception());
+    end.fail(RunStatus::unstable, e.what(), std::current_exception());
     m.last_fields(dir, fields, rs, true, e.time());
   } catch (const OutputError& e) {  // the outputs after the last checkpoint are not whole
-    end.fail("output_error", e.what(), std::current_exception());
+    end.fail(RunStatus::output_error, e.what(), std::current_exception());
   }
   if (opt.progress && m.comm.root()) std::cerr << "\n";
   m.finish(dir, rs, csv, fields, end, rs.wall + (wall_now() - wall0));

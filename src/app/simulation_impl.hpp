@@ -58,18 +58,31 @@ struct RunState {
 
 struct RunState;
 
-// A stop signal while the SPH settles (before t = 0): the run ends with no checkpoint
+// summary.json's "status" of a run that has ended (docs/case-format.md, "summary.json")
+enum class RunStatus { completed, stopped, unstable, output_error };
+inline const char* word_of(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::stopped: return "stopped";
+    case RunStatus::unstable: return "unstable";
+    case RunStatus::output_error: break;
+  }
+  return "output_error";
+}
+
 // How a run ended: its status, the failure (with its exception, rethrown once the summary is
 // written) and the signal that stopped it
 struct RunEnd {
-  std::string status = "completed", failure;
+  RunStatus status = RunStatus::completed;
+  std::string failure;
   std::exception_ptr failure_ptr;
   int stopped_by = 0;
-  void fail(const std::string& why, const std::string& what, std::exception_ptr e) {
+  void fail(RunStatus why, const std::string& what, std::exception_ptr e) {
     status = why, failure = what, failure_ptr = std::move(e);
   }
 };
 
+// A stop signal while the SPH settles (before t = 0): the run ends with no checkpoint
 struct SettlingStopped {
   int signal;
 };
@@ -91,7 +104,7 @@ struct Simulation::Impl : Models {
   double fnpf_mass() const;
   double sph_mass() const;
   std::string split(double wall) const;
-  void write_summary(const std::string& dir, const RunState& rs, const std::string& status,
+  void write_summary(const std::string& dir, const RunState& rs, RunStatus status,
                      const std::string& failure, int stopped_by, double wall);
   void write_running(const std::string& dir);
   void mass_report(nlohmann::json& js, const RunState& rs) const;
