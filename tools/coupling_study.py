@@ -2,7 +2,7 @@
 """The coupling region's settings against what they cost the wave (docs/coupling_guide.md).
 
   coupling_study.py OUT_DIR [--hywave build/hywave] [--jobs 2] [--only NAME,...] [--dx 0.02]
-  coupling_study.py OUT_DIR --report [--png FILE] [--json FILE]
+  coupling_study.py OUT_DIR --report [--png FILE] [--json FILE] [--pressure]
 
 One flume, one setting changed at a time around a base: depth d = 0.4 m, linear waves of
 height H and period T generated in the FNPF over 0-2.5 m; the coupling region [L_a, L_b]
@@ -204,6 +204,29 @@ def metrics(run, ref, p, dx):
             "window": list(window), "reflection_window": list(rw)}
 
 
+def interface_pressure(run, p, dx, t0=6.0, bands=((-6, -3), (-3, 0), (0, 3), (3, 6))):
+    """The time mean of p - rho0 g (z_top + dx/2 - z) in bands of columns (in dx from L_a),
+    over the snapshots from t0 on: z_top the mean of the band's columns' top particles, the
+    particles more than 3h from the bed and the surface (docs/coupling_guide.md)."""
+    s = layout(p, dx)
+    h = 1.33 * dx
+    sums = {b: [] for b in bands}
+    for path, t in open_interfaces.snapshots(run):
+        if t < t0 - 1e-9:
+            continue
+        d = runio.read_vtu(path)
+        x, z, pr, water = d["x"], d["z"], d["p"], d["kind"] != 1
+        col = np.floor((x - s["la"]) / dx).astype(int)
+        for b in bands:
+            tops = [z[water & (col == c)].max() for c in range(*b) if (water & (col == c)).any()]
+            if not tops:
+                continue
+            top = float(np.mean(tops)) + 0.5 * dx
+            deep = water & (col >= b[0]) & (col < b[1]) & (z < top - 3 * h) & (z > -DEPTH + 3 * h)
+            sums[b].append(float(np.mean(pr[deep] - 1000.0 * G * (top - z[deep]))))
+    return {"%d..%d dx" % b: (float(np.mean(v)) if v else float("nan")) for b, v in sums.items()}
+
+
 def points(only):
     out = []
     for name, change in STUDY:
@@ -247,6 +270,8 @@ def report(a):
             print("%s: not completed" % name)
             continue
         m = metrics(run, ref, p, p.get("dx", a.dx))
+        if a.pressure:
+            m["interface_pressure_pa"] = interface_pressure(run, p, p.get("dx", a.dx))
         m["name"] = name
         rows.append(m)
     print("| run | kh | H/L | H/dx | length / L | beta | a_1 past L_b | phase | K_r (reference) | noise L_a / L_b |")
@@ -255,6 +280,10 @@ def report(a):
         print("| %s | %.2f | %.3f | %.1f | %.2f | %g | %+.2f %% | %+.1f deg | %.2f %% (%.2f %%) | %.1f / %.1f x |"
               % (m["name"], m["kh"], m["steepness"], m["H_over_dx"], m["length_over_L"], m["beta"], m["error_a1_percent"],
                  m["phase_lag_deg"], 100 * m["kr"], 100 * m["kr_reference"], m["noise_la"], m["noise_lb"]))
+    if a.pressure:
+        print("\ntime-mean p - rho0 g (z_top + dx/2 - z) [Pa] in bands of 3 dx about L_a (t >= 6 s)")
+        for m in rows:
+            print("%-12s " % m["name"] + "  ".join("%s: %+.1f" % kv for kv in m["interface_pressure_pa"].items()))
     if a.json:
         with open(a.json, "w") as f:
             json.dump(rows, f, indent=1)
@@ -305,6 +334,7 @@ def main():
     ap.add_argument("--report", action="store_true")
     ap.add_argument("--json", default=None)
     ap.add_argument("--png", default=None)
+    ap.add_argument("--pressure", action="store_true", help="with --report: the interface's time-mean pressure")
     a = ap.parse_args()
     a.only = [s for s in a.only.split(",") if s]
     os.makedirs(a.out, exist_ok=True)
