@@ -124,10 +124,16 @@ used) and exits with 1 when one fails.
 import argparse
 import json
 import math
+import os
 import sys
 import time
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# the finite-depth modes k, k_1..k_N and omega(kh), as the OWC's theory has them
+from owc_linear import depth_wavenumbers as wavenumbers  # noqa: E402
+from owc_linear import omega_from_kh  # noqa: E402
 
 RHO = 1000.0
 GRAVITY = 9.81
@@ -150,31 +156,6 @@ def check_geometry(h, b, d):
 
 # ---------------------------------------------------------------------------
 # Dispersion
-
-def wavenumbers(omega, h, modes, g=GRAVITY):
-    """k (w^2 = g k tanh kh) and k_n, n = 1..modes (w^2 = -g k_n tan k_n h)."""
-    c = omega * omega * h / g
-    x = max(c, math.sqrt(c))
-    for _ in range(200):
-        t = math.tanh(x)
-        step = (x * t - c) / (t + x * (1.0 - t * t))
-        x -= step
-        if abs(step) <= 4e-16 * x:
-            break
-    # y_n = n pi - atan(c / y_n) on ((n - 1/2) pi, n pi): Newton on y - n pi + atan(c/y)
-    npi = math.pi * np.arange(1, modes + 1, dtype=float)
-    y = npi - np.arctan(c / npi)
-    for _ in range(30):
-        step = (y - npi + np.arctan(c / y)) / (1.0 - c / (y * y + c * c))
-        y = y - step
-        if np.all(np.abs(step) <= 1e-15 * y):
-            break
-    return x / h, y / h
-
-
-def omega_from_kh(kh, h, g=GRAVITY):
-    return math.sqrt(g * kh / h * math.tanh(kh))
-
 
 def group_velocity(omega, k, h):
     x2 = 2.0 * k * h

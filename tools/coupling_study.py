@@ -45,6 +45,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import open_interfaces  # noqa: E402
 import reflection  # noqa: E402
 import runio  # noqa: E402
+import wavemetrics  # noqa: E402
 
 G = 9.81
 DEPTH = 0.4
@@ -70,11 +71,7 @@ STUDY = [
 
 
 def wavenumber(T, d=DEPTH):
-    w = 2 * math.pi / T
-    k = w * w / G
-    for _ in range(100):
-        k = k - (G * k * math.tanh(k * d) - w * w) / (G * math.tanh(k * d) + G * k * d / math.cosh(k * d) ** 2)
-    return k
+    return wavemetrics.dispersion_wavenumber(T, d, G)
 
 
 def group_velocity(T, d=DEPTH):
@@ -168,15 +165,6 @@ def start(hywave, case, run):
     return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
 
 
-def first_harmonic(t, eta, T, window):
-    sel = (t >= window[0]) & (t < window[1])
-    w = 2 * math.pi / T
-    ts = t[sel]
-    A = np.column_stack([np.ones_like(ts), np.cos(w * ts), np.sin(w * ts), np.cos(2 * w * ts), np.sin(2 * w * ts)])
-    c, *_ = np.linalg.lstsq(A, eta[sel], rcond=None)
-    return complex(c[1], -c[2])  # eta ~ Re(a e^{i w t})
-
-
 def metrics(run, ref, p, dx):
     s = layout(p, dx)
     window = (s["t_a"], s["t_a"] + 4 * p["T"])
@@ -184,8 +172,8 @@ def metrics(run, ref, p, dx):
     errs, lags = [], []
     for i in range(3):
         g = "d%d" % i
-        a = first_harmonic(np.asarray(rc.t), np.asarray(rc.eta[g]), p["T"], window)
-        b = first_harmonic(np.asarray(rr.t), np.asarray(rr.eta[g]), p["T"], window)
+        a = wavemetrics.first_harmonic_amplitude(rc.t, rc.eta[g], p["T"], window, harmonics=2)
+        b = wavemetrics.first_harmonic_amplitude(rr.t, rr.eta[g], p["T"], window, harmonics=2)
         errs.append(100.0 * (abs(a) - abs(b)) / abs(b))
         lags.append(math.degrees(math.remainder(np.angle(a) - np.angle(b), 2 * math.pi)))
     names = ["r0", "r1", "r2"]
