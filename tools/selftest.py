@@ -18,7 +18,9 @@ them:
     decay from the split (sph_wave_decay.py, within 0.01 % per metre)
   * a budget's works and energies: each term's decay rate (sph_budget.py)
   * Mansard & Funke's three-gauge split (reflection.py) of a regular wave with a 20 %
-    reflection, and of an irregular sea reflected at 30 %: K_r within 0.002
+    reflection, and of an irregular sea reflected at 30 %: K_r within 0.002; its own
+    --selftest (regular waves at K_r 0, 0.2, 0.5 and a few-component sea, with noise:
+    K_r within 0.005, H_i within 0.5 %; poorly placed triplets flagged; the command line)
   * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
     hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
   * fields in ASCII and appended raw binary .vtu (runio.read_vtu): the values written,
@@ -636,6 +638,15 @@ def test_reflection_mansard_funke(work):
     check_true("reflection.py runs", rc == 0 and "Kr = 0.300" in out_s, out_s + err)
 
 
+def test_reflection_selftest():
+    """reflection.py --selftest: known K_r and H_i with noise, poor gauge triplets flagged."""
+    print("\n-- reflection.py --selftest")
+    rc, out, err = run_tool("reflection.py", "--selftest")
+    failed = [line for line in out.splitlines() if line.startswith("FAIL")]
+    check_true("reflection.py --selftest", rc == 0,
+               "; ".join(failed) or (out.strip().splitlines() or [""])[-1] + err.strip()[-300:])
+
+
 def test_sph_hydrostatic(work):
     """sph_hydrostatic.py: the exact hydrostatic pressure of the weakly compressible column
     gives +g d / 2 c0^2 against rho0 g d and 0 against itself; a corner 1 % high is found."""
@@ -794,6 +805,7 @@ def main():
         test_sph_wave_decay(work)
         test_sph_budget(work)
         test_reflection_mansard_funke(work)
+        test_reflection_selftest()
         test_sph_hydrostatic(work)
         test_sph_structure(work)
         test_sph_chamber(work)
