@@ -254,6 +254,64 @@ def read_vtu_pieces(path):
     return out
 
 
+def read_vts(path):
+    """A structured grid .vts written by hywave (fields/fnpf3d_*.vts: a 3D FNPF domain's
+    surface), in ASCII or appended binary, raw or zlib-compressed, Float32 or Float64: a dict
+    with ``nx``, ``ny`` and every point-data array by name plus ``x``, ``y``, ``z`` as
+    (ny, nx) arrays (x fastest, as the file's points)."""
+    root, appended, order, header, compressed = _vtu_tree(path)
+    if root.get("type") != "StructuredGrid":
+        raise RunDataError("%s: a %s file, not a StructuredGrid" % (path, root.get("type")))
+    piece = root.find("./StructuredGrid/Piece")
+    if piece is None:
+        raise RunDataError("%s: no StructuredGrid <Piece>" % path)
+    try:
+        e = [int(v) for v in piece.get("Extent", "").split()]
+    except ValueError:
+        e = []
+    if len(e) != 6 or e[0] != 0 or e[2] != 0 or e[4] != e[5] or e[1] < 0 or e[3] < 0:
+        raise RunDataError("%s: Extent '%s' is not one layer from 0 (0 nx-1 0 ny-1 k k)"
+                           % (path, piece.get("Extent")))
+    nx, ny = e[1] + 1, e[3] + 1
+
+    def grid(a, what):
+        v = _vtu_array(path, a, appended, order, header, compressed).astype(float)
+        if v.size != nx * ny:
+            raise RunDataError("%s: %s holds %d values for %d x %d points" % (path, what, v.size, nx, ny))
+        return v.reshape(ny, nx)
+
+    d = {"nx": nx, "ny": ny}
+    for a in piece.findall("./PointData/DataArray"):
+        d[a.get("Name")] = grid(a, "DataArray '%s'" % a.get("Name"))
+    pts = piece.find("./Points/DataArray")
+    if pts is None:
+        raise RunDataError("%s: no <Points>" % path)
+    xyz = _vtu_array(path, pts, appended, order, header, compressed).astype(float).reshape(-1, 3)
+    if xyz.shape[0] != nx * ny:
+        raise RunDataError("%s: %d points for the extent's %d x %d" % (path, xyz.shape[0], nx, ny))
+    for k, name in enumerate("xyz"):
+        d[name] = xyz[:, k].reshape(ny, nx)
+    return d
+
+
+def read_pvd(path):
+    """A .pvd time collection: [(time, file path)] in its order, the paths joined to the
+    .pvd's folder."""
+    import xml.etree.ElementTree as ET
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise RunDataError("%s: cannot read the time collection (%s)" % (path, e))
+    folder = os.path.dirname(path)
+    out = []
+    for ds in root.iter("DataSet"):
+        try:
+            out.append((float(ds.get("timestep")), os.path.join(folder, ds.get("file"))))
+        except (TypeError, ValueError):
+            raise RunDataError("%s: a DataSet without timestep or file" % path)
+    return out
+
+
 def read_vtu(path):
     """A .vtu written by hywave (ASCII or binary, as read_vtu_pieces): dict of 1-D arrays,
     every point-data array by name plus ``x`` and ``z``, over all its pieces in order (the

@@ -23,6 +23,8 @@ them:
     K_r within 0.005, H_i within 0.5 %; poorly placed triplets flagged; the command line)
   * a damped oscillation: its period and decay (sph_standing_wave.py); the exact
     hydrostatic column and a corner 1 % high (sph_hydrostatic.py)
+  * a 3D surface .vts in ASCII and compressed Float32, and its .pvd (runio.read_vts,
+    read_pvd): the values written, shaped (ny, nx); a .vtu and a layered extent refused;
   * fields in ASCII and appended raw binary .vtu (runio.read_vtu): the values written,
     bit for bit in binary; truncated or other encodings refused
   * whalin.py and berkhoff.py (the 3D shoals against their data) pass their own
@@ -483,6 +485,85 @@ def test_vtu_reader(work):
         check_true("read_vtu: a %s file refused" % label, ok, msg)
 
 
+def write_vts(path, x, y, arrays, form="ascii"):
+    """A .vts as hywave writes a 3D domain's surface (io/vtk.cpp, write_vts): x, y, the
+    arrays (ny, nx), the points (x, y, eta); form ascii, or compressed Float32 with
+    UInt64 headers in one zlib block per array."""
+    import zlib
+    ny, nx = x.shape
+    ext = "0 %d 0 %d 0 0" % (nx - 1, ny - 1)
+    pts = np.column_stack([x.ravel(), y.ravel(), arrays["eta"].ravel()])
+    if form == "ascii":
+        body = "".join('<DataArray type="Float64" Name="%s" format="ascii">%s</DataArray>\n'
+                       % (k, " ".join("%.9g" % v for v in a.ravel())) for k, a in arrays.items())
+        body = "<PointData>\n%s</PointData>\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">%s</DataArray></Points>\n" % (
+            body, " ".join("%.9g" % v for v in pts.ravel()))
+        with open(path, "w") as f:
+            f.write('<?xml version="1.0"?>\n<VTKFile type="StructuredGrid" version="0.1" byte_order="LittleEndian">\n'
+                    '<StructuredGrid WholeExtent="%s">\n<Piece Extent="%s">\n%s</Piece>\n</StructuredGrid>\n</VTKFile>\n'
+                    % (ext, ext, body))
+        return
+    data, xml = bytearray(), []
+
+    def array(values, extra):
+        b = np.ascontiguousarray(values, dtype="<f4").tobytes()
+        c = zlib.compress(b)
+        xml.append('<DataArray type="Float32"%s format="appended" offset="%d"/>\n' % (extra, len(data)))
+        data.extend(np.array([1, len(b), len(b), len(c)], dtype="<u8").tobytes() + c)
+
+    xml.append("<PointData>\n")
+    for k, a in arrays.items():
+        array(a.ravel(), ' Name="%s"' % k)
+    xml.append("</PointData>\n<Points>\n")
+    array(pts.ravel(), ' NumberOfComponents="3"')
+    xml.append("</Points>\n")
+    with open(path, "wb") as f:
+        f.write(('<?xml version="1.0"?>\n<VTKFile type="StructuredGrid" version="1.0" byte_order="LittleEndian" '
+                 'header_type="UInt64" compressor="vtkZLibDataCompressor">\n<StructuredGrid WholeExtent="%s">\n'
+                 '<Piece Extent="%s">\n%s</Piece>\n</StructuredGrid>\n<AppendedData encoding="raw">\n_'
+                 % (ext, ext, "".join(xml))).encode())
+        f.write(bytes(data))
+        f.write(b"\n</AppendedData>\n</VTKFile>\n")
+
+
+def test_vts_reader(work):
+    """runio.read_vts and read_pvd: a 3D surface in ASCII and compressed Float32, shaped
+    (ny, nx) with x fastest; a .vtu and a wrong extent refused."""
+    import runio
+    nx, ny = 7, 4
+    x, y = np.meshgrid(np.linspace(0.0, 3.0, nx), np.linspace(-1.0, 1.0, ny))
+    eta = 0.01 * np.cos(2.0 * x) * np.cos(np.pi * y)
+    arrays = {"eta": eta, "phi_s": 0.1 * x * y, "depth": 0.5 + 0.0 * x}
+    for form, tol in (("ascii", 1e-9), ("compressed", 1e-7)):
+        path = os.path.join(work, "surface_%s.vts" % form)
+        write_vts(path, x, y, arrays, form)
+        d = runio.read_vts(path)
+        check_true("read_vts: %s, shape (ny, nx)" % form, d["nx"] == nx and d["ny"] == ny and d["eta"].shape == (ny, nx),
+                   "%s %s" % (d["nx"], d["ny"]))
+        err = max(float(np.abs(d[k] - v).max()) for k, v in list(arrays.items()) + [("x", x), ("y", y), ("z", eta)])
+        check("read_vts: %s, values (largest error)" % form, err, 0.0, tol)
+    with open(os.path.join(work, "fnpf3d.pvd"), "w") as f:
+        f.write('<?xml version="1.0"?>\n<VTKFile type="Collection"><Collection>\n'
+                '<DataSet timestep="0" file="surface_ascii.vts"/>\n<DataSet timestep="0.5" file="surface_compressed.vts"/>\n'
+                '</Collection></VTKFile>\n')
+    frames = runio.read_pvd(os.path.join(work, "fnpf3d.pvd"))
+    check_true("read_pvd: times and paths in order",
+               [t for t, _ in frames] == [0.0, 0.5] and frames[1][1] == os.path.join(work, "surface_compressed.vts"),
+               str(frames))
+    vtu = os.path.join(work, "particles.vtu")
+    write_vtu(vtu, np.array([0.0, 1.0]), np.array([0.0, 0.1]), {"p": np.array([1.0, 2.0])})
+    for label, path, edit in (("a .vtu", vtu, None), ("a two-layer extent", os.path.join(work, "layers.vts"), "0 6 0 3 0 1")):
+        if edit:
+            text = open(os.path.join(work, "surface_ascii.vts")).read().replace('Extent="0 6 0 3 0 0"', 'Extent="%s"' % edit)
+            open(path, "w").write(text)
+        try:
+            runio.read_vts(path)
+            ok, msg = False, "read"
+        except runio.RunDataError as e:
+            ok, msg = True, str(e)
+        check_true("read_vts: %s refused" % label, ok, msg)
+
+
 def test_open_interfaces(work):
     """open_interfaces.py: the band noise of a hydrostatic lattice is zero, and a known
     particle-to-particle disorder in one band is recovered per snapshot and per period."""
@@ -800,6 +881,7 @@ def main():
         test_plot_gauges(work, stokes_dir)
         test_irregular(work)
         test_vtu_reader(work)
+        test_vts_reader(work)
         test_open_interfaces(work)
         test_sph_standing_wave(work)
         test_sph_wave_decay(work)
