@@ -479,28 +479,6 @@ TEST(OpenBoundary, TheLinearAndShepardFitsReproduceWhatTheyCan) {
   }
 }
 
-TEST(OpenBoundary, ColumnPressureBelongsToTheFarFieldsSurface) {
-  // coupling.open_pressure: column. The SPH side's water is hydrostatic under a surface
-  // 0.03 m below the far field's (eta^F = 0): the fit gives the open particles that lower
-  // surface's pressure, and the column setting raises it by rho0 g 0.03 m, the hydrostatic
-  // pressure of the open column itself, p = -rho0 g z.
-  auto p_of = [](double, double z) { return 9810.0 * (-0.03 - z); };
-  auto w_of = [](double, double) { return 0.0; };
-  for (bool column : {false, true}) {
-    OpenBoundarySettings s = settings();
-    s.pressure_column = column;
-    OpenBoundaryLedger L;
-    const sph::Particles P = open_particles_from(s, p_of, w_of, L);
-    int checked = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.kind[i] != Kind::open) continue;
-      EXPECT_NEAR(P.p[i], column ? -9810.0 * P.z[i] : p_of(1.0, P.z[i]), 1e-6) << column << ": " << P.z[i];
-      ++checked;
-    }
-    EXPECT_EQ(checked, 3 * 25);
-  }
-}
-
 TEST(FarField, TheoryFarFieldIsTheRampedTheory) {
   waves::WaveParams wp;
   wp.type = waves::WaveType::linear;

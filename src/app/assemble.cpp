@@ -425,7 +425,6 @@ std::shared_ptr<coupling::OpenBoundaries> attach_open_boundaries(const io::Case&
                 : c.coupling.open_fit == io::OpenFit::shepard ? 1
                                                               : 6;
   s.relax_w = c.coupling.relax_w;
-  s.pressure_column = c.coupling.open_pressure == io::OpenPressure::column;
   s.surface_particles = c.coupling.surface_particles;
   // the dual scheme's advection steps blend as the paper scheme's steps would over them
   if (S.config().scheme == sph::Scheme::dual) s.blend_dt = c.cfl * S.config().h() / S.config().c0;

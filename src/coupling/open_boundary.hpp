@@ -77,9 +77,6 @@ struct OpenBoundarySettings {
   enum class Inflow { segments, rows };
   Inflow inflow = Inflow::rows;
   bool relax_w = false;  // (P21) on w as well as u_x (coupling.relax_w)
-  // the open particles' pressure raised by rho0 g (eta^F - eta^S) at x_open, eta^S the SPH
-  // side's surface the nodes' fit gives (coupling.open_pressure: column); false: as fitted
-  bool pressure_column = false;
   // the free surface brought to the blended level by adding and removing surface
   // particles (Fig. 4; coupling.surface_particles)
   bool surface_particles = true;

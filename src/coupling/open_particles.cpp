@@ -138,16 +138,6 @@ void OpenEnd::carry_to_open_particles(sph::Particles& P, double t) const {
   int top = -1;
   for (long k = 0; k < nnodes; ++k)
     if (fit[static_cast<std::size_t>(k)].ok) top = static_cast<int>(k);
-  // coupling.open_pressure: column. The open column stands to the far field's eta^F (its
-  // rows), the nodes' pressure belongs to the SPH side's surface eta^S; eta^S is where the
-  // highest fitted node's pressure, carried hydrostatically, reaches zero, and the column's
-  // pressure is raised by the hydrostatic weight of the water between the two.
-  double raise = 0.0;
-  if (s_.pressure_column && top >= 0) {
-    const double rho_g = s_.fluid.rho0 * s_.fluid.g;
-    const double eta_s = z_bed_open_ + (top + 0.5) * dx + fit[static_cast<std::size_t>(top)].p / rho_g;
-    raise = rho_g * (far_.eta(geo_.x_open, t) - eta_s);
-  }
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::open || !claims(P.x[i])) continue;
@@ -174,7 +164,7 @@ void OpenEnd::carry_to_open_particles(sph::Particles& P, double t) const {
       // open zone's width and feed back (docs/theory.md).
       w += wk * f.w;
     }
-    P.p[i] = p + raise;
+    P.p[i] = p;
     P.w[i] = w;
     P.rho[i] = s_.fluid.density(p);
   }

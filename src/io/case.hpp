@@ -150,11 +150,6 @@ struct CouplingSettings {
   // MLS, six terms) | linear (three) | shepard (the kernel average carried hydrostatically
   // to the node, dp/dz = -rho0 g): fewer terms, less of the one-sided extrapolation's noise.
   OpenFit open_fit = OpenFit::quadratic;
-  // The open particles' pressure (coupling/open_particles.cpp): fit (the nodes' values as
-  // fitted, the paper's) | column (the nodes' values raised hydrostatically by the height
-  // the far field's surface stands above the SPH side's at the interface, so that the open
-  // column's pressure belongs to the column's own height).
-  OpenPressure open_pressure = OpenPressure::fit;
   // How particles enter through the outer open boundary (coupling/mass_flux.cpp): rows (a
   // particle one dx behind each row's outermost open particle once it has moved a dx in:
   // the open zone's lattice stays whole) | segments (the paper's mass budget per segment,

@@ -365,7 +365,6 @@ void read_coupling(MapReader& r, Case& c) {
   m->choice("feedback_over", p.feedback_over, false, "feedback extent");
   m->choice("open_fit", p.open_fit, false, "open-boundary fit");
   m->choice("open_inflow", p.open_inflow, false, "open-boundary inflow");
-  m->choice("open_pressure", p.open_pressure, false, "open-boundary pressure");
   m->flag("relax_w", p.relax_w);
   m->flag("surface_particles", p.surface_particles);
   m->flag("return_current", p.return_current);

@@ -29,7 +29,6 @@ enum class Feedback { eta_phi, eta_w, eta };                        // coupling.
 enum class FeedbackOver { region, sph };                            // coupling.feedback_over
 enum class OpenFit { quadratic, linear, shepard };                  // coupling.open_fit
 enum class OpenInflow { rows, segments };                           // coupling.open_inflow
-enum class OpenPressure { fit, column };                            // coupling.open_pressure
 enum class ChamberPto { constant, linear, quadratic, open };        // chambers[].pto.type
 enum class FieldsFormat { compressed, binary, ascii };              // output.fields_format
 enum class FieldsPrecision { single, double_ };                     // output.fields_precision
@@ -71,7 +70,6 @@ HYWAVE_CHOICE_WORDS(FeedbackOver, 2, {"region", FeedbackOver::region}, {"sph", F
 HYWAVE_CHOICE_WORDS(OpenFit, 3, {"quadratic", OpenFit::quadratic}, {"linear", OpenFit::linear},
                     {"shepard", OpenFit::shepard});
 HYWAVE_CHOICE_WORDS(OpenInflow, 2, {"rows", OpenInflow::rows}, {"segments", OpenInflow::segments});
-HYWAVE_CHOICE_WORDS(OpenPressure, 2, {"fit", OpenPressure::fit}, {"column", OpenPressure::column});
 HYWAVE_CHOICE_WORDS(ChamberPto, 4, {"constant", ChamberPto::constant}, {"linear", ChamberPto::linear},
                     {"quadratic", ChamberPto::quadratic}, {"open", ChamberPto::open});
 HYWAVE_CHOICE_WORDS(FieldsFormat, 3, {"compressed", FieldsFormat::compressed},
