@@ -1,13 +1,13 @@
 // The 3D FNPF (fnpf3d), three studies; not a test (the figures go to the report):
 //   scaling      cost of one RK4 step and GMRES iterations per solve against the node count
-//                (1e4 to 1e6), one thread: a standing wave (mode (m, m), 16 nodes per
+//                (1e4 to 1e6), on the threads asked (default one): a standing wave (mode (m, m), 16 nodes per
 //                wavelength, H/h = 0.1, kh = 1.57) in a walled basin that grows with the grid
 //   convergence  error of the Laplace solution against the exact harmonic
 //                Phi = cosh(k(z + h)) cos(kx x) cos(ky y) under a wavy surface, refined in
 //                x, y and sigma together, and in each alone, orders 2, 4, 6
 //   oblique      a relaxation zone generating a linear wave at 30 degrees in a periodic-in-y
 //                channel: crest direction and height against theory
-// Usage: hywave_bench_fnpf3d [scaling|convergence|oblique|all] [max nodes]
+// Usage: hywave_bench_fnpf3d [scaling|convergence|oblique|all] [max nodes] [threads]
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <complex>
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 #include "fnpf3d/tank3.hpp"
@@ -32,11 +33,18 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU time of the whole process (all threads), s
+double process_cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 void scaling(double max_nodes) {
   const double h = 1.0, g = 9.81, dx = 0.25, L = 16 * dx, k = 2 * M_PI / L * std::sqrt(2.0);
   const double T = 2 * M_PI / std::sqrt(g * k * std::tanh(k * h)), dt = T / 32;
-  std::printf("| nx x ny x nz | nodes | MG levels | ms/step | GMRES its/solve | max its | us per node-step |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf("| nx x ny x nz | nodes | MG levels | ms/step | GMRES its/solve | max its | us per node-step "
+              "| CPU us per node-step (all threads) |\n|---|---|---|---|---|---|---|---|\n");
   for (int m : {32, 64, 128, 256, 320}) {
     const int nx = m + 1, nz = 10;
     if (double(nx) * nx * nz > max_nodes) break;
@@ -54,16 +62,19 @@ void scaling(double max_nodes) {
     for (int n = 0; n < 4; ++n, t += dt) tank.step(t, dt);  // the initial guesses' history
     const long s0 = tank.solver_stats().solves, i0 = tank.solver_stats().iterations;
     const int chunk = std::max(1, static_cast<int>(2e6 / (double(nx) * nx * nz)));
-    double best = 1e30;
+    double best = 1e30, best_cpu = 1e30;
     for (int r = 0; r < 3; ++r) {  // the machine is shared: the fastest of three chunks
       const auto w0 = std::chrono::steady_clock::now();
+      const double c0 = process_cpu_seconds();
       for (int n = 0; n < chunk; ++n, t += dt) tank.step(t, dt);
       best = std::min(best, seconds_since(w0) / chunk);
+      best_cpu = std::min(best_cpu, (process_cpu_seconds() - c0) / chunk);
     }
     const auto& st = tank.solver_stats();
     const double its = double(st.iterations - i0) / (st.solves - s0), nodes = double(nx) * nx * nz;
-    std::printf("| %d x %d x %d | %.3g | %d | %.2f | %.2f | %d | %.3f |\n", nx, nx, nz, nodes,
-                tank.solver().preconditioner().levels(), 1e3 * best, its, st.max_iterations, 1e6 * best / nodes);
+    std::printf("| %d x %d x %d | %.3g | %d | %.2f | %.2f | %d | %.3f | %.3f |\n", nx, nx, nz, nodes,
+                tank.solver().preconditioner().levels(), 1e3 * best, its, st.max_iterations, 1e6 * best / nodes,
+                1e6 * best_cpu / nodes);
     std::fflush(stdout);
   }
 }
@@ -197,9 +208,11 @@ void oblique() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  omp_set_num_threads(1);
   const char* what = argc > 1 ? argv[1] : "all";
   const double max_nodes = argc > 2 ? std::atof(argv[2]) : 1.1e6;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
+  omp_set_num_threads(std::max(1, threads));
+  std::printf("OpenMP threads: %d\n", omp_get_max_threads());
   const bool all = std::strcmp(what, "all") == 0;
   if (all || std::strcmp(what, "scaling") == 0) scaling(max_nodes);
   if (all || std::strcmp(what, "convergence") == 0) convergence();

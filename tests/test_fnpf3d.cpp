@@ -1,7 +1,8 @@
-// 3D FNPF (fnpf3d): the operator against a plain reference, the degenerate channel against
-// the 2D model, the basin's (1,1) mode against linear dispersion, the multigrid
-// preconditioner's iterations on a shoal, an oblique wave from a relaxation zone, and a
-// checkpoint round trip.
+// 3D FNPF (fnpf3d): the operator against a plain reference, the multigrid's fast cycle
+// against its plain one, the threaded GMRES against the 2D model's, one and two threads
+// to the bit, the degenerate channel against the 2D model, the basin's (1,1) mode against
+// linear dispersion, the multigrid preconditioner's iterations on a shoal, an oblique wave
+// from a relaxation zone, and a checkpoint round trip.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,8 +12,12 @@
 #include <cmath>
 #include <random>
 
+#include <omp.h>
+
+#include "fnpf/gmres.hpp"
 #include "fnpf/stencils.hpp"
 #include "fnpf/tank.hpp"
+#include "fnpf3d/krylov.hpp"
 #include "fnpf3d/tank3.hpp"
 #include "waves/wave_theory.hpp"
 
@@ -137,6 +142,106 @@ TEST(Fnpf3Multigrid, LevelOperatorsMatchAssembledMatrix) {
     for (int q = 0; q < n; ++q) err = std::max(err, std::abs(y[q] - yr[q]));
     EXPECT_LT(err, 1e-10 * yr.cwiseAbs().maxCoeff()) << "level " << l;
   }
+}
+
+namespace {
+// z = M^-1 r of one V-cycle, r random, over a shoal under a wavy surface
+std::vector<double> vcycle_of(const Grid3& g, bool reference, std::uint32_t seed) {
+  ColumnGeometry geo;
+  const int ns = g.surface_nodes();
+  for (auto* v : {&geo.D, &geo.hx, &geo.hy, &geo.hxx, &geo.hyy, &geo.ex, &geo.ey, &geo.exx, &geo.eyy}) v->assign(ns, 0.0);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const int n = j * g.nx + i;
+      const double x = g.x(i), y = g.y(j);
+      geo.D[n] = 0.8 - 0.2 * std::exp(-(x - 1.5) * (x - 1.5) - (y - 1.4) * (y - 1.4)) + 0.03 * std::cos(2 * x) * std::cos(y);
+      geo.hx[n] = 0.1 * std::sin(x), geo.hy[n] = -0.05 * std::cos(y), geo.ex[n] = 0.02 * std::sin(2 * x + y);
+      geo.hxx[n] = 0.1 * std::cos(x), geo.eyy[n] = -0.01 * std::cos(y);
+    }
+  MultigridSettings s;
+  s.reference_cycle = reference;
+  Multigrid mg(g, geo, s);
+  const int n = ns * (g.nz - 1);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> r(n), z(n);
+  for (double& v : r) v = U(rng);
+  mg.precondition(r.data(), z.data());
+  return z;
+}
+}  // namespace
+
+// The V-cycle's two shortcuts (no clearing before the first sweep, the residual at one
+// colour) against the plain cycle, walls and periodic lines (even and odd), to round-off.
+TEST(Fnpf3Multigrid, FastCycleMatchesPlainCycle) {
+  for (int ny : {16, 17}) {
+    for (Side ys : {Side::wall, Side::periodic}) {
+      const int nyn = ys == Side::wall ? ny + 1 : ny;
+      Grid3 g(0, 3.0, 17, Side::wall, 0, 2.8, nyn, ys, 7, 6, true, 1.5);
+      const std::vector<double> a = vcycle_of(g, false, 5), b = vcycle_of(g, true, 5);
+      double err = 0, scale = 0;
+      for (std::size_t q = 0; q < a.size(); ++q) err = std::max(err, std::abs(a[q] - b[q])), scale = std::max(scale, std::abs(b[q]));
+      EXPECT_LT(err, 1e-12 * scale) << "ny = " << nyn << (ys == Side::wall ? " walls" : " periodic");
+    }
+  }
+}
+
+// The threaded GMRES (fixed-order block sums, fused Gram-Schmidt) against the 2D model's
+// plain one on a nonsymmetric system of 5e4 unknowns, preconditioned by Jacobi.
+TEST(Fnpf3Gmres, ParallelGmresMatchesPlainGmres) {
+  const int n = 50000;
+  std::vector<double> b(n);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (double& v : b) v = U(rng);
+  auto A = [n](const double* in, double* out) {  // 4 u_i - u_{i-1} - 2 u_{i+1} + u_{i+7}/2
+    for (int i = 0; i < n; ++i)
+      out[i] = (4.0 + 0.001 * (i % 13)) * in[i] - (i > 0 ? in[i - 1] : 0.0) - 2.0 * (i + 1 < n ? in[i + 1] : 0.0) +
+               0.5 * (i + 7 < n ? in[i + 7] : 0.0);
+  };
+  auto M = [n](const double* in, double* out) {
+    for (int i = 0; i < n; ++i) out[i] = in[i] / (4.0 + 0.001 * (i % 13));
+  };
+  std::vector<double> x1(n, 0.0), x2(n, 0.0);
+  fnpf::Gmres plain(n, 30);
+  ParallelGmres fast(n, 30);
+  const fnpf::GmresResult r1 = plain.solve(A, M, b, x1, 1e-12, 200);
+  const fnpf::GmresResult r2 = fast.solve(A, M, b, x2, 1e-12, 200);
+  EXPECT_TRUE(r1.converged && r2.converged);
+  EXPECT_EQ(r1.iterations, r2.iterations);
+  double err = 0, scale = 0;
+  for (int i = 0; i < n; ++i) err = std::max(err, std::abs(x1[i] - x2[i])), scale = std::max(scale, std::abs(x1[i]));
+  EXPECT_LT(err, 1e-11 * scale);
+}
+
+// The OpenMP loops: a nonlinear standing wave over a shoal on one and on two threads
+// gives the same surface to the bit (every reduction is summed in a fixed order). The grid
+// is large enough (2e4 unknowns) for every threaded loop to take its team.
+TEST(Fnpf3Threads, OneAndTwoThreadsGiveTheSameBits) {
+  auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    Tank3Config c = base_config(49, 50, 9, 6.0, 6.0);
+    c.y_sides = Side::periodic;
+    Tank3 tank(c, [](double x, double y) { return 1.0 - 0.4 * std::exp(-((x - 3) * (x - 3) + (y - 3) * (y - 3))); });
+    const Grid3& g = tank.grid();
+    std::vector<double> eta(g.surface_nodes()), phi(g.surface_nodes(), 0.0);
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) eta[j * g.nx + i] = 0.08 * std::cos(M_PI * g.x(i) / 3.0) * std::cos(M_PI * g.y(j) / 3.0);
+    tank.set_state(eta, phi);
+    for (int n = 0; n < 4; ++n) tank.step(n * 0.05, 0.05);
+    const Velocity3 v = tank.velocity_at(2.2, 1.3, -0.3);
+    omp_set_num_threads(saved);
+    std::vector<double> out = tank.eta();
+    out.insert(out.end(), tank.phi_s().begin(), tank.phi_s().end());
+    out.push_back(v.u), out.push_back(v.v), out.push_back(v.w);
+    return out;
+  };
+  const std::vector<double> one = run(1), two = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  std::size_t differ = 0;
+  for (std::size_t q = 0; q < one.size(); ++q) differ += one[q] != two[q];
+  EXPECT_EQ(differ, 0u) << "of " << one.size() << " values";
 }
 
 // A channel with walls at y_min and y_max and a y-independent state (a nonlinear Gaussian

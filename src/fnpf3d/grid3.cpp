@@ -38,6 +38,8 @@ Grid3::Grid3(double x_min, double x_max, int nx_, Side x_sides, double y_min, do
 
 void Grid3::fill_halo(double* f, int width) const {
   const std::size_t w = width;
+  // rows are independent; a thin array is not worth the threads' start
+#pragma omp parallel for schedule(static) if (static_cast<long>(ny) * cx * width >= (1 << 15))
   for (int j = 0; j < ny; ++j) {
     double* row = f + static_cast<std::size_t>(j + a) * cx * w;
     for (int k = 1; k <= a; ++k) {

@@ -43,6 +43,12 @@ class Grid3 {
   void ddy(const double* f_halo, double* out, const std::vector<double>& w) const;
 };
 
+// to[k] = from[k], k < n: a column's few levels (a loop: a call to memmove per column
+// costs more than the copy)
+inline void copy_column(const double* __restrict from, double* __restrict to, int n) {
+  for (int k = 0; k < n; ++k) to[k] = from[k];
+}
+
 // Interior index of the extended index q of a line of n nodes: wrap (periodic) or mirror
 // about the end node (wall), as the halo.
 int map_index(int q, int n, bool periodic);

@@ -8,22 +8,29 @@
 
 namespace hywave::fnpf3d {
 
+namespace {
+// below this many nodes a loop runs on one thread (the team's start costs more)
+constexpr int kParallelNodes = 1 << 14;
+}  // namespace
+
 Laplace3::Laplace3(const Grid3& grid, Bed bed, fnpf::SolverSettings settings, MultigridSettings mg)
     : g_(grid), bed_(std::move(bed)), s_(settings), mg_settings_(mg),
       n_(grid.nx * grid.ny * (grid.nz - 1)), nzu_(grid.nz - 1) {
-  const std::size_t ns = grid.surface_nodes(), nodes = ns * grid.nz;
+  const std::size_t ns = grid.surface_nodes();
   for (const auto* v : {&bed_.h, &bed_.hx, &bed_.hy, &bed_.hxx, &bed_.hyy})
     if (v->size() != ns)
       throw ParameterError("depth", fmt::format("the bed has {} values for {} surface nodes", v->size(), ns));
   for (auto* v : {&D_, &inv_D_, &eta_x_, &eta_y_, &eta_xx_, &eta_yy_}) v->assign(ns, 0.0);
-  for (auto* v : {&sig_x_, &sig_y_, &c_ss_, &c_s_}) v->assign(nodes + V, 0.0);
+  for (auto* v : {&ax_, &bx_, &ay_, &by_, &c0_, &c1_}) v->assign(ns, 0.0);
+  sigma_pad_ = grid.sigma();
+  sigma_pad_.resize(grid.nz + V, 0.0);
   // (V values past the end: the last chunk of a column reads, and discards, beyond it)
   F_.assign(static_cast<std::size_t>(grid.columns()) * grid.nz + V, 0.0);
   Fs_.assign(F_.size(), 0.0);
   zeros_top_.assign(ns, 0.0);
   b_.assign(n_, 0.0);
   x_.assign(n_, 0.0);
-  gmres_ = std::make_unique<fnpf::Gmres>(n_, s_.restart);
+  gmres_ = std::make_unique<ParallelGmres>(n_, s_.restart);
   const int nz = grid.nz;
   r_ = static_cast<int>(grid.sten()[0].d1.size());
   nzp_ = nz + V;
@@ -37,14 +44,28 @@ Laplace3::Laplace3(const Grid3& grid, Bed bed, fnpf::SolverSettings settings, Mu
       if (k > 0) w2_[at] = st.d2[p];
     }
   }
-  pad_.assign(static_cast<std::size_t>(nz + 2 * r_ + V), 0.0);
+  // offsets with a weight, per chunk: t = start + p - k + r - 1 over the chunk's levels
+  auto ranges = [&](const std::vector<double>& W, int k_first) {
+    std::vector<int> t;
+    for (int k0 = k_first; k0 < nzu_; k0 += V) {
+      int lo = 2 * r_ - 1, hi = 0;
+      for (int tt = 0; tt < 2 * r_ - 1; ++tt)
+        for (int v = 0; v < V; ++v)
+          if (W[static_cast<std::size_t>(tt) * nzp_ + k0 + v] != 0.0) lo = std::min(lo, tt), hi = std::max(hi, tt + 1);
+      t.push_back(lo), t.push_back(std::max(lo, hi));
+    }
+    return t;
+  };
+  t1_ = ranges(w1_, 0);
+  t2_ = ranges(w2_, 1);
+  pad_length_ = nz + 2 * r_ + V;
   std::vector<double> still(ns, 0.0);
   set_surface(still.data());
   build_preconditioner(nullptr);
 }
 
 void Laplace3::set_surface(const double* eta) {
-  const int nx = g_.nx, ny = g_.ny, nz = g_.nz, ns = nx * ny;
+  const int nx = g_.nx, ny = g_.ny, ns = nx * ny;
   surface_.assign(eta, eta + ns);
   std::vector<double> e;
   g_.to_halo(eta, e);
@@ -52,23 +73,15 @@ void Laplace3::set_surface(const double* eta) {
   g_.ddx(e.data(), eta_xx_.data(), g_.gx.wx2);
   g_.ddy(e.data(), eta_y_.data(), g_.gy.wx1);
   g_.ddy(e.data(), eta_yy_.data(), g_.gy.wx2);
-  const std::vector<double>& sigma = g_.sigma();
+  // sigma = (z + h)/D: derivatives at fixed z (docs/design.md §2, with y as x), by column
   for (int n = 0; n < ns; ++n) {
     D_[n] = eta[n] + bed_.h[n];
     const double inv_D = 1.0 / D_[n];
     inv_D_[n] = inv_D;
-    const double hx = bed_.hx[n], hy = bed_.hy[n], ex = eta_x_[n], ey = eta_y_[n];
-    for (int k = 0; k < nz; ++k) {
-      const double s = sigma[k];
-      // sigma = (z + h)/D: derivatives at fixed z (docs/design.md §2, with y as x)
-      const double sx = ((1.0 - s) * hx - s * ex) * inv_D, sy = ((1.0 - s) * hy - s * ey) * inv_D;
-      const double sxx = ((1.0 - s) * bed_.hxx[n] - s * eta_xx_[n] - 2.0 * sx * (hx + ex)) * inv_D;
-      const double syy = ((1.0 - s) * bed_.hyy[n] - s * eta_yy_[n] - 2.0 * sy * (hy + ey)) * inv_D;
-      const std::size_t q = static_cast<std::size_t>(n) * nz + k;
-      sig_x_[q] = sx, sig_y_[q] = sy;
-      c_ss_[q] = sx * sx + sy * sy + inv_D * inv_D;
-      c_s_[q] = sxx + syy;
-    }
+    ax_[n] = bed_.hx[n] * inv_D, bx_[n] = (bed_.hx[n] + eta_x_[n]) * inv_D;
+    ay_[n] = bed_.hy[n] * inv_D, by_[n] = (bed_.hy[n] + eta_y_[n]) * inv_D;
+    c0_[n] = (bed_.hxx[n] + bed_.hyy[n]) * inv_D;
+    c1_[n] = (bed_.hxx[n] + bed_.hyy[n] + eta_xx_[n] + eta_yy_[n]) * inv_D;
   }
 }
 
@@ -85,16 +98,17 @@ void Laplace3::build_preconditioner(const std::vector<double>* eta) {
   mg_ = std::make_unique<Multigrid>(g_, geo, mg_settings_);
 }
 
-inline void Laplace3::copy_padded(const double* col) const {
-  double* __restrict p = pad_.data() + r_ - 1;
+inline void Laplace3::copy_padded(const double* col, double* pad) const {
+  double* __restrict p = pad + r_ - 1;
   for (int k = 0; k < g_.nz; ++k) p[k] = col[k];  // (a loop: a call to memmove costs more)
 }
 
-inline void Laplace3::sigma_chunk(const std::vector<double>& W, const double* col, int k0, double* out) const {
+inline void Laplace3::sigma_chunk(const std::vector<double>& W, const std::vector<int>& t_range, int m,
+                                  const double* col, int k0, double* out) const {
   // level k0 + v sums W[t][k0 + v] col[k0 + v - (r - 1) + t] over t: zero weights outside
   // the stencil add nothing, so each level's sum is its stencil's, in the stencil's order
   double acc[V] = {};
-  for (int t = 0; t < 2 * r_ - 1; ++t) {
+  for (int t = t_range[2 * m]; t < t_range[2 * m + 1]; ++t) {
     const double* __restrict wt = W.data() + static_cast<std::size_t>(t) * nzp_ + k0;
     const double* __restrict ct = col + k0 - (r_ - 1) + t;
     for (int v = 0; v < V; ++v) acc[v] += wt[v] * ct[v];
@@ -102,7 +116,7 @@ inline void Laplace3::sigma_chunk(const std::vector<double>& W, const double* co
   for (int v = 0; v < V; ++v) out[v] = acc[v];
 }
 
-void Laplace3::apply_column(int i, int j, double* y) const {
+void Laplace3::apply_column(int i, int j, double* pad, double* y) const {
   const int nz = g_.nz, a = g_.a, w = 2 * a + 1, cx = g_.cx, n = j * g_.nx + i;
   const int c = g_.col(i, j);
   const double* F = F_.data();
@@ -122,10 +136,11 @@ void Laplace3::apply_column(int i, int j, double* y) const {
   y[0] = (1.0 + hx * hx + hy * hy) * inv_D_[n] * Fs[static_cast<std::size_t>(c) * nz] + hx * phi_x + hy * phi_y;
   // interior rows, V levels at a time: the x and y sums run over the stencil point outside
   // and the levels inside, each level's sum in the 2D model's order
-  copy_padded(F + static_cast<std::size_t>(c) * nz);
-  const std::size_t q0 = static_cast<std::size_t>(n) * nz;
+  copy_padded(F + static_cast<std::size_t>(c) * nz, pad);
+  const double ax = ax_[n], bx = bx_[n], ay = ay_[n], by = by_[n], c0 = c0_[n], c1 = c1_[n];
+  const double iD2 = inv_D_[n] * inv_D_[n];
   const double* fs = Fs + static_cast<std::size_t>(c) * nz;
-  for (int k0 = 1; k0 < nzu_; k0 += V) {
+  for (int k0 = 1, chunk = 0; k0 < nzu_; k0 += V, ++chunk) {
     double pxx[V] = {}, pxs[V] = {}, pyy[V] = {}, pys[V] = {}, pss[V];
     for (int m = 0; m < w; ++m) {
       const double* __restrict Fx = F + static_cast<std::size_t>(c - a + m) * nz + k0;
@@ -140,44 +155,59 @@ void Laplace3::apply_column(int i, int j, double* y) const {
         pys[v] += ay1 * Fsy[v];
       }
     }
-    sigma_chunk(w2_, pad_.data() + r_ - 1, k0, pss);
-    const double* sx = &sig_x_[q0 + k0];
-    const double* sy = &sig_y_[q0 + k0];
-    const double* css = &c_ss_[q0 + k0];
-    const double* cs = &c_s_[q0 + k0];
+    sigma_chunk(w2_, t2_, chunk, pad + r_ - 1, k0, pss);
+    const double* sig = &sigma_pad_[k0];
     double out[V];
-    for (int v = 0; v < V; ++v)
-      out[v] = pxx[v] + pyy[v] + 2.0 * sx[v] * pxs[v] + 2.0 * sy[v] * pys[v] + css[v] * pss[v] +
-               cs[v] * fs[k0 + v];
+    for (int v = 0; v < V; ++v) {
+      const double sx = ax - sig[v] * bx, sy = ay - sig[v] * by;
+      const double css = sx * sx + sy * sy + iD2, cs = c0 - sig[v] * c1 - 2.0 * (sx * bx + sy * by);
+      out[v] = pxx[v] + pyy[v] + 2.0 * sx * pxs[v] + 2.0 * sy * pys[v] + css * pss[v] + cs * fs[k0 + v];
+    }
     const int nv = std::min(V, nzu_ - k0);
     for (int v = 0; v < nv; ++v) y[k0 + v] = out[v];
   }
 }
 
-void Laplace3::apply(const double* x, const double* top, double* y) const {
+void Laplace3::load_columns(const double* x, const double* top) const {
   const int nx = g_.nx, ny = g_.ny, nz = g_.nz;
   double* F = F_.data();
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int n = j * nx + i;
-      double* col = F + static_cast<std::size_t>(g_.col(i, j)) * nz;
-      std::copy(x + static_cast<std::size_t>(n) * nzu_, x + static_cast<std::size_t>(n + 1) * nzu_, col);
-      col[nz - 1] = top[n];
-    }
-  g_.fill_halo(F, nz);
-  // Phi_sigma below the surface in every column, halo included (for Phi_xs and Phi_ys)
-  for (int c = 0; c < g_.columns(); ++c) {
-    copy_padded(F + static_cast<std::size_t>(c) * nz);
-    double* fs = Fs_.data() + static_cast<std::size_t>(c) * nz;
-    for (int k0 = 0; k0 < nzu_; k0 += V) {
-      double d[V];
-      sigma_chunk(w1_, pad_.data() + r_ - 1, k0, d);
-      const int nv = std::min(V, nzu_ - k0);
-      for (int v = 0; v < nv; ++v) fs[k0 + v] = d[v];
-    }
+#pragma omp parallel if (n_ >= kParallelNodes)
+  {
+    std::vector<double> pad(pad_length_, 0.0);
+#pragma omp for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t n = static_cast<std::size_t>(j) * nx + i, c = g_.col(i, j);
+        double* col = F + c * nz;
+        copy_column(x + n * nzu_, col, nzu_);
+        col[nz - 1] = top[n];
+        // Phi_sigma below the surface (for Phi_xs, Phi_ys and the bed row); a halo
+        // column is a copy of an interior one, and so is its Phi_sigma
+        copy_padded(col, pad.data());
+        double* fs = Fs_.data() + c * nz;
+        for (int k0 = 0, chunk = 0; k0 < nzu_; k0 += V, ++chunk) {
+          double d[V];
+          sigma_chunk(w1_, t1_, chunk, pad.data() + r_ - 1, k0, d);
+          const int nv = std::min(V, nzu_ - k0);
+          for (int v = 0; v < nv; ++v) fs[k0 + v] = d[v];
+        }
+      }
   }
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) apply_column(i, j, y + static_cast<std::size_t>(j * nx + i) * nzu_);
+  g_.fill_halo(F, nz);
+  g_.fill_halo(Fs_.data(), nz);
+}
+
+void Laplace3::apply(const double* x, const double* top, double* y) const {
+  const int nx = g_.nx, ny = g_.ny;
+  load_columns(x, top);
+#pragma omp parallel if (n_ >= kParallelNodes)
+  {
+    std::vector<double> pad(pad_length_, 0.0);
+#pragma omp for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        apply_column(i, j, pad.data(), y + static_cast<std::size_t>(j * nx + i) * nzu_);
+  }
 }
 
 void Laplace3::apply_full(const std::vector<double>& Fin, std::vector<double>& y) const {
@@ -199,10 +229,11 @@ bool Laplace3::solve(const double* phi_s, std::vector<double>& Phi) {
   std::fill(x_.begin(), x_.end(), 0.0);
   apply(x_.data(), phi_s, b_.data());
   for (double& v : b_) v = -v;
+#pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double* col = Phi.data() + static_cast<std::size_t>(g_.col(i, j)) * nz;
-      std::copy(col, col + nzu_, x_.begin() + static_cast<std::size_t>(j * nx + i) * nzu_);
+      copy_column(col, x_.data() + static_cast<std::size_t>(j * nx + i) * nzu_, nzu_);
     }
   auto A = [this](const double* in, double* out) { apply(in, zeros_top_.data(), out); };
   auto Minv = [this](const double* in, double* out) { mg_->precondition(in, out); };
@@ -218,11 +249,12 @@ bool Laplace3::solve(const double* phi_s, std::vector<double>& Phi) {
   stats_.max_iterations = std::max(stats_.max_iterations, r.iterations);
   last_iterations_ = r.iterations;
   last_residual_ = r.relative_residual;
+#pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const int n = j * nx + i;
       double* col = Phi.data() + static_cast<std::size_t>(g_.col(i, j)) * nz;
-      std::copy(x_.begin() + static_cast<std::size_t>(n) * nzu_, x_.begin() + static_cast<std::size_t>(n + 1) * nzu_, col);
+      copy_column(x_.data() + static_cast<std::size_t>(n) * nzu_, col, nzu_);
       col[nz - 1] = phi_s[n];
     }
   g_.fill_halo(Phi.data(), nz);
@@ -247,6 +279,7 @@ void Laplace3::velocities(const std::vector<double>& Phi, std::vector<double>& u
   const int nx = g_.nx, nz = g_.nz, a = g_.a, wd = 2 * a + 1, cx = g_.cx;
   const std::size_t nodes = static_cast<std::size_t>(g_.surface_nodes()) * nz;
   u.assign(nodes, 0.0), v.assign(nodes, 0.0), w.assign(nodes, 0.0);
+#pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
   for (int j = 0; j < g_.ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const int n = j * nx + i, c = g_.col(i, j);
@@ -261,8 +294,9 @@ void Laplace3::velocities(const std::vector<double>& Phi, std::vector<double>& u
           py += g_.gy.wx1[m] * Phi[static_cast<std::size_t>(c + (m - a) * cx) * nz + k];
         }
         const std::size_t q = static_cast<std::size_t>(n) * nz + k;
-        u[q] = px + sig_x_[q] * ps;  // (P34)
-        v[q] = py + sig_y_[q] * ps;
+        const double s = g_.sigma()[k];
+        u[q] = px + (ax_[n] - s * bx_[n]) * ps;  // (P34)
+        v[q] = py + (ay_[n] - s * by_[n]) * ps;
         w[q] = ps / D_[n];           // (P36)
       }
     }

@@ -15,6 +15,7 @@
 #include "fnpf/gmres.hpp"
 #include "fnpf/laplace.hpp"
 #include "fnpf3d/grid3.hpp"
+#include "fnpf3d/krylov.hpp"
 #include "fnpf3d/multigrid.hpp"
 
 namespace hywave::fnpf3d {
@@ -58,31 +59,43 @@ class Laplace3 {
 
  private:
   void apply(const double* x, const double* top, double* y) const;  // rows of the unknowns
-  void apply_column(int i, int j, double* y) const;                  // one column's rows
+  // F_ from the unknowns x and the surface values top, Fs_ = dF/dsigma below the surface,
+  // both with the halo filled
+  void load_columns(const double* x, const double* top) const;
+  void apply_column(int i, int j, double* pad, double* y) const;  // one column's rows
   void build_preconditioner(const std::vector<double>* eta);         // null: linearised
-  // out[k] = sigma derivative of the column at levels k0..k0+V-1 (W: w1_ or w2_), from a
-  // zero-padded copy of the column (col points at its level 0)
-  void sigma_chunk(const std::vector<double>& W, const double* col, int k0, double* out) const;
-  void copy_padded(const double* col) const;  // column -> pad_ + r_ - 1
+  // out[v] = sigma derivative of the column at levels k0 + v, v < V (W: w1_ or w2_, chunk
+  // number m), from a zero-padded copy of the column (col points at its level 0)
+  void sigma_chunk(const std::vector<double>& W, const std::vector<int>& t_range, int m, const double* col,
+                   int k0, double* out) const;
+  // col -> pad + r_ - 1 (pad: pad_length_ values, zero outside the column)
+  void copy_padded(const double* col, double* pad) const;
 
   const Grid3& g_;
   Bed bed_;
   fnpf::SolverSettings s_;
   MultigridSettings mg_settings_;
   int n_, nzu_;
-  // geometry of the current surface: per surface node, and per node (j*nx+i)*nz + k
+  // geometry of the current surface, per surface node. The metric terms at level sigma
+  // are linear and quadratic in sigma with per-column factors, formed where used:
+  //   sigma_x = ax - sigma bx,  ax = h_x/D, bx = (h_x + eta_x)/D  (sigma_y: ay, by)
+  //   sigma_xx + sigma_yy = c0 - sigma c1 - 2 (sigma_x bx + sigma_y by),
+  //   c0 = (h_xx + h_yy)/D, c1 = (h_xx + h_yy + eta_xx + eta_yy)/D
   std::vector<double> D_, inv_D_, eta_x_, eta_y_, eta_xx_, eta_yy_;
-  std::vector<double> sig_x_, sig_y_, c_ss_, c_s_;
+  std::vector<double> ax_, bx_, ay_, by_, c0_, c1_;
+  std::vector<double> sigma_pad_;  // the sigma levels, V zeros past the surface
   // The sigma stencils by offset t = q - k + (r - 1) from the level k (r points, at most
   // r - 1 either side): W[t * nzp_ + k], zero outside the stencil, so that V consecutive
   // levels are summed as V-wide vectors (d/dsigma at levels 0..nz-2, d2/dsigma2 at 1..nz-2).
+  // A chunk m sums only the offsets t in [t_range[2m], t_range[2m+1]) where one of its
+  // levels has a weight (t1_ for w1_ with chunks from level 0, t2_ for w2_ from level 1).
   static constexpr int V = 4;
-  int r_ = 0, nzp_ = 0;
+  int r_ = 0, nzp_ = 0, pad_length_ = 0;
   std::vector<double> w1_, w2_;
-  mutable std::vector<double> pad_;  // a zero-padded column
+  std::vector<int> t1_, t2_;
   mutable std::vector<double> F_, Fs_;
   std::vector<double> zeros_top_, b_, x_;
-  std::unique_ptr<fnpf::Gmres> gmres_;
+  std::unique_ptr<ParallelGmres> gmres_;
   std::unique_ptr<Multigrid> mg_;
   fnpf::SolveStats stats_;
   int last_iterations_ = 0;

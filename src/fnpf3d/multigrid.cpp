@@ -10,6 +10,9 @@
 namespace hywave::fnpf3d {
 
 namespace {
+// below this many nodes a level's loops run on one thread (the team's start costs more)
+constexpr int kParallelNodes = 1 << 14;
+
 // Node count of a line after halving, or 0 when it does not halve: walls keep both end
 // nodes (n - 1 even), periodic lines need an even n.
 int halved(int n, bool periodic) {
@@ -107,8 +110,8 @@ void Multigrid::build_level(Level& L) const {
   for (int i = 0; i < nx; ++i) L.ie[i] = map_index(i + 1, nx, L.px), L.iw[i] = map_index(i - 1, nx, L.px);
   for (int j = 0; j < ny; ++j) L.jn[j] = map_index(j + 1, ny, L.py), L.js[j] = map_index(j - 1, ny, L.py);
   for (auto* v : {&L.b0, &L.b1, &L.b2, &L.bx, &L.by, &L.f, &L.u0}) v->assign(n, 0.0);
-  for (auto* v : {&L.lo, &L.di, &L.up, &L.ex, &L.ey, &L.l, &L.inv_piv, &L.x, &L.b, &L.r})
-    v->assign(static_cast<std::size_t>(n) * nz, 0.0);
+  for (auto* v : {&L.lo, &L.di, &L.up, &L.ex, &L.ey}) v->assign(static_cast<std::size_t>(n) * nz, 0.0f);
+  for (auto* v : {&L.inv_piv, &L.x, &L.b, &L.r}) v->assign(static_cast<std::size_t>(n) * nz, 0.0);
   const double idx2 = 1.0 / (L.dx * L.dx), idy2 = 1.0 / (L.dy * L.dy);
   const ColumnGeometry& G = L.geo;
   for (int c = 0; c < n; ++c) {
@@ -126,11 +129,11 @@ void Multigrid::build_level(Level& L) const {
       const double* w1 = &c1_[3 * k];
       const double* w2 = &c2_[3 * k];
       const std::size_t q = static_cast<std::size_t>(c) * nz + k;
-      L.lo[q] = css * w2[0] + cs * w1[0];
-      L.di[q] = css * w2[1] + cs * w1[1] - 2.0 * idx2 - 2.0 * idy2;
-      L.up[q] = css * w2[2] + cs * w1[2];
-      L.ex[q] = sx / L.dx;  // 2 sigma_x times the centred 1/(2 dx)
-      L.ey[q] = sy / L.dy;
+      L.lo[q] = static_cast<float>(css * w2[0] + cs * w1[0]);
+      L.di[q] = static_cast<float>(css * w2[1] + cs * w1[1] - 2.0 * idx2 - 2.0 * idy2);
+      L.up[q] = static_cast<float>(css * w2[2] + cs * w1[2]);
+      L.ex[q] = static_cast<float>(sx / L.dx);  // 2 sigma_x times the centred 1/(2 dx)
+      L.ey[q] = static_cast<float>(sy / L.dy);
     }
   }
 }
@@ -149,8 +152,8 @@ void Multigrid::factor_columns(Level& L) const {
     for (int k = 0; k < nzu_; ++k) {
       if (k > 0) {
         const double u_prev = k == 1 ? L.u0[c] : L.up[base + k - 1];
-        L.l[base + k] = L.lo[base + k] / piv;
-        piv = L.di[base + k] - L.l[base + k] * u_prev;
+        const double l = L.lo[base + k] * L.inv_piv[base + k - 1];  // as the solve forms it
+        piv = L.di[base + k] - l * u_prev;
       }
       if (!(std::abs(piv) > 1e-300) || !std::isfinite(piv))
         throw UnstableError("a vanishing pivot in the multigrid's vertical line solve", 0.0,
@@ -163,25 +166,27 @@ void Multigrid::factor_columns(Level& L) const {
 
 template <int B>
 void Multigrid::solve_columns(const Level& L, const int* c, double* const* g) const {
-  const double *l[B], *ip[B], *up[B];
+  const double* ip[B];
+  const float *lo[B], *up[B];
   for (int b = 0; b < B; ++b) {
     const std::size_t base = static_cast<std::size_t>(c[b]) * nz_;
-    l[b] = &L.l[base], ip[b] = &L.inv_piv[base], up[b] = &L.up[base];
+    lo[b] = &L.lo[base], ip[b] = &L.inv_piv[base], up[b] = &L.up[base];
     if (nzu_ >= 3) g[b][0] -= L.f[c[b]] * g[b][1];
   }
   for (int k = 1; k < nzu_; ++k)
-    for (int b = 0; b < B; ++b) g[b][k] -= l[b][k] * g[b][k - 1];
+    for (int b = 0; b < B; ++b) g[b][k] -= (lo[b][k] * ip[b][k - 1]) * g[b][k - 1];
   for (int b = 0; b < B; ++b) g[b][nzu_ - 1] *= ip[b][nzu_ - 1];
   for (int k = nzu_ - 2; k >= 1; --k)
     for (int b = 0; b < B; ++b) g[b][k] = (g[b][k] - up[b][k] * g[b][k + 1]) * ip[b][k];
   for (int b = 0; b < B; ++b) g[b][0] = (g[b][0] - L.u0[c[b]] * g[b][1]) * ip[b][0];
 }
 
-void Multigrid::residual(const Level& L, const double* x, const double* b, double* y) const {
-  const int nx = L.nx, nz = nz_;
+void Multigrid::residual(const Level& L, const double* x, const double* b, double* y, bool colour_0_only) const {
+  const int nx = L.nx, nz = nz_, step = colour_0_only ? 2 : 1;
   const double idx2 = 1.0 / (L.dx * L.dx), idy2 = 1.0 / (L.dy * L.dy);
+#pragma omp parallel for schedule(static) if (L.columns() * nz >= kParallelNodes)
   for (int j = 0; j < L.ny; ++j)
-    for (int i = 0; i < nx; ++i) {
+    for (int i = colour_0_only ? j % 2 : 0; i < nx; i += step) {
       const int c = j * nx + i;
       const std::size_t base = static_cast<std::size_t>(c) * nz;
       const double* P = x + base;
@@ -207,7 +212,7 @@ void Multigrid::residual(const Level& L, const double* x, const double* b, doubl
     }
 }
 
-void Multigrid::relax_row(Level& L, int j, int colour) const {
+void Multigrid::relax_row(Level& L, int j, int colour, bool zero_start) const {
   const int nx = L.nx, nz = nz_;
   const double idx2 = 1.0 / (L.dx * L.dx), idy2 = 1.0 / (L.dy * L.dy);
   double* x = L.x.data();
@@ -224,13 +229,17 @@ void Multigrid::relax_row(Level& L, int j, int colour) const {
     const double* S = x + static_cast<std::size_t>(L.js[j] * nx + i) * nz;
     const double* bb = &L.b[base];
     double* g = x + base;  // the column's right-hand side, then its new values, in place
-    g[0] = bb[0] - L.bx[c] * (E[0] - W[0]) - L.by[c] * (N[0] - S[0]);
-    for (int k = 1; k < nzu_; ++k) {
-      const double* w = &c1_[3 * k];
-      const double dew = w[0] * (E[k - 1] - W[k - 1]) + w[1] * (E[k] - W[k]) + w[2] * (E[k + 1] - W[k + 1]);
-      const double dns = w[0] * (N[k - 1] - S[k - 1]) + w[1] * (N[k] - S[k]) + w[2] * (N[k + 1] - S[k + 1]);
-      g[k] = bb[k] - idx2 * (E[k] + W[k]) - idy2 * (N[k] + S[k]) - L.ex[base + k] * dew -
-             L.ey[base + k] * dns;
+    if (zero_start) {  // the neighbours are zero
+      for (int k = 0; k < nzu_; ++k) g[k] = bb[k];
+    } else {
+      g[0] = bb[0] - L.bx[c] * (E[0] - W[0]) - L.by[c] * (N[0] - S[0]);
+      for (int k = 1; k < nzu_; ++k) {
+        const double* w = &c1_[3 * k];
+        const double dew = w[0] * (E[k - 1] - W[k - 1]) + w[1] * (E[k] - W[k]) + w[2] * (E[k + 1] - W[k + 1]);
+        const double dns = w[0] * (N[k - 1] - S[k - 1]) + w[1] * (N[k] - S[k]) + w[2] * (N[k + 1] - S[k + 1]);
+        g[k] = bb[k] - idx2 * (E[k] + W[k]) - idy2 * (N[k] + S[k]) - L.ex[base + k] * dew -
+               L.ey[base + k] * dns;
+      }
     }
     // a column of this colour has neighbours of the other colour only (also across a
     // periodic seam with an even node count), so its solve may wait for the batch
@@ -240,15 +249,27 @@ void Multigrid::relax_row(Level& L, int j, int colour) const {
   for (int q = 0; q < m; ++q) solve_columns<1>(L, cs + q, gs + q);
 }
 
-void Multigrid::smooth(Level& L) const {
-  for (int colour = 0; colour < 2; ++colour)
-    for (int j = 0; j < L.ny; ++j) relax_row(L, j, colour);
+void Multigrid::smooth(Level& L, bool zero_start) const {
+  // the rows of one colour are independent unless a periodic y line of odd length puts
+  // two rows of the same colour side by side across the seam (then the rows go in order)
+  const bool rows_apart = !(L.py && L.ny % 2 != 0);
+  const bool team = rows_apart && L.columns() * nz_ >= kParallelNodes;
+  for (int colour = 0; colour < 2; ++colour) {
+    const bool zero = zero_start && colour == 0;
+#pragma omp parallel for schedule(static) if (team)
+    for (int j = 0; j < L.ny; ++j) relax_row(L, j, colour, zero);
+  }
 }
 
-void Multigrid::restrict_to(const Level& F, Level& C) const {
+bool Multigrid::red_black(const Level& L) {
+  return !(L.px && L.nx % 2 != 0) && !(L.py && L.ny % 2 != 0);
+}
+
+void Multigrid::restrict_to(const Level& F, Level& C, bool colour_0_only) const {
   const int nz = nz_;
-  Tap tx[3], ty[3];
+#pragma omp parallel for schedule(static) if (F.columns() * nz >= kParallelNodes)
   for (int J = 0; J < C.ny; ++J) {
+    Tap tx[3], ty[3];
     const int my = restriction_taps(J, F.ry, F.ny, F.py, ty);
     for (int I = 0; I < C.nx; ++I) {
       const int mx = restriction_taps(I, F.rx, F.nx, F.px, tx);
@@ -256,6 +277,7 @@ void Multigrid::restrict_to(const Level& F, Level& C) const {
       std::fill(out, out + nz, 0.0);
       for (int p = 0; p < my; ++p)
         for (int q = 0; q < mx; ++q) {
+          if (colour_0_only && (ty[p].q + tx[q].q) % 2 != 0) continue;
           const double w = ty[p].w * tx[q].w;
           const double* src = &F.r[static_cast<std::size_t>(ty[p].q * F.nx + tx[q].q) * nz];
           for (int k = 0; k < nzu_; ++k) out[k] += w * src[k];
@@ -266,8 +288,9 @@ void Multigrid::restrict_to(const Level& F, Level& C) const {
 
 void Multigrid::prolong_add(const Level& C, Level& F) const {
   const int nz = nz_;
-  Tap tx[2], ty[2];
+#pragma omp parallel for schedule(static) if (F.columns() * nz >= kParallelNodes)
   for (int j = 0; j < F.ny; ++j) {
+    Tap tx[2], ty[2];
     const int my = prolongation_taps(j, F.ry, C.ny, F.py, ty);
     for (int i = 0; i < F.nx; ++i) {
       const int mx = prolongation_taps(i, F.rx, C.nx, F.px, tx);
@@ -293,10 +316,15 @@ void Multigrid::coarsest_solve(Level& L) {
 void Multigrid::vcycle(int l) {
   Level& L = levels_[l];
   if (l + 1 == levels()) return coarsest_solve(L);
-  std::fill(L.x.begin(), L.x.end(), 0.0);
-  for (int s = 0; s < s_.pre_sweeps; ++s) smooth(L);
-  residual(L, L.x.data(), L.b.data(), L.r.data());
-  restrict_to(L, levels_[l + 1]);
+  // Two shortcuts of the plain cycle: the first sweep starts from zero by itself (the
+  // surface level nz-1 of x stays zero: no sweep writes it), and after a sweep the residual
+  // at the colour-1 columns is zero (their line solves satisfy their rows given colour-0
+  // neighbours that have not changed since), so only the colour-0 columns' is computed.
+  const bool fast = !s_.reference_cycle && s_.pre_sweeps > 0 && red_black(L);
+  if (!fast) std::fill(L.x.begin(), L.x.end(), 0.0);
+  for (int s = 0; s < s_.pre_sweeps; ++s) smooth(L, fast && s == 0);
+  residual(L, L.x.data(), L.b.data(), L.r.data(), fast);
+  restrict_to(L, levels_[l + 1], fast);
   vcycle(l + 1);
   prolong_add(levels_[l + 1], L);
   for (int s = 0; s < s_.post_sweeps; ++s) smooth(L);
@@ -304,15 +332,17 @@ void Multigrid::vcycle(int l) {
 
 void Multigrid::precondition(const double* r, double* z) {
   Level& L = levels_[0];
+#pragma omp parallel for schedule(static) if (L.columns() * nz_ >= kParallelNodes)
   for (int c = 0; c < L.columns(); ++c) {
     double* b = &L.b[static_cast<std::size_t>(c) * nz_];
-    std::copy(r + static_cast<std::size_t>(c) * nzu_, r + static_cast<std::size_t>(c + 1) * nzu_, b);
+    copy_column(r + static_cast<std::size_t>(c) * nzu_, b, nzu_);
     b[nzu_] = 0.0;
   }
   vcycle(0);
+#pragma omp parallel for schedule(static) if (L.columns() * nz_ >= kParallelNodes)
   for (int c = 0; c < L.columns(); ++c) {
     const double* x = &L.x[static_cast<std::size_t>(c) * nz_];
-    std::copy(x, x + nzu_, z + static_cast<std::size_t>(c) * nzu_);
+    copy_column(x, z + static_cast<std::size_t>(c) * nzu_, nzu_);
   }
 }
 

@@ -33,6 +33,9 @@ struct ColumnGeometry {
 struct MultigridSettings {
   int pre_sweeps = 1, post_sweeps = 1;  // red-black line sweeps before/after the correction
   int coarsest_columns = 64;            // stop coarsening at or below this many columns
+  // the plain cycle (from a zeroed iterate, the residual everywhere): the reference of the
+  // fast one's two shortcuts (Multigrid::vcycle), for tests
+  bool reference_cycle = false;
 };
 
 class Multigrid {
@@ -61,25 +64,34 @@ class Multigrid {
     // bed row per column: b0..b2 at levels 0..2, bx (E - W), by (N - S)
     std::vector<double> b0, b1, b2, bx, by;
     // interior rows per node (c*nz + k, k >= 1): centre column lo, di, up; x- and y-
-    // cross-derivative factors ex = sigma_x/dx, ey = sigma_y/dy
-    std::vector<double> lo, di, up, ex, ey;
+    // cross-derivative factors ex = sigma_x/dx, ey = sigma_y/dy. Single precision: the
+    // second-order operator about still water approximates the solved one far beyond
+    // 1e-7 anyway, and the sweeps are bound by the memory traffic of these arrays.
+    std::vector<float> lo, di, up, ex, ey;
     // the column solve: row-0 elimination factor and modified upper entry per column,
-    // multipliers and inverse pivots per node
-    std::vector<double> f, u0, l, inv_piv;
+    // inverse pivots per node (double, so that the line solve is exact to round-off for
+    // the stored operator; the multipliers are l_k = lo_k / piv_(k-1))
+    std::vector<double> f, u0, inv_piv;
     std::vector<double> x, b, r;        // work, c*nz + k
     int columns() const { return nx * ny; }
   };
 
+  // the red-black colouring holds: no periodic line of odd length
+  static bool red_black(const Level& L);
   void build_level(Level& L) const;
   void factor_columns(Level& L) const;
-  // y = A x (b null) or y = b - A x, in the level layout (stride nz)
-  void residual(const Level& L, const double* x, const double* b, double* y) const;
-  void smooth(Level& L) const;
+  // y = A x (b null) or y = b - A x, in the level layout (stride nz); with colour_0_only,
+  // at the columns of colour 0 ((i + j) even) alone
+  void residual(const Level& L, const double* x, const double* b, double* y, bool colour_0_only = false) const;
+  // one red-black sweep; zero_start: the iterate is zero (its colour-0 half needs no
+  // neighbours, and x need not be cleared)
+  void smooth(Level& L, bool zero_start = false) const;
   // B columns' line solves interleaved (independent recurrences hide each other's latency)
   template <int B>
   void solve_columns(const Level& L, const int* c, double* const* g) const;
-  void relax_row(Level& L, int j, int colour) const;
-  void restrict_to(const Level& fine, Level& coarse) const;
+  void relax_row(Level& L, int j, int colour, bool zero_start) const;
+  // full weighting of fine.r; colour_0_only: fine.r is zero at the colour-1 columns
+  void restrict_to(const Level& fine, Level& coarse, bool colour_0_only) const;
   void prolong_add(const Level& coarse, Level& fine) const;
   void vcycle(int l);
   void coarsest_solve(Level& L);

@@ -105,7 +105,9 @@ void Tank3::initial_guess(int stage) {
     return;
   }
   const auto& p2 = phi_prev2_[stage];
-  for (std::size_t q = 0; q < Phi_.size(); ++q) Phi_[q] = 2.0 * p1[q] - p2[q];
+  const long n = static_cast<long>(Phi_.size());
+#pragma omp parallel for schedule(static) if (n >= (1 << 14))
+  for (long q = 0; q < n; ++q) Phi_[q] = 2.0 * p1[q] - p2[q];
 }
 
 void Tank3::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s,
@@ -126,7 +128,11 @@ void Tank3::rhs(const std::vector<double>& eta, const std::vector<double>& phi_s
   if (stage == 0) phi_present_ = true;
   if (stage > 0) {
     std::swap(phi_prev2_[stage], phi_prev_[stage]);
-    phi_prev_[stage] = Phi_;
+    std::vector<double>& kept = phi_prev_[stage];
+    kept.resize(Phi_.size());
+    const long n = static_cast<long>(Phi_.size());
+#pragma omp parallel for schedule(static) if (n >= (1 << 14))
+    for (long q = 0; q < n; ++q) kept[q] = Phi_[q];
   }
   solver_->surface_w(Phi_, w_s_.data());
   const std::vector<double>& ex = solver_->eta_x();
