@@ -397,7 +397,8 @@ TEST(CaseReaderInvalid, EveryFileIsRejected) {
                         "negative_depth.yaml", "zone_outside_domain.yaml",
                         "domain_outside_tank.yaml", "too_few_points.yaml", "missing_required.yaml",
                         "overlapping_zones.yaml", "nonmonotonic_bathymetry.yaml",
-                        "gauge_outside_domain.yaml", "breaking_wave.yaml", "multiple_errors.yaml"})
+                        "gauge_outside_domain.yaml", "breaking_wave.yaml", "multiple_errors.yaml",
+                        "body_overlaps_structure.yaml"})
     EXPECT_THROW(read_case(invalid_case(f)), InputError) << f;
 }
 

@@ -16,6 +16,7 @@
 #include <iostream>
 #include <thread>
 
+#include "app/bodies_config.hpp"
 #include "app/coupling_advice.hpp"
 #include "app/run_folder.hpp"
 #include "app/simulation.hpp"
@@ -222,8 +223,12 @@ int main(int argc, char** argv) {
     hywave::io::Case c = hywave::io::read_case(case_path, parse_overrides(cmd.sets));
     stop_if_signalled(mpi, "while the case was read");
     check_ranks(mpi, c);
+    (void)hywave::rigid_body_configs(c);  // the bodies as the model takes them (InputError at bodies[i])
     cmd.limits.memory_bytes = cmd.max_memory_gb * 1e9;
-    if (!cmd.check->parsed()) return run_case(mpi, cmd, std::move(c));
+    if (!cmd.check->parsed()) {
+      hywave::refuse_unsimulated_bodies(c);  // before the run's folder is made: nothing written
+      return run_case(mpi, cmd, std::move(c));
+    }
     const hywave::Derived d = hywave::derive(c);
     if (!cmd.force) hywave::check_limits(d, cmd.limits);
     if (mpi.rank() != 0) return 0;  // one report per launch

@@ -199,6 +199,51 @@ struct Structure {
   std::vector<std::array<double, 2>> polygon;  // (x, z) points, not repeated at the end
 };
 
+// A moving or floating rigid body in the SPH domain (sph/rigid_body.hpp: the model, its
+// frames and signs; docs/case-format.md, "Bodies"). Displacements are from the t = 0 pose;
+// rotations in radians, about +y (theta > 0 turns +x towards -z).
+struct BodyHarmonic {  // a sin(2 pi t / T + phase)
+  double amplitude = 0.0;  // [m] or [rad]
+  double period = 1.0;     // [s]
+  double phase = 0.0;      // [rad]
+};
+
+struct BodyMooring {  // a linear spring that pulls only when stretched
+  std::array<double, 2> anchor{};    // world (x, z), fixed
+  std::array<double, 2> fairlead{};  // the body frame: the world at t = 0, carried with the body
+  double stiffness = 0.0;            // [N/m per m]
+  double rest_length = 0.0;          // [m]
+};
+
+struct Body {
+  std::string name;
+  std::vector<std::array<double, 2>> polygon;  // (x, z) at t = 0, counter-clockwise, not closed
+  std::optional<double> density;                 // [kg/m^3] (density or mass, one of them)
+  std::optional<double> mass;                    // [kg/m]
+  std::optional<double> inertia;                 // about the cg [kg m^2/m]; empty: the polygon's
+  std::optional<std::array<double, 2>> centre_of_gravity;  // empty: the polygon's centroid
+  BodyMotion motion = BodyMotion::free;
+  std::array<double, 2> hinge{};  // motion hinge: the fixed point (x, z)
+  // motion prescribed: the cg's displacement and the rotation about the cg as sums of
+  // harmonics, or a table of rows (t, x, z, theta) read from motion_file
+  std::vector<BodyHarmonic> prescribed_x, prescribed_z, prescribed_theta;
+  std::string motion_file;  // as given (relative: to the case file's folder)
+  std::vector<std::array<double, 4>> motion_table;
+  // a linear PTO on the one degree of freedom (heave, surge, pitch, hinge): Q = -k q - c dq/dt
+  bool pto = false;
+  double pto_damping = 0.0, pto_stiffness = 0.0;
+  std::vector<BodyMooring> moorings;
+  // the start's displacement (dx, dz, theta) and velocity (u, w, omega) from the t = 0 pose
+  std::array<double, 3> initial_displacement{}, initial_velocity{};
+  // Soding's added-mass estimate (surge, heave [kg/m], pitch [kg m^2/m]); auto: the one of
+  // sph::added_mass_estimate
+  std::array<double, 3> added_mass{};
+  bool added_mass_auto = false;
+  // the range [min, max] of the cg's displacement x, z and the rotation theta the checks
+  // sweep the polygon over (empty: the t = 0 and start poses only)
+  std::optional<std::array<double, 2>> limit_x, limit_z, limit_theta;
+};
+
 struct Case {
   std::string file;  // path it was read from
   std::string name;
@@ -230,6 +275,7 @@ struct Case {
   std::vector<Probe> probes;
   std::vector<Structure> structures;
   std::vector<Chamber> chambers;
+  std::vector<Body> bodies;
   double gauges_every = 0.01;
   double fields_every = 0.0;  // 0: no field output
   // the .vtu files' form: compressed (appended, zlib), binary (appended raw) or ascii; the
@@ -279,6 +325,7 @@ inline constexpr std::size_t kMaxCaseNameLength = 128;  // it names out/<name>
 inline constexpr std::size_t kMaxPolygonPoints = 200;  // a structure's points (each face costs every step)
 inline constexpr double kMinChamberCells = 4;  // a chamber's least width, in dx
 inline constexpr double kMaxStructureHeight = 100.0;  // [m] a structure's points from the still water
+inline constexpr std::size_t kMaxMotionTableBytes = std::size_t{64} << 20;  // bodies[].motion.file
 
 // Reads and validates a case file. Throws InputError listing every problem found
 // (file, line, column, key, what was expected, "did you mean").

@@ -32,6 +32,97 @@ std::string show_all(const std::vector<Span>& v) {
   return s;
 }
 
+// ---------------------------------------------------------------- a body's swept extent
+
+// The convex hull of points, counter-clockwise, without collinear points (Andrew's
+// monotone chain)
+polygon::Polygon convex_hull(polygon::Polygon pts) {
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  polygon::Polygon h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {  // the lower chain
+    while (k >= 2 && polygon::cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {  // the upper chain
+    while (k >= lower && polygon::cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);  // (the last point is the first)
+  return h;
+}
+
+// The centroid of a counter-clockwise polygon: r_c = sum c_i (r_i + r_{i+1}) / (6 A),
+// c_i = x_i z_{i+1} - x_{i+1} z_i (Green's theorem), the points taken from the first
+// (no cancellation far from the origin)
+polygon::Point centroid(const polygon::Polygon& p) {
+  double a2 = 0.0, cx = 0.0, cz = 0.0;
+  const polygon::Point o = p[0];
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const polygon::Point& a = p[k];
+    const polygon::Point& b = p[(k + 1) % p.size()];
+    const double ax = a[0] - o[0], az = a[1] - o[1], bx = b[0] - o[0], bz = b[1] - o[1];
+    const double ck = ax * bz - bx * az;
+    a2 += ck, cx += ck * (ax + bx), cz += ck * (az + bz);
+  }
+  return {o[0] + cx / (3.0 * a2), o[1] + cz / (3.0 * a2)};
+}
+
+// The range [lo, hi] of the cg's displacement x, z and of theta over a body's motion: a
+// prescribed one's extremes (harmonics: -sum |a| to sum |a|, the bound a sum of sines of
+// different periods comes to; a table: its rows, linear between them, held beyond), else the
+// limits, or the t = 0 and start poses; 0 on a fixed degree of freedom
+std::array<std::array<double, 2>, 3> motion_range(const Body& b) {
+  std::array<std::array<double, 2>, 3> r{};
+  if (b.motion == BodyMotion::prescribed) {
+    const std::vector<BodyHarmonic>* h[3] = {&b.prescribed_x, &b.prescribed_z, &b.prescribed_theta};
+    for (int k = 0; k < 3; ++k) {
+      double a = 0.0;
+      for (const auto& m : *h[k]) a += std::abs(m.amplitude);
+      r[k] = {-a, a};
+      for (const auto& row : b.motion_table)
+        r[k] = {std::min(r[k][0], row[k + 1]), std::max(r[k][1], row[k + 1])};
+    }
+    return r;
+  }
+  const std::optional<std::array<double, 2>>* lim[3] = {&b.limit_x, &b.limit_z, &b.limit_theta};
+  for (int k = 0; k < 3; ++k) {
+    const double s = b.initial_displacement[k];
+    r[k] = lim[k]->value_or(std::array<double, 2>{std::min(0.0, s), std::max(0.0, s)});
+  }
+  return r;
+}
+
+// The convex hull of the polygon over every pose of the motion's range: the cg displaced
+// to the range's corners (the hull of a convex polygon's translates over a box is its
+// Minkowski sum with the box), turned about the cg (about the hinge for a hinge) by theta
+// sampled so finely that the hull's chords miss the points' arcs by at most dx/100:
+// r dtheta^2 / 8 <= dx / 100, r the farthest point from the centre of rotation.
+//   r(t) = c + d + R(theta) (p0 - c),  R(theta) = [cos  sin; -sin  cos]  (x, z)
+polygon::Polygon swept_hull(const Body& b, double dx) {
+  const polygon::Point cg0 = b.centre_of_gravity.value_or(centroid(b.polygon));
+  const polygon::Point c = b.motion == BodyMotion::hinge ? b.hinge : cg0;
+  const auto r = motion_range(b);
+  double radius = 0.0;
+  for (const auto& q : b.polygon) radius = std::max(radius, std::hypot(q[0] - c[0], q[1] - c[1]));
+  const double span = std::min(r[2][1] - r[2][0], 2.0 * M_PI);
+  const double step = std::sqrt(8.0 * 0.01 * dx / std::max(radius, 1e-12));
+  const int n = span > 0 ? std::min(4096, static_cast<int>(std::ceil(span / step))) : 0;
+  polygon::Polygon pts;
+  for (int i = 0; i <= n; ++i) {
+    const double th = r[2][0] + (n > 0 ? span * i / n : 0.0), cs = std::cos(th), sn = std::sin(th);
+    for (double ddx : {r[0][0], r[0][1]})
+      for (double ddz : {r[1][0], r[1][1]})
+        for (const auto& q : b.polygon) {
+          const double px = q[0] - c[0], pz = q[1] - c[1];
+          pts.push_back({c[0] + ddx + cs * px + sn * pz, c[1] + ddz - sn * px + cs * pz});
+        }
+  }
+  return convex_hull(std::move(pts));
+}
+
 class Checker {
  public:
   Checker(Reader& rd, const Case& c) : rd_(rd), c_(c) {
@@ -49,6 +140,7 @@ class Checker {
     structures();
     structure_pairs();
     chambers();
+    bodies();
     points("gauges", "gauge", c_.gauges.size(), [&](std::size_t i) { return c_.gauges[i].name; },
            [&](std::size_t i) { return c_.gauges[i].x; });
     points("probes", "probe", c_.probes.size(), [&](std::size_t i) { return c_.probes[i].name; },
@@ -230,6 +322,7 @@ class Checker {
     refuse("coupling", "coupling joins the 2D SPH to the FNPF");
     refuse("structures", "structures stand in the SPH domain");
     refuse("chambers", "chambers hold the air over SPH water");
+    refuse("bodies", "bodies move in the SPH's water");
     refuse("probes", "probes sample p, u, w in the x-z plane (use gauges, at (x, y))");
     refuse("fnpf.filter", "the 3D FNPF has no Savitzky-Golay filter");
     if (clean("initial.type") && c_.initial == Initial::water_column)
@@ -614,7 +707,7 @@ class Checker {
                                               kMaxPolygonPoints, n));
         continue;
       }
-      if (!polygon_shape(p, st)) continue;
+      if (!polygon_shape(p, "structure", "structures", st.name, st.polygon)) continue;
       if (sph_ok_ && !within_sph(p, st)) continue;
       if (!sph_ok_ || !clean("sph.dx") || !(s.dx > 0)) continue;
       bool stands_ok = true;
@@ -733,9 +826,10 @@ class Checker {
   // mirror the water across it, and at a concave corner the water sees neither face's
   // ghosts whole: an L block drives a flow in still water and its lift at rest falls short
   // of its buoyancy (docs/validation/hostile_input.md).
-  bool polygon_shape(const std::string& p, const Structure& st) {
+  // (A body's too: `what` names it, `plural` its kind.)
+  bool polygon_shape(const std::string& p, const char* what, const char* plural, const std::string& name,
+                     const polygon::Polygon& poly) {
     namespace pg = polygon;
-    const auto& poly = st.polygon;
     if (const auto k = pg::repeated_point(poly, 1e-9)) {
       const std::size_t j = (*k + 1) % poly.size();
       rd_.error(p + ".polygon", fmt::format("points {} and {} are the same point ({}, {}): remove one", *k, j,
@@ -758,10 +852,10 @@ class Checker {
     }
     if (const auto k = pg::reflex_point(poly)) {
       rd_.error(p + ".polygon",
-                fmt::format("structure '{}' is concave at point {} ({}, {}): structures must be convex (the "
+                fmt::format("{0} '{1}' is concave at point {2} ({3}, {4}): {5} must be convex (the "
                             "ghosts at a concave corner leave the water beside it without its support); "
-                            "use its convex hull, or convex structures a kernel support apart",
-                            st.name, *k, poly[*k][0], poly[*k][1]));
+                            "use its convex hull, or convex {5} a kernel support apart",
+                            what, name, *k, poly[*k][0], poly[*k][1], plural));
       return false;
     }
     return true;
@@ -931,6 +1025,145 @@ class Checker {
                                    "holds its own air",
                                    ch.name, ch.x_min, ch.x_max, o.name, o.x_min, o.x_max, index_path("chambers", j)));
       }
+    }
+  }
+
+  // Moving bodies (sph/rigid_body.hpp): named, their polygons as the structures' (3 to
+  // kMaxPolygonPoints points, simple, counter-clockwise, convex), and at t = 0 and over every
+  // pose their motion reaches (swept_hull) inside the SPH domain, a kernel support clear of
+  // its ends, of the coupling regions (the open ends' relaxation zones, whose open zones lie
+  // beyond the ends), of the bed, of the structures and of each other: the moving ghosts
+  // mirror the water across a body's faces as the structures' do, and must not share it
+  // with another solid's.
+  void bodies() {
+    if (c_.bodies.empty() || case_3d()) return;  // (refused in 3D: refuse_in_3d)
+    if (!c_.sph.present) {
+      rd_.error("bodies", "bodies move in the SPH's water: add an sph: section");
+      return;
+    }
+    if (c_.bodies.size() > 100) {
+      rd_.error("bodies", fmt::format("{} bodies: at most 100", c_.bodies.size()));
+      return;
+    }
+    names("bodies", "body", c_.bodies.size(), [&](std::size_t i) { return c_.bodies[i].name; });
+    const bool geometry_ok = sph_ok_ && clean("sph.dx") && c_.sph.dx > 0 && clean("water_depth") && clean("bathymetry");
+    std::vector<std::optional<polygon::Polygon>> swept(c_.bodies.size());
+    for (std::size_t i = 0; i < c_.bodies.size(); ++i) {
+      const std::string p = index_path("bodies", i);
+      const Body& b = c_.bodies[i];
+      if (!clean(p + ".polygon")) continue;
+      if (b.polygon.size() < 3 || b.polygon.size() > kMaxPolygonPoints) {
+        rd_.error(p + ".polygon", fmt::format("a polygon needs 3 to {} points [x, z], got {} (each face costs "
+                                              "every step: docs/case-format.md)",
+                                              kMaxPolygonPoints, b.polygon.size()));
+        continue;
+      }
+      if (!polygon_shape(p, "body", "bodies", b.name, b.polygon) || !geometry_ok) continue;
+      if (!clean(p + ".motion") || !clean(p + ".initial") || !clean(p + ".limits") ||
+          !clean(p + ".centre_of_gravity"))
+        continue;
+      if (!body_clearance(p + ".polygon", b, b.polygon, "at t = 0")) continue;
+      polygon::Polygon hull = swept_hull(b, c_.sph.dx);
+      if (!body_clearance(motion_key(p, b), b, hull, motion_words(b))) continue;
+      swept[i] = std::move(hull);
+    }
+    body_overlaps(swept);
+  }
+
+  // Where a problem of the swept poses is reported, and how the message names them
+  static std::string motion_key(const std::string& p, const Body& b) {
+    if (b.motion == BodyMotion::prescribed) return p + ".motion";
+    return p + (b.limit_x || b.limit_z || b.limit_theta ? ".limits" : ".initial");
+  }
+  static std::string motion_words(const Body& b) {
+    if (b.motion == BodyMotion::prescribed) return "over its prescribed motion's extremes";
+    if (b.limit_x || b.limit_z || b.limit_theta) return "over its limits";
+    return "at its start pose (initial)";
+  }
+
+  // Every point of the polygon's edges, sampled every dx/4, inside the SPH domain and a
+  // kernel support clear of its ends, the coupling regions and the bed; true when it is.
+  // The vertices are tried first without the clearance: a point outside names the worse
+  // problem (a convex polygon that leaves the domain leaves it at a vertex).
+  bool body_clearance(const std::string& key, const Body& b, const polygon::Polygon& poly, const std::string& when) {
+    const auto& s = c_.sph;
+    const double support = support_over_h(s.kernel) * s.h_over_dx * s.dx;
+    const auto clear = [&](double x, double z, double clearance) {
+      const std::string why = body_point_problem(x, z, clearance);
+      if (why.empty()) return true;
+      rd_.error(key, fmt::format("body '{}' reaches ({:.4g}, {:.4g}) m {}, {}: a body must stay inside the "
+                                 "SPH domain, a kernel support (3h Gaussian, 2h Wendland C2) clear of its end "
+                                 "walls, the coupling regions and the bed, over every pose its motion reaches "
+                                 "(docs/case-format.md, \"bodies\"); move it, or narrow its motion",
+                                 b.name, x, z, when, why));
+      return false;
+    };
+    for (const auto& q : poly)
+      if (!clear(q[0], q[1], 0.0)) return false;
+    const std::size_t n = poly.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& a = poly[k];
+      const auto& e = poly[(k + 1) % n];
+      const int m = std::max(1, static_cast<int>(std::ceil(std::hypot(e[0] - a[0], e[1] - a[1]) / (0.25 * s.dx))));
+      for (int q = 0; q <= m; ++q)
+        if (!clear(a[0] + (e[0] - a[0]) * q / m, a[1] + (e[1] - a[1]) * q / m, support)) return false;
+    }
+    return true;
+  }
+
+  // What is wrong with a body's point (x, z) ("" when nothing)
+  std::string body_point_problem(double x, double z, double support) const {
+    if (x < sph_.lo || x > sph_.hi)
+      return fmt::format("outside the SPH domain {}", show(sph_));
+    if (std::abs(z) > kMaxStructureHeight)
+      return fmt::format("more than {} m from the still water", kMaxStructureHeight);
+    if (c_.coupling.present)
+      for (const auto& r : c_.coupling.regions)
+        if (x > r[0] - support && x < r[1] + support)
+          return fmt::format("{} the coupling region [{}, {}] (an open end's relaxation zone; its open zone "
+                             "lies beyond the SPH domain's end)",
+                             x >= r[0] && x <= r[1] ? "inside" : fmt::format("within {:.3g} m of", support), r[0], r[1]);
+    if (x < sph_.lo + support || x > sph_.hi - support)
+      return fmt::format("within {:.3g} m of the SPH domain's end {}", support, show(sph_));
+    const double zb = c_.bed(x);
+    if (z < zb + support)
+      return fmt::format("{} the bed (z = {:.4g} m there)", z < zb ? "below" : fmt::format("within {:.3g} m of", support), zb);
+    return "";
+  }
+
+  // A body's swept poses a kernel support apart from every structure and from every other
+  // body's (each reported once, at the later of a pair, at its polygon when the t = 0
+  // poses are too close already)
+  void body_overlaps(const std::vector<std::optional<polygon::Polygon>>& swept) {
+    const double support = support_over_h(c_.sph.kernel) * c_.sph.h_over_dx * c_.sph.dx;
+    // (now: the body's and the other's t = 0 polygons; hull: their swept hulls)
+    const auto near = [&](const std::string& p, const Body& b, const polygon::Polygon& now,
+                          const polygon::Polygon& hull, const polygon::Polygon& other_now,
+                          const polygon::Polygon& other_hull, const std::string& what) {
+      const double gap0 = polygon::distance(now, other_now);
+      const double gap = gap0 < support ? gap0 : polygon::distance(hull, other_hull);
+      if (gap >= support) return false;
+      rd_.error(gap0 < support ? p + ".polygon" : motion_key(p, b),
+                fmt::format("body '{}' {} {} {}: a body stays a kernel support ({:.3g} m) from every structure "
+                            "and every other body over every pose its motion reaches; move it, or narrow its motion",
+                            b.name, gap == 0.0 ? "overlaps or touches" : fmt::format("comes within {:.3g} m of", gap),
+                            what, gap0 < support ? std::string("at t = 0") : motion_words(b), support));
+      return true;
+    };
+    const bool structures_ok = clean("structures");
+    for (std::size_t i = 0; i < swept.size(); ++i) {
+      if (!swept[i]) continue;
+      const std::string p = index_path("bodies", i);
+      const Body& b = c_.bodies[i];
+      bool reported = false;
+      for (std::size_t k = 0; structures_ok && k < c_.structures.size() && !reported; ++k)
+        if (c_.structures[k].polygon.size() >= 3)
+          reported = near(p, b, b.polygon, *swept[i], c_.structures[k].polygon, c_.structures[k].polygon,
+                          fmt::format("structure '{}' ({})", c_.structures[k].name, index_path("structures", k)));
+      for (std::size_t j = 0; j < i && !reported; ++j)
+        if (swept[j])
+          reported = near(p, b, b.polygon, *swept[i], c_.bodies[j].polygon, *swept[j],
+                          fmt::format("body '{}' ({})", c_.bodies[j].name, index_path("bodies", j)));
     }
   }
 

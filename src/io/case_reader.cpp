@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <vector>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -451,6 +452,268 @@ void read_points(MapReader& r, Case& c) {
   }
 }
 
+// ---------------------------------------------------------------- bodies
+
+// A plain finite number written as text: 1, -0.5, +2, 1.0e-8
+std::optional<double> finite_number(std::string s) {
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+std::optional<double> finite_scalar(const YAML::Node& n) {
+  return n.IsScalar() ? finite_number(n.Scalar()) : std::nullopt;
+}
+
+// `key: [a, b]`, two finite numbers (`form` names them in the message: "[x, z]")
+bool read_two(MapReader& m, const std::string& key, std::array<double, 2>& out, bool required,
+              const std::string& form) {
+  const YAML::Node n = m.get(key);
+  if (!n.IsDefined()) {
+    if (required) m.missing(key);
+    return false;
+  }
+  std::optional<double> a, b;
+  if (n.IsSequence() && n.size() == 2) a = finite_scalar(n[0]), b = finite_scalar(n[1]);
+  if (!a || !b) {
+    m.error(key, fmt::format("expected {} (two finite numbers), got {}", form, describe(n)));
+    return false;
+  }
+  out = {*a, *b};
+  return true;
+}
+
+// The degrees of freedom (x, z, theta) a motion lets the equations of motion move
+// (prescribed: none; its kinematics move it)
+std::array<bool, 3> moving_dofs(BodyMotion m) {
+  switch (m) {
+    case BodyMotion::free: return {true, true, true};
+    case BodyMotion::heave: return {false, true, false};
+    case BodyMotion::surge: return {true, false, false};
+    case BodyMotion::pitch:
+    case BodyMotion::hinge: return {false, false, true};
+    case BodyMotion::prescribed: break;
+  }
+  return {false, false, false};
+}
+
+// The rows (t, x, z, theta) of a prescribed motion's file: comma or blank separated, '#'
+// comments, blank lines and one header line skipped (sph::parse_motion_table's form);
+// at least two rows, t increasing. "" when it reads, else what is wrong
+std::string read_motion_table(const std::string& path, std::vector<std::array<double, 4>>& rows,
+                              std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fmt::format("cannot open the motion file {}: {}", path, std::strerror(errno));
+  std::ostringstream all;
+  all << in.rdbuf();
+  text = all.str();
+  if (text.size() > kMaxMotionTableBytes)
+    return fmt::format("the motion file {} is {} bytes, over the limit of {}", path, text.size(), kMaxMotionTableBytes);
+  std::istringstream lines(text);
+  std::string line;
+  bool header_allowed = true;
+  for (int n = 1; std::getline(lines, line); ++n) {
+    std::string t = line.substr(0, line.find('#'));
+    std::replace_if(t.begin(), t.end(), [](char ch) { return ch == ',' || ch == '\t' || ch == '\r'; }, ' ');
+    std::istringstream fields(t);
+    std::vector<std::string> f;
+    for (std::string w; fields >> w;) f.push_back(w);
+    if (f.empty()) continue;
+    std::array<double, 4> v{};
+    bool numeric = f.size() == 4;
+    for (std::size_t k = 0; numeric && k < 4; ++k) {
+      const auto x = finite_number(f[k]);
+      numeric = x.has_value();
+      if (x) v[k] = *x;
+    }
+    const bool first_numeric = finite_number(f[0]).has_value();
+    if (!numeric && header_allowed && !first_numeric) {
+      header_allowed = false;  // the column names
+      continue;
+    }
+    header_allowed = false;
+    if (!numeric)
+      return fmt::format("{}:{}: expected 4 finite numbers t, x, z, theta (comma or space separated), got '{}'",
+                         path, n, line);
+    if (!rows.empty() && !(v[0] > rows.back()[0]))
+      return fmt::format("{}:{}: t = {} follows t = {}: t must increase from row to row (sort the rows by "
+                         "time, without repeats)", path, n, v[0], rows.back()[0]);
+    rows.push_back(v);
+  }
+  if (rows.size() < 2)
+    return fmt::format("the motion file {} has {} row(s) of t, x, z, theta: it needs at least 2", path, rows.size());
+  return "";
+}
+
+// motion.x, z, theta of a prescribed motion: lists of {amplitude, period, phase}
+void read_harmonics(MapReader& m, const std::string& key, std::vector<BodyHarmonic>& out) {
+  for (auto& h : m.maps(key, "{amplitude, period, phase}")) {
+    BodyHarmonic a;
+    h.number("amplitude", a.amplitude, {}, true);
+    h.number("period", a.period, Bounds::gt(0), true);
+    h.number("phase", a.phase);
+    out.push_back(a);
+  }
+}
+
+// motion: {type: prescribed, x, z, theta} or {type: prescribed, file}
+void read_prescribed(MapReader& m, Body& body, const std::string& case_file, std::string& file_texts) {
+  read_harmonics(m, "x", body.prescribed_x);
+  read_harmonics(m, "z", body.prescribed_z);
+  read_harmonics(m, "theta", body.prescribed_theta);
+  const bool harmonics = m.has("x") || m.has("z") || m.has("theta");
+  if (m.has("file") && harmonics) {
+    m.error("file", "a prescribed motion is harmonics (x, z, theta) or a file of t, x, z, theta rows, not "
+                    "both: remove one");
+    return;
+  }
+  if (!m.has("file") && !harmonics) {
+    m.error("type", "a prescribed motion needs its kinematics: harmonics x, z, theta "
+                    "([{amplitude, period, phase}]) or a file of t, x, z, theta rows");
+    return;
+  }
+  if (!m.text("file", body.motion_file)) return;
+  std::string text;
+  const std::string problem = read_motion_table(beside_case(case_file, body.motion_file), body.motion_table, text);
+  if (!problem.empty()) m.error("file", problem);
+  file_texts += text;
+}
+
+// motion: free | heave | surge | pitch, or a map {type, ...}: {type: hinge, x, z},
+// {type: prescribed, x, z, theta} or {type: prescribed, file}
+void read_body_motion(MapReader& b, Body& body, const std::string& case_file, std::string& file_texts) {
+  const YAML::Node n = b.get("motion");
+  if (!n.IsMap()) {
+    if (!b.choice("motion", body.motion, true, "body motion")) return;
+    if (body.motion == BodyMotion::hinge || body.motion == BodyMotion::prescribed)
+      b.error("motion", body.motion == BodyMotion::hinge
+                            ? "a hinge turns about a fixed point: motion: {type: hinge, x: .., z: ..}"
+                            : "a prescribed motion needs its kinematics: motion: {type: prescribed, x: "
+                              "[{amplitude, period, phase}], z: [...], theta: [...]} or {type: prescribed, file: m.csv}");
+    return;
+  }
+  auto m = b.map("motion");
+  if (!m || !m->choice("type", body.motion, true, "body motion")) return;
+  if (body.motion == BodyMotion::hinge) {
+    m->number("x", body.hinge[0], {}, true);
+    m->number("z", body.hinge[1], {}, true);
+  } else if (body.motion == BodyMotion::prescribed) {
+    read_prescribed(*m, body, case_file, file_texts);
+  }
+  // a key of another motion's is a mistake, not a setting that does nothing
+  const bool hinge = body.motion == BodyMotion::hinge, prescribed = body.motion == BodyMotion::prescribed;
+  for (const char* key : {"x", "z", "theta", "file"}) {
+    const bool own = prescribed || (hinge && (key[0] == 'x' || key[0] == 'z'));
+    if (!own && m->has(key))
+      m->error(key, fmt::format("'{}' is not a key of a {} motion (hinge: x, z; prescribed: x, z, theta or "
+                                "file): remove it, or set motion.type",
+                                key, body.motion));
+  }
+}
+
+// limits: {x, z, theta}, each [min, max], on the motion's own degrees of freedom; the
+// start displacement within them
+void read_body_limits(MapReader& b, Body& body) {
+  auto l = b.map("limits");
+  if (!l) return;
+  if (body.motion == BodyMotion::prescribed) {
+    b.error("limits", "a prescribed motion's range is its kinematics' extremes (the checks sweep them): "
+                      "remove limits");
+    for (const char* key : {"x", "z", "theta"}) (void)l->has(key);  // (known keys, not reported again)
+    return;
+  }
+  const std::array<bool, 3> moving = moving_dofs(body.motion);
+  std::optional<std::array<double, 2>>* out[3] = {&body.limit_x, &body.limit_z, &body.limit_theta};
+  const char* keys[3] = {"x", "z", "theta"};
+  for (int k = 0; k < 3; ++k) {
+    std::array<double, 2> v{};
+    if (!read_two(*l, keys[k], v, false, "[min, max]")) continue;
+    if (!moving[k]) {
+      l->error(keys[k], fmt::format("a {} motion holds {} fixed: remove this limit", body.motion, keys[k]));
+    } else if (v[1] < v[0]) {
+      l->error(keys[k], fmt::format("[min, max] = [{}, {}]: min must be <= max", v[0], v[1]));
+    } else if (body.initial_displacement[k] < v[0] || body.initial_displacement[k] > v[1]) {
+      l->error(keys[k], fmt::format("the start displacement initial.{} = {} lies outside [{}, {}]: widen the "
+                                    "limits or move the start", keys[k], body.initial_displacement[k], v[0], v[1]));
+    } else {
+      *out[k] = v;
+    }
+  }
+}
+
+// pto, initial, added_mass: the motion's degrees of freedom
+void read_body_dofs(MapReader& b, Body& body) {
+  if (auto p = b.map("pto")) {
+    body.pto = true;
+    if (body.motion == BodyMotion::free || body.motion == BodyMotion::prescribed)
+      b.error("pto", fmt::format("a linear PTO acts on one degree of freedom, and a {} motion has {}: use "
+                                 "heave, surge, pitch or hinge, or remove pto", body.motion,
+                                 body.motion == BodyMotion::free ? "three" : "none (its kinematics are given)"));
+    p->number("damping", body.pto_damping, Bounds::ge(0));
+    p->number("stiffness", body.pto_stiffness, Bounds::ge(0));
+  }
+  if (auto i = b.map("initial")) {
+    const std::array<bool, 3> moving = moving_dofs(body.motion);
+    const char* keys[6] = {"x", "z", "theta", "u", "w", "omega"};
+    for (int k = 0; k < 6; ++k) {
+      double& v = k < 3 ? body.initial_displacement[k] : body.initial_velocity[k - 3];
+      if (i->number(keys[k], v) && v != 0.0 && !moving[k % 3])
+        i->error(keys[k], fmt::format("a {} motion holds {} fixed: remove initial.{}{}", body.motion,
+                                      keys[k % 3], keys[k],
+                                      body.motion == BodyMotion::prescribed ? " (the kinematics start it)" : ""));
+    }
+  }
+  const YAML::Node a = b.get("added_mass");
+  if (a.IsScalar()) {
+    std::string word;
+    body.added_mass_auto = b.choice("added_mass", word, {"auto"}, false, "added mass (auto or {surge, heave, pitch})");
+  } else if (auto m = b.map("added_mass")) {
+    m->number("surge", body.added_mass[0], Bounds::ge(0));
+    m->number("heave", body.added_mass[1], Bounds::ge(0));
+    m->number("pitch", body.added_mass[2], Bounds::ge(0));
+  }
+}
+
+// One body: its name, outline, mass properties, motion, PTO, moorings and limits
+Body read_body(MapReader& b, const std::string& case_file, std::string& file_texts) {
+  Body body;
+  b.text("name", body.name, true);
+  b.pairs("polygon", body.polygon, true);
+  b.number("density", body.density, Bounds::gt(0));
+  b.number("mass", body.mass, Bounds::gt(0));
+  if (b.has("density") && b.has("mass"))
+    b.error("mass", "density and mass are both given: give one of them (mass = density x the polygon's area)");
+  else if (!b.has("density") && !b.has("mass"))
+    b.error("density", "missing: a body needs density [kg/m^3] or mass [kg per metre width]");
+  b.number("inertia", body.inertia, Bounds::gt(0));
+  std::array<double, 2> cg{};
+  if (read_two(b, "centre_of_gravity", cg, false, "[x, z]")) body.centre_of_gravity = cg;
+  read_body_motion(b, body, case_file, file_texts);
+  if (b.reader().clean(b.path("motion"))) {  // (the degrees of freedom are the motion's)
+    read_body_dofs(b, body);
+    read_body_limits(b, body);
+  } else {
+    for (const char* key : {"pto", "initial", "added_mass", "limits"}) (void)b.has(key);
+  }
+  for (auto& m : b.maps("moorings", "{anchor: [x, z], fairlead: [x, z], stiffness, rest_length}")) {
+    BodyMooring line;
+    read_two(m, "anchor", line.anchor, true, "[x, z]");
+    read_two(m, "fairlead", line.fairlead, true, "[x, z]");
+    m.number("stiffness", line.stiffness, Bounds::ge(0), true);
+    m.number("rest_length", line.rest_length, Bounds::ge(0), true);
+    body.moorings.push_back(line);
+  }
+  return body;
+}
+
+void read_bodies(MapReader& r, Case& c, std::string& file_texts) {
+  for (auto& b : r.maps("bodies", "{name, polygon, density or mass, motion, ...}"))
+    c.bodies.push_back(read_body(b, c.file, file_texts));
+}
+
+// grid_text: the files the case names (bathymetry.file, bodies[].motion.file), part of the
+// physics' hash
 void read_sections(Reader& rd, Case& c, std::string& grid_text) {
   MapReader r = rd.root();
   if (r.text("name", c.name, true) && c.name.empty()) r.error("name", "must not be empty");
@@ -468,6 +731,7 @@ void read_sections(Reader& rd, Case& c, std::string& grid_text) {
   read_sph(r, c);
   read_coupling(r, c);
   read_points(r, c);
+  read_bodies(r, c, grid_text);
   resolve_depth_3d(r, c);
 }
 
@@ -634,7 +898,7 @@ Case read_case_text(const std::string& text, const std::string& file,
   Reader reader(file, root);
   Case c;
   c.file = file;
-  std::string grid_text;  // bathymetry.grid's file: part of the physics' hash
+  std::string grid_text;  // bathymetry.grid's and the bodies' motion files: part of the physics' hash
   try {
     read_sections(reader, c, grid_text);
     check_case(reader, c);

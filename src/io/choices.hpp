@@ -32,6 +32,7 @@ enum class OpenInflow { rows, segments };                           // coupling.
 enum class ChamberPto { constant, linear, quadratic, open };        // chambers[].pto.type
 enum class FieldsFormat { compressed, binary, ascii };              // output.fields_format
 enum class FieldsPrecision { single, double_ };                     // output.fields_precision
+enum class BodyMotion { free, heave, surge, pitch, hinge, prescribed };  // bodies[].motion
 
 template <class E>
 struct ChoiceWords;  // static constexpr std::array<std::pair<std::string_view, E>, N> words
@@ -76,6 +77,9 @@ HYWAVE_CHOICE_WORDS(FieldsFormat, 3, {"compressed", FieldsFormat::compressed},
                     {"binary", FieldsFormat::binary}, {"ascii", FieldsFormat::ascii});
 HYWAVE_CHOICE_WORDS(FieldsPrecision, 2, {"single", FieldsPrecision::single},
                     {"double", FieldsPrecision::double_});
+HYWAVE_CHOICE_WORDS(BodyMotion, 6, {"free", BodyMotion::free}, {"heave", BodyMotion::heave},
+                    {"surge", BodyMotion::surge}, {"pitch", BodyMotion::pitch},
+                    {"hinge", BodyMotion::hinge}, {"prescribed", BodyMotion::prescribed});
 
 #undef HYWAVE_CHOICE_WORDS
 
