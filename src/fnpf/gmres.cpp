@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fnpf/givens.hpp"
+
 namespace hywave::fnpf {
 
 namespace {
@@ -53,19 +55,7 @@ GmresResult Gmres::solve(const LinearMap& A, const LinearMap& Minv, const std::v
       H_[k + 1][k] = hn;
       if (hn > 0.0)
         for (int i = 0; i < n_; ++i) V_[k + 1][i] = w_[i] / hn;
-      for (int j = 0; j < k; ++j) {  // apply earlier Givens rotations
-        const double t = cs_[j] * H_[j][k] + sn_[j] * H_[j + 1][k];
-        H_[j + 1][k] = -sn_[j] * H_[j][k] + cs_[j] * H_[j + 1][k];
-        H_[j][k] = t;
-      }
-      const double den = std::hypot(H_[k][k], H_[k + 1][k]);
-      cs_[k] = den > 0 ? H_[k][k] / den : 1.0;
-      sn_[k] = den > 0 ? H_[k + 1][k] / den : 0.0;
-      H_[k][k] = den;
-      H_[k + 1][k] = 0.0;
-      g_[k + 1] = -sn_[k] * g_[k];
-      g_[k] = cs_[k] * g_[k];
-      res.relative_residual = std::abs(g_[k + 1]) / bnorm;
+      res.relative_residual = givens_column(H_, cs_, sn_, g_, k) / bnorm;
       if (res.relative_residual <= tolerance || hn == 0.0) {
         ++k;
         break;
@@ -73,11 +63,7 @@ GmresResult Gmres::solve(const LinearMap& A, const LinearMap& Minv, const std::v
     }
     // x += Z y, with H y = g (upper triangular, k x k)
     std::vector<double> y(k);
-    for (int i = k - 1; i >= 0; --i) {
-      double s = g_[i];
-      for (int j = i + 1; j < k; ++j) s -= H_[i][j] * y[j];
-      y[i] = s / H_[i][i];
-    }
+    back_substitute(H_, g_, k, y.data());
     for (int j = 0; j < k; ++j)
       for (int i = 0; i < n_; ++i) x[i] += y[j] * Z_[j][i];
     if (res.relative_residual <= tolerance) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fnpf/givens.hpp"
+
 namespace hywave::fnpf3d {
 
 namespace {
@@ -75,11 +77,7 @@ double ParallelGmres::arnoldi(const fnpf::LinearMap& A, const fnpf::LinearMap& M
 }
 
 void ParallelGmres::update(std::vector<double>& x, int k) {
-  for (int i = k - 1; i >= 0; --i) {
-    double s = g_[i];
-    for (int j = i + 1; j < k; ++j) s -= H_[i][j] * y_[j];
-    y_[i] = s / H_[i][i];
-  }
+  fnpf::back_substitute(H_, g_, k, y_.data());
   double* xp = x.data();
 #pragma omp parallel for schedule(static) if (n_ >= static_cast<int>(kParallelMin))
   for (int i = 0; i < n_; ++i) {
@@ -117,19 +115,7 @@ fnpf::GmresResult ParallelGmres::solve(const fnpf::LinearMap& A, const fnpf::Lin
     for (; k < m_ && res.iterations < max_iterations; ++k) {
       ++res.iterations;
       const double hn = arnoldi(A, Minv, k);
-      for (int j = 0; j < k; ++j) {  // the earlier Givens rotations
-        const double t = cs_[j] * H_[j][k] + sn_[j] * H_[j + 1][k];
-        H_[j + 1][k] = -sn_[j] * H_[j][k] + cs_[j] * H_[j + 1][k];
-        H_[j][k] = t;
-      }
-      const double den = std::hypot(H_[k][k], H_[k + 1][k]);
-      cs_[k] = den > 0 ? H_[k][k] / den : 1.0;
-      sn_[k] = den > 0 ? H_[k + 1][k] / den : 0.0;
-      H_[k][k] = den;
-      H_[k + 1][k] = 0.0;
-      g_[k + 1] = -sn_[k] * g_[k];
-      g_[k] = cs_[k] * g_[k];
-      res.relative_residual = std::abs(g_[k + 1]) / bnorm;
+      res.relative_residual = fnpf::givens_column(H_, cs_, sn_, g_, k) / bnorm;
       if (res.relative_residual <= tolerance || hn == 0.0) {
         ++k;
         break;
