@@ -42,6 +42,7 @@ import tempfile
 import numpy as np
 
 import runio
+import selfcheck
 import wavemetrics
 
 PERIOD = 1.0                  # s
@@ -240,13 +241,8 @@ def plot(result, png):
 # ---------------------------------------------------------------------------
 # Self-test
 
-FAILURES = []
-
-
-def _check(label, ok, detail=""):
-    print("%-4s %-60s %s" % ("ok" if ok else "FAIL", label, detail))
-    if not ok:
-        FAILURES.append(label)
+CHECKS = selfcheck.Checks(60)
+_check = CHECKS.true
 
 
 def _ratio(k, s):
@@ -270,10 +266,8 @@ def selftest():
         columns[name] = ramp * (a1 * np.cos(psi) + 0.15 * a1 * np.cos(2 * psi) + 0.002)
     with tempfile.TemporaryDirectory() as work:
         run = os.path.join(work, "run")
-        os.makedirs(run)
+        selfcheck.write_csv(os.path.join(run, "gauges.csv"), t, columns)
         names = list(columns)
-        np.savetxt(os.path.join(run, "gauges.csv"), np.column_stack([t] + [columns[n] for n in names]),
-                   delimiter=",", fmt="%.12g", header="t," + ",".join(names), comments="")
         _check("672 section gauges, 8 sections", len(names) == 672
                and len({n.split("_")[0] for n in names}) == 8)
         res = analyse(run, (20.0, 28.0))
@@ -313,17 +307,10 @@ def selftest():
                proc.stderr.strip())
         # one section only: the others are left out, not an error
         part = os.path.join(work, "part")
-        os.makedirs(part)
-        keep = [n for n in names if n.startswith("s7_")]
-        np.savetxt(os.path.join(part, "gauges.csv"), np.column_stack([t] + [columns[n] for n in keep]),
-                   delimiter=",", fmt="%.12g", header="t," + ",".join(keep), comments="")
+        selfcheck.write_csv(os.path.join(part, "gauges.csv"), t, {n: columns[n] for n in names if n.startswith("s7_")})
         res7 = analyse(part, (20.0, 28.0))
         _check("a run with section 7 only compares section 7", list(res7["sections"]) == ["7"])
-    if FAILURES:
-        print("berkhoff.py selftest: %d check(s) FAILED" % len(FAILURES))
-        return 1
-    print("berkhoff.py selftest: all checks passed")
-    return 0
+    return CHECKS.summary("berkhoff.py")
 
 
 def main(argv=None):

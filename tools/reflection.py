@@ -54,6 +54,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import runio  # noqa: E402
+import selfcheck  # noqa: E402
 import wavemetrics  # noqa: E402
 
 
@@ -372,20 +373,8 @@ def main(argv=None):
 # ---------------------------------------------------------------------------
 # Self-test
 
-FAILURES = []
-
-
-def _check(label, value, expected, tol):
-    ok = abs(value - expected) <= tol
-    print("%-4s %-58s %.6g (expected %.6g +- %.2g)" % ("ok" if ok else "FAIL", label, value, expected, tol))
-    if not ok:
-        FAILURES.append(label)
-
-
-def _check_true(label, ok, detail=""):
-    print("%-4s %-58s %s" % ("ok" if ok else "FAIL", label, detail))
-    if not ok:
-        FAILURES.append(label)
+CHECKS = selfcheck.Checks(58, digits=6)
+_check, _check_true = CHECKS.near, CHECKS.true
 
 
 def _records(t, xs, depth, waves, rng, noise):
@@ -480,11 +469,10 @@ def selftest():
     print("-- the command line")
     with tempfile.TemporaryDirectory() as work:
         run = os.path.join(work, "run")
-        os.makedirs(run)
         recs = _records(t, xs, depth, [(1.0 / T, a, 0.2, 0.4, 1.1)], rng, noise)
-        cols = [t, np.zeros_like(t)] + recs  # an unrelated gauge first
-        np.savetxt(os.path.join(run, "gauges.csv"), np.column_stack(cols), delimiter=",", fmt="%.9g",
-                   header="t,other,a,b,c", comments="")
+        # an unrelated gauge first
+        selfcheck.write_csv(os.path.join(run, "gauges.csv"), t, dict(zip(["other", "a", "b", "c"], [np.zeros_like(t)] + recs)),
+                            fmt="%.9g")
         with open(os.path.join(run, "summary.json"), "w") as f:
             json.dump({"gauges": [{"name": n, "x": x} for n, x in zip("abc", xs)],
                        "waves": {"depth": depth, "period": T}}, f)
@@ -520,11 +508,7 @@ def selftest():
                                "--period", str(T)], capture_output=True, text=True)
         _check_true("a poor triplet (--x) warns on stderr", proc.returncode == 0 and "poorly placed" in proc.stderr,
                     proc.stderr.strip()[:120])
-    if FAILURES:
-        print("reflection.py selftest: %d check(s) FAILED" % len(FAILURES))
-        return 1
-    print("reflection.py selftest: all checks passed")
-    return 0
+    return CHECKS.summary("reflection.py")
 
 
 if __name__ == "__main__":

@@ -43,25 +43,13 @@ import tempfile
 import numpy as np
 
 import bar_compare
+import selfcheck
 import wavemetrics
 
 TOOLS = os.path.dirname(os.path.abspath(__file__))
-FAILURES = []
-
-
-def check(label, value, expected, tol):
-    """Record |value - expected| <= tol, printing the measured value."""
-    ok = abs(value - expected) <= tol
-    print("%-4s %-48s %.5g (expected %.5g +- %.2g)"
-          % ("ok" if ok else "FAIL", label, value, expected, tol))
-    if not ok:
-        FAILURES.append(label)
-
-
-def check_true(label, condition, detail=""):
-    print("%-4s %-48s %s" % ("ok" if condition else "FAIL", label, detail))
-    if not condition:
-        FAILURES.append(label)
+CHECKS = selfcheck.Checks(48, digits=5)
+check, check_true = CHECKS.near, CHECKS.true
+FAILURES = CHECKS.failures
 
 
 def run_tool(script, *args):
@@ -75,16 +63,9 @@ def run_tool(script, *args):
 def write_run(run_dir, t, columns, theory=None, summary=None):
     """Write gauges.csv (and theory.csv, summary.json) like the solver."""
     os.makedirs(run_dir, exist_ok=True)
-    names = list(columns)
-
-    def write_csv(path, cols):
-        data = np.column_stack([t] + [cols[n] for n in names])
-        np.savetxt(path, data, delimiter=",", fmt="%.9g",
-                   header="t," + ",".join(names), comments="")
-
-    write_csv(os.path.join(run_dir, "gauges.csv"), columns)
+    selfcheck.write_csv(os.path.join(run_dir, "gauges.csv"), t, columns, fmt="%.9g")
     if theory is not None:
-        write_csv(os.path.join(run_dir, "theory.csv"), theory)
+        selfcheck.write_csv(os.path.join(run_dir, "theory.csv"), t, theory, fmt="%.9g")
     if summary is not None:
         with open(os.path.join(run_dir, "summary.json"), "w") as f:
             json.dump(summary, f)

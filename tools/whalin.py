@@ -31,6 +31,7 @@ import tempfile
 import numpy as np
 
 import runio
+import selfcheck
 import wavemetrics
 
 HARMONICS = 3
@@ -203,13 +204,8 @@ def plot(result, png):
 # ---------------------------------------------------------------------------
 # Self-test
 
-FAILURES = []
-
-
-def _check(label, ok, detail=""):
-    print("%-4s %-58s %s" % ("ok" if ok else "FAIL", label, detail))
-    if not ok:
-        FAILURES.append(label)
+CHECKS = selfcheck.Checks(58)
+_check = CHECKS.true
 
 
 def _tent(x, base, top, centre, half_width):
@@ -218,11 +214,7 @@ def _tent(x, base, top, centre, half_width):
 
 
 def _write_run(run_dir, t, columns):
-    os.makedirs(run_dir, exist_ok=True)
-    names = list(columns)
-    data = np.column_stack([t] + [columns[n] for n in names])
-    np.savetxt(os.path.join(run_dir, "gauges.csv"), data, delimiter=",", fmt="%.12g",
-               header="t," + ",".join(names), comments="")
+    selfcheck.write_csv(os.path.join(run_dir, "gauges.csv"), t, columns)
 
 
 def selftest():
@@ -296,11 +288,7 @@ def selftest():
         _write_run(empty, t, {"g1": np.zeros_like(t)})
         proc = subprocess.run([sys.executable, tool, empty, "--period", "2"], capture_output=True, text=True)
         _check("a run without c_<x> gauges exits 1", proc.returncode == 1, proc.stderr.strip())
-    if FAILURES:
-        print("whalin.py selftest: %d check(s) FAILED" % len(FAILURES))
-        return 1
-    print("whalin.py selftest: all checks passed")
-    return 0
+    return CHECKS.summary("whalin.py")
 
 
 def main(argv=None):
